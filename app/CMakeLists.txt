@@ -1,0 +1,16 @@
+# The `ovoid` command. Its subcommands live in a library so that tests and fuzz targets can call
+# the readers directly; main.cpp only dispatches.
+add_library(ovoid_cli STATIC
+  cli.cpp
+  pairs_csv.cpp
+  classify_cmd.cpp
+  demo_cmd.cpp
+)
+target_link_libraries(ovoid_cli PUBLIC ovoid_core PRIVATE ovoid_warnings)
+target_compile_definitions(ovoid_cli PRIVATE OVOID_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+                                             OVOID_VERSION="${PROJECT_VERSION}")
+target_link_libraries(ovoid_cli PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(ovoid main.cpp)
+target_compile_definitions(ovoid PRIVATE OVOID_VERSION_STRING="${PROJECT_VERSION}")
+target_link_libraries(ovoid PRIVATE ovoid_cli ovoid_warnings)

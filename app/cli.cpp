@@ -1,0 +1,121 @@
+#include "app/cli.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "core/error.h"
+
+namespace ovoid::cli {
+
+ArgParser::ArgParser(std::string command, std::string synopsis, std::string description)
+    : command_(std::move(command)), synopsis_(std::move(synopsis)), description_(std::move(description)) {}
+
+void ArgParser::flag(const std::string& name, const std::string& help) {
+  specs_.push_back({name, "", help, false});
+}
+
+void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help) {
+  specs_.push_back({name, metavar, help, true});
+}
+
+void ArgParser::positional(const std::string& metavar, int min_count, int max_count) {
+  positional_metavar_ = metavar;
+  min_positional_ = min_count;
+  max_positional_ = max_count;
+}
+
+bool ArgParser::parse(const std::vector<std::string>& args, std::ostream& out) {
+  const std::string see = " (see 'ovoid " + command_ + " --help')";
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "--help" || arg == "-h") {
+      print_help(out);
+      return false;
+    }
+    if (arg.size() > 2 && arg.compare(0, 2, "--") == 0) {
+      std::string name = arg, inline_value;
+      bool has_inline = false;
+      if (const size_t eq = arg.find('='); eq != std::string::npos) {
+        name = arg.substr(0, eq);
+        inline_value = arg.substr(eq + 1);
+        has_inline = true;
+      }
+      const Spec* spec = nullptr;
+      for (const Spec& s : specs_) {
+        if (s.name == name) spec = &s;
+      }
+      if (!spec) throw UsageError("unknown option '" + name + "'" + see);
+      if (values_.count(name)) throw UsageError("option '" + name + "' given twice" + see);
+      if (!spec->takes_value) {
+        if (has_inline) throw UsageError("option '" + name + "' takes no value" + see);
+        values_[name] = "1";
+      } else if (has_inline) {
+        values_[name] = inline_value;
+      } else {
+        if (i + 1 >= args.size()) throw UsageError("option '" + name + "' needs a value " + spec->metavar + see);
+        values_[name] = args[++i];
+      }
+    } else if (arg.size() > 1 && arg[0] == '-' && arg != "-") {
+      throw UsageError("unknown option '" + arg + "'" + see);
+    } else {
+      positionals_.push_back(arg);
+    }
+  }
+  const int n = static_cast<int>(positionals_.size());
+  if (n < min_positional_ || n > max_positional_) {
+    if (max_positional_ == 0) throw UsageError("unexpected argument '" + positionals_.front() + "'" + see);
+    throw UsageError(std::string(n < min_positional_ ? "missing " : "too many arguments: expected ") +
+                     positional_metavar_ + see);
+  }
+  return true;
+}
+
+std::string ArgParser::value(const std::string& name, const std::string& fallback) const {
+  const auto it = values_.find(name);
+  return it == values_.end() ? fallback : it->second;
+}
+
+void ArgParser::print_help(std::ostream& out) const {
+  out << "usage: ovoid " << command_ << ' ' << synopsis_ << "\n\n" << description_ << "\n";
+  if (!specs_.empty()) out << "\noptions:\n";
+  for (const Spec& s : specs_) {
+    std::string left = "  " + s.name + (s.takes_value ? " " + s.metavar : "");
+    if (left.size() < 24) left.resize(24, ' ');
+    out << left << ' ' << s.help << '\n';
+  }
+  out << "  --help                 this text\n";
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  if (path == "-") {
+    std::cout << text;
+    std::cout.flush();
+    return;
+  }
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(p.parent_path(), ec);
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw InputError(path + ": cannot open for writing");
+  out << text;
+  if (!out) throw InputError(path + ": write failed");
+}
+
+std::string assets_dir() {
+  namespace fs = std::filesystem;
+  if (const char* env = std::getenv("OVOID_ASSETS"); env && *env) return env;
+  if (fs::is_directory(OVOID_SOURCE_ASSETS)) return OVOID_SOURCE_ASSETS;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "ovoid" / "assets";
+    if (fs::is_directory(installed)) return installed.string();
+  }
+  throw InputError("cannot find ovoid's assets: set OVOID_ASSETS to the assets/ folder");
+}
+
+}  // namespace ovoid::cli

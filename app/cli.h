@@ -1,0 +1,59 @@
+// Small shared pieces of the `ovoid` command: option parsing, output files, asset lookup.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ovoid::cli {
+
+/// A command-line mistake (unknown option, missing value, wrong argument count). Exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  explicit UsageError(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// Declares a subcommand's options, parses them and prints its --help.
+class ArgParser {
+ public:
+  ArgParser(std::string command, std::string synopsis, std::string description);
+  /// A boolean flag such as --quick.
+  void flag(const std::string& name, const std::string& help);
+  /// An option taking one value such as --method M.
+  void option(const std::string& name, const std::string& metavar, const std::string& help);
+  /// Positional arguments: their metavar and how many (min..max).
+  void positional(const std::string& metavar, int min_count, int max_count);
+
+  /// Parses args (without the subcommand name). Returns false when --help was asked for and the
+  /// help was printed to out. Throws UsageError on anything it does not know.
+  bool parse(const std::vector<std::string>& args, std::ostream& out);
+
+  bool has(const std::string& name) const { return values_.count(name) > 0; }
+  std::string value(const std::string& name, const std::string& fallback = "") const;
+  const std::vector<std::string>& positionals() const { return positionals_; }
+  void print_help(std::ostream& out) const;
+
+ private:
+  struct Spec {
+    std::string name, metavar, help;
+    bool takes_value;
+  };
+  std::string command_, synopsis_, description_;
+  std::vector<Spec> specs_;
+  std::string positional_metavar_;
+  int min_positional_ = 0, max_positional_ = 0;
+  std::map<std::string, std::string> values_;
+  std::vector<std::string> positionals_;
+};
+
+/// Opens PATH for writing ("-" is stdout) and writes text; throws InputError naming the path.
+void write_text(const std::string& path, const std::string& text);
+
+/// The folder of the assets the project ships: $OVOID_ASSETS, else the source tree's assets/,
+/// else <prefix>/share/ovoid/assets beside the installed binary.
+std::string assets_dir();
+
+}  // namespace ovoid::cli

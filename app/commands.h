@@ -1,0 +1,14 @@
+// The subcommands of `ovoid`, each in its own file; main.cpp dispatches by name.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace ovoid::cli {
+
+using Args = std::vector<std::string>;
+
+int run_classify(const Args& args);  // classify_cmd.cpp
+int run_demo(const Args& args);      // demo_cmd.cpp
+
+}  // namespace ovoid::cli

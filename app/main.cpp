@@ -1,0 +1,66 @@
+// ovoid — collision checking for ellipsoid-bound characters. Dispatches to the subcommands.
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "core/error.h"
+
+namespace {
+
+struct Command {
+  const char* name;
+  int (*run)(const ovoid::cli::Args&);
+  const char* summary;
+};
+
+const Command kCommands[] = {
+    {"classify", ovoid::cli::run_classify, "classify ellipsoid pairs from a CSV file"},
+    {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
+};
+
+void print_usage(std::ostream& out) {
+  out << "usage: ovoid COMMAND [options]   (ovoid COMMAND --help for each)\n\ncommands:\n";
+  for (const Command& c : kCommands) {
+    std::string name = c.name;
+    name.resize(12, ' ');
+    out << "  " << name << c.summary << '\n';
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage(std::cerr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage(std::cout);
+    return 0;
+  }
+  if (name == "--version") {
+    std::cout << "ovoid " << OVOID_VERSION_STRING << '\n';
+    return 0;
+  }
+  for (const Command& c : kCommands) {
+    if (name != c.name) continue;
+    const ovoid::cli::Args args(argv + 2, argv + argc);
+    try {
+      return c.run(args);
+    } catch (const ovoid::cli::UsageError& e) {
+      std::cerr << "ovoid " << name << ": " << e.what() << '\n';
+    } catch (const ovoid::InputError& e) {
+      std::cerr << "ovoid " << name << ": error: " << e.what() << '\n';
+    } catch (const std::exception& e) {
+      std::cerr << "ovoid " << name << ": internal error: " << e.what() << '\n';
+    }
+    return 2;
+  }
+  std::cerr << "ovoid: unknown command '" << name << "'\n";
+  print_usage(std::cerr);
+  return 2;
+}

@@ -1,0 +1,36 @@
+// The pair CSV of `ovoid classify`: a header and one ellipsoid pair per row.
+//
+// Header (exact, fields separated by commas, spaces around fields allowed):
+//   ax,ay,az,aqw,aqx,aqy,aqz,ara,arb,arc,bx,by,bz,bqw,bqx,bqy,bqz,bra,brb,brc
+// centre, quaternion w x y z (need not be unit), semi-axes; for ellipsoid a, then b. Blank lines
+// and lines starting with '#' are skipped; CRLF line ends are accepted. Every field must be a
+// finite decimal (or hexadecimal) floating-point number, semi-axes > 0, quaternions non-zero.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/ellipsoid.h"
+
+namespace ovoid::cli {
+
+struct PairRow {
+  int line;  ///< 1-based line number in the file
+  Ellipsoid a;
+  Ellipsoid b;
+};
+
+/// The header line, without a line end.
+const std::string& pairs_csv_header();
+
+/// Parses the whole text; throws InputError "NAME:LINE: field 'F': ..." at the first bad row.
+std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& name);
+
+/// Reads and parses a file ("-" is standard input).
+std::vector<PairRow> read_pairs_csv(const std::string& path);
+
+/// One CSV row (no line end) with every number printed to round-trip exactly.
+std::string format_pair_row(const Ellipsoid& a, const Ellipsoid& b);
+
+}  // namespace ovoid::cli

@@ -1,0 +1,30 @@
+// Cheap pre-tests: enclosing spheres, core spheres and axis-aligned boxes.
+//
+// Certified versions (used by classify first): each answers true only when the conclusion holds
+// for the exact ellipsoids, with the rounding of its few operations bounded; false means "cannot
+// tell", never the opposite conclusion.
+// Plain versions (thesis §5.3 and the benchmark's cheap alternatives): the relation the bounding
+// or core volumes themselves have, in double, as an approximation of the ellipsoids' relation.
+#pragma once
+
+#include "core/ellipsoid.h"
+#include "core/relation.h"
+
+namespace ovoid {
+
+/// The enclosing spheres (radius max_radius) are disjoint, so the ellipsoids are separated.
+bool enclosing_spheres_separated(const Ellipsoid& a, const Ellipsoid& b);
+
+/// The core spheres (radius min_radius) overlap, so the ellipsoids overlap.
+bool core_spheres_overlap(const Ellipsoid& a, const Ellipsoid& b);
+
+/// The tight axis-aligned boxes are disjoint, so the ellipsoids are separated.
+bool boxes_separated(const Ellipsoid& a, const Ellipsoid& b);
+
+/// Plain tests, in double, of the volumes that stand in for the ellipsoids (false positives and
+/// negatives against the ellipsoids are the point of measuring them).
+Relation enclosing_sphere_relation(const Ellipsoid& a, const Ellipsoid& b);
+Relation core_sphere_relation(const Ellipsoid& a, const Ellipsoid& b);
+Relation box_relation(const Ellipsoid& a, const Ellipsoid& b);
+
+}  // namespace ovoid

@@ -1,0 +1,150 @@
+#include "core/roots.h"
+
+namespace ovoid {
+namespace {
+
+int sign_of(double x) { return (x > 0) - (x < 0); }
+
+// Sign changes in a sequence, zeros skipped (Sturm's and Descartes' convention).
+int sign_changes(const int* signs, int n) {
+  int changes = 0, last = 0;
+  for (int i = 0; i < n; ++i) {
+    if (signs[i] == 0) continue;
+    if (last != 0 && signs[i] != last) ++changes;
+    last = signs[i];
+  }
+  return changes;
+}
+
+}  // namespace
+
+const char* to_string(Relation relation) {
+  switch (relation) {
+    case Relation::Separated: return "separated";
+    case Relation::Touching: return "touching";
+    case Relation::Overlapping: return "overlapping";
+  }
+  return "?";
+}
+
+// The thesis's Sturm sequence (§4.2.1), with f'/4 in place of the misprinted f' (STUDY.md §5):
+//   f2 = p x² + q x + r,  p = 3b²/16a - c/2, q = bc/8a - 3d/4, r = bd/16a - e
+//   f3 = s x + t,         s = (3b/4 - aq/p) q/p - (c/2 - ar/p), t = (3b/4 - aq/p) r/p - d/4
+//   f4 = u = (q - pt/s) t/s - r
+// Special cases: p = 0 → f2 = qx + r and f3 = -(f'/4)(-r/q) (a constant), or f2 = r when q = 0
+// too; s = 0 → f3 = t ends the sequence.
+int sturm_positive_roots(const Quartic<double>& f) {
+  const double a = f.c[4], b = f.c[3], c = f.c[2], d = f.c[1], e = f.c[0];
+  int at_zero[5], at_infinity[5], n = 0;
+  auto push = [&](double value_at_zero, double leading) {
+    at_zero[n] = sign_of(value_at_zero);
+    at_infinity[n] = sign_of(leading);
+    ++n;
+  };
+  push(e, a);
+  push(d, a);
+  const double p = 3 * b * b / (16 * a) - c / 2;
+  const double q = b * c / (8 * a) - 3 * d / 4;
+  const double r = d * b / (16 * a) - e;
+  if (p != 0) {
+    push(r, p);
+    const double k = 3 * b / 4 - a * q / p;
+    const double s = k * q / p - (c / 2 - a * r / p);
+    const double t = k * r / p - d / 4;
+    if (s != 0) {
+      push(t, s);
+      const double u = (q - p * t / s) * t / s - r;
+      push(u, u);
+    } else {
+      push(t, t);
+    }
+  } else if (q != 0) {
+    push(r, q);
+    const double x = -r / q;
+    const double f3 = -(((a * x + 3 * b / 4) * x + c / 2) * x + d / 4);
+    push(f3, f3);
+  } else {
+    push(r, r);
+  }
+  return sign_changes(at_zero, n) - sign_changes(at_infinity, n);
+}
+
+Relation sturm_relation(const Quartic<double>& f) {
+  const int roots = sturm_positive_roots(f);
+  if (roots >= 2) return Relation::Separated;
+  if (roots == 1) return Relation::Touching;
+  return Relation::Overlapping;
+}
+
+double quartic_discriminant(const Quartic<double>& f) {
+  const double a = f.c[4], b = f.c[3], c = f.c[2], d = f.c[1], e = f.c[0];
+  return 256 * a * a * a * e * e * e - 192 * a * a * b * d * e * e - 128 * a * a * c * c * e * e +
+         144 * a * a * c * d * d * e - 27 * a * a * d * d * d * d + 144 * a * b * b * c * e * e -
+         6 * a * b * b * d * d * e - 80 * a * b * c * c * d * e + 18 * a * b * c * d * d * d +
+         16 * a * c * c * c * c * e - 4 * a * c * c * c * d * d - 27 * b * b * b * b * e * e +
+         18 * b * b * b * c * d * e - 4 * b * b * b * d * d * d - 4 * b * b * c * c * c * e +
+         b * b * c * c * d * d;
+}
+
+// Thesis §4.2.2: two roots are negative, so with Δ > 0 (all roots real and distinct) the number
+// of positive roots equals the number V of sign changes of the coefficients.
+Relation descartes_relation(const Quartic<double>& f) {
+  const double disc = quartic_discriminant(f);
+  const int signs[5] = {sign_of(f.c[4]), sign_of(f.c[3]), sign_of(f.c[2]), sign_of(f.c[1]),
+                        sign_of(f.c[0])};
+  const int v = sign_changes(signs, 5);
+  if (v == 2 && disc > 0) return Relation::Separated;
+  if (v == 2 && disc == 0) return Relation::Touching;
+  return Relation::Overlapping;
+}
+
+// The division-free Sturm sequence of p = λ⁴ + bλ³ + cλ² + dλ + e (derivation in roots.h and
+// above sturm_positive_roots; every multiplier removed is positive: 1/4 for f', 1/16 for f2, P²/1024
+// for f3, S²·16·1024² for f4). Each sign is decided by its filter; see roots.h for when U matters.
+template <class F>
+std::optional<Relation> certified_sturm(const Quartic<Filtered<F>>& p) {
+  using T = Filtered<F>;
+  const T& b = p.c[3];
+  const T& c = p.c[2];
+  const T& d = p.c[1];
+  const T& e = p.c[0];
+  const int sd = d.sign();
+  // All coefficients positive: no sign change, no positive root (Descartes), hence overlap.
+  if (sd > 0 && c.sign() > 0 && b.sign() > 0) return Relation::Overlapping;
+  if (sd == 0) return std::nullopt;
+
+  const T k3 = T::exact(3), k4 = T::exact(4), k2 = T::exact(2);
+  const T big_p = k3 * b * b - T::exact(8) * c;
+  const int sp = big_p.sign();
+  if (sp == 0) return std::nullopt;
+  const T big_q = k2 * b * c - T::exact(12) * d;
+  const T big_r = b * d - T::exact(16) * e;
+  const int sr = big_r.sign();
+  if (sr == 0) return std::nullopt;
+  const T big_a = k3 * b * big_p - k4 * big_q;
+  const T p2 = big_p * big_p;
+  const T big_s = k4 * big_r * big_p + big_a * big_q - k2 * c * p2;
+  const T big_t = big_a * big_r - d * p2;
+  const int ss = big_s.sign(), st = big_t.sign();
+  if (ss == 0 || st == 0) return std::nullopt;
+
+  int at_zero[5] = {1, sd, sr, st, 0};
+  int at_infinity[5] = {1, 1, sp, ss, 0};
+  int n = 4;
+  if (ss != st) {
+    const T big_u = big_p * big_t * big_t - big_q * big_t * big_s + big_r * big_s * big_s;
+    const int su = big_u.sign();
+    if (su == 0) return std::nullopt;
+    at_zero[4] = at_infinity[4] = -su;
+    n = 5;
+  }
+  const int roots = sign_changes(at_zero, n) - sign_changes(at_infinity, n);
+  if (roots == 2) return Relation::Separated;
+  if (roots == 0) return Relation::Overlapping;
+  return std::nullopt;
+}
+
+template std::optional<Relation> certified_sturm<double>(const Quartic<Filtered<double>>&);
+template std::optional<Relation> certified_sturm<long double>(const Quartic<Filtered<long double>>&);
+
+}  // namespace ovoid

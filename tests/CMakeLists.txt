@@ -1,0 +1,31 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
+
+# One test executable per area; each test case is registered with CTest by catch_discover_tests.
+function(ovoid_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ovoid_testkit ovoid_core ovoid_warnings Catch2::Catch2WithMain)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
+endfunction()
+
+ovoid_test(core_tests
+  core/ellipsoid_test.cpp
+  core/characteristic_test.cpp
+  core/roots_test.cpp
+  core/exact_test.cpp
+  core/classify_test.cpp
+  core/contact_test.cpp
+  core/prefilter_test.cpp
+)
+
+ovoid_test(cli_tests cli/classify_cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE ovoid_cli nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
+                                             OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(cli_tests ovoid)
+
+# The installed package works for an outside project (find_package + ovoid::core).
+add_test(NAME "install: outside consumer builds against the installed package"
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSANITIZE=${OVOID_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
