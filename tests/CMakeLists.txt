@@ -6,6 +6,7 @@ function(ovoid_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ovoid_testkit ovoid_core ovoid_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 
