@@ -10,5 +10,7 @@ using Args = std::vector<std::string>;
 
 int run_classify(const Args& args);  // classify_cmd.cpp
 int run_demo(const Args& args);      // demo_cmd.cpp
+int run_check(const Args& args);     // check_cmd.cpp
+int run_rig(const Args& args);       // rig_cmd.cpp
 
 }  // namespace ovoid::cli

@@ -18,6 +18,8 @@ struct Command {
 
 const Command kCommands[] = {
     {"classify", ovoid::cli::run_classify, "classify ellipsoid pairs from a CSV file"},
+    {"check", ovoid::cli::run_check, "check a clip or scene for interpenetrating body ellipsoids"},
+    {"rig", ovoid::cli::run_rig, "write a clip's or scene's ellipsoid rig as an editable scene"},
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
 };
 

@@ -1,0 +1,99 @@
+#include "anim/clip.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace ovoid::anim {
+namespace {
+
+/// Index i of the key interval [times[i], times[i+1]] holding t, and the fraction along it.
+/// t is clamped to the keyed range.
+template <class Value>
+void locate(const KeyTrack<Value>& track, double t, size_t& i, double& u) {
+  const size_t n = track.times.size();
+  if (n == 1 || t <= track.times.front()) {
+    i = 0;
+    u = 0.0;
+    return;
+  }
+  if (t >= track.times.back()) {
+    i = n - 1;
+    u = 0.0;
+    return;
+  }
+  if (track.uniform_step > 0.0) {
+    const double x = (t - track.times.front()) / track.uniform_step;
+    i = std::min(static_cast<size_t>(x), n - 2);
+    // Correct the guess by at most one key either way (rounding of x).
+    while (i > 0 && track.times[i] > t) --i;
+    while (i + 2 < n && track.times[i + 1] <= t) ++i;
+  } else {
+    i = static_cast<size_t>(std::upper_bound(track.times.begin(), track.times.end(), t) -
+                            track.times.begin()) -
+        1;
+  }
+  const double t0 = track.times[i], t1 = track.times[i + 1];
+  u = (t - t0) / (t1 - t0);
+}
+
+Eigen::Vector3d interpolate(const KeyTrack<Eigen::Vector3d>& track, double t) {
+  size_t i;
+  double u;
+  locate(track, t, i, u);
+  if (u == 0.0 || track.interpolation == Interpolation::Step) return track.values[i];
+  return (1.0 - u) * track.values[i] + u * track.values[i + 1];
+}
+
+Eigen::Quaterniond interpolate(const KeyTrack<Eigen::Quaterniond>& track, double t) {
+  size_t i;
+  double u;
+  locate(track, t, i, u);
+  if (u == 0.0 || track.interpolation == Interpolation::Step) return track.values[i];
+  // Eigen's slerp takes the shorter arc (it flips the sign of the second quaternion when the dot
+  // product is negative).
+  return track.values[i].slerp(u, track.values[i + 1]);
+}
+
+}  // namespace
+
+int Clip::frame_count(double rate) const {
+  return static_cast<int>(std::floor(duration * rate + 1e-6)) + 1;
+}
+
+template <class Value>
+void detect_uniform_spacing(KeyTrack<Value>& track) {
+  track.uniform_step = 0.0;
+  const size_t n = track.times.size();
+  if (n < 3) return;
+  const double step = (track.times.back() - track.times.front()) / static_cast<double>(n - 1);
+  if (!(step > 0.0)) return;
+  for (size_t k = 0; k < n; ++k) {
+    const double expected = track.times.front() + step * static_cast<double>(k);
+    if (std::abs(track.times[k] - expected) > 1e-9 * std::max(1.0, std::abs(expected))) return;
+  }
+  track.uniform_step = step;
+}
+template void detect_uniform_spacing(KeyTrack<Eigen::Vector3d>&);
+template void detect_uniform_spacing(KeyTrack<Eigen::Quaterniond>&);
+
+void sample_into(const Skeleton& skeleton, const Clip& clip, double t, Pose& pose) {
+  assert(clip.tracks.size() == skeleton.joints.size());
+  pose.resize(skeleton.joints.size());
+  for (size_t j = 0; j < skeleton.joints.size(); ++j) {
+    LocalTransform& local = pose[j];
+    local = skeleton.joints[j].rest;
+    const JointTrack& track = clip.tracks[j];
+    if (!track.translation.empty()) local.translation = interpolate(track.translation, t);
+    if (!track.rotation.empty()) local.rotation = interpolate(track.rotation, t).normalized();
+    if (!track.scale.empty()) local.scale = interpolate(track.scale, t);
+  }
+}
+
+Pose sample(const Skeleton& skeleton, const Clip& clip, double t) {
+  Pose pose;
+  sample_into(skeleton, clip, t, pose);
+  return pose;
+}
+
+}  // namespace ovoid::anim

@@ -1,0 +1,66 @@
+// ovoid::anim::Clip — keyframed local transforms per joint, and their sampling.
+//
+// A clip holds, for each joint of its skeleton, up to three key tracks (translation, rotation,
+// scale) with key times in seconds (assimp's ticks already converted). A joint without keys on a
+// channel keeps its rest value on that channel. Sampling at time t (seconds, clamped to the keyed
+// range) interpolates each track: Linear (lerp for vectors, shortest-arc slerp for rotations) or
+// Step (the key at or before t). glTF's CUBICSPLINE is not represented: the importer samples such
+// tracks linearly and says so in the clip's warnings.
+//
+// Frames: frame k is at time start + k / fps. The clip's own rate is the file's frame rate (BVH
+// Frame Time) or, for key-based files, the rate its keys imply (see import.h).
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "anim/skeleton.h"
+
+namespace ovoid::anim {
+
+enum class Interpolation { Linear, Step };
+
+template <class Value>
+struct KeyTrack {
+  std::vector<double> times;  ///< seconds, strictly increasing
+  std::vector<Value> values;
+  Interpolation interpolation = Interpolation::Linear;
+  /// > 0 when the keys are exactly uniformly spaced from times[0] (lookups are then O(1)).
+  double uniform_step = 0.0;
+
+  bool empty() const { return times.empty(); }
+};
+
+struct JointTrack {
+  KeyTrack<Eigen::Vector3d> translation;
+  KeyTrack<Eigen::Quaterniond> rotation;
+  KeyTrack<Eigen::Vector3d> scale;
+};
+
+struct Clip {
+  std::string name;
+  std::vector<JointTrack> tracks;     ///< one per skeleton joint (empty tracks keep the rest value)
+  double start = 0.0;                 ///< seconds: the first key time
+  double duration = 0.0;              ///< seconds from start to the last key
+  double fps = 30.0;                  ///< the clip's own frame rate (frames per second)
+  std::vector<std::string> warnings;  ///< from loading (row counts, interpolation modes)
+
+  /// Number of frames at `rate` frames per second covering [start, start + duration].
+  int frame_count(double rate) const;
+  int frame_count() const { return frame_count(fps); }
+};
+
+/// Marks a track as uniformly spaced when it is (call after filling times).
+template <class Value>
+void detect_uniform_spacing(KeyTrack<Value>& track);
+
+/// The local pose at time t (seconds): each joint's rest transform with its keyed channels
+/// replaced by the interpolated values. Precondition: clip.tracks.size() == skeleton.size().
+Pose sample(const Skeleton& skeleton, const Clip& clip, double t);
+
+/// As sample(), writing into `pose` (resized as needed) so that a frame loop allocates nothing.
+void sample_into(const Skeleton& skeleton, const Clip& clip, double t, Pose& pose);
+
+}  // namespace ovoid::anim

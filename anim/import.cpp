@@ -1,0 +1,324 @@
+#include "anim/import.h"
+
+#include <assimp/config.h>
+#include <assimp/scene.h>
+#include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace ovoid::anim {
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+std::string extension(const std::string& path) {
+  return lower(std::filesystem::path(path).extension().string());
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool is_synthetic_root(const std::string& name) {
+  return name == "$dummy_root" || name == "<ASERoot>" || name == "RootNode" || name == "ROOT" ||
+         name.find("$AssimpFbx$") != std::string::npos || name.empty();
+}
+
+/// Footstep helpers of 3ds Max Biped ("Bip01 Footsteps", German "Bip01 Schritte"): not body parts.
+bool is_helper(const std::string& name) {
+  const std::string l = lower(name);
+  return l.find("footsteps") != std::string::npos || l.find("schritte") != std::string::npos;
+}
+
+LocalTransform decompose(const aiMatrix4x4& m) {
+  aiVector3D scaling, position;
+  aiQuaternion rotation;
+  m.Decompose(scaling, rotation, position);
+  LocalTransform t;
+  t.translation = Eigen::Vector3d(position.x, position.y, position.z);
+  t.rotation = Eigen::Quaterniond(rotation.w, rotation.x, rotation.y, rotation.z).normalized();
+  t.scale = Eigen::Vector3d(scaling.x, scaling.y, scaling.z);
+  return t;
+}
+
+void flatten(const aiNode* node, int parent, Skeleton& skeleton) {
+  const int index = skeleton.size();
+  Joint joint;
+  joint.name = node->mName.C_Str();
+  joint.parent = parent;
+  joint.rest = decompose(node->mTransformation);
+  skeleton.joints.push_back(joint);
+  for (unsigned i = 0; i < node->mNumChildren; ++i) flatten(node->mChildren[i], index, skeleton);
+}
+
+template <class Key, class Value, class Convert>
+KeyTrack<Value> convert_keys(const Key* keys, unsigned count, double ticks_per_second,
+                             Convert convert) {
+  KeyTrack<Value> track;
+  for (unsigned k = 0; k < count; ++k) {
+    const double t = keys[k].mTime / ticks_per_second;
+    if (!track.times.empty() && !(t > track.times.back())) continue;  // duplicate key time
+    track.times.push_back(t);
+    track.values.push_back(convert(keys[k].mValue));
+  }
+  detect_uniform_spacing(track);
+  return track;
+}
+
+/// The frame rate a key-based clip implies: 1 / the smallest key interval when that is a
+/// plausible frame rate (20–240 fps), else 30.
+double implied_fps(const Clip& clip) {
+  double step = 0.0;
+  auto visit = [&](const std::vector<double>& times) {
+    for (size_t k = 1; k < times.size(); ++k) {
+      const double d = times[k] - times[k - 1];
+      if (d > 0 && (step == 0.0 || d < step)) step = d;
+    }
+  };
+  for (const JointTrack& t : clip.tracks) {
+    visit(t.translation.times);
+    visit(t.rotation.times);
+    visit(t.scale.times);
+  }
+  if (step > 0.0) {
+    const double rate = 1.0 / step;
+    if (rate >= 20.0 && rate <= 240.0) return std::round(rate * 1000.0) / 1000.0;
+  }
+  return 30.0;
+}
+
+Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton, bool is_bvh,
+                       const std::string& path) {
+  Clip clip;
+  clip.name = anim.mName.C_Str();
+  clip.tracks.resize(skeleton.joints.size());
+  const double tps = anim.mTicksPerSecond > 0 ? anim.mTicksPerSecond : 25.0;
+  double first = INFINITY, last = -INFINITY;
+  for (unsigned c = 0; c < anim.mNumChannels; ++c) {
+    const aiNodeAnim& ch = *anim.mChannels[c];
+    const std::optional<int> joint = skeleton.find_joint(ch.mNodeName.C_Str());
+    if (!joint) {
+      clip.warnings.push_back(path + ": animation channel for unknown node '" +
+                              std::string(ch.mNodeName.C_Str()) + "' ignored");
+      continue;
+    }
+    JointTrack& track = clip.tracks[*joint];
+    auto vec = [](const aiVector3D& v) { return Eigen::Vector3d(v.x, v.y, v.z); };
+    auto quat = [](const aiQuaternion& q) {
+      return Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized();
+    };
+    track.translation =
+        convert_keys<aiVectorKey, Eigen::Vector3d>(ch.mPositionKeys, ch.mNumPositionKeys, tps, vec);
+    track.rotation = convert_keys<aiQuatKey, Eigen::Quaterniond>(ch.mRotationKeys,
+                                                                 ch.mNumRotationKeys, tps, quat);
+    track.scale =
+        convert_keys<aiVectorKey, Eigen::Vector3d>(ch.mScalingKeys, ch.mNumScalingKeys, tps, vec);
+    for (const auto* times :
+         {&track.translation.times, &track.rotation.times, &track.scale.times}) {
+      if (times->size() > 1) {
+        first = std::min(first, times->front());
+        last = std::max(last, times->back());
+      }
+    }
+  }
+  if (!(first <= last)) first = last = 0.0;
+  clip.start = first;
+  clip.duration = last - first;
+  clip.fps = is_bvh ? tps : implied_fps(clip);
+  return clip;
+}
+
+/// glTF: the interpolation mode of every sampler, read from the file's JSON (assimp 5.2 drops
+/// it). STEP tracks become Step; CUBICSPLINE tracks are reported.
+void apply_gltf_interpolation(const std::string& path, const Skeleton& skeleton,
+                              std::vector<Clip>& clips) {
+  const std::string bytes = slurp(path);
+  std::string text;
+  if (bytes.size() >= 20 && bytes.compare(0, 4, "glTF") == 0) {
+    uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    if (20 + static_cast<size_t>(length) > bytes.size()) return;
+    text = bytes.substr(20, length);
+  } else {
+    text = bytes;
+  }
+  const nlohmann::json doc = nlohmann::json::parse(text, nullptr, false);
+  if (doc.is_discarded() || !doc.contains("animations")) return;
+  const nlohmann::json& nodes = doc.value("nodes", nlohmann::json::array());
+  const nlohmann::json& animations = doc["animations"];
+  for (size_t a = 0; a < animations.size() && a < clips.size(); ++a) {
+    const nlohmann::json& anim = animations[a];
+    const nlohmann::json samplers = anim.value("samplers", nlohmann::json::array());
+    int cubic = 0;
+    for (const nlohmann::json& channel : anim.value("channels", nlohmann::json::array())) {
+      const size_t s = channel.value("sampler", size_t{0});
+      if (s >= samplers.size()) continue;
+      const std::string mode = samplers[s].value("interpolation", std::string("LINEAR"));
+      if (mode == "LINEAR") continue;
+      if (mode == "CUBICSPLINE") {
+        ++cubic;
+        continue;
+      }
+      if (mode != "STEP") continue;
+      const nlohmann::json& target = channel.value("target", nlohmann::json::object());
+      const size_t node = target.value("node", nodes.size());
+      if (node >= nodes.size()) continue;
+      const std::optional<int> joint =
+          skeleton.find_joint(nodes[node].value("name", std::string()));
+      if (!joint) continue;
+      const std::string what = target.value("path", std::string());
+      JointTrack& track = clips[a].tracks[*joint];
+      if (what == "translation") track.translation.interpolation = Interpolation::Step;
+      if (what == "rotation") track.rotation.interpolation = Interpolation::Step;
+      if (what == "scale") track.scale.interpolation = Interpolation::Step;
+    }
+    if (cubic > 0) {
+      clips[a].warnings.push_back(path + ": animation '" + clips[a].name +
+                                  "': " + std::to_string(cubic) +
+                                  " CUBICSPLINE channels sampled linearly (assimp 5.2 drops the "
+                                  "tangents)");
+    }
+  }
+}
+
+}  // namespace
+
+BvhFrameCount count_bvh_frames(const std::string& path) {
+  std::istringstream in(slurp(path));
+  BvhFrameCount count;
+  std::string line;
+  bool motion = false, rows = false, declared = false;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    const std::string trimmed = line.substr(first);
+    if (rows) {
+      ++count.rows;
+    } else if (trimmed.rfind("MOTION", 0) == 0) {
+      motion = true;
+    } else if (motion && trimmed.rfind("Frames:", 0) == 0) {
+      try {
+        count.declared = std::stoi(trimmed.substr(7));
+      } catch (const std::exception&) {
+        throw InputError(path + ":" + std::to_string(number) + ": field 'Frames': not a number");
+      }
+      declared = true;
+    } else if (motion && trimmed.rfind("Frame Time:", 0) == 0) {
+      rows = true;
+    }
+  }
+  if (!motion || !declared || !rows)
+    throw InputError(path + ": no MOTION section with Frames and Frame Time");
+  return count;
+}
+
+Character import_character(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
+  Character character;
+  character.path = path;
+  const std::string ext = extension(path);
+  character.is_bvh = ext == ".bvh";
+
+  Assimp::Importer importer;
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    throw InputError(path + ": cannot read (" + importer.GetErrorString() + ")");
+  }
+  flatten(scene->mRootNode, -1, character.skeleton);
+  Skeleton& skeleton = character.skeleton;
+  const int n = skeleton.size();
+  character.is_bone.assign(n, 0);
+  character.is_end_site.assign(n, 0);
+  const std::vector<std::vector<int>> children = skeleton.children();
+
+  std::set<std::string> skin_bones;
+  if (!character.is_bvh) {
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+      for (unsigned b = 0; b < scene->mMeshes[m]->mNumBones; ++b) {
+        skin_bones.insert(scene->mMeshes[m]->mBones[b]->mName.C_Str());
+      }
+    }
+  }
+  std::set<std::string> animated;
+  for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
+    for (unsigned c = 0; c < scene->mAnimations[a]->mNumChannels; ++c) {
+      animated.insert(scene->mAnimations[a]->mChannels[c]->mNodeName.C_Str());
+    }
+  }
+  for (int j = 0; j < n; ++j) {
+    const std::string& name = skeleton.joints[j].name;
+    const bool leaf = children[j].empty();
+    if (character.is_bvh) {
+      character.is_end_site[j] = leaf && name.rfind("EndSite_", 0) == 0;
+      character.is_bone[j] = !character.is_end_site[j];
+    } else {
+      character.is_end_site[j] = leaf && lower(name).size() >= 3 &&
+                                 lower(name).compare(lower(name).size() - 3, 3, "nub") == 0;
+      if (!skin_bones.empty()) {
+        character.is_bone[j] = skin_bones.count(name) > 0;
+      } else {
+        character.is_bone[j] = animated.count(name) > 0 && !character.is_end_site[j];
+      }
+    }
+    if (is_synthetic_root(name) || is_helper(name)) character.is_bone[j] = 0;
+  }
+  if (std::none_of(character.is_bone.begin(), character.is_bone.end(), [](char b) { return b; })) {
+    character.warnings.push_back(path + ": no bones found (no skin, no animated joints)");
+  }
+
+  for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
+    character.clips.push_back(
+        convert_animation(*scene->mAnimations[a], skeleton, character.is_bvh, path));
+  }
+  if (ext == ".gltf" || ext == ".glb") apply_gltf_interpolation(path, skeleton, character.clips);
+  if (character.is_bvh && !character.clips.empty()) {
+    const BvhFrameCount count = count_bvh_frames(path);
+    if (count.declared != count.rows) {
+      character.clips.front().warnings.push_back(
+          path + ": header says Frames: " + std::to_string(count.declared) + " but " +
+          std::to_string(count.rows) + " motion rows follow; the first " +
+          std::to_string(std::min(count.declared, count.rows)) + " are used");
+    }
+  }
+  return character;
+}
+
+Clip select_clip(const Character& character, const std::string& name) {
+  if (name.empty()) {
+    if (!character.clips.empty()) return character.clips.front();
+    Clip rest;
+    rest.name = "rest";
+    rest.tracks.resize(character.skeleton.joints.size());
+    return rest;
+  }
+  for (const Clip& clip : character.clips) {
+    if (clip.name == name) return clip;
+  }
+  std::string known;
+  for (const Clip& clip : character.clips) known += (known.empty() ? "" : ", ") + clip.name;
+  throw InputError(character.path + ": no animation named '" + name +
+                   "' (the file has: " + (known.empty() ? "none" : known) + ")");
+}
+
+}  // namespace ovoid::anim

@@ -1,0 +1,57 @@
+// ovoid::anim::import_character — skeletons and clips from files, through assimp.
+//
+// Reads BVH, glTF 2.0 (.gltf/.glb), FBX, Collada (.dae), DirectX (.x), 3ds Max ASCII (.ase) and the
+// other formats assimp 5.2 knows. The node tree becomes the Skeleton (parents first, rest pose =
+// the node transforms); every animation becomes a Clip with key times in seconds (ticks divided
+// by ticks per second; assimp's 0 means 25). What assimp adds of its own is kept out of the
+// character: the stick-figure mesh its BVH importer generates is ignored (a BVH has no mesh), and
+// synthetic roots ("$dummy_root", "<ASERoot>", FBX's "RootNode"/pivot nodes) are joints of the tree
+// but never bones.
+//
+// Bones (the joints that carry ellipsoids): the joints a skin names when the file has skinned
+// meshes; otherwise, for BVH, every joint but the end sites; otherwise the animated joints.
+//
+// Quirks handled and reported as warnings in the clip:
+// - BVH: per-joint channel orders and mixed orders (assimp composes each joint's rotations in the
+//   order its CHANNELS line gives them), CRLF line endings, and a "Frames:" header that disagrees
+//   with the number of motion rows (assimp keeps the header's count; the warning says so).
+// - glTF: assimp 5.2 drops the samplers' interpolation mode. The file's own JSON is read again:
+//   STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
+//   linearly through assimp's values and a warning names them.
+// Errors (missing file, unreadable content, no joints) throw InputError naming the file.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "anim/clip.h"
+#include "anim/skeleton.h"
+
+namespace ovoid::anim {
+
+struct Character {
+  std::string path;
+  Skeleton skeleton;
+  std::vector<char> is_bone;      ///< per joint: carries ellipsoids
+  std::vector<char> is_end_site;  ///< per joint: a BVH End Site or a leaf "Nub" (segment end only)
+  std::vector<Clip> clips;        ///< every animation of the file, in file order (may be empty)
+  bool is_bvh = false;
+  std::vector<std::string> warnings;  ///< file-level (not clip) warnings
+};
+
+/// Loads `path`. Throws InputError when the file is missing or cannot be read.
+Character import_character(const std::string& path);
+
+/// The clip named `name` (or the first clip when name is empty); a one-frame rest-pose clip when
+/// the file has no animation and name is empty. Throws InputError naming the missing clip.
+Clip select_clip(const Character& character, const std::string& name);
+
+/// The (frames declared, motion rows present) of a BVH text; rows counts non-empty lines after
+/// "Frame Time:". Throws InputError when the MOTION section is malformed.
+struct BvhFrameCount {
+  int declared = 0;
+  int rows = 0;
+};
+BvhFrameCount count_bvh_frames(const std::string& path);
+
+}  // namespace ovoid::anim

@@ -1,0 +1,184 @@
+#include "anim/report.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <sstream>
+
+namespace ovoid::anim {
+namespace {
+
+using nlohmann::json;
+
+json vec(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+
+json intervals_json(const PairSummary& p) {
+  json frames = json::array();
+  for (const auto& [first, last] : p.intervals) frames.push_back({first, last});
+  return frames;
+}
+
+json seconds_json(const CheckResult& r, const PairSummary& p) {
+  json seconds = json::array();
+  for (const auto& [first, last] : p.intervals)
+    seconds.push_back({r.time_of(first), r.time_of(last)});
+  return seconds;
+}
+
+std::string fixed(double x, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);
+  return buffer;
+}
+
+std::string intervals_text(const PairSummary& p, bool seconds, const CheckResult& r) {
+  std::string text;
+  const size_t shown = std::min<size_t>(p.intervals.size(), 3);
+  for (size_t i = 0; i < shown; ++i) {
+    const auto [first, last] = p.intervals[i];
+    if (!text.empty()) text += ",";
+    if (seconds) {
+      text += fixed(r.time_of(first), 3) + (first == last ? "" : "-" + fixed(r.time_of(last), 3));
+    } else {
+      text += std::to_string(first) + (first == last ? "" : "-" + std::to_string(last));
+    }
+  }
+  if (p.intervals.size() > shown) text += " +" + std::to_string(p.intervals.size() - shown);
+  return text;
+}
+
+std::string pad(std::string s, size_t width) {
+  if (s.size() < width) s.resize(width, ' ');
+  return s + "  ";
+}
+
+}  // namespace
+
+int colliding_frames(const CheckResult& result) {
+  std::vector<std::pair<int, int>> all;
+  for (const PairSummary& p : result.collisions)
+    all.insert(all.end(), p.intervals.begin(), p.intervals.end());
+  std::sort(all.begin(), all.end());
+  int count = 0, covered = -1;
+  for (const auto& [first, last] : all) {
+    const int from = std::max(first, covered + 1);
+    if (last >= from) count += last - from + 1;
+    covered = std::max(covered, last);
+  }
+  return count;
+}
+
+json report_json(const CheckResult& r, const std::string& path, double clearance) {
+  json collisions = json::array();
+  for (const PairSummary& p : r.collisions) {
+    collisions.push_back({{"a", r.names[p.a]},
+                          {"b", r.names[p.b]},
+                          {"intervals", intervals_json(p)},
+                          {"seconds", seconds_json(r, p)},
+                          {"frames", p.frames},
+                          {"deepest_frame", p.deepest_frame},
+                          {"deepest_time", r.time_of(p.deepest_frame)},
+                          {"min_scale", p.min_scale},
+                          {"max_depth", p.max_depth},
+                          {"contact_point", vec(p.point)},
+                          {"normal", vec(p.normal)}});
+  }
+  json skipped = json::array();
+  for (const SkippedPair& s : r.skipped) {
+    skipped.push_back({{"a", r.names[s.a]}, {"b", r.names[s.b]}, {"reason", s.reason}});
+  }
+  json doc = {{"version", 1},
+              {"command", "check"},
+              {"file", path},
+              {"frames", r.frames},
+              {"first_frame", r.first_frame},
+              {"last_frame", r.last_frame},
+              {"fps", r.fps},
+              {"units", r.units.empty() ? "file units" : r.units},
+              {"ellipsoids", r.names.size()},
+              {"pairs_checked", r.pairs_considered},
+              {"collisions", collisions},
+              {"skipped", skipped},
+              {"warnings", r.warnings},
+              {"totals",
+               {{"colliding_pairs", r.collisions.size()},
+                {"colliding_frames", colliding_frames(r)},
+                {"near_miss_pairs", r.near_misses.size()},
+                {"skipped_pairs", r.skipped.size()}}},
+              {"stats",
+               {{"candidate_pairs", r.stats.candidate_pairs},
+                {"classified", r.stats.classified},
+                {"reused", r.stats.reused},
+                {"contacts", r.stats.contacts},
+                {"seconds", r.stats.seconds}}}};
+  if (clearance > 0) {
+    json near = json::array();
+    for (const PairSummary& p : r.near_misses) {
+      near.push_back({{"a", r.names[p.a]},
+                      {"b", r.names[p.b]},
+                      {"intervals", intervals_json(p)},
+                      {"seconds", seconds_json(r, p)},
+                      {"frames", p.frames},
+                      {"closest_frame", p.deepest_frame},
+                      {"closest_time", r.time_of(p.deepest_frame)},
+                      {"min_scale", p.min_scale},
+                      {"min_gap", p.max_depth}});
+    }
+    doc["clearance"] = clearance;
+    doc["near_misses"] = near;
+  }
+  return doc;
+}
+
+std::string report_text(const CheckResult& r, const std::string& path, double clearance) {
+  const std::string units = r.units.empty() ? "file units" : r.units;
+  std::ostringstream out;
+  out << "ovoid check: " << path << ": frames " << r.first_frame << ":" << r.last_frame << " ("
+      << r.frames << " at " << r.fps << " fps, " << fixed(r.frames / r.fps, 3) << " s), "
+      << r.names.size() << " ellipsoids, " << r.pairs_considered << " pairs checked, "
+      << r.skipped.size() << " skipped\n";
+  if (r.collisions.empty()) {
+    out << "no interpenetration\n";
+  } else {
+    out << r.collisions.size() << " colliding pairs in " << colliding_frames(r) << " frames:\n";
+    size_t wa = 1, wb = 1;
+    for (const PairSummary& p : r.collisions) {
+      wa = std::max(wa, r.names[p.a].size());
+      wb = std::max(wb, r.names[p.b].size());
+    }
+    out << "  " << pad("a", wa) << pad("b", wb) << pad("frames", 20) << pad("seconds", 26)
+        << pad("deepest", 7) << pad("min s", 8) << "depth (" << units << ")\n";
+    for (const PairSummary& p : r.collisions) {
+      out << "  " << pad(r.names[p.a], wa) << pad(r.names[p.b], wb)
+          << pad(intervals_text(p, false, r), 20) << pad(intervals_text(p, true, r), 26)
+          << pad(std::to_string(p.deepest_frame), 7) << pad(fixed(p.min_scale, 4), 8)
+          << fixed(p.max_depth, 4) << "\n";
+    }
+  }
+  if (clearance > 0) {
+    out << r.near_misses.size() << " near misses (closer than " << clearance << " " << units << ")";
+    out << (r.near_misses.empty() ? "\n" : ":\n");
+    for (const PairSummary& p : r.near_misses) {
+      out << "  " << r.names[p.a] << "  " << r.names[p.b] << "  frames "
+          << intervals_text(p, false, r) << "  closest at " << p.deepest_frame << " (gap about "
+          << fixed(p.max_depth, 4) << " " << units << ")\n";
+    }
+  }
+  if (!r.skipped.empty()) {
+    std::map<std::string, int> by_reason;
+    for (const SkippedPair& s : r.skipped) ++by_reason[s.reason];
+    out << "skipped pairs:";
+    const char* sep = " ";
+    for (const auto& [reason, count] : by_reason) {
+      out << sep << count << " " << reason;
+      sep = ", ";
+    }
+    out << " (listed in the JSON report)\n";
+  }
+  for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
+  return out.str();
+}
+
+}  // namespace ovoid::anim

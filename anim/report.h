@@ -1,0 +1,37 @@
+// ovoid::anim report — the check result as a text table and as JSON (DESIGN.md, "The CLI").
+//
+// JSON (version 1; every key documented in docs/anim.md):
+//   { "version": 1, "command": "check", "file": PATH, "frames": N, "first_frame": A,
+//     "last_frame": B, "fps": F, "units": U, "ellipsoids": E, "pairs_checked": P,
+//     "collisions": [ { "a": NAME, "b": NAME, "intervals": [[FIRST, LAST], ...],
+//                       "seconds": [[T0, T1], ...], "frames": K, "deepest_frame": D,
+//                       "deepest_time": T, "min_scale": S, "max_depth": DEPTH,
+//                       "contact_point": [x, y, z], "normal": [x, y, z] } ],
+//     "near_misses": [ { "a", "b", "intervals", "seconds", "frames", "closest_frame",
+//                        "closest_time", "min_scale", "min_gap" } ]   (only with a clearance)
+//     "clearance": D (only with a clearance),
+//     "skipped": [ { "a": NAME, "b": NAME, "reason": WHY } ], "warnings": [ TEXT ],
+//     "totals": { "colliding_pairs", "colliding_frames", "near_miss_pairs", "skipped_pairs" },
+//     "stats": { "candidate_pairs", "classified", "reused", "contacts", "seconds" } }
+// Frames are 0-based and intervals inclusive; pairs have a < b in byte order and are sorted; the
+// order of everything is deterministic ("stats.seconds" is the only value that varies by run).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "anim/step.h"
+
+namespace ovoid::anim {
+
+/// The JSON report of `result` for the checked file `path`.
+nlohmann::json report_json(const CheckResult& result, const std::string& path, double clearance);
+
+/// The text summary: a header line, a table of colliding pairs (and near misses), the skipped
+/// pairs counted by reason, the warnings.
+std::string report_text(const CheckResult& result, const std::string& path, double clearance);
+
+/// Frames in at least one collision interval.
+int colliding_frames(const CheckResult& result);
+
+}  // namespace ovoid::anim

@@ -1,0 +1,284 @@
+#include "anim/rig.h"
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+
+namespace ovoid::anim {
+namespace {
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool has(const std::string& s, const char* word) {
+  return s.find(word) != std::string::npos;
+}
+
+bool has_any(const std::string& s, std::initializer_list<const char*> words) {
+  for (const char* w : words) {
+    if (has(s, w)) return true;
+  }
+  return false;
+}
+
+/// Part keywords that may follow a one-letter side prefix (CMU "lhand", DAZ "rShldr").
+const std::initializer_list<const char*> kSidePrefixed = {
+    "hand",  "finger", "thumb", "hip",     "collar", "shldr",    "forearm",
+    "thigh", "shin",   "foot",  "buttock", "eye",    "shoulder", "elbow",
+    "wrist", "knee",   "ankle", "toe",     "upleg",  "arm",      "leg"};
+
+}  // namespace
+
+const char* to_string(BodyPart part) {
+  switch (part) {
+    case BodyPart::Head:
+      return "head";
+    case BodyPart::Neck:
+      return "neck";
+    case BodyPart::Chest:
+      return "chest";
+    case BodyPart::Spine:
+      return "spine";
+    case BodyPart::Pelvis:
+      return "pelvis";
+    case BodyPart::PelvisSide:
+      return "pelvis-side";
+    case BodyPart::Clavicle:
+      return "clavicle";
+    case BodyPart::UpperArm:
+      return "upper-arm";
+    case BodyPart::ForeArm:
+      return "forearm";
+    case BodyPart::Hand:
+      return "hand";
+    case BodyPart::Finger:
+      return "finger";
+    case BodyPart::Thumb:
+      return "thumb";
+    case BodyPart::Thigh:
+      return "thigh";
+    case BodyPart::Shin:
+      return "shin";
+    case BodyPart::Foot:
+      return "foot";
+    case BodyPart::Toe:
+      return "toe";
+    case BodyPart::Eye:
+      return "eye";
+    case BodyPart::Other:
+      return "other";
+  }
+  return "other";
+}
+
+int side_of(const std::string& name) {
+  const std::string l = lower(name);
+  if (has_any(l, {"left", "_l_", " l ", "links"}) ||
+      (l.size() > 2 && l.compare(l.size() - 2, 2, "_l") == 0))
+    return 1;
+  if (has_any(l, {"right", "_r_", " r ", "rechts"}) ||
+      (l.size() > 2 && l.compare(l.size() - 2, 2, "_r") == 0))
+    return -1;
+  if (l.size() > 1 && (l[0] == 'l' || l[0] == 'r')) {
+    const std::string rest = l.substr(1);
+    for (const char* w : kSidePrefixed) {
+      if (rest.rfind(w, 0) == 0) return l[0] == 'l' ? 1 : -1;
+    }
+  }
+  return 0;
+}
+
+BodyPart body_part(const std::string& joint_name, const std::string& child_name) {
+  const std::string n = lower(joint_name);
+  const std::string child = lower(child_name);
+  if (has(n, "eye")) return BodyPart::Eye;
+  if (has(n, "thumb")) return BodyPart::Thumb;
+  if (has_any(n, {"finger", "index", "mid", "ring", "pinky"})) return BodyPart::Finger;
+  if (has_any(n, {"forearm", "lowerarm", "unterarm", "elbow"})) return BodyPart::ForeArm;
+  if (has_any(n, {"hand", "wrist", "palm"})) return BodyPart::Hand;
+  if (has_any(n, {"collar", "clavicle", "schl"})) return BodyPart::Clavicle;
+  if (has(n, "shoulder")) {
+    return has(child, "arm") && !has(child, "fore") ? BodyPart::Clavicle : BodyPart::UpperArm;
+  }
+  if (has_any(n, {"upperarm", "uparm", "oberarm", "shldr", "arm"})) return BodyPart::UpperArm;
+  if (has_any(n, {"toe", "zeh"})) return BodyPart::Toe;
+  if (has_any(n, {"foot", "ankle", "fu_", "fuss"})) return BodyPart::Foot;
+  if (has_any(n, {"upleg", "thigh", "oberschenkel", "upperleg"})) return BodyPart::Thigh;
+  if (has_any(n, {"shin", "knee", "calf", "unterschenkel", "lowerleg", "leg"}))
+    return BodyPart::Shin;
+  if (has_any(n, {"hipjoint", "buttock"})) return BodyPart::PelvisSide;
+  if (has(n, "hip")) return side_of(joint_name) != 0 ? BodyPart::Thigh : BodyPart::Pelvis;
+  if (has_any(n, {"pelvis", "becken", "root"})) return BodyPart::Pelvis;
+  if (has_any(n, {"head", "kopf"})) return BodyPart::Head;
+  if (has_any(n, {"neck", "hals"})) return BodyPart::Neck;
+  if (has_any(n, {"chest", "torso", "thorax"})) return BodyPart::Chest;
+  if (has_any(n, {"spine", "abdomen", "back", "wirbels", "waist", "belly"}) || n == "ab") {
+    return BodyPart::Spine;
+  }
+  return BodyPart::Other;
+}
+
+Eigen::Vector2d cross_radii_fraction(BodyPart part) {
+  switch (part) {
+    case BodyPart::Head:
+      return {0.055, 0.06};
+    case BodyPart::Neck:
+      return {0.028, 0.028};
+    case BodyPart::Chest:
+      return {0.10, 0.065};
+    case BodyPart::Spine:
+      return {0.09, 0.06};
+    case BodyPart::Pelvis:
+      return {0.095, 0.065};
+    case BodyPart::PelvisSide:
+      return {0.035, 0.035};
+    case BodyPart::Clavicle:
+      return {0.022, 0.022};
+    case BodyPart::UpperArm:
+      return {0.03, 0.03};
+    case BodyPart::ForeArm:
+      return {0.025, 0.025};
+    case BodyPart::Hand:
+      return {0.022, 0.014};
+    case BodyPart::Finger:
+      return {0.006, 0.006};
+    case BodyPart::Thumb:
+      return {0.008, 0.008};
+    case BodyPart::Thigh:
+      return {0.048, 0.048};
+    case BodyPart::Shin:
+      return {0.036, 0.036};
+    case BodyPart::Foot:
+      return {0.026, 0.02};
+    case BodyPart::Toe:
+      return {0.02, 0.014};
+    case BodyPart::Eye:
+      return {0.008, 0.008};
+    case BodyPart::Other:
+      return {0.02, 0.02};
+  }
+  return {0.02, 0.02};
+}
+
+double character_size(const Character& character) {
+  const std::vector<Eigen::Affine3d> world =
+      forward_kinematics(character.skeleton, rest_pose(character.skeleton));
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (int j = 0; j < character.skeleton.size(); ++j) {
+    if (!character.is_bone[j] && !character.is_end_site[j]) continue;
+    lo = lo.cwiseMin(world[j].translation());
+    hi = hi.cwiseMax(world[j].translation());
+  }
+  if (!(lo.array() <= hi.array()).all()) return 1.0;
+  const double size = (hi - lo).maxCoeff();
+  return size > 0 ? size : 1.0;
+}
+
+Rig build_segment_rig(const Character& character) {
+  const Skeleton& skeleton = character.skeleton;
+  const std::vector<Eigen::Affine3d> world = forward_kinematics(skeleton, rest_pose(skeleton));
+  const std::vector<std::vector<int>> children = skeleton.children();
+  const double size = character_size(character);
+
+  // Left-right direction of the character in the rest pose (world frame).
+  Eigen::Vector3d left = Eigen::Vector3d::Zero(), right = Eigen::Vector3d::Zero();
+  int n_left = 0, n_right = 0;
+  for (int j = 0; j < skeleton.size(); ++j) {
+    if (!character.is_bone[j]) continue;
+    const int side = side_of(skeleton.joints[j].name);
+    if (side > 0) left += world[j].translation(), ++n_left;
+    if (side < 0) right += world[j].translation(), ++n_right;
+  }
+  Eigen::Vector3d lateral = Eigen::Vector3d::UnitX();
+  if (n_left > 0 && n_right > 0) {
+    const Eigen::Vector3d d = left / n_left - right / n_right;
+    if (d.norm() > kMinSegmentFraction * size) lateral = d.normalized();
+  }
+
+  Rig rig;
+  for (int j = 0; j < skeleton.size(); ++j) {
+    if (!character.is_bone[j]) continue;
+    // Segment ends in the joint's frame: its bone or end-site children with non-zero offsets.
+    std::vector<Eigen::Vector3d> ends;
+    std::string child_name;
+    double longest = 0.0;
+    for (int c : children[j]) {
+      if (!character.is_bone[c] && !character.is_end_site[c]) continue;
+      const Eigen::Vector3d offset = skeleton.joints[c].rest.translation;
+      const double world_length = (world[c].translation() - world[j].translation()).norm();
+      if (world_length <= kMinSegmentFraction * size) continue;
+      ends.push_back(offset);
+      if (world_length > longest) longest = world_length, child_name = skeleton.joints[c].name;
+    }
+    Eigen::Vector3d end;
+    if (ends.empty()) {
+      // A leaf bone of a skin: continue its parent's direction by half the incoming segment.
+      const LocalTransform& rest = skeleton.joints[j].rest;
+      if (rest.translation.norm() <= 0 || skeleton.joints[j].parent < 0) continue;
+      end = 0.5 * (rest.rotation.conjugate() * rest.translation).cwiseQuotient(rest.scale);
+    } else {
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero(), far = ends.front();
+      for (const Eigen::Vector3d& e : ends) {
+        mean += e;
+        if (e.norm() > far.norm()) far = e;
+      }
+      mean /= static_cast<double>(ends.size());
+      end = mean.norm() >= 0.5 * far.norm() ? mean : far;
+    }
+    const BodyPart part = body_part(skeleton.joints[j].name, child_name);
+    // The joint frame may scale: convert world-sized radii into joint units.
+    const Eigen::Matrix3d linear = world[j].linear();
+    const double joint_scale = std::cbrt(std::abs(linear.determinant()));
+    if (!(joint_scale > 0)) continue;
+    const Eigen::Vector2d cross = cross_radii_fraction(part) * size / joint_scale;
+    const double length = end.norm();
+    const Eigen::Vector3d axis = end / length;
+    // The wide cross axis along the lateral direction, in the joint's frame.
+    Eigen::Vector3d wide = linear.inverse() * lateral;
+    wide -= wide.dot(axis) * axis;
+    if (wide.norm() < 1e-6) {
+      wide = axis.unitOrthogonal();
+    }
+    wide.normalize();
+    const Eigen::Vector3d deep = axis.cross(wide);
+    Eigen::Matrix3d frame;
+    frame << axis, wide, deep;
+    RigEllipsoid e;
+    e.name = skeleton.joints[j].name;
+    e.joint = j;
+    e.center = 0.5 * end;
+    e.rotation = Eigen::Quaterniond(frame).normalized();
+    e.radii = Eigen::Vector3d(0.5 * length + kSegmentMarginFraction * cross.maxCoeff(), cross(0),
+                              cross(1));
+    rig.ellipsoids.push_back(e);
+  }
+  return rig;
+}
+
+Ellipsoid world_ellipsoid(const Eigen::Affine3d& joint_world, const RigEllipsoid& e) {
+  const Eigen::Vector3d center = joint_world * e.center;
+  const Eigen::Matrix3d linear = joint_world.linear() * e.rotation.toRotationMatrix();
+  // Fast path: the joint's linear part is a rotation times a uniform scale k (then the columns of
+  // `linear` are orthogonal with equal norms k).
+  const Eigen::Matrix3d gram = linear.transpose() * linear;
+  const double k2 = gram.trace() / 3.0;
+  const double off = std::abs(gram(0, 1)) + std::abs(gram(0, 2)) + std::abs(gram(1, 2));
+  const double spread =
+      std::abs(gram(0, 0) - k2) + std::abs(gram(1, 1) - k2) + std::abs(gram(2, 2) - k2);
+  if (off + spread <= 1e-12 * k2) {
+    const double k = std::sqrt(k2);
+    Eigen::Matrix3d rotation = linear / k;
+    if (rotation.determinant() < 0) rotation.col(2) = -rotation.col(2);
+    return Ellipsoid(center, Eigen::Quaterniond(rotation), e.radii * k);
+  }
+  // General linear part: {L D u : |u| <= 1} has axes U and radii Σ of the SVD L D = U Σ V^T.
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(linear * e.radii.asDiagonal(), Eigen::ComputeFullU);
+  Eigen::Matrix3d u = svd.matrixU();
+  if (u.determinant() < 0) u.col(2) = -u.col(2);
+  return Ellipsoid(center, Eigen::Quaterniond(u), svd.singularValues());
+}
+
+}  // namespace ovoid::anim

@@ -1,0 +1,92 @@
+// ovoid::anim::Rig — the ellipsoids a character carries, each fixed in one joint's frame.
+//
+// build_segment_rig makes the rig of a character without a usable mesh (mocap): one ellipsoid per
+// bone segment, from the joint to its child (or its End Site). In the joint's frame the ellipsoid
+// is centred on the segment's midpoint; its first semi-axis lies along the segment and is half the
+// segment's length plus a margin (kSegmentMarginFraction of its thickest cross semi-axis, so that
+// the joint itself is covered); its two cross semi-axes come from a proportion table keyed by the
+// joint's name (CMU, Mixamo, 3ds Max Biped in English and German, Second-Life/DAZ, glTF sample
+// names), as fractions of the character's size H (the largest extent of its rest-pose joints).
+// Torso parts and the head are body-shaped: their wider cross axis points along the character's
+// left–right direction (from its right-side joints to its left-side ones in the rest pose).
+// A joint with several children aims at their mean when that is long enough, else at the farthest.
+// Every value can be overridden by a scene file (scene.h).
+//
+// world_ellipsoid places a rig ellipsoid with its joint's world transform. Joint transforms may
+// scale: a uniform scale multiplies the radii; any other linear part is handled exactly through
+// the ellipsoid's image {W x : x in E}, whose axes and radii come from an SVD.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+#include "anim/import.h"
+#include "core/ellipsoid.h"
+
+namespace ovoid::anim {
+
+/// One ellipsoid in the frame of `joint` (file units, before the joint's world transform).
+struct RigEllipsoid {
+  std::string name;  ///< the bone name, or BONE#k for a bone's k-th extra ellipsoid
+  int joint = -1;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d radii = Eigen::Vector3d::Ones();
+};
+
+struct Rig {
+  std::vector<RigEllipsoid> ellipsoids;
+};
+
+/// The body parts of the proportion table.
+enum class BodyPart {
+  Head,
+  Neck,
+  Chest,
+  Spine,
+  Pelvis,
+  PelvisSide,
+  Clavicle,
+  UpperArm,
+  ForeArm,
+  Hand,
+  Finger,
+  Thumb,
+  Thigh,
+  Shin,
+  Foot,
+  Toe,
+  Eye,
+  Other
+};
+const char* to_string(BodyPart part);
+
+/// The body part a joint's name denotes (its child's name disambiguates "Shoulder": the clavicle
+/// when the child is an arm joint, the upper arm otherwise).
+BodyPart body_part(const std::string& joint_name, const std::string& child_name);
+
+/// Cross semi-axes (wide, deep) of a body part as fractions of the character's size H.
+Eigen::Vector2d cross_radii_fraction(BodyPart part);
+
+/// +1 for a left-side joint name, -1 for a right-side one, 0 when the name says neither.
+int side_of(const std::string& joint_name);
+
+/// The along-the-bone margin as a fraction of the ellipsoid's thickest cross semi-axis.
+inline constexpr double kSegmentMarginFraction = 0.5;
+
+/// Segments shorter than this fraction of the character's size H are not bones (zero offsets
+/// such as CMU's LHipJoint → Hips).
+inline constexpr double kMinSegmentFraction = 1e-3;
+
+/// The character's size H: the largest extent of its rest-pose joint positions (file units).
+double character_size(const Character& character);
+
+/// The segment rig of a character (one ellipsoid per bone with a segment).
+Rig build_segment_rig(const Character& character);
+
+/// The world ellipsoid of `e` for its joint's world transform.
+Ellipsoid world_ellipsoid(const Eigen::Affine3d& joint_world, const RigEllipsoid& e);
+
+}  // namespace ovoid::anim

@@ -1,0 +1,348 @@
+#include "anim/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace ovoid::anim {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+/// Reads JSON values with the file and key path in every error.
+struct Reader {
+  std::string file;
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw InputError(file + ": key '" + key + "': " + what);
+  }
+
+  void only_keys(const json& object, const std::string& key,
+                 std::initializer_list<const char*> allowed) const {
+    if (!object.is_object()) fail(key, "expected an object");
+    for (auto it = object.begin(); it != object.end(); ++it) {
+      const bool known =
+          std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return it.key() == a; });
+      if (!known) {
+        std::string list;
+        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+        fail(join(key, it.key()), "unknown key (allowed here: " + list + ")");
+      }
+    }
+  }
+
+  static std::string join(const std::string& key, const std::string& child) {
+    return key.empty() ? child : key + "." + child;
+  }
+
+  double number(const json& v, const std::string& key) const {
+    if (!v.is_number()) fail(key, "expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail(key, "not finite");
+    return x;
+  }
+
+  double positive(const json& v, const std::string& key) const {
+    const double x = number(v, key);
+    if (!(x > 0)) fail(key, "must be > 0 (got " + std::to_string(x) + ")");
+    return x;
+  }
+
+  std::string text(const json& v, const std::string& key) const {
+    if (!v.is_string()) fail(key, "expected a string");
+    return v.get<std::string>();
+  }
+
+  Eigen::Vector3d vec3(const json& v, const std::string& key) const {
+    if (!v.is_array() || v.size() != 3) fail(key, "expected an array of 3 numbers");
+    return {number(v[0], key + "[0]"), number(v[1], key + "[1]"), number(v[2], key + "[2]")};
+  }
+
+  Eigen::Vector3d positive3(const json& v, const std::string& key) const {
+    const Eigen::Vector3d r = vec3(v, key);
+    if (!(r.array() > 0).all()) fail(key, "every value must be > 0");
+    return r;
+  }
+
+  Eigen::Quaterniond quaternion(const json& v, const std::string& key) const {
+    if (!v.is_array() || v.size() != 4) fail(key, "expected [w, x, y, z]");
+    const Eigen::Quaterniond q(number(v[0], key + "[0]"), number(v[1], key + "[1]"),
+                               number(v[2], key + "[2]"), number(v[3], key + "[3]"));
+    if (!(q.norm() > 0)) fail(key, "the quaternion is zero");
+    return q.normalized();
+  }
+};
+
+json to_json(const Eigen::Vector3d& v) {
+  return json::array({v.x(), v.y(), v.z()});
+}
+json to_json(const Eigen::Quaterniond& q) {
+  const Eigen::Quaterniond p = q.w() < 0 ? Eigen::Quaterniond(-q.coeffs()) : q;
+  return json::array({p.w(), p.x(), p.y(), p.z()});
+}
+
+void load_character_data(SceneCharacter& c) {
+  c.character = import_character(c.clip_path);
+  c.clip_data = select_clip(c.character, c.animation);
+}
+
+void apply_ellipsoids(const Reader& r, const json& overrides, const std::string& key,
+                      SceneCharacter& c) {
+  if (!overrides.is_object()) r.fail(key, "expected an object of bone names");
+  for (auto it = overrides.begin(); it != overrides.end(); ++it) {
+    const std::string bone = it.key();
+    const std::string k = key + "." + bone;
+    const json& spec = it.value();
+    r.only_keys(spec, k, {"center", "rotation", "radii", "radii_scale", "enabled"});
+    const std::optional<int> joint = c.character.skeleton.find_joint(bone);
+    if (!joint) r.fail(k, "no joint named '" + bone + "' in " + c.clip_path);
+    auto found = std::find_if(c.rig.ellipsoids.begin(), c.rig.ellipsoids.end(),
+                              [&](const RigEllipsoid& e) { return e.name == bone; });
+    if (spec.contains("enabled")) {
+      if (!spec["enabled"].is_boolean()) r.fail(k + ".enabled", "expected true or false");
+      if (!spec["enabled"].get<bool>()) {
+        if (found != c.rig.ellipsoids.end()) c.rig.ellipsoids.erase(found);
+        continue;
+      }
+    }
+    if (found == c.rig.ellipsoids.end()) {
+      if (!spec.contains("radii")) {
+        r.fail(k, "bone '" + bone + "' has no generated ellipsoid: give its 'radii'");
+      }
+      RigEllipsoid e;
+      e.name = bone;
+      e.joint = *joint;
+      c.rig.ellipsoids.push_back(e);
+      found = c.rig.ellipsoids.end() - 1;
+    }
+    if (spec.contains("center")) found->center = r.vec3(spec["center"], k + ".center");
+    if (spec.contains("rotation"))
+      found->rotation = r.quaternion(spec["rotation"], k + ".rotation");
+    if (spec.contains("radii")) found->radii = r.positive3(spec["radii"], k + ".radii");
+    if (spec.contains("radii_scale")) {
+      found->radii =
+          found->radii.cwiseProduct(r.positive3(spec["radii_scale"], k + ".radii_scale"));
+    }
+  }
+}
+
+void apply_extras(const Reader& r, const json& extras, const std::string& key, SceneCharacter& c) {
+  if (!extras.is_array()) r.fail(key, "expected an array");
+  std::map<std::string, int> count;
+  for (const RigEllipsoid& e : c.rig.ellipsoids) {
+    const size_t hash = e.name.find('#');
+    if (hash != std::string::npos) ++count[e.name.substr(0, hash)];
+  }
+  for (size_t i = 0; i < extras.size(); ++i) {
+    const std::string k = key + "[" + std::to_string(i) + "]";
+    const json& spec = extras[i];
+    r.only_keys(spec, k, {"name", "bone", "center", "rotation", "radii"});
+    if (!spec.contains("bone")) r.fail(k + ".bone", "missing");
+    if (!spec.contains("radii")) r.fail(k + ".radii", "missing");
+    const std::string bone = r.text(spec["bone"], k + ".bone");
+    const std::optional<int> joint = c.character.skeleton.find_joint(bone);
+    if (!joint) r.fail(k + ".bone", "no joint named '" + bone + "' in " + c.clip_path);
+    if (spec.contains("name")) r.text(spec["name"], k + ".name");
+    RigEllipsoid e;
+    e.name = bone + "#" + std::to_string(++count[bone]);
+    e.joint = *joint;
+    if (spec.contains("center")) e.center = r.vec3(spec["center"], k + ".center");
+    if (spec.contains("rotation")) e.rotation = r.quaternion(spec["rotation"], k + ".rotation");
+    e.radii = r.positive3(spec["radii"], k + ".radii");
+    c.rig.ellipsoids.push_back(e);
+  }
+}
+
+void check_unique_names(const Scene& scene) {
+  std::set<std::string> seen;
+  for (size_t c = 0; c < scene.characters.size(); ++c) {
+    for (size_t e = 0; e < scene.characters[c].rig.ellipsoids.size(); ++e) {
+      const std::string name = scene.ellipsoid_name(static_cast<int>(c), static_cast<int>(e));
+      if (!seen.insert(name).second) {
+        throw InputError(scene.path + ": two ellipsoids are named '" + name + "'");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Eigen::Affine3d SceneCharacter::placement() const {
+  Eigen::Affine3d m = Eigen::Affine3d::Identity();
+  m.linear() = rotation.toRotationMatrix() * scale;
+  m.translation() = translation;
+  return m;
+}
+
+std::string Scene::ellipsoid_name(int character, int ellipsoid) const {
+  const std::string& name = characters[character].rig.ellipsoids[ellipsoid].name;
+  return characters.size() == 1 ? name : characters[character].name + "/" + name;
+}
+
+Scene scene_from_clip(const std::string& path) {
+  Scene scene;
+  scene.path = path;
+  SceneCharacter c;
+  c.name = fs::path(path).stem().string();
+  c.clip = path;
+  c.clip_path = path;
+  load_character_data(c);
+  c.rig = build_segment_rig(c.character);
+  scene.characters.push_back(std::move(c));
+  return scene;
+}
+
+Scene load_scene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open");
+  std::stringstream text;
+  text << in.rdbuf();
+  json doc;
+  try {
+    doc = json::parse(text.str());
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": not valid JSON (" + e.what() + ")");
+  }
+  const Reader r{path};
+  r.only_keys(doc, "", {"version", "units", "fps", "characters", "ignore", "camera"});
+  if (!doc.contains("version")) r.fail("version", "missing (write \"version\": 1)");
+  if (!doc["version"].is_number_integer() || doc["version"].get<int>() != 1) {
+    r.fail("version", "only version 1 is known");
+  }
+  Scene scene;
+  scene.path = path;
+  if (doc.contains("units")) scene.units = r.text(doc["units"], "units");
+  if (doc.contains("fps")) scene.fps = r.positive(doc["fps"], "fps");
+  if (doc.contains("camera")) {
+    r.only_keys(doc["camera"], "camera", {"preset", "position", "target", "up", "fov"});
+    scene.camera = doc["camera"];
+  }
+  if (!doc.contains("characters")) r.fail("characters", "missing");
+  const json& characters = doc["characters"];
+  if (!characters.is_array() || characters.empty())
+    r.fail("characters", "expected a non-empty array");
+  const fs::path folder = fs::path(path).parent_path();
+  std::set<std::string> names;
+  for (size_t i = 0; i < characters.size(); ++i) {
+    const std::string k = "characters[" + std::to_string(i) + "]";
+    const json& spec = characters[i];
+    r.only_keys(spec, k,
+                {"name", "clip", "animation", "scale", "placement", "generate_rig", "ellipsoids",
+                 "extra_ellipsoids"});
+    SceneCharacter c;
+    if (!spec.contains("clip")) r.fail(k + ".clip", "missing");
+    c.clip = r.text(spec["clip"], k + ".clip");
+    c.clip_path = fs::path(c.clip).is_absolute() ? c.clip : (folder / c.clip).string();
+    c.name = spec.contains("name") ? r.text(spec["name"], k + ".name")
+                                   : fs::path(c.clip).stem().string();
+    if (c.name.empty() || c.name.find('/') != std::string::npos) {
+      r.fail(k + ".name", "must be non-empty and without '/'");
+    }
+    if (!names.insert(c.name).second)
+      r.fail(k + ".name", "two characters are named '" + c.name + "'");
+    if (spec.contains("animation")) c.animation = r.text(spec["animation"], k + ".animation");
+    if (spec.contains("scale")) c.scale = r.positive(spec["scale"], k + ".scale");
+    if (spec.contains("placement")) {
+      const json& p = spec["placement"];
+      r.only_keys(p, k + ".placement", {"translation", "rotation"});
+      if (p.contains("translation"))
+        c.translation = r.vec3(p["translation"], k + ".placement.translation");
+      if (p.contains("rotation"))
+        c.rotation = r.quaternion(p["rotation"], k + ".placement.rotation");
+    }
+    bool generate = true;
+    if (spec.contains("generate_rig")) {
+      if (!spec["generate_rig"].is_boolean()) r.fail(k + ".generate_rig", "expected true or false");
+      generate = spec["generate_rig"].get<bool>();
+    }
+    try {
+      load_character_data(c);
+    } catch (const InputError& e) {
+      throw InputError(path + ": key '" + k + ".clip': " + e.what());
+    }
+    if (generate) c.rig = build_segment_rig(c.character);
+    if (spec.contains("ellipsoids")) apply_ellipsoids(r, spec["ellipsoids"], k + ".ellipsoids", c);
+    if (spec.contains("extra_ellipsoids")) {
+      apply_extras(r, spec["extra_ellipsoids"], k + ".extra_ellipsoids", c);
+    }
+    scene.characters.push_back(std::move(c));
+  }
+  check_unique_names(scene);
+  if (doc.contains("ignore")) {
+    const json& ignore = doc["ignore"];
+    if (!ignore.is_array()) r.fail("ignore", "expected an array of [NAME, NAME] pairs");
+    std::set<std::string> known;
+    for (size_t c = 0; c < scene.characters.size(); ++c) {
+      for (size_t e = 0; e < scene.characters[c].rig.ellipsoids.size(); ++e) {
+        known.insert(scene.ellipsoid_name(static_cast<int>(c), static_cast<int>(e)));
+      }
+    }
+    for (size_t i = 0; i < ignore.size(); ++i) {
+      const std::string k = "ignore[" + std::to_string(i) + "]";
+      if (!ignore[i].is_array() || ignore[i].size() != 2) r.fail(k, "expected [NAME, NAME]");
+      std::array<std::string, 2> pair;
+      for (int j = 0; j < 2; ++j) {
+        const std::string kj = k + "[" + std::to_string(j) + "]";
+        pair[j] = r.text(ignore[i][j], kj);
+        if (!known.count(pair[j])) r.fail(kj, "no ellipsoid named '" + pair[j] + "'");
+      }
+      scene.ignore.push_back(pair);
+    }
+  }
+  return scene;
+}
+
+Scene load_scene_or_clip(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return std::tolower(ch); });
+  return ext == ".json" ? load_scene(path) : scene_from_clip(path);
+}
+
+json scene_to_json(const Scene& scene, const std::string& out_path) {
+  const fs::path out_folder = fs::absolute(fs::path(out_path)).parent_path();
+  json doc = {{"version", 1}};
+  if (!scene.units.empty()) doc["units"] = scene.units;
+  if (scene.fps > 0) doc["fps"] = scene.fps;
+  json characters = json::array();
+  for (const SceneCharacter& c : scene.characters) {
+    json spec;
+    spec["name"] = c.name;
+    spec["clip"] = fs::proximate(fs::absolute(c.clip_path), out_folder).generic_string();
+    if (!c.animation.empty()) spec["animation"] = c.animation;
+    if (c.scale != 1.0) spec["scale"] = c.scale;
+    spec["placement"] = {{"translation", to_json(c.translation)},
+                         {"rotation", to_json(c.rotation)}};
+    spec["generate_rig"] = false;
+    json ellipsoids = json::object();
+    json extras = json::array();
+    for (const RigEllipsoid& e : c.rig.ellipsoids) {
+      const size_t hash = e.name.find('#');
+      json item = {{"center", to_json(e.center)},
+                   {"rotation", to_json(e.rotation)},
+                   {"radii", to_json(e.radii)}};
+      if (hash == std::string::npos) {
+        ellipsoids[e.name] = item;
+      } else {
+        item["bone"] = c.character.skeleton.joints[e.joint].name;
+        extras.push_back(item);
+      }
+    }
+    spec["ellipsoids"] = ellipsoids;
+    if (!extras.empty()) spec["extra_ellipsoids"] = extras;
+    characters.push_back(spec);
+  }
+  doc["characters"] = characters;
+  if (!scene.ignore.empty()) doc["ignore"] = scene.ignore;
+  if (!scene.camera.empty()) doc["camera"] = scene.camera;
+  return doc;
+}
+
+}  // namespace ovoid::anim

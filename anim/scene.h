@@ -1,0 +1,77 @@
+// ovoid::anim::Scene — what `ovoid check` checks: characters with their clips and rigs, the pairs
+// to ignore, and a camera for rendering; read from a JSON scene file or made from one clip.
+//
+// The scene file (format version 1; every key is documented in docs/anim.md, unknown keys are
+// errors that name the key's path, e.g. "characters[0].ellipsoids.Head.radius"):
+//   { "version": 1, "units": "cm", "fps": 30,
+//     "characters": [ { "name": "lead", "clip": "clips/salsa_lead.bvh", "animation": "",
+//                       "scale": 1, "generate_rig": true,
+//                       "placement": { "translation": [0, 0, 0], "rotation": [1, 0, 0, 0] },
+//                       "ellipsoids": { "LeftForeArm": { "radii_scale": [1, 0.9, 0.9] },
+//                                       "Head": { "center": [0, 5, 0], "radii": [9, 12, 10] } },
+//                       "extra_ellipsoids": [ { "bone": "RightHand", "center": [0, -10, 0],
+//                                               "rotation": [1, 0, 0, 0], "radii": [5, 15, 5] } ] }
+//                                               ],
+//     "ignore": [ ["lead/LeftHand", "lead/LeftUpLeg"] ],
+//     "camera": { "preset": "front" } }
+// Paths are relative to the scene file; offsets and radii are in the clip's units, in bone space
+// (the bone's joint frame). Bone and ellipsoid names are resolved once, here: a name that does
+// not exist is an error naming it and its key.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "anim/clip.h"
+#include "anim/import.h"
+#include "anim/rig.h"
+
+namespace ovoid::anim {
+
+struct SceneCharacter {
+  std::string name;
+  std::string clip;       ///< the clip path as written in the scene (or on the command line)
+  std::string clip_path;  ///< the path opened (resolved against the scene file's folder)
+  std::string animation;  ///< which animation of the file ("" = the first)
+  double scale = 1.0;     ///< uniform scale of the whole character (placement)
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Character character;
+  Clip clip_data;
+  Rig rig;
+
+  /// The character's root transform: translation · rotation · scale.
+  Eigen::Affine3d placement() const;
+};
+
+struct Scene {
+  std::string path;   ///< the scene file, or the clip when made from a clip
+  std::string units;  ///< a label for reports ("" = "file units")
+  double fps = 0.0;   ///< 0: the first character's clip rate
+  std::vector<SceneCharacter> characters;
+  std::vector<std::array<std::string, 2>> ignore;  ///< ellipsoid names, as in reports
+  nlohmann::json camera = nlohmann::json::object();
+
+  /// The name of ellipsoid e of character c in reports: the ellipsoid's own name with one
+  /// character, "CHARACTER/NAME" with several.
+  std::string ellipsoid_name(int character, int ellipsoid) const;
+};
+
+/// Reads a scene file. Throws InputError naming the file and the key path of what is wrong.
+Scene load_scene(const std::string& path);
+
+/// The one-character scene of a clip or character file, with its generated rig.
+Scene scene_from_clip(const std::string& path);
+
+/// load_scene for a .json path, scene_from_clip otherwise.
+Scene load_scene_or_clip(const std::string& path);
+
+/// The scene as a scene file with every ellipsoid spelled out ("generate_rig": false), clip paths
+/// written relative to the folder of `out_path`. Loading it gives the same ellipsoids.
+nlohmann::json scene_to_json(const Scene& scene, const std::string& out_path);
+
+}  // namespace ovoid::anim
