@@ -18,6 +18,7 @@ ovoid_test(core_tests
   core/classify_test.cpp
   core/contact_test.cpp
   core/prefilter_test.cpp
+  core/broadphase_test.cpp
 )
 
 ovoid_test(cli_tests cli/classify_cli_test.cpp)
@@ -30,3 +31,11 @@ add_dependencies(cli_tests ovoid)
 add_test(NAME "install: outside consumer builds against the installed package"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSANITIZE=${OVOID_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
+ovoid_test(anim_tests
+  anim/import_test.cpp
+  anim/step_test.cpp
+  anim/scene_test.cpp
+  anim/data_test.cpp
+)
+target_link_libraries(anim_tests PRIVATE ovoid_anim)

@@ -1,0 +1,27 @@
+// Every shared clip and character loads and checks without error; the summaries go to the log.
+#include <catch2/catch.hpp>
+#include <iostream>
+
+#include "anim/report.h"
+#include "anim/scene.h"
+#include "anim/step.h"
+#include "tests/support/shared_data.h"
+
+TEST_CASE("the shared clips and characters load and check", "[anim][data]") {
+  const std::string name = GENERATE(
+      as<std::string>{}, "cmu_01_01_forward_jumps.bvh", "cmu_131_01_mj_start_walk_stop.bvh",
+      "cmu_131_02_mj_start_walk_stop.bvh", "boxing_toes.bvh", "cmu_60_10_salsa_lead_scaled.bvh",
+      "cmu_61_10_salsa_follow_scaled.bvh", "cesium_man.glb", "robot_expressive.glb",
+      "bcn_epileptic.x", "motion_capture_rom.ase");
+  CAPTURE(name);
+  const std::string path = ovoid::test::shared_data(name);
+  const ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(path);
+  REQUIRE(!scene.characters[0].rig.ellipsoids.empty());
+  ovoid::anim::CheckOptions options;
+  // Keep the test fast: the first 400 frames (the benchmarks run whole clips).
+  options.last_frame = std::min(399, scene.characters[0].clip_data.frame_count() - 1);
+  const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, options);
+  CHECK(r.frames == options.last_frame + 1);
+  CHECK(r.pairs_considered > 0);
+  std::cout << ovoid::anim::report_text(r, name, 0.0).substr(0, 2000) << "\n";
+}

@@ -1,0 +1,221 @@
+// The frame loop against analytic answers and against brute force.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "anim/report.h"
+#include "anim/scene.h"
+#include "anim/step.h"
+#include "core/classify.h"
+#include "tests/support/shared_data.h"
+
+namespace {
+
+using namespace ovoid::anim;
+
+// The two-bone arm. A torso ellipsoid T with radii D = (3, 6, 2) at the origin; a shoulder at
+// (4, 5, 0); upper arm 3 long down to the elbow, forearm 3 long. The shoulder turns the arm inward
+// by φ about z (rotation Rz(-φ)) and the elbow turns back by Rz(+φ), so the forearm stays
+// vertical: its ellipsoid, radii k·D with k = 1/4 and axes aligned with T's, is T scaled by k and
+// moved to c(φ) = (4 - 3 sin φ, 3.5 - 3 cos φ, 0). Two aligned ellipsoids E and c + kE meet iff
+// c ∈ E - kE = (1 + k)E, i.e. iff |D⁻¹ c(φ)| <= 1 + k — the hand computation below.
+constexpr double kFps = 30.0;
+constexpr int kFrames = 61;
+constexpr double kMaxAngle = 60.0 * M_PI / 180.0;
+constexpr double kScale = 0.25;
+
+double fold_angle(int frame) {
+  return kMaxAngle * (1.0 - std::abs(frame - 30) / 30.0);
+}
+
+/// |D⁻¹ c(φ)|² - (1 + k)²: <= 0 exactly when the forearm meets the torso.
+double forearm_gap(int frame) {
+  const double phi = fold_angle(frame);
+  const double x = 4 - 3 * std::sin(phi), y = 3.5 - 3 * std::cos(phi);
+  return (x / 3) * (x / 3) + (y / 6) * (y / 6) - (1 + kScale) * (1 + kScale);
+}
+
+Scene arm_scene(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation) {
+  SceneCharacter c;
+  c.name = "arm";
+  c.translation = translation;
+  c.rotation = rotation;
+  Skeleton& s = c.character.skeleton;
+  auto add = [&](const std::string& name, int parent, const Eigen::Vector3d& offset) {
+    Joint j;
+    j.name = name;
+    j.parent = parent;
+    j.rest.translation = offset;
+    s.joints.push_back(j);
+  };
+  add("Torso", -1, {0, 0, 0});
+  add("Shoulder", 0, {4, 5, 0});
+  add("Elbow", 1, {0, -3, 0});
+  add("EndSite_Elbow", 2, {0, -3, 0});
+  c.character.is_bone = {1, 1, 1, 0};
+  c.character.is_end_site = {0, 0, 0, 1};
+  Clip& clip = c.clip_data;
+  clip.fps = kFps;
+  clip.duration = (kFrames - 1) / kFps;
+  clip.tracks.resize(4);
+  for (int k = 0; k < kFrames; ++k) {
+    const double t = k / kFps, phi = fold_angle(k);
+    clip.tracks[1].rotation.times.push_back(t);
+    clip.tracks[1].rotation.values.push_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(-phi, Eigen::Vector3d::UnitZ())));
+    clip.tracks[2].rotation.times.push_back(t);
+    clip.tracks[2].rotation.values.push_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ())));
+  }
+  c.clip_data = clip;
+  RigEllipsoid torso{"Torso", 0, {0, 0, 0}, Eigen::Quaterniond::Identity(), {3, 6, 2}};
+  RigEllipsoid upper{"UpperArm", 1, {0, -1.5, 0}, Eigen::Quaterniond::Identity(), {0.2, 1.6, 0.2}};
+  RigEllipsoid fore{"ForeArm",
+                    2,
+                    {0, -1.5, 0},
+                    Eigen::Quaterniond::Identity(),
+                    kScale * Eigen::Vector3d(3, 6, 2)};
+  c.rig.ellipsoids = {torso, upper, fore};
+  Scene scene;
+  scene.path = "arm";
+  scene.characters.push_back(c);
+  return scene;
+}
+
+const PairSummary* find_pair(const CheckResult& r, const std::string& a, const std::string& b) {
+  for (const PairSummary& p : r.collisions) {
+    if (r.names[p.a] == a && r.names[p.b] == b) return &p;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("a two-bone arm folding onto the torso collides at the hand-computed frames",
+          "[anim][step]") {
+  int first = -1, last = -1;
+  for (int k = 0; k < kFrames; ++k) {
+    CAPTURE(k, forearm_gap(k));
+    REQUIRE(std::abs(forearm_gap(k)) > 1e-6);  // premise: no frame sits on the tangency
+    if (forearm_gap(k) < 0) {
+      if (first < 0) first = k;
+      REQUIRE((last < 0 || last == k - 1));  // the colliding frames form one interval
+      last = k;
+    }
+  }
+  REQUIRE(first > 0);
+  REQUIRE(last < kFrames - 1);
+  const CheckResult r =
+      check_scene(arm_scene(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()), {});
+  const PairSummary* p = find_pair(r, "ForeArm", "Torso");
+  REQUIRE(p != nullptr);
+  REQUIRE(p->intervals.size() == 1);
+  CHECK(p->intervals[0].first == first);
+  CHECK(p->intervals[0].second == last);
+  CHECK(p->deepest_frame == 30);  // the fold is deepest at full angle
+  CHECK(p->min_scale < 1.0);
+  CHECK(p->max_depth > 0.0);
+  // Parent–child bones are skipped, and listed with the reason.
+  bool upper_fore_skipped = false;
+  for (const SkippedPair& s : r.skipped) {
+    if (r.names[s.a] == "ForeArm" && r.names[s.b] == "UpperArm")
+      upper_fore_skipped = s.reason == "parent-child";
+  }
+  CHECK(upper_fore_skipped);
+}
+
+TEST_CASE("the report is unchanged by a common rigid motion of the whole scene", "[anim][step]") {
+  const CheckResult base =
+      check_scene(arm_scene(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()), {});
+  const Eigen::Quaterniond q = Eigen::Quaterniond(0.3, -0.5, 0.7, 0.2).normalized();
+  const CheckResult moved = check_scene(arm_scene(Eigen::Vector3d(120.5, -40.25, 33), q), {});
+  REQUIRE(base.collisions.size() == moved.collisions.size());
+  REQUIRE(base.skipped.size() == moved.skipped.size());
+  for (size_t i = 0; i < base.collisions.size(); ++i) {
+    const PairSummary &p = base.collisions[i], &m = moved.collisions[i];
+    CAPTURE(base.names[p.a], base.names[p.b]);
+    CHECK(base.names[p.a] == moved.names[m.a]);
+    CHECK(p.intervals == m.intervals);
+    CHECK(p.deepest_frame == m.deepest_frame);
+    CHECK_THAT(m.min_scale, Catch::Matchers::WithinAbs(p.min_scale, 1e-9));
+    CHECK_THAT(m.max_depth,
+               Catch::Matchers::WithinAbs(p.max_depth, 1e-9 * (1 + std::abs(p.max_depth))));
+    // The contact point moves with the scene.
+    const Eigen::Vector3d expected = Eigen::Vector3d(120.5, -40.25, 33) + q * p.point;
+    CHECK((m.point - expected).norm() < 1e-8);
+  }
+}
+
+namespace {
+
+/// Checks every frame of `scene` in [first, last] both ways: the loop (broad phase, skips, reuse)
+/// and brute force over every pair not skipped, classify on each. Returns the frames compared.
+int compare_with_brute_force(const Scene& scene, int first, int last) {
+  CheckOptions options;
+  options.first_frame = first;
+  options.last_frame = last;
+  std::map<int, std::set<std::pair<std::string, std::string>>> brute;
+  std::vector<std::string> names;
+  for (int c = 0; c < static_cast<int>(scene.characters.size()); ++c) {
+    for (int e = 0; e < static_cast<int>(scene.characters[c].rig.ellipsoids.size()); ++e) {
+      names.push_back(scene.ellipsoid_name(c, e));
+    }
+  }
+  std::vector<std::vector<ovoid::Ellipsoid>> frames;
+  options.observe = [&](int, const std::vector<std::vector<Eigen::Affine3d>>&,
+                        const std::vector<ovoid::Ellipsoid>& world) { frames.push_back(world); };
+  const CheckResult r = check_scene(scene, options);
+  std::set<std::pair<std::string, std::string>> skipped;
+  for (const SkippedPair& s : r.skipped) skipped.insert({r.names[s.a], r.names[s.b]});
+  long pairs = 0, colliding = 0;
+  for (size_t f = 0; f < frames.size(); ++f) {
+    for (size_t i = 0; i < names.size(); ++i) {
+      for (size_t j = i + 1; j < names.size(); ++j) {
+        std::pair<std::string, std::string> key = std::minmax(names[i], names[j]);
+        if (skipped.count(key)) continue;
+        ++pairs;
+        if (ovoid::collides(ovoid::classify(frames[f][i], frames[f][j]).relation)) {
+          brute[first + static_cast<int>(f)].insert(key);
+          ++colliding;
+        }
+      }
+    }
+  }
+  std::map<int, std::set<std::pair<std::string, std::string>>> looped;
+  for (const PairSummary& p : r.collisions) {
+    for (const auto& [a, b] : p.intervals) {
+      for (int k = a; k <= b; ++k) looped[k].insert({r.names[p.a], r.names[p.b]});
+    }
+  }
+  INFO(scene.path << ": " << pairs << " pair-frames, " << colliding << " colliding");
+  CHECK(colliding > 0);  // the sample means something
+  CHECK(looped == brute);
+  return static_cast<int>(frames.size());
+}
+
+}  // namespace
+
+TEST_CASE("broad phase and skips give brute force's colliding pairs on the shared clips",
+          "[anim][step][data]") {
+  const std::string clip = ovoid::test::shared_data("cmu_131_01_mj_start_walk_stop.bvh");
+  CHECK(compare_with_brute_force(scene_from_clip(clip), 150, 450) == 301);
+  const std::string boxing = ovoid::test::shared_data("boxing_toes.bvh");
+  CHECK(compare_with_brute_force(scene_from_clip(boxing), 2250, 2450) == 201);
+}
+
+TEST_CASE("broad phase and skips give brute force's pairs in a two-character scene",
+          "[anim][step][data]") {
+  const std::string lead = ovoid::test::shared_data("cmu_60_10_salsa_lead_scaled.bvh");
+  const std::string follow = ovoid::test::shared_data("cmu_61_10_salsa_follow_scaled.bvh");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ovoid_anim_tests";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "salsa.json").string();
+  std::ofstream(path)
+      << "{\"version\": 1, \"units\": \"m\", \"characters\": [{\"name\": \"lead\", \"clip\": \""
+      << lead << "\"}, {\"name\": \"follow\", \"clip\": \"" << follow << "\"}]}";
+  const Scene scene = load_scene(path);
+  CHECK(compare_with_brute_force(scene, 600, 700) == 101);
+}
