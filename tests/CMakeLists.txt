@@ -21,7 +21,7 @@ ovoid_test(core_tests
   core/broadphase_test.cpp
 )
 
-ovoid_test(cli_tests cli/classify_cli_test.cpp)
+ovoid_test(cli_tests cli/classify_cli_test.cpp cli/check_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE ovoid_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                              OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -1,0 +1,192 @@
+// `ovoid check` and `ovoid rig` as a user runs them: exit codes 0 / 1 / 2, the JSON report's
+// schema, errors that name the file or key with nothing on stdout.
+#include <sys/wait.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path temp_dir() {
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / "check_cli";
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path write_file(const std::string& name, const std::string& text) {
+  const fs::path p = temp_dir() / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+Run run_ovoid(const std::string& arguments) {
+  const fs::path out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
+  const std::string command = std::string("'") + OVOID_EXE + "' " + arguments + " > '" +
+                              out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+/// Hips, spine, head and two arms (BVH root position channels replace the root OFFSET). The arms
+/// swing down by 110° over 5 frames, into the torso (colliding) or by 20° (clean).
+std::string clip_text(bool colliding) {
+  std::string text =
+      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 90 0\n CHANNELS 6 Xposition Yposition Zposition "
+      "Zrotation Xrotation Yrotation\n"
+      " JOINT Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+      "  JOINT Head\n  {\n   OFFSET 0 50 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   End "
+      "Site\n   {\n    OFFSET 0 20 0\n   }\n  }\n"
+      "  JOINT LeftArm\n  {\n   OFFSET 25 45 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   "
+      "End Site\n   {\n    OFFSET 50 0 0\n   }\n  }\n"
+      "  JOINT RightArm\n  {\n   OFFSET -25 45 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   "
+      "End Site\n   {\n    OFFSET -50 0 0\n   }\n  }\n"
+      " }\n}\nMOTION\nFrames: 5\nFrame Time: 0.1\n";
+  for (int f = 0; f < 5; ++f) {
+    // LeftArm Z rotation goes from 0 down to -110 degrees (towards the hips), RightArm mirrored.
+    const double z = colliding ? -110.0 * f / 4 : -20.0 * f / 4;
+    text +=
+        "0 0 0 0 0 0 0 0 0 0 0 0 " + std::to_string(z) + " 0 0 " + std::to_string(-z) + " 0 0\n";
+  }
+  return text;
+}
+
+}  // namespace
+
+TEST_CASE("check exits 1 on interpenetration and writes the JSON report", "[cli][check]") {
+  const fs::path clip = write_file("swing.bvh", clip_text(true));
+  const fs::path json_path = temp_dir() / "report.json";
+  const Run r = run_ovoid("check '" + clip.string() + "' --json '" + json_path.string() + "'");
+  CAPTURE(r.out, r.err);
+  REQUIRE(r.exit_code == 1);
+  CHECK_THAT(r.out, Catch::Matchers::Contains("colliding pairs"));
+  const nlohmann::json doc = nlohmann::json::parse(slurp(json_path));
+  CHECK(doc["version"] == 1);
+  CHECK(doc["frames"] == 5);
+  CHECK(doc["fps"].get<double>() == Approx(10.0));
+  REQUIRE(doc["collisions"].is_array());
+  REQUIRE(!doc["collisions"].empty());
+  for (const nlohmann::json& c : doc["collisions"]) {
+    CHECK(c["a"].get<std::string>() < c["b"].get<std::string>());
+    for (const char* key :
+         {"intervals", "deepest_frame", "min_scale", "max_depth", "contact_point", "seconds"}) {
+      CHECK(c.contains(key));
+    }
+    CHECK(c["min_scale"].get<double>() <= 1.0);
+    for (const nlohmann::json& interval : c["intervals"]) CHECK(interval[0] <= interval[1]);
+  }
+  // Sorted pairs, deterministic.
+  for (size_t i = 1; i < doc["collisions"].size(); ++i) {
+    const auto& p = doc["collisions"][i - 1];
+    const auto& q = doc["collisions"][i];
+    CHECK(std::make_pair(p["a"].get<std::string>(), p["b"].get<std::string>()) <
+          std::make_pair(q["a"].get<std::string>(), q["b"].get<std::string>()));
+  }
+  CHECK(doc["skipped"].is_array());
+  CHECK(doc["warnings"].is_array());
+  const Run again = run_ovoid("check '" + clip.string() + "' --json -");
+  nlohmann::json first = doc, second = nlohmann::json::parse(again.out);
+  first.erase("stats");
+  second.erase("stats");
+  CHECK(first == second);
+}
+
+TEST_CASE("check exits 0 on a clean clip, and honours --frames and --fps", "[cli][check]") {
+  const fs::path clip = write_file("calm.bvh", clip_text(false));
+  const Run r = run_ovoid("check '" + clip.string() + "'");
+  CAPTURE(r.out, r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Matchers::Contains("no interpenetration"));
+  const Run sub = run_ovoid("check '" + clip.string() + "' --frames 1:2 --json -");
+  REQUIRE(sub.exit_code == 0);
+  CHECK(nlohmann::json::parse(sub.out)["frames"] == 2);
+  const Run fast = run_ovoid("check '" + clip.string() + "' --fps 40 --json -");
+  REQUIRE(fast.exit_code == 0);
+  CHECK(nlohmann::json::parse(fast.out)["frames"] == 17);  // 0.4 s at 40 fps, both ends
+}
+
+TEST_CASE("check dumps joints and ellipsoids as CSV", "[cli][check]") {
+  const fs::path clip = write_file("calm.bvh", clip_text(false));
+  const fs::path joints = temp_dir() / "joints.csv", ellipsoids = temp_dir() / "ellipsoids.csv";
+  const Run r = run_ovoid("check '" + clip.string() + "' --frames 0:1 --dump-joints '" +
+                          joints.string() + "' --dump-ellipsoids '" + ellipsoids.string() + "'");
+  REQUIRE(r.exit_code == 0);
+  const std::string j = slurp(joints), e = slurp(ellipsoids);
+  CHECK(j.rfind("frame,joint,x,y,z\n", 0) == 0);
+  CHECK_THAT(j, Catch::Matchers::Contains("\n0,Hips,0,0,0\n0,Spine,0,10,0\n"));
+  CHECK_THAT(j, Catch::Matchers::Contains("\n1,Head,"));
+  CHECK(e.rfind("frame,name,cx,cy,cz,qw,qx,qy,qz,ra,rb,rc\n", 0) == 0);
+  CHECK_THAT(e, Catch::Matchers::Contains("\n0,LeftArm,"));
+}
+
+TEST_CASE("check reports bad input with exit code 2 and nothing on stdout", "[cli][check]") {
+  const Run missing = run_ovoid("check /nonexistent/clip.bvh");
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.out.empty());
+  CHECK_THAT(missing.err, Catch::Matchers::Contains("/nonexistent/clip.bvh"));
+
+  const fs::path garbage = write_file("garbage.bvh", "HIERARCHY\nROOT {{{ nonsense\n");
+  const Run bad = run_ovoid("check '" + garbage.string() + "'");
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.out.empty());
+
+  write_file("calm.bvh", clip_text(false));
+  const fs::path unknown =
+      write_file("unknown.json",
+                 "{\"version\": 1, \"characters\": [{\"clip\": \"calm.bvh\", \"colour\": 1}]}");
+  const Run key = run_ovoid("check '" + unknown.string() + "'");
+  CHECK(key.exit_code == 2);
+  CHECK(key.out.empty());
+  CHECK_THAT(key.err, Catch::Matchers::Contains("characters[0].colour"));
+
+  const fs::path bone =
+      write_file("bone.json",
+                 "{\"version\": 1, \"characters\": [{\"clip\": \"calm.bvh\", \"ellipsoids\": "
+                 "{\"LeftFoot\": {\"radii\": [1, 1, 1]}}}]}");
+  const Run missing_bone = run_ovoid("check '" + bone.string() + "'");
+  CHECK(missing_bone.exit_code == 2);
+  CHECK_THAT(missing_bone.err, Catch::Matchers::Contains("LeftFoot"));
+
+  const fs::path clip = temp_dir() / "calm.bvh";
+  CHECK(run_ovoid("check '" + clip.string() + "' --frames 3:99").exit_code == 2);
+  CHECK(run_ovoid("check '" + clip.string() + "' --frames x").exit_code == 2);
+  CHECK(run_ovoid("check '" + clip.string() + "' --fps -3").exit_code == 2);
+  CHECK(run_ovoid("check '" + clip.string() + "' --bogus").exit_code == 2);
+  CHECK(run_ovoid("check").exit_code == 2);
+}
+
+TEST_CASE("rig writes an editable scene that checks like the clip", "[cli][rig]") {
+  const fs::path clip = write_file("swing.bvh", clip_text(true));
+  const fs::path scene = temp_dir() / "rigs" / "swing_rig.json";
+  const Run r = run_ovoid("rig '" + clip.string() + "' --out '" + scene.string() + "'");
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(slurp(scene));
+  CHECK(doc["version"] == 1);
+  CHECK(doc["characters"][0]["generate_rig"] == false);
+  CHECK(doc["characters"][0]["clip"] == "../swing.bvh");
+  CHECK(doc["characters"][0]["ellipsoids"].contains("LeftArm"));
+  const Run from_clip = run_ovoid("check '" + clip.string() + "' --json -");
+  const Run from_scene = run_ovoid("check '" + scene.string() + "' --json -");
+  REQUIRE(from_scene.exit_code == from_clip.exit_code);
+  CHECK(nlohmann::json::parse(from_clip.out)["collisions"] ==
+        nlohmann::json::parse(from_scene.out)["collisions"]);
+  CHECK(run_ovoid("rig '" + clip.string() + "'").exit_code == 2);  // --out is required
+}
