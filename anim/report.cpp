@@ -136,9 +136,9 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
   const std::string units = r.units.empty() ? "file units" : r.units;
   std::ostringstream out;
   out << "ovoid check: " << path << ": frames " << r.first_frame << ":" << r.last_frame << " ("
-      << r.frames << " at " << r.fps << " fps, " << fixed(r.frames / r.fps, 3) << " s), "
-      << r.names.size() << " ellipsoids, " << r.pairs_considered << " pairs checked, "
-      << r.skipped.size() << " skipped\n";
+      << r.frames << " at " << r.fps << " fps, " << fixed(r.time_of(r.first_frame), 3) << "-"
+      << fixed(r.time_of(r.last_frame), 3) << " s), " << r.names.size() << " ellipsoids, "
+      << r.pairs_considered << " pairs checked, " << r.skipped.size() << " skipped\n";
   if (r.collisions.empty()) {
     out << "no interpenetration\n";
   } else {

@@ -1,16 +1,25 @@
 // ovoid demo [--out DIR] — the built-in demonstration.
 //
-// For now (the core issue): classifies the shipped sample of pairs (assets/pairs/demo_pairs.csv,
+// Part 1, the classifier: classifies the shipped sample of pairs (assets/pairs/demo_pairs.csv,
 // made by assets/pairs/make_demo_pairs.cpp) with the certified classifier and with each thesis
 // variant, prints the certified words on stdout and a comparison on stderr, writes DIR/classify.txt
 // and DIR/classify.json, and exits 0 when the certified answers are the expected ones
-// (assets/pairs/demo_pairs.expected, labelled by the exact oracle), 1 otherwise.
+// (assets/pairs/demo_pairs.expected, labelled by the exact oracle).
+// Part 2, animation: checks the shipped humanoid clips (assets/clips/demo_*.json, made with their
+// expected results by assets/clips/make_demo_clips.cpp, which computes the colliding frames in
+// closed form): an arm swing whose right forearm enters the torso, a clap, a clean walk. Prints
+// each summary on stderr, writes DIR/<clip>.txt and DIR/<clip>.json, and compares the colliding
+// pairs and their frame intervals with assets/clips/demo_expected.json.
+// Exit 0 when both parts give the expected results, 1 otherwise.
 #include <array>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "anim/report.h"
+#include "anim/scene.h"
+#include "anim/step.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/pairs_csv.h"
@@ -29,14 +38,50 @@ std::vector<std::string> read_words(const std::string& path) {
   return words;
 }
 
+/// Checks the demo clips; returns the number whose collisions differ from the expected ones.
+int run_animation_demo(const std::string& out_dir) {
+  const std::string clips = assets_dir() + "/clips";
+  std::ifstream in(clips + "/demo_expected.json");
+  if (!in) throw InputError(clips + "/demo_expected.json: cannot open");
+  const nlohmann::json expected = nlohmann::json::parse(in);
+  int wrong = 0;
+  for (auto it = expected.at("clips").begin(); it != expected.at("clips").end(); ++it) {
+    const std::string scene_path = clips + "/" + it.key() + ".json";
+    const anim::CheckResult result = anim::check_scene(anim::load_scene(scene_path), {});
+    const std::string text = anim::report_text(result, scene_path, 0.0);
+    write_text(out_dir + "/" + it.key() + ".txt", text);
+    write_text(out_dir + "/" + it.key() + ".json",
+               anim::report_json(result, scene_path, 0.0).dump(2) + "\n");
+    nlohmann::json got = nlohmann::json::array();
+    for (const anim::PairSummary& p : result.collisions) {
+      nlohmann::json intervals = nlohmann::json::array();
+      for (const auto& [first, last] : p.intervals) intervals.push_back({first, last});
+      got.push_back({{"a", result.names[p.a]}, {"b", result.names[p.b]}, {"intervals", intervals}});
+    }
+    const bool same = got == it.value();
+    std::cerr << "\n" << text;
+    std::cerr << "  " << (same ? "as expected" : "DIFFERENT from the expected") << " ("
+              << it.value().size()
+              << " colliding pairs computed in closed form by make_demo_clips)\n";
+    if (!same) {
+      std::cerr << "  expected: " << it.value().dump() << "\n  got:      " << got.dump() << "\n";
+      ++wrong;
+    }
+  }
+  return wrong;
+}
+
 }  // namespace
 
 int run_demo(const Args& args) {
-  ArgParser parser("demo", "[--out DIR]",
-                   "Runs the built-in demonstration: classifies the shipped sample of ellipsoid pairs\n"
-                   "(near-tangent, touching, nested, needle-thin, far from the origin) with the certified\n"
-                   "test and the thesis's four plain-double variants, and compares them with the exact\n"
-                   "answers. Exit 0 when the certified answers are the expected ones.");
+  ArgParser parser(
+      "demo", "[--out DIR]",
+      "Runs the built-in demonstration: classifies the shipped sample of ellipsoid pairs\n"
+      "(near-tangent, touching, nested, needle-thin, far from the origin) with the certified\n"
+      "test and the thesis's four plain-double variants, and compares them with the exact\n"
+      "answers; then checks the shipped humanoid clips (an arm swing into the torso, a\n"
+      "clap, a clean walk) and compares their colliding frames with the ones computed in\n"
+      "closed form by assets/clips/make_demo_clips.cpp. Exit 0 when all are as expected.");
   parser.option("--out", "DIR", "where to write the results (default output/demo)");
   if (!parser.parse(args, std::cout)) return 0;
   const std::string out_dir = parser.value("--out", "output/demo");
@@ -58,7 +103,8 @@ int run_demo(const Args& args) {
                             {"expected", expected[i]},
                             {"decided_by", to_string(certified.decided_by)}};
     for (int m = 0; m < kMethodCount; ++m) {
-      const Relation r = m == 0 ? certified.relation : classify_with(static_cast<Method>(m), rows[i].a, rows[i].b);
+      const Relation r =
+          m == 0 ? certified.relation : classify_with(static_cast<Method>(m), rows[i].a, rows[i].b);
       entry[to_string(static_cast<Method>(m))] = to_string(r);
       if (expected[i] != to_string(r)) ++wrong[m];
     }
@@ -77,8 +123,14 @@ int run_demo(const Args& args) {
     std::cerr << "  " << name << (rows.size() - wrong[m]) << " of " << rows.size() << " right\n";
   }
   std::cerr << "  results in " << out_dir << "/classify.txt and classify.json\n";
+  const int clips_wrong = run_animation_demo(out_dir);
+  std::cerr << "\n  clip reports in " << out_dir << "/demo_*.txt and demo_*.json\n";
   if (wrong[0] != 0) {
     std::cerr << "ovoid demo: the certified answers differ from the expected ones\n";
+    return 1;
+  }
+  if (clips_wrong != 0) {
+    std::cerr << "ovoid demo: " << clips_wrong << " clips differ from their expected results\n";
     return 1;
   }
   return 0;
