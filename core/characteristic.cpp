@@ -1,5 +1,8 @@
 #include "core/characteristic.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace ovoid {
 namespace {
 
@@ -38,40 +41,91 @@ PairFrame<double> pair_frame(const Ellipsoid& a, const Ellipsoid& b) {
                             [&](int i) { return a.center()(i) - b.center()(i); });
 }
 
-PairFrame<Filtered<double>> filtered_pair_frame(const Ellipsoid& a, const Ellipsoid& b) {
-  using FD = Filtered<double>;
+namespace {
+
+// The filtered inputs from an Ellipsoid's stored data: W_B = D_B^-1 R_B^T within 20u fl(1/r_i),
+// S_A = R_A D_A within 18u r_j (ellipsoid.cpp), centre differences rounded once.
+template <class T, class Entry>
+PairFrame<T> stored_frame(const Ellipsoid& a, const Ellipsoid& b, Entry entry) {
   const Eigen::Matrix3d& wb = b.inverse_scaled_axes();
   const Eigen::Matrix3d& sa = a.scaled_axes();
   const Eigen::Vector3d& inv_rb = b.inverse_radii();
   const Eigen::Vector3d& ra = a.radii();
-  return frame_from<FD>(
-      [&](int i, int j) { return FD{wb(i, j), inv_rb(i) * kMagnitudeSlack, kInverseScaledAxisError}; },
-      [&](int i, int j) { return FD{sa(i, j), ra(j) * kMagnitudeSlack, kScaledAxisError}; },
-      [&](int i) { return FD::exact_difference(a.center()(i), b.center()(i)); });
+  return frame_from<T>(
+      [&](int i, int j) { return entry(wb(i, j), inv_rb(i) * kMagnitudeSlack, kInverseScaledAxisError); },
+      [&](int i, int j) { return entry(sa(i, j), ra(j) * kMagnitudeSlack, kScaledAxisError); },
+      [&](int i) { return T::exact_difference(a.center()(i), b.center()(i)); });
 }
 
-PairFrame<Filtered<long double>> extended_pair_frame(const Ellipsoid& a, const Ellipsoid& b) {
-  using FL = Filtered<long double>;
-  constexpr long double u = FL::unit();
-  long double ra[3][3], rb[3][3];
-  rotation_from_quaternion<long double>(a.orientation(), ra);
-  rotation_from_quaternion<long double>(b.orientation(), rb);
-  // Rotation entries within 16u of exact with |R̂| <= 1 + 9u (ellipsoid.cpp, in long double);
-  // fl(1/r) within u(1/r) <= u(1+u) fl(1/r) of 1/r.
-  auto rotation_entry = [](long double v) { return FL{v, 1.0L + 0x1p-40L, 16 * u}; };
-  FL inv_rb[3], rad_a[3];
-  for (int i = 0; i < 3; ++i) {
-    const long double inv = 1.0L / static_cast<long double>(b.radii()(i));
-    inv_rb[i] = FL{inv, inv, 2 * u};
-    rad_a[i] = FL::exact(static_cast<long double>(a.radii()(i)));
+// The error coefficients d of the five filtered coefficients: data-independent (core/filtered.h),
+// so computed once, from the same expression evaluated on placeholder inputs that carry the input
+// coefficients of stored_frame.
+const Quartic<Filtered<double>>& filtered_coefficient_shapes() {
+  static const Quartic<Filtered<double>> shapes = [] {
+    Ellipsoid unit(Eigen::Vector3d::Zero(), Eigen::Quaterniond(1, 0, 0, 0), Eigen::Vector3d(1, 1, 1));
+    return rearranged_from_frame(stored_frame<Filtered<double>>(
+        unit, unit, [](double v, double m, double d) { return Filtered<double>{v, m, d}; }));
+  }();
+  return shapes;
+}
+
+}  // namespace
+
+Quartic<Filtered<double>> filtered_quartic(const Ellipsoid& a, const Ellipsoid& b) {
+  const Quartic<Filtered<double>>& shapes = filtered_coefficient_shapes();
+  const Quartic<Tracked<double>> q = rearranged_from_frame(
+      stored_frame<Tracked<double>>(a, b, [](double v, double m, double) { return Tracked<double>{v, m}; }));
+  Quartic<Filtered<double>> f;
+  for (int k = 0; k < 5; ++k) f.c[k] = Filtered<double>{q.c[k].v, q.c[k].m, shapes.c[k].d};
+  return f;
+}
+
+namespace {
+
+// Scales the doubles by 2^-k when every one of them survives the scaling exactly.
+void scale_exactly(double* values, int n, int k) {
+  for (int i = 0; i < n; ++i) {
+    if (std::ldexp(std::ldexp(values[i], -k), k) != values[i]) return;
   }
-  return frame_from<FL>(
-      [&](int i, int j) { return rotation_entry(rb[j][i]) * inv_rb[i]; },
-      [&](int i, int j) { return rotation_entry(ra[i][j]) * rad_a[j]; },
-      [&](int i) {
-        return FL::exact_difference(static_cast<long double>(a.center()(i)),
-                                    static_cast<long double>(b.center()(i)));
-      });
+  for (int i = 0; i < n; ++i) values[i] = std::ldexp(values[i], -k);
+}
+
+int exponent_of(double largest) {
+  int e = 0;
+  std::frexp(largest, &e);
+  return e;
+}
+
+}  // namespace
+
+FrameInputs frame_inputs(const Ellipsoid& a, const Ellipsoid& b) {
+  FrameInputs in;
+  const Eigen::Quaterniond* qs[2] = {&a.orientation(), &b.orientation()};
+  double* qd[2] = {in.qa, in.qb};
+  for (int e = 0; e < 2; ++e) {
+    qd[e][0] = qs[e]->w();
+    qd[e][1] = qs[e]->x();
+    qd[e][2] = qs[e]->y();
+    qd[e][3] = qs[e]->z();
+    double largest = 0;
+    for (int i = 0; i < 4; ++i) largest = std::max(largest, std::fabs(qd[e][i]));
+    scale_exactly(qd[e], 4, exponent_of(largest));
+  }
+  double lengths[12];
+  for (int i = 0; i < 3; ++i) {
+    lengths[i] = a.radii()(i);
+    lengths[3 + i] = b.radii()(i);
+    lengths[6 + i] = a.center()(i);
+    lengths[9 + i] = b.center()(i);
+  }
+  scale_exactly(lengths, 12, exponent_of(std::max(a.max_radius(), b.max_radius())));
+  for (int i = 0; i < 3; ++i) {
+    in.ra[i] = lengths[i];
+    in.rb[i] = lengths[3 + i];
+    in.ca[i] = lengths[6 + i];
+    in.cb[i] = lengths[9 + i];
+  }
+  return in;
 }
 
 Quartic<double> rearranged_quartic(const Ellipsoid& a, const Ellipsoid& b) {

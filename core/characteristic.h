@@ -21,10 +21,12 @@
 //   count is 204 multiplications; here about 110).
 //
 // The rearranged construction is generic in the scalar type: double (the thesis variant), the
-// filtered types of core/filtered.h (the certified fast path) and core/exact.h's Dyadic (the exact
-// path) all run the same code, so the three agree by construction up to rounding.
+// filtered types of core/filtered.h (the certified fast path), Bounded<DoubleDouble> (the wider
+// level, core/bounded.h) and core/exact.h's Dyadic (the exact path) all run the same code, so they
+// agree by construction up to rounding.
 #pragma once
 
+#include "core/constant.h"
 #include "core/ellipsoid.h"
 #include "core/filtered.h"
 
@@ -42,16 +44,6 @@ struct PairFrame {
   T g[3][3];
   T h[3];
   T kappa2;
-};
-
-/// Integer constants in a scalar type (exact for every type used here).
-template <class T>
-struct Constant {
-  static T of(int k) { return T(k); }
-};
-template <class F>
-struct Constant<Filtered<F>> {
-  static Filtered<F> of(int k) { return Filtered<F>::exact(F(k)); }
 };
 
 /// The monic p(λ) = det(λI + J B') of the frame (see above). c[4] = 1 exactly and
@@ -91,13 +83,63 @@ Quartic<T> rearranged_from_frame(const PairFrame<T>& f) {
 /// A's-frame data in double: G = (D_B^-1 R_B^T)(R_A D_A), h = (D_B^-1 R_B^T)(c_A - c_B), κ = 1.
 PairFrame<double> pair_frame(const Ellipsoid& a, const Ellipsoid& b);
 
-/// The same in filtered double arithmetic, every entry with its certified error bound.
-PairFrame<Filtered<double>> filtered_pair_frame(const Ellipsoid& a, const Ellipsoid& b);
+/// The monic rearranged quartic in filtered double arithmetic: every coefficient with its
+/// certified error bound (core/filtered.h), from the Ellipsoids' stored rounded data and their
+/// proven bounds. Costs about twice the plain double construction.
+Quartic<Filtered<double>> filtered_quartic(const Ellipsoid& a, const Ellipsoid& b);
 
-/// The same in filtered long double arithmetic (64-bit significand), the rotations recomputed
-/// from the quaternions in long double. Meaningful only where long double is wider than double
-/// (see long_double_is_extended in core/classify.h).
-PairFrame<Filtered<long double>> extended_pair_frame(const Ellipsoid& a, const Ellipsoid& b);
+/// The inputs of the division-free frame, scaled by powers of two where that is exact: each
+/// quaternion so that its largest component is in [0.5, 1) (R(q)/|q|² is unchanged), and all
+/// lengths (centres and semi-axes of both) so that the largest semi-axis is in [0.5, 1) (the
+/// relation is unchanged). A scaling that would lose a bit is not applied.
+struct FrameInputs {
+  double qa[4], qb[4];  // w x y z
+  double ra[3], rb[3];
+  double ca[3], cb[3];
+};
+FrameInputs frame_inputs(const Ellipsoid& a, const Ellipsoid& b);
+
+/// B in A's frame without any division, for exact or multi-word scalar types T:
+///   G̃ = D̃_B P_B^T P_A D_A,  h̃ = n_A D̃_B P_B^T (c_A - c_B),  κ = b0 b1 b2 n_A n_B,
+/// with P(q) = |q|² R(q) the polynomial rotation matrix, n = |q|² and D̃_B = diag(b1 b2, b0 b2,
+/// b0 b1): G = G̃/κ and h = h̃/κ exactly, so B = { u : |G̃ u + h̃|² <= κ² }. `from` converts a
+/// double exactly into T; every later operation is +, - or ×.
+template <class T, class FromDouble>
+PairFrame<T> division_free_frame(const FrameInputs& in, FromDouble from) {
+  auto rotation = [&](const double* q, T p[3][3], T& n) {
+    const T w = from(q[0]), x = from(q[1]), y = from(q[2]), z = from(q[3]);
+    const T ww = w * w, xx = x * x, yy = y * y, zz = z * z, two = from(2.0);
+    n = ww + xx + yy + zz;
+    p[0][0] = ww + xx - yy - zz;
+    p[1][1] = ww - xx + yy - zz;
+    p[2][2] = ww - xx - yy + zz;
+    p[0][1] = two * (x * y - w * z);
+    p[1][0] = two * (x * y + w * z);
+    p[0][2] = two * (x * z + w * y);
+    p[2][0] = two * (x * z - w * y);
+    p[1][2] = two * (y * z - w * x);
+    p[2][1] = two * (y * z + w * x);
+  };
+  T pa[3][3], pb[3][3], na, nb;
+  rotation(in.qa, pa, na);
+  rotation(in.qb, pb, nb);
+  const T ra[3] = {from(in.ra[0]), from(in.ra[1]), from(in.ra[2])};
+  const T rb[3] = {from(in.rb[0]), from(in.rb[1]), from(in.rb[2])};
+  const T db[3] = {rb[1] * rb[2], rb[0] * rb[2], rb[0] * rb[1]};
+  T dc[3];
+  for (int i = 0; i < 3; ++i) dc[i] = from(in.ca[i]) - from(in.cb[i]);
+  PairFrame<T> f;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) {
+      const T k = pb[0][i] * pa[0][j] + pb[1][i] * pa[1][j] + pb[2][i] * pa[2][j];
+      f.g[i][j] = db[i] * k * ra[j];
+    }
+    f.h[i] = db[i] * (pb[0][i] * dc[0] + pb[1][i] * dc[1] + pb[2][i] * dc[2]) * na;
+  }
+  const T kappa = rb[0] * rb[1] * rb[2] * na * nb;
+  f.kappa2 = kappa * kappa;
+  return f;
+}
 
 /// Thesis §4.1.3: the monic p(λ) with the roots of det(λA + B), in A's frame, in double.
 Quartic<double> rearranged_quartic(const Ellipsoid& a, const Ellipsoid& b);

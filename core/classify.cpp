@@ -1,7 +1,6 @@
 #include "core/classify.h"
 
-#include <limits>
-
+#include "core/bounded.h"
 #include "core/characteristic.h"
 #include "core/contact.h"
 #include "core/exact.h"
@@ -9,15 +8,6 @@
 #include "core/roots.h"
 
 namespace ovoid {
-
-bool long_double_is_extended() {
-  if (std::numeric_limits<long double>::digits < 64) return false;
-  // volatile: evaluated at run time, under the current rounding precision.
-  volatile long double one = 1.0L;
-  volatile long double small = 0x1p-60L;
-  volatile long double sum = one + small;
-  return sum - one == small;
-}
 
 std::optional<Relation> prefilter_level(const Ellipsoid& a, const Ellipsoid& b) {
   if (enclosing_spheres_separated(a, b)) return Relation::Separated;
@@ -27,12 +17,18 @@ std::optional<Relation> prefilter_level(const Ellipsoid& a, const Ellipsoid& b) 
 }
 
 std::optional<Relation> double_filter_level(const Ellipsoid& a, const Ellipsoid& b) {
-  return certified_sturm(rearranged_from_frame(filtered_pair_frame(a, b)));
+  const Quartic<Filtered<double>> f = filtered_quartic(a, b);
+  // Descartes on the filtered coefficients first: all positive means no positive root.
+  if (f.c[3].sign() > 0 && f.c[2].sign() > 0 && f.c[1].sign() > 0) return Relation::Overlapping;
+  Quartic<Bounded<double>> p;
+  for (int k = 0; k < 5; ++k) p.c[k] = Bounded<double>{f.c[k].v, f.c[k].bound()};
+  return sturm_decide(normalized_roots(p)).relation;
 }
 
-std::optional<Relation> extended_filter_level(const Ellipsoid& a, const Ellipsoid& b) {
-  if (!long_double_is_extended()) return std::nullopt;
-  return certified_sturm(rearranged_from_frame(extended_pair_frame(a, b)));
+std::optional<Relation> double_double_level(const Ellipsoid& a, const Ellipsoid& b) {
+  using B = Bounded<DoubleDouble>;
+  const PairFrame<B> frame = division_free_frame<B>(frame_inputs(a, b), [](double x) { return B::exact(x); });
+  return sturm_decide(normalized_roots(rearranged_from_frame(frame))).relation;
 }
 
 Relation exact_level(const Ellipsoid& a, const Ellipsoid& b) {
@@ -46,7 +42,7 @@ ClassifyResult classify(const Ellipsoid& a, const Ellipsoid& b) {
   if (boxes_separated(a, b)) return {Relation::Separated, Decider::BoxSeparation};
   if (std::optional<Relation> r = double_filter_level(a, b)) return {*r, Decider::DoubleFilter};
   if (a.is_sphere() && b.is_sphere()) return {exact_sphere_relation(a, b), Decider::ExactSpheres};
-  if (std::optional<Relation> r = extended_filter_level(a, b)) return {*r, Decider::ExtendedFilter};
+  if (std::optional<Relation> r = double_double_level(a, b)) return {*r, Decider::DoubleDoubleFilter};
   return {exact_relation(a, b), Decider::Exact};
 }
 
@@ -73,7 +69,7 @@ const char* to_string(Decider decider) {
     case Decider::SphereOverlap: return "sphere-overlap";
     case Decider::BoxSeparation: return "box-separation";
     case Decider::DoubleFilter: return "double-filter";
-    case Decider::ExtendedFilter: return "extended-filter";
+    case Decider::DoubleDoubleFilter: return "double-double-filter";
     case Decider::ExactSpheres: return "exact-spheres";
     case Decider::Exact: return "exact";
   }

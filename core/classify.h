@@ -5,19 +5,19 @@
 // error bound or computed exactly. It tries, in order, and stops at the first level that decides:
 //   1. pre-tests (core/prefilter.h): enclosing spheres disjoint → separated; core spheres
 //      overlapping → overlapping; boxes disjoint → separated. A few nanoseconds.
-//   2. the double filter: the rearranged quartic (core/characteristic.h) in Filtered<double>,
-//      then the certified Sturm signs (core/roots.h). Decides all but pairs within about 1e-8
-//      (relative) of tangency. Worst-case error bound: each sign is accepted only when |v| exceeds
-//      its computed bound d·m (core/filtered.h); nothing is assumed about the input's conditioning.
-//      A non-finite intermediate (overflow, NaN) leaves the sign uncertain and escalates.
-//   3. the extended filter: the same in Filtered<long double> (64-bit significand), where the
-//      hardware provides it; skipped where long double is no wider than double (valgrind, or an
-//      x87 control word set to double precision: checked on every call).
-//   4. exact: spheres by |c_A - c_B|² against (r_A + r_B)²; any other pair by the exact quartic
-//      in dyadic integers and an exact Sturm count (core/exact.h). Always decides; the only level
-//      that can answer Touching (tangency is an equality, which no floating-point filter certifies).
-// The result says which level decided. Cost: ~10 ns for pre-tested pairs, ~50-100 ns through the
-// double filter, ~0.3 µs extended, tens of µs exact (see the README's benchmark table).
+//   2. the double filter: the rearranged quartic (core/characteristic.h) with semi-static error
+//      bounds (core/filtered.h), then the closed-form Sturm signs (core/roots.h) with running
+//      error bounds (core/bounded.h). Each sign is accepted only when |v| exceeds its rigorous
+//      bound; nothing is assumed about the input's conditioning. A non-finite intermediate
+//      (overflow, NaN) leaves the sign unknown and escalates.
+//   3. both spheres: |c_A - c_B|² against (r_A + r_B)², exactly (the quartic of two spheres has an
+//      exact negative double root, and often a positive one when they touch).
+//   4. the double-double filter: the division-free quartic (no rounding in the frame at all but
+//      that of ~106-bit arithmetic) and the same Sturm signs in Bounded<DoubleDouble>.
+//   5. exact: the division-free quartic in dyadic integers and exact Sturm signs (core/exact.h).
+//      Always decides; with level 3 the only ones that can answer Touching (tangency is an
+//      equality, which no floating-point filter certifies).
+// The result says which level decided; the README's benchmark table gives each level's cost.
 #pragma once
 
 #include <optional>
@@ -33,10 +33,10 @@ enum class Decider {
   SphereSeparation,  ///< enclosing spheres disjoint
   SphereOverlap,     ///< core spheres overlap
   BoxSeparation,     ///< axis-aligned boxes disjoint
-  DoubleFilter,      ///< certified Sturm signs in filtered double
-  ExtendedFilter,    ///< certified Sturm signs in filtered long double
-  ExactSpheres,      ///< both spheres: exact distance comparison
-  Exact,             ///< exact quartic and exact Sturm count
+  DoubleFilter,        ///< certified Sturm signs in double
+  ExactSpheres,        ///< both spheres: exact distance comparison
+  DoubleDoubleFilter,  ///< certified Sturm signs in double-double
+  Exact,               ///< exact quartic and exact Sturm signs
 };
 inline constexpr int kDeciderCount = 7;
 
@@ -52,11 +52,8 @@ ClassifyResult classify(const Ellipsoid& a, const Ellipsoid& b);
 /// it can certify it, nullopt otherwise. exact_level always decides.
 std::optional<Relation> prefilter_level(const Ellipsoid& a, const Ellipsoid& b);
 std::optional<Relation> double_filter_level(const Ellipsoid& a, const Ellipsoid& b);
-std::optional<Relation> extended_filter_level(const Ellipsoid& a, const Ellipsoid& b);
+std::optional<Relation> double_double_level(const Ellipsoid& a, const Ellipsoid& b);
 Relation exact_level(const Ellipsoid& a, const Ellipsoid& b);
-
-/// True when long double arithmetic really carries a 64-bit significand right now.
-bool long_double_is_extended();
 
 /// The methods `ovoid classify --method` offers.
 enum class Method {

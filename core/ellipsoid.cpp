@@ -56,7 +56,6 @@ void rotation_from_quaternion(const Eigen::Quaterniond& q, F r[3][3]) {
 }
 
 template void rotation_from_quaternion<double>(const Eigen::Quaterniond&, double[3][3]);
-template void rotation_from_quaternion<long double>(const Eigen::Quaterniond&, long double[3][3]);
 
 Ellipsoid::Ellipsoid(const Eigen::Vector3d& center, const Eigen::Quaterniond& orientation,
                      const Eigen::Vector3d& radii)

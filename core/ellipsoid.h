@@ -99,8 +99,8 @@ inline constexpr double kRotationEntryError = 16 * kUnitRoundoff;       ///< abs
 inline constexpr double kScaledAxisError = 18 * kUnitRoundoff;          ///< relative to r_j
 inline constexpr double kInverseScaledAxisError = 20 * kUnitRoundoff;   ///< relative to fl(1/r_i)
 
-/// The rotation R(q)/|q|^2 computed in F (double or long double) from q, with every entry within
-/// 16 u_F of the exact value (u_F the unit roundoff of F); the derivation is in ellipsoid.cpp.
+/// The rotation R(q)/|q|^2 computed in F from q, with every entry within 16 u_F of the exact value
+/// (u_F the unit roundoff of F); the derivation is in ellipsoid.cpp. Instantiated for double.
 template <class F>
 void rotation_from_quaternion(const Eigen::Quaterniond& q, F r[3][3]);
 

@@ -1,5 +1,7 @@
 #include "core/exact.h"
 
+#include "core/roots.h"
+
 #include <cassert>
 #include <cmath>
 #include <stdexcept>
@@ -89,23 +91,6 @@ Dyadic operator-(const Dyadic& x) {
 
 namespace {
 
-// P(q) = |q|² R(q), the rotation matrix polynomial, and n = |q|², exactly.
-void exact_rotation(const Eigen::Quaterniond& q, Dyadic p[3][3], Dyadic& n) {
-  const Dyadic w(q.w()), x(q.x()), y(q.y()), z(q.z());
-  const Dyadic ww = w * w, xx = x * x, yy = y * y, zz = z * z;
-  const Dyadic two(2);
-  n = ww + xx + yy + zz;
-  p[0][0] = ww + xx - yy - zz;
-  p[1][1] = ww - xx + yy - zz;
-  p[2][2] = ww - xx - yy + zz;
-  p[0][1] = two * (x * y - w * z);
-  p[1][0] = two * (x * y + w * z);
-  p[0][2] = two * (x * z + w * y);
-  p[2][0] = two * (x * z - w * y);
-  p[1][2] = two * (y * z - w * x);
-  p[2][1] = two * (y * z + w * x);
-}
-
 using Polynomial = std::vector<Dyadic>;  // coefficients low to high, no zero leading coefficient
 
 void trim(Polynomial& p) {
@@ -190,29 +175,13 @@ int exact_positive_root_count(const Polynomial& polynomial) {
 }
 
 PairFrame<Dyadic> exact_pair_frame(const Ellipsoid& a, const Ellipsoid& b) {
-  Dyadic pa[3][3], pb[3][3], na, nb;
-  exact_rotation(a.orientation(), pa, na);
-  exact_rotation(b.orientation(), pb, nb);
-  const Dyadic ra[3] = {Dyadic(a.radii()(0)), Dyadic(a.radii()(1)), Dyadic(a.radii()(2))};
-  const Dyadic rb[3] = {Dyadic(b.radii()(0)), Dyadic(b.radii()(1)), Dyadic(b.radii()(2))};
-  const Dyadic db[3] = {rb[1] * rb[2], rb[0] * rb[2], rb[0] * rb[1]};
-  Dyadic dc[3];
-  for (int i = 0; i < 3; ++i) dc[i] = Dyadic(a.center()(i)) - Dyadic(b.center()(i));
-  PairFrame<Dyadic> f;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) {
-      const Dyadic k = pb[0][i] * pa[0][j] + pb[1][i] * pa[1][j] + pb[2][i] * pa[2][j];
-      f.g[i][j] = db[i] * k * ra[j];
-    }
-    f.h[i] = db[i] * (pb[0][i] * dc[0] + pb[1][i] * dc[1] + pb[2][i] * dc[2]) * na;
-  }
-  const Dyadic kappa = rb[0] * rb[1] * rb[2] * na * nb;
-  f.kappa2 = kappa * kappa;
-  return f;
+  return division_free_frame<Dyadic>(frame_inputs(a, b), [](double x) { return Dyadic(x); });
 }
 
 Relation exact_relation(const Ellipsoid& a, const Ellipsoid& b) {
   const Quartic<Dyadic> p = rearranged_from_frame(exact_pair_frame(a, b));
+  const SturmDecision closed_form = sturm_decide(p);
+  if (closed_form.relation) return *closed_form.relation;
   const int roots = exact_positive_root_count(Polynomial(p.c, p.c + 5));
   switch (roots) {
     case 0: return Relation::Overlapping;

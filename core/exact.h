@@ -8,9 +8,10 @@
 //   G̃ = D̃_B P_B^T P_A D_A,  h̃ = n_A D̃_B P_B^T (c_A - c_B),  κ = b0 b1 b2 n_A n_B,
 //   with D̃_B = diag(b1 b2, b0 b2, b0 b1): G = G̃/κ and h = h̃/κ, so B = { u : |G̃u + h̃| <= κ }
 //   exactly — the same PairFrame the double paths use, scaled by κ.
-// Its positive roots are then counted by an exact Sturm sequence (pseudo-remainders with positive
-// multipliers, primitive parts by gcd), which handles every degenerate case: exact double roots,
-// vanishing leading coefficients, touching.
+// Its positive roots are then counted exactly: by the closed-form Sturm signs of core/roots.h
+// where its leading coefficients P and S do not vanish, otherwise by a general Sturm sequence
+// (pseudo-remainders with positive multipliers, primitive parts by gcd). Both handle exact double
+// roots and touching.
 #pragma once
 
 #include <gmpxx.h>
@@ -52,14 +53,16 @@ class Dyadic {
   long exponent_ = 0;
 };
 
-/// The pair in A's frame, exactly, scaled by κ (see above).
+/// The pair in A's frame, exactly, scaled by κ: division_free_frame (core/characteristic.h) in
+/// Dyadic.
 PairFrame<Dyadic> exact_pair_frame(const Ellipsoid& a, const Ellipsoid& b);
 
 /// Number of distinct positive real roots of a polynomial (coefficients low to high, leading
 /// coefficient non-zero, p(0) != 0), by an exact Sturm sequence.
 int exact_positive_root_count(const std::vector<Dyadic>& polynomial);
 
-/// The exact relation, from the exact characteristic quartic (Theorem 1).
+/// The exact relation, from the exact characteristic quartic (Theorem 1): the closed-form Sturm
+/// signs (core/roots.h) in Dyadic, or the general sequence where the closed form does not apply.
 Relation exact_relation(const Ellipsoid& a, const Ellipsoid& b);
 
 /// The exact relation of two spheres (is_sphere() for both): |c_A - c_B|² against (r_A + r_B)².

@@ -29,6 +29,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/constant.h"
+
 namespace ovoid {
 
 template <class F>
@@ -100,5 +102,48 @@ template <class F>
 inline Filtered<F> operator*(F c, const Filtered<F>& x) {
   return Filtered<F>::exact(c) * x;
 }
+
+/// The value and magnitude halves of a Filtered computation, without the error coefficient.
+/// The coefficients d depend only on the shape of an expression, never on the data, so a hot
+/// path evaluates its expression once in Tracked (two operations per operation) and attaches the
+/// d's obtained once from the same expression evaluated in Filtered on placeholder inputs that
+/// carry the same input coefficients (see filtered_quartic in core/characteristic.cpp). The m's
+/// follow exactly Filtered's rules, so the combination is the Filtered result.
+template <class F>
+struct Tracked {
+  F v;
+  F m;
+  static Tracked exact(F x) { return Tracked{x, std::fabs(x)}; }
+  static Tracked exact_difference(F x, F y) {
+    F v = x - y;
+    return Tracked{v, std::fabs(v)};
+  }
+};
+
+template <class F>
+inline Tracked<F> operator+(const Tracked<F>& x, const Tracked<F>& y) {
+  return Tracked<F>{x.v + y.v, x.m + y.m};
+}
+template <class F>
+inline Tracked<F> operator-(const Tracked<F>& x, const Tracked<F>& y) {
+  return Tracked<F>{x.v - y.v, x.m + y.m};
+}
+template <class F>
+inline Tracked<F> operator-(const Tracked<F>& x) {
+  return Tracked<F>{-x.v, x.m};
+}
+template <class F>
+inline Tracked<F> operator*(const Tracked<F>& x, const Tracked<F>& y) {
+  return Tracked<F>{x.v * y.v, x.m * y.m + Filtered<F>::tiny()};
+}
+
+template <class F>
+struct Constant<Filtered<F>> {
+  static Filtered<F> of(int k) { return Filtered<F>::exact(F(k)); }
+};
+template <class F>
+struct Constant<Tracked<F>> {
+  static Tracked<F> of(int k) { return Tracked<F>::exact(F(k)); }
+};
 
 }  // namespace ovoid

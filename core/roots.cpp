@@ -1,5 +1,10 @@
 #include "core/roots.h"
 
+#include <cmath>
+
+#include "core/bounded.h"
+#include "core/exact.h"
+
 namespace ovoid {
 namespace {
 
@@ -98,35 +103,52 @@ Relation descartes_relation(const Quartic<double>& f) {
   return Relation::Overlapping;
 }
 
-// The division-free Sturm sequence of p = λ⁴ + bλ³ + cλ² + dλ + e (derivation in roots.h and
-// above sturm_positive_roots; every multiplier removed is positive: 1/4 for f', 1/16 for f2, P²/1024
-// for f3, S²·16·1024² for f4). Each sign is decided by its filter; see roots.h for when U matters.
-template <class F>
-std::optional<Relation> certified_sturm(const Quartic<Filtered<F>>& p) {
-  using T = Filtered<F>;
+namespace {
+
+template <class T>
+T constant(int k) {
+  return Constant<T>::of(k);
+}
+
+template <class T>
+constexpr bool kExact = false;
+template <>
+constexpr bool kExact<Dyadic> = true;
+
+double leading_magnitude(const Bounded<double>& x) { return x.v; }
+double leading_magnitude(const Bounded<DoubleDouble>& x) { return x.v.hi; }
+
+}  // namespace
+
+// The division-free Sturm sequence of p (derivation in roots.h and above sturm_positive_roots;
+// every multiplier removed is positive: 1/4 for f', 1/16 for f2, P²/1024 for f3, S²·16·1024² for
+// f4).
+template <class T>
+SturmDecision sturm_decide(const Quartic<T>& p) {
+  constexpr bool exact = kExact<T>;
   const T& b = p.c[3];
   const T& c = p.c[2];
   const T& d = p.c[1];
   const T& e = p.c[0];
   const int sd = d.sign();
-  // All coefficients positive: no sign change, no positive root (Descartes), hence overlap.
-  if (sd > 0 && c.sign() > 0 && b.sign() > 0) return Relation::Overlapping;
-  if (sd == 0) return std::nullopt;
+  if (sd > 0 && c.sign() > 0 && b.sign() > 0) return {Relation::Overlapping, false};
+  if (!exact && sd == 0) return {};
 
-  const T k3 = T::exact(3), k4 = T::exact(4), k2 = T::exact(2);
-  const T big_p = k3 * b * b - T::exact(8) * c;
+  const T big_p = constant<T>(3) * b * b - constant<T>(8) * c;
   const int sp = big_p.sign();
-  if (sp == 0) return std::nullopt;
-  const T big_q = k2 * b * c - T::exact(12) * d;
-  const T big_r = b * d - T::exact(16) * e;
+  if (sp == 0) return {std::nullopt, exact};
+  const T big_q = constant<T>(2) * b * c - constant<T>(12) * d;
+  const T big_r = b * d - constant<T>(16) * e;
   const int sr = big_r.sign();
-  if (sr == 0) return std::nullopt;
-  const T big_a = k3 * b * big_p - k4 * big_q;
+  if (!exact && sr == 0) return {};
+  const T big_a = constant<T>(3) * b * big_p - constant<T>(4) * big_q;
   const T p2 = big_p * big_p;
-  const T big_s = k4 * big_r * big_p + big_a * big_q - k2 * c * p2;
+  const T big_s = constant<T>(4) * big_r * big_p + big_a * big_q - constant<T>(2) * c * p2;
+  const int ss = big_s.sign();
+  if (ss == 0) return {std::nullopt, exact};
   const T big_t = big_a * big_r - d * p2;
-  const int ss = big_s.sign(), st = big_t.sign();
-  if (ss == 0 || st == 0) return std::nullopt;
+  const int st = big_t.sign();
+  if (!exact && st == 0) return {};
 
   int at_zero[5] = {1, sd, sr, st, 0};
   int at_infinity[5] = {1, 1, sp, ss, 0};
@@ -134,17 +156,33 @@ std::optional<Relation> certified_sturm(const Quartic<Filtered<F>>& p) {
   if (ss != st) {
     const T big_u = big_p * big_t * big_t - big_q * big_t * big_s + big_r * big_s * big_s;
     const int su = big_u.sign();
-    if (su == 0) return std::nullopt;
+    if (!exact && su == 0) return {};
     at_zero[4] = at_infinity[4] = -su;
     n = 5;
   }
   const int roots = sign_changes(at_zero, n) - sign_changes(at_infinity, n);
-  if (roots == 2) return Relation::Separated;
-  if (roots == 0) return Relation::Overlapping;
-  return std::nullopt;
+  if (roots == 2) return {Relation::Separated, false};
+  if (roots == 0) return {Relation::Overlapping, false};
+  if (roots == 1 && exact) return {Relation::Touching, false};
+  return {};
 }
 
-template std::optional<Relation> certified_sturm<double>(const Quartic<Filtered<double>>&);
-template std::optional<Relation> certified_sturm<long double>(const Quartic<Filtered<long double>>&);
+template <class T>
+Quartic<T> normalized_roots(const Quartic<T>& p) {
+  const double e = leading_magnitude(p.c[0]);
+  if (!(e > 0) || !std::isfinite(e)) return p;
+  int exponent = 0;
+  std::frexp(e, &exponent);
+  const int k = exponent / 4;  // σ = 2^k, σ⁴ within a factor 2^4 of e
+  Quartic<T> q = p;
+  for (int j = 0; j < 4; ++j) q.c[j] = p.c[j].scaled(-k * (4 - j));
+  return q;
+}
+
+template SturmDecision sturm_decide<Bounded<double>>(const Quartic<Bounded<double>>&);
+template SturmDecision sturm_decide<Bounded<DoubleDouble>>(const Quartic<Bounded<DoubleDouble>>&);
+template SturmDecision sturm_decide<Dyadic>(const Quartic<Dyadic>&);
+template Quartic<Bounded<double>> normalized_roots(const Quartic<Bounded<double>>&);
+template Quartic<Bounded<DoubleDouble>> normalized_roots(const Quartic<Bounded<DoubleDouble>>&);
 
 }  // namespace ovoid

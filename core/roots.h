@@ -14,9 +14,9 @@
 //   standard quartic discriminant in place of the garbled resolvent formula). Wrong whenever f
 //   has an exact negative double root (every pair of spheres), where Δ = 0 (../shared/STUDY.md §2).
 //
-// And the certified one, for the filtered scalar types of core/filtered.h:
-// - certified_sturm: the same Sturm sequence, division-free, every sign decided with its error
-//   bound; nullopt where any sign that matters is uncertain.
+// And the certified one, for the bounded and exact scalar types:
+// - sturm_decide: the same Sturm sequence, division-free, every sign decided with its error
+//   bound or exactly.
 #pragma once
 
 #include <optional>
@@ -39,16 +39,32 @@ double quartic_discriminant(const Quartic<double>& f);
 /// double (0, 1 or 2 for a characteristic quartic; other values only through rounding).
 int sturm_positive_roots(const Quartic<double>& f);
 
-/// Certified Sturm count on the monic p(λ) of rearranged_from_frame, whose constant term is known
-/// to be positive. Division-free form of the sequence (all multipliers positive):
+/// The closed-form Sturm test on the monic p(λ) = λ⁴ + bλ³ + cλ² + dλ + e of
+/// rearranged_from_frame (e > 0 is known), division-free, every multiplier removed positive:
 ///   P = 3b² - 8c, Q = 2bc - 12d, R = bd - 16e        (f2 ∝ P λ² + Q λ + R)
 ///   A = 3bP - 4Q, S = 4RP + AQ - 2cP², T = AR - dP²  (f3 ∝ S λ + T)
 ///   U = PT² - QTS + RS²                              (f4 ∝ -U)
-/// for p = λ⁴ + bλ³ + cλ² + dλ + e. Returns the relation when every sign that matters is certain:
-/// d, R, T, P, S always; U only where T and S differ in sign (where they agree, f4's sign — or
-/// its vanishing at an exact negative double root — changes both counts alike). Otherwise nullopt.
-/// Never returns Touching: tangency makes U vanish exactly, which no filter can certify.
-template <class F>
-std::optional<Relation> certified_sturm(const Quartic<Filtered<F>>& p);
+/// Signs at 0: (+, d, R, T, -U); at +∞: (+, +, P, S, -U); the number of distinct positive roots
+/// is the difference of their sign changes. First, b, c, d > 0 means no sign change at all
+/// (Descartes): overlap.
+/// For T = Bounded<double> or Bounded<DoubleDouble> (core/bounded.h) a sign is either certain or
+/// unknown, and the answer is given only when every sign that matters is certain: U's sign
+/// matters only where T and S differ in sign (where they agree, f4 — or its vanishing at an exact
+/// negative double root, as for every pair of spheres — changes both counts alike). Such a test
+/// never answers Touching (tangency makes U vanish exactly).
+/// For T = Dyadic every sign is exact, zeros are skipped as Sturm's theorem wants, and the
+/// answer is always given — except where P or S vanishes exactly and the closed form does not
+/// apply: then needs_general_sequence is set (see exact_positive_root_count in core/exact.h).
+struct SturmDecision {
+  std::optional<Relation> relation;
+  bool needs_general_sequence = false;
+};
+template <class T>
+SturmDecision sturm_decide(const Quartic<T>& p);
+
+/// p(σμ)/σ⁴ for σ = 2^k near e^(1/4): the same roots divided by σ, coefficients of comparable
+/// size (exact power-of-two scaling of the bounded values).
+template <class T>
+Quartic<T> normalized_roots(const Quartic<T>& p);
 
 }  // namespace ovoid

@@ -6,7 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "core/classify.h"
+#include "core/bounded.h"
 #include "core/exact.h"
 #include "tests/core/sets.h"
 
@@ -21,13 +21,6 @@ mpq_class to_rational(const Dyadic& x) {
     mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-x.exponent()));
   }
   return r;
-}
-
-// A long double as a rational, exactly: its 64-bit significand splits into two doubles.
-mpq_class to_rational(long double x) {
-  const double hi = static_cast<double>(x);
-  const double lo = static_cast<double>(x - static_cast<long double>(hi));
-  return mpq_class(hi) + mpq_class(lo);
 }
 
 }  // namespace
@@ -61,33 +54,38 @@ TEST_CASE("the cofactor and rearranged quartics are the same polynomial up to -(
 }
 
 // Premise: the exact frame is the double frame scaled by κ, so the exact monic coefficients are
-// p_k = p̃_k / κ^(2(4-k)); every filtered coefficient must lie within its bound of that value.
-TEST_CASE("filtered coefficients lie within their certified bounds of the exact ones", "[characteristic]") {
-  const testkit::PairSet* sets[] = {&test::near_tangent_pairs(), &test::extreme_pairs()};
+// p_k = p̃_k / κ^(2(4-k)); every filtered coefficient must lie within its bound of that value, and
+// every double-double coefficient of the division-free frame within its bound of p̃_k itself.
+TEST_CASE("filtered and double-double coefficients lie within their certified bounds of the exact ones",
+          "[characteristic]") {
+  using DD = Bounded<DoubleDouble>;
+  const testkit::PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(), &test::extreme_pairs()};
   int checked = 0;
   for (const testkit::PairSet* set : sets) {
-    for (size_t i = 0; i < set->pairs.size(); i += 3) {
+    for (size_t i = 0; i < set->pairs.size(); i += 11) {
       const testkit::LabelledPair& p = set->pairs[i];
-      const PairFrame<Dyadic> exact_frame = exact_pair_frame(p.a, p.b);
+      const FrameInputs in = frame_inputs(p.a, p.b);
+      const PairFrame<Dyadic> exact_frame = division_free_frame<Dyadic>(in, [](double x) { return Dyadic(x); });
       const Quartic<Dyadic> exact = rearranged_from_frame(exact_frame);
       const mpq_class kappa2 = to_rational(exact_frame.kappa2);
-      const Quartic<Filtered<double>> fd = rearranged_from_frame(filtered_pair_frame(p.a, p.b));
-      const Quartic<Filtered<long double>> fl = rearranged_from_frame(extended_pair_frame(p.a, p.b));
+      const Quartic<Filtered<double>> fd = filtered_quartic(p.a, p.b);
+      const Quartic<DD> dd = rearranged_from_frame(division_free_frame<DD>(in, [](double x) { return DD::exact(x); }));
       mpq_class scale = 1;
       for (int k = 4; k >= 0; --k) {
-        const mpq_class value = to_rational(exact.c[k]) / scale;
+        const mpq_class exact_k = to_rational(exact.c[k]);
         if (std::isfinite(fd.c[k].bound())) {
-          REQUIRE(abs(mpq_class(fd.c[k].v) - value) <= mpq_class(fd.c[k].bound()));
+          REQUIRE(abs(mpq_class(fd.c[k].v) - exact_k / scale) <= mpq_class(fd.c[k].bound()));
         }
-        if (long_double_is_extended() && std::isfinite(static_cast<double>(fl.c[k].bound()))) {
-          REQUIRE(abs(to_rational(fl.c[k].v) - value) <= to_rational(fl.c[k].bound()));
+        if (std::isfinite(dd.c[k].e)) {
+          const mpq_class v = mpq_class(dd.c[k].v.hi) + mpq_class(dd.c[k].v.lo);
+          REQUIRE(abs(v - exact_k) <= mpq_class(dd.c[k].e));
         }
         scale *= kappa2;
         ++checked;
       }
     }
   }
-  CHECK(checked > 1000);
+  CHECK(checked > 5000);
 }
 
 }  // namespace ovoid

@@ -80,7 +80,7 @@ TEST_CASE("every level of classify is sound on its own", "[classify]") {
                            &test::containment_pairs(), &test::extreme_pairs()};
   for (const PairSet* set : sets) {
     CAPTURE(set->name);
-    int prefilter = 0, filtered = 0, extended = 0, wrong = 0;
+    int prefilter = 0, filtered = 0, wider = 0, wrong = 0;
     const size_t stride = set->name == "generic" ? 7 : 1;  // the exact level is slow: sample
     for (size_t i = 0; i < set->pairs.size(); ++i) {
       const LabelledPair& p = set->pairs[i];
@@ -92,14 +92,14 @@ TEST_CASE("every level of classify is sound on its own", "[classify]") {
         ++filtered;
         wrong += *r != p.truth;
       }
-      if (std::optional<Relation> r = extended_filter_level(p.a, p.b)) {
-        ++extended;
+      if (std::optional<Relation> r = double_double_level(p.a, p.b)) {
+        ++wider;
         wrong += *r != p.truth;
       }
       if (i % stride == 0) wrong += exact_level(p.a, p.b) != p.truth;
     }
     std::cout << "  " << set->name << ": prefilter decides " << prefilter << ", double filter " << filtered
-              << ", extended " << extended << " of " << set->pairs.size() << '\n';
+              << ", double-double " << wider << " of " << set->pairs.size() << '\n';
     CHECK(wrong == 0);
   }
 }

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "core/bounded.h"
 #include "core/exact.h"
 
 namespace ovoid {
@@ -26,11 +27,13 @@ Quartic<double> from_roots(std::vector<double> real, std::vector<std::pair<doubl
   return Quartic<double>{{p[0], p[1], p[2], p[3], p[4]}};
 }
 
-Quartic<Filtered<double>> exact_inputs(const Quartic<double>& f) {
-  Quartic<Filtered<double>> g;
-  for (int k = 0; k < 5; ++k) g.c[k] = Filtered<double>::exact(f.c[k]);
+Quartic<Bounded<double>> exact_inputs(const Quartic<double>& f) {
+  Quartic<Bounded<double>> g;
+  for (int k = 0; k < 5; ++k) g.c[k] = Bounded<double>::exact(f.c[k]);
   return g;
 }
+
+std::optional<Relation> certified(const Quartic<double>& f) { return sturm_decide(exact_inputs(f)).relation; }
 
 int exact_count(const Quartic<double>& f) {
   std::vector<Dyadic> p;
@@ -56,7 +59,7 @@ TEST_CASE("Sturm, Descartes and the certified and exact counts on quartics with 
     CAPTURE(c.name);
     CHECK(sturm_relation(c.f) == c.relation);
     CHECK(descartes_relation(c.f) == c.relation);
-    CHECK(certified_sturm(exact_inputs(c.f)) == c.relation);
+    CHECK(certified(c.f) == c.relation);
     CHECK(exact_count(c.f) == (c.relation == Relation::Separated ? 2 : 0));
   }
 }
@@ -69,8 +72,8 @@ TEST_CASE("an exact negative double root defeats the discriminant but not the ce
   const Quartic<double> overlapping = from_roots({-1, -1}, {{0.5, 1}});
   CHECK(quartic_discriminant(separated) == 0);
   CHECK(quartic_discriminant(overlapping) == 0);
-  CHECK(certified_sturm(exact_inputs(separated)) == Relation::Separated);
-  CHECK(certified_sturm(exact_inputs(overlapping)) == Relation::Overlapping);
+  CHECK(certified(separated) == Relation::Separated);
+  CHECK(certified(overlapping) == Relation::Overlapping);
   CHECK(exact_count(separated) == 2);
   CHECK(exact_count(overlapping) == 0);
 }
@@ -78,7 +81,7 @@ TEST_CASE("an exact negative double root defeats the discriminant but not the ce
 TEST_CASE("a positive double root is touching, and only the exact count can say so", "[roots]") {
   const Quartic<double> touching = from_roots({-1, -2, 2, 2});
   CHECK(exact_count(touching) == 1);
-  CHECK_FALSE(certified_sturm(exact_inputs(touching)).has_value());
+  CHECK_FALSE(certified(touching).has_value());
 }
 
 TEST_CASE("the quartic discriminant is the product of squared root differences", "[roots]") {
@@ -103,7 +106,7 @@ TEST_CASE("the thesis Sturm count matches the number of positive roots on random
     }
     const Quartic<double> f = from_roots(roots);
     REQUIRE(sturm_positive_roots(f) == positives);
-    REQUIRE(certified_sturm(exact_inputs(f)).value_or(Relation::Touching) ==
+    REQUIRE(certified(f).value_or(Relation::Touching) ==
             (positives ? Relation::Separated : Relation::Overlapping));
     positive_total += positives;
   }
