@@ -24,6 +24,14 @@ void locate(const KeyTrack<Value>& track, double t, size_t& i, double& u) {
   }
   if (track.uniform_step > 0.0) {
     const double x = (t - track.times.front()) / track.uniform_step;
+    // Sampling at the keys' own rate lands on a key up to rounding: snap to it (within 1e-9 of a
+    // frame) so that no interpolation is done for it.
+    const double nearest = std::round(x);
+    if (std::abs(x - nearest) < 1e-9) {
+      i = static_cast<size_t>(nearest);
+      u = 0.0;
+      return;
+    }
     i = std::min(static_cast<size_t>(x), n - 2);
     // Correct the guess by at most one key either way (rounding of x).
     while (i > 0 && track.times[i] > t) --i;

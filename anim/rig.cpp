@@ -281,4 +281,9 @@ Ellipsoid world_ellipsoid(const Eigen::Affine3d& joint_world, const RigEllipsoid
   return Ellipsoid(center, Eigen::Quaterniond(u), svd.singularValues());
 }
 
+Ellipsoid world_ellipsoid(const Similarity& joint_world, const RigEllipsoid& e) {
+  return Ellipsoid(joint_world.translation + joint_world.scale * (joint_world.rotation * e.center),
+                   joint_world.rotation * e.rotation, joint_world.scale * e.radii);
+}
+
 }  // namespace ovoid::anim

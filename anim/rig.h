@@ -89,4 +89,8 @@ Rig build_segment_rig(const Character& character);
 /// The world ellipsoid of `e` for its joint's world transform.
 Ellipsoid world_ellipsoid(const Eigen::Affine3d& joint_world, const RigEllipsoid& e);
 
+/// The same for a similarity joint transform (no matrix work: centre t + s R c, orientation
+/// q_joint · q_e, radii s r).
+Ellipsoid world_ellipsoid(const Similarity& joint_world, const RigEllipsoid& e);
+
 }  // namespace ovoid::anim

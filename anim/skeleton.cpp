@@ -1,6 +1,7 @@
 #include "anim/skeleton.h"
 
 #include <cassert>
+#include <cmath>
 
 namespace ovoid::anim {
 
@@ -51,6 +52,35 @@ std::vector<Eigen::Affine3d> forward_kinematics(const Skeleton& skeleton, const 
     world[i] = (parent < 0 ? root_transform : world[parent]) * local;
   }
   return world;
+}
+
+Eigen::Affine3d Similarity::affine() const {
+  Eigen::Affine3d m = Eigen::Affine3d::Identity();
+  m.linear() = rotation.toRotationMatrix() * scale;
+  m.translation() = translation;
+  return m;
+}
+
+bool has_uniform_scale(const LocalTransform& t) {
+  const double s = t.scale.x();
+  return std::abs(t.scale.y() - s) <= 1e-12 * std::abs(s) &&
+         std::abs(t.scale.z() - s) <= 1e-12 * std::abs(s) && s > 0;
+}
+
+void forward_kinematics_similarity(const Skeleton& skeleton, const Pose& pose,
+                                   const Similarity& root, std::vector<Similarity>& world) {
+  assert(pose.size() == skeleton.joints.size());
+  world.resize(skeleton.joints.size());
+  for (int i = 0; i < skeleton.size(); ++i) {
+    const int parent = skeleton.joints[i].parent;
+    assert(parent < i && "parents come first");
+    const Similarity& p = parent < 0 ? root : world[parent];
+    const LocalTransform& local = pose[i];
+    Similarity& w = world[i];
+    w.rotation = p.rotation * local.rotation;
+    w.translation = p.translation + p.scale * (p.rotation * local.translation);
+    w.scale = p.scale * local.scale.x();
+  }
 }
 
 }  // namespace ovoid::anim

@@ -60,4 +60,24 @@ std::vector<Eigen::Affine3d> forward_kinematics(
     const Skeleton& skeleton, const Pose& pose,
     const Eigen::Affine3d& root_transform = Eigen::Affine3d::Identity());
 
+/// A similarity transform x ↦ translation + scale · R(rotation) x (rotation a unit quaternion).
+/// Joint transforms are of this kind whenever every joint's scale is uniform (mocap, most skins);
+/// composing them costs a quaternion product instead of a 4x4 matrix product.
+struct Similarity {
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+  double scale = 1.0;
+
+  Eigen::Affine3d affine() const;
+};
+
+/// True when the scale of `t` is uniform (its three factors equal within 1e-12 relative).
+bool has_uniform_scale(const LocalTransform& t);
+
+/// forward_kinematics for poses whose every local scale is uniform (has_uniform_scale): the
+/// same world transforms as similarities. Writes into `world` (resized) so that a frame loop
+/// allocates nothing. Precondition (asserted): parents come first.
+void forward_kinematics_similarity(const Skeleton& skeleton, const Pose& pose,
+                                   const Similarity& root, std::vector<Similarity>& world);
+
 }  // namespace ovoid::anim

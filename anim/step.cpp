@@ -97,8 +97,17 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     }
   }
   const int n = static_cast<int>(bodies.size());
+  // Name ranks, so that ordering a pair by its names costs no string comparison in the loop.
+  std::vector<int> rank(n);
+  {
+    std::vector<int> by_name(n);
+    std::iota(by_name.begin(), by_name.end(), 0);
+    std::sort(by_name.begin(), by_name.end(),
+              [&](int i, int j) { return result.names[i] < result.names[j]; });
+    for (int r = 0; r < n; ++r) rank[by_name[r]] = r;
+  }
   auto ordered = [&](int i, int j) {
-    return result.names[i] < result.names[j] ? std::make_pair(i, j) : std::make_pair(j, i);
+    return rank[i] < rank[j] ? std::make_pair(i, j) : std::make_pair(j, i);
   };
 
   // Frame rate and range.
@@ -202,16 +211,43 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   std::vector<Pose> poses(scene.characters.size());
   SweepAndPrune sweep;
   const double half_clearance = 0.5 * options.clearance;
+  // Characters whose every joint scale is uniform (rest and keys) are posed with similarities,
+  // the others with affine matrices.
+  std::vector<char> similar(scene.characters.size(), 1);
+  std::vector<std::vector<Similarity>> similarities(scene.characters.size());
+  std::vector<Similarity> roots(scene.characters.size());
+  for (int c = 0; c < static_cast<int>(scene.characters.size()); ++c) {
+    const SceneCharacter& ch = scene.characters[c];
+    for (const Joint& j : ch.character.skeleton.joints) similar[c] &= has_uniform_scale(j.rest);
+    for (const JointTrack& t : ch.clip_data.tracks) {
+      for (const Eigen::Vector3d& v : t.scale.values) {
+        LocalTransform probe;
+        probe.scale = v;
+        similar[c] &= has_uniform_scale(probe);
+      }
+    }
+    roots[c] = Similarity{ch.rotation.normalized(), ch.translation, ch.scale};
+  }
   for (int k = result.first_frame; k <= result.last_frame; ++k) {
     for (int c = 0; c < static_cast<int>(scene.characters.size()); ++c) {
       const SceneCharacter& ch = scene.characters[c];
       sample_into(ch.character.skeleton, ch.clip_data, ch.clip_data.start + k / fps, poses[c]);
-      joints[c] = forward_kinematics(ch.character.skeleton, poses[c], ch.placement());
+      if (similar[c]) {
+        forward_kinematics_similarity(ch.character.skeleton, poses[c], roots[c], similarities[c]);
+        if (options.observe) {
+          for (size_t j = 0; j < similarities[c].size(); ++j)
+            joints[c][j] = similarities[c][j].affine();
+        }
+      } else {
+        joints[c] = forward_kinematics(ch.character.skeleton, poses[c], ch.placement());
+      }
     }
     for (int i = 0; i < n; ++i) {
       const Body& b = bodies[i];
-      Ellipsoid e = world_ellipsoid(joints[b.character][b.joint],
-                                    scene.characters[b.character].rig.ellipsoids[b.ellipsoid]);
+      const RigEllipsoid& local = scene.characters[b.character].rig.ellipsoids[b.ellipsoid];
+      Ellipsoid e = similar[b.character]
+                        ? world_ellipsoid(similarities[b.character][b.joint], local)
+                        : world_ellipsoid(joints[b.character][b.joint], local);
       if (k > result.first_frame) {
         const double moved = (e.center() - previous_center[i]).norm();
         if (moved > 2.0 * e.min_radius()) {

@@ -1,0 +1,8 @@
+# --- check benchmarks ---
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(check_bench check_bench.cpp)
+  target_link_libraries(check_bench PRIVATE ovoid_anim ovoid_core benchmark::benchmark ovoid_warnings)
+  target_compile_definitions(check_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+# --- end check benchmarks ---

@@ -18,37 +18,51 @@ std::vector<BoxPair> brute_force_pairs(const std::vector<Aabb>& boxes) {
 
 const std::vector<BoxPair>& SweepAndPrune::update(const std::vector<Aabb>& boxes) {
   const int n = static_cast<int>(boxes.size());
-  if (static_cast<int>(order_.size()) != n) {
+  // The sweep axis: the largest spread of the box centres (sums of min + max, twice the centre).
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
+  for (const Aabb& b : boxes) {
+    const Eigen::Vector3d c = b.min + b.max;
+    sum += c;
+    sum2 += c.cwiseProduct(c);
+  }
+  int axis = 0;
+  if (n > 0) {
+    const Eigen::Vector3d spread = sum2 - sum.cwiseProduct(sum) / n;
+    spread.maxCoeff(&axis);
+  }
+  if (static_cast<int>(order_.size()) != n || axis != axis_) {
     order_.resize(n);
     std::iota(order_.begin(), order_.end(), 0);
+    axis_ = axis;
   }
-  // Insertion sort on the lower x bound, starting from the previous frame's order.
+  // Insertion sort on the lower bound, starting from the previous call's order.
   swaps_ = 0;
   for (int i = 1; i < n; ++i) {
     const int moving = order_[i];
-    const double key = boxes[moving].min.x();
+    const double key = boxes[moving].min(axis);
     int k = i - 1;
-    while (k >= 0 && boxes[order_[k]].min.x() > key) {
+    while (k >= 0 && boxes[order_[k]].min(axis) > key) {
       order_[k + 1] = order_[k];
       --k;
       ++swaps_;
     }
     order_[k + 1] = moving;
   }
+  const int u = (axis + 1) % 3, v = (axis + 2) % 3;
   pairs_.clear();
   for (int i = 0; i < n; ++i) {
     const Aabb& p = boxes[order_[i]];
+    const double end = p.max(axis);
     for (int k = i + 1; k < n; ++k) {
       const Aabb& q = boxes[order_[k]];
-      if (q.min.x() > p.max.x()) break;
-      if (p.min.y() <= q.max.y() && q.min.y() <= p.max.y() && p.min.z() <= q.max.z() &&
-          q.min.z() <= p.max.z()) {
+      if (q.min(axis) > end) break;
+      if (p.min(u) <= q.max(u) && q.min(u) <= p.max(u) && p.min(v) <= q.max(v) &&
+          q.min(v) <= p.max(v)) {
         const int a = order_[i], b = order_[k];
         pairs_.push_back(a < b ? BoxPair{a, b} : BoxPair{b, a});
       }
     }
   }
-  std::sort(pairs_.begin(), pairs_.end());
   return pairs_;
 }
 

@@ -1,4 +1,5 @@
 // Sweep and prune returns exactly the brute-force set of overlapping boxes, frame after frame.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <iostream>
 #include <random>
@@ -41,7 +42,9 @@ TEST_CASE("sweep and prune equals brute force on moving random boxes", "[core][b
       }
       const std::vector<ovoid::BoxPair> expected = ovoid::brute_force_pairs(boxes);
       CAPTURE(n, frame);
-      REQUIRE(sweep.update(boxes) == expected);
+      std::vector<ovoid::BoxPair> found = sweep.update(boxes);
+      std::sort(found.begin(), found.end());
+      REQUIRE(found == expected);
       overlapping += static_cast<long>(expected.size());
       total += static_cast<long>(n) * (n - 1) / 2;
     }
@@ -59,7 +62,9 @@ TEST_CASE("sweep and prune follows a change in the number of boxes", "[core][bro
   std::vector<ovoid::Aabb> boxes = {box({0, 0, 0}, {1, 1, 1}), box({1.5, 0, 0}, {1, 1, 1})};
   REQUIRE(sweep.update(boxes).size() == 1);
   boxes.push_back(box({-1.5, 0, 0}, {1, 1, 1}));
-  REQUIRE(sweep.update(boxes) == ovoid::brute_force_pairs(boxes));
+  std::vector<ovoid::BoxPair> found = sweep.update(boxes);
+  std::sort(found.begin(), found.end());
+  REQUIRE(found == ovoid::brute_force_pairs(boxes));
   boxes.resize(1);
   REQUIRE(sweep.update(boxes).empty());
 }
