@@ -37,5 +37,6 @@ ovoid_test(anim_tests
   anim/step_test.cpp
   anim/scene_test.cpp
   anim/data_test.cpp
+  anim/gltf_test.cpp
 )
 target_link_libraries(anim_tests PRIVATE ovoid_anim)

@@ -190,3 +190,25 @@ TEST_CASE("rig writes an editable scene that checks like the clip", "[cli][rig]"
         nlohmann::json::parse(from_scene.out)["collisions"]);
   CHECK(run_ovoid("rig '" + clip.string() + "'").exit_code == 2);  // --out is required
 }
+
+TEST_CASE("check --clearance lists near misses without changing the exit code", "[cli][check]") {
+  const fs::path clip = write_file("calm.bvh", clip_text(false));
+  const Run plain = run_ovoid("check '" + clip.string() + "' --json -");
+  REQUIRE(plain.exit_code == 0);
+  CHECK_FALSE(nlohmann::json::parse(plain.out).contains("near_misses"));
+  // The arms (25 cm from the spine, 50 cm long) pass close to the head and torso: a clearance of
+  // 30 cm catches some pairs, a clearance of 0.001 cm none of those that 30 cm does not.
+  const Run wide = run_ovoid("check '" + clip.string() + "' --clearance 30 --json -");
+  CAPTURE(wide.out, wide.err);
+  REQUIRE(wide.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(wide.out);
+  CHECK(doc["clearance"] == 30);
+  REQUIRE(!doc["near_misses"].empty());
+  for (const nlohmann::json& m : doc["near_misses"]) {
+    CHECK(m["a"].get<std::string>() < m["b"].get<std::string>());
+    CHECK(m["min_scale"].get<double>() > 1.0);  // separated
+  }
+  const Run narrow = run_ovoid("check '" + clip.string() + "' --clearance 0.001 --json -");
+  CHECK(nlohmann::json::parse(narrow.out)["near_misses"].size() <= doc["near_misses"].size());
+  CHECK(run_ovoid("check '" + clip.string() + "' --clearance 0").exit_code == 2);
+}
