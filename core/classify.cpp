@@ -13,6 +13,8 @@ std::optional<Relation> prefilter_level(const Ellipsoid& a, const Ellipsoid& b) 
   if (enclosing_spheres_separated(a, b)) return Relation::Separated;
   if (core_spheres_overlap(a, b)) return Relation::Overlapping;
   if (boxes_separated(a, b)) return Relation::Separated;
+  if (centre_line_separated(a, b)) return Relation::Separated;
+  if (centre_segment_overlap(a, b)) return Relation::Overlapping;
   return std::nullopt;
 }
 
@@ -40,6 +42,8 @@ ClassifyResult classify(const Ellipsoid& a, const Ellipsoid& b) {
   if (enclosing_spheres_separated(a, b)) return {Relation::Separated, Decider::SphereSeparation};
   if (core_spheres_overlap(a, b)) return {Relation::Overlapping, Decider::SphereOverlap};
   if (boxes_separated(a, b)) return {Relation::Separated, Decider::BoxSeparation};
+  if (centre_line_separated(a, b)) return {Relation::Separated, Decider::CentreLineSeparation};
+  if (centre_segment_overlap(a, b)) return {Relation::Overlapping, Decider::CentreSegmentOverlap};
   if (std::optional<Relation> r = double_filter_level(a, b)) return {*r, Decider::DoubleFilter};
   if (a.is_sphere() && b.is_sphere()) return {exact_sphere_relation(a, b), Decider::ExactSpheres};
   if (std::optional<Relation> r = double_double_level(a, b)) return {*r, Decider::DoubleDoubleFilter};
@@ -68,6 +72,8 @@ const char* to_string(Decider decider) {
     case Decider::SphereSeparation: return "sphere-separation";
     case Decider::SphereOverlap: return "sphere-overlap";
     case Decider::BoxSeparation: return "box-separation";
+    case Decider::CentreLineSeparation: return "centre-line-separation";
+    case Decider::CentreSegmentOverlap: return "centre-segment-overlap";
     case Decider::DoubleFilter: return "double-filter";
     case Decider::DoubleDoubleFilter: return "double-double-filter";
     case Decider::ExactSpheres: return "exact-spheres";

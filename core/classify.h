@@ -4,7 +4,9 @@
 // core/ellipsoid.h, and is never wrong: every sign it uses is either certified by a rigorous
 // error bound or computed exactly. It tries, in order, and stops at the first level that decides:
 //   1. pre-tests (core/prefilter.h): enclosing spheres disjoint → separated; core spheres
-//      overlapping → overlapping; boxes disjoint → separated. A few nanoseconds.
+//      overlapping → overlapping; boxes disjoint → separated; projections on the centre line
+//      disjoint → separated; a point of the centre segment inside both → overlapping. Each has
+//      its rounding bounded; a few to twenty nanoseconds.
 //   2. the double filter: the rearranged quartic (core/characteristic.h) with semi-static error
 //      bounds (core/filtered.h), then the closed-form Sturm signs (core/roots.h) with running
 //      error bounds (core/bounded.h). Each sign is accepted only when |v| exceeds its rigorous
@@ -32,13 +34,15 @@ namespace ovoid {
 enum class Decider {
   SphereSeparation,  ///< enclosing spheres disjoint
   SphereOverlap,     ///< core spheres overlap
-  BoxSeparation,     ///< axis-aligned boxes disjoint
+  BoxSeparation,         ///< axis-aligned boxes disjoint
+  CentreLineSeparation,  ///< projections on the centre line disjoint
+  CentreSegmentOverlap,  ///< a point of the centre segment inside both
   DoubleFilter,        ///< certified Sturm signs in double
   ExactSpheres,        ///< both spheres: exact distance comparison
   DoubleDoubleFilter,  ///< certified Sturm signs in double-double
   Exact,               ///< exact quartic and exact Sturm signs
 };
-inline constexpr int kDeciderCount = 7;
+inline constexpr int kDeciderCount = 9;
 
 struct ClassifyResult {
   Relation relation;

@@ -21,6 +21,17 @@ bool core_spheres_overlap(const Ellipsoid& a, const Ellipsoid& b);
 /// The tight axis-aligned boxes are disjoint, so the ellipsoids are separated.
 bool boxes_separated(const Ellipsoid& a, const Ellipsoid& b);
 
+/// The projections of the two ellipsoids on the line through their centres are disjoint, so they
+/// are separated: |Δc|² > |S_A^T Δc| + |S_B^T Δc|, S = R D, Δc = c_B - c_A (a separating-axis
+/// test on the centre line).
+bool centre_line_separated(const Ellipsoid& a, const Ellipsoid& b);
+
+/// The segment between the centres has a point inside both, so they overlap. With
+/// α = |D_A^-1 R_A^T Δc| and β = |D_B^-1 R_B^T Δc| (each centre's distance from the other in the
+/// other's unit metric), c_A + tΔc is inside A for t < 1/α and inside B for t > 1 - 1/β, so the
+/// test is 1/α + 1/β > 1, i.e. α + β > αβ.
+bool centre_segment_overlap(const Ellipsoid& a, const Ellipsoid& b);
+
 /// Plain tests, in double, of the volumes that stand in for the ellipsoids (false positives and
 /// negatives against the ellipsoids are the point of measuring them).
 Relation enclosing_sphere_relation(const Ellipsoid& a, const Ellipsoid& b);

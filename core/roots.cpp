@@ -81,14 +81,14 @@ Relation sturm_relation(const Quartic<double>& f) {
   return Relation::Overlapping;
 }
 
+// Δ = (4I³ - J²)/27 with the invariants I = 12ae - 3bd + c² and
+// J = 72ace + 9bcd - 27ad² - 27b²e - 2c³ (equal, in exact arithmetic, to the 16-term expansion;
+// about 20 multiplications instead of 90).
 double quartic_discriminant(const Quartic<double>& f) {
   const double a = f.c[4], b = f.c[3], c = f.c[2], d = f.c[1], e = f.c[0];
-  return 256 * a * a * a * e * e * e - 192 * a * a * b * d * e * e - 128 * a * a * c * c * e * e +
-         144 * a * a * c * d * d * e - 27 * a * a * d * d * d * d + 144 * a * b * b * c * e * e -
-         6 * a * b * b * d * d * e - 80 * a * b * c * c * d * e + 18 * a * b * c * d * d * d +
-         16 * a * c * c * c * c * e - 4 * a * c * c * c * d * d - 27 * b * b * b * b * e * e +
-         18 * b * b * b * c * d * e - 4 * b * b * b * d * d * d - 4 * b * b * c * c * c * e +
-         b * b * c * c * d * d;
+  const double i = 12 * a * e - 3 * b * d + c * c;
+  const double j = 72 * a * c * e + 9 * b * c * d - 27 * a * d * d - 27 * b * b * e - 2 * c * c * c;
+  return (4 * i * i * i - j * j) / 27;
 }
 
 // Thesis §4.2.2: two roots are negative, so with Δ > 0 (all roots real and distinct) the number
@@ -167,16 +167,21 @@ SturmDecision sturm_decide(const Quartic<T>& p) {
   return {};
 }
 
+// Only magnitudes far from 1 need the scaling: the bounds are relative, and the Sturm tail (degree
+// up to 12 in the coefficients) overflows only when e is beyond about 2^±64.
 template <class T>
 Quartic<T> normalized_roots(const Quartic<T>& p) {
   const double e = leading_magnitude(p.c[0]);
-  if (!(e > 0) || !std::isfinite(e)) return p;
-  int exponent = 0;
-  std::frexp(e, &exponent);
-  const int k = exponent / 4;  // σ = 2^k, σ⁴ within a factor 2^4 of e
-  Quartic<T> q = p;
-  for (int j = 0; j < 4; ++j) q.c[j] = p.c[j].scaled(-k * (4 - j));
-  return q;
+  if (!(e > 0x1p-64 && e < 0x1p64)) {
+    if (!(e > 0) || !std::isfinite(e)) return p;
+    int exponent = 0;
+    std::frexp(e, &exponent);
+    const int k = exponent / 4;  // σ = 2^k, σ⁴ within a factor 2^4 of e
+    Quartic<T> q = p;
+    for (int j = 0; j < 4; ++j) q.c[j] = p.c[j].scaled(-k * (4 - j));
+    return q;
+  }
+  return p;
 }
 
 template SturmDecision sturm_decide<Bounded<double>>(const Quartic<Bounded<double>>&);

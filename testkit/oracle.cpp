@@ -4,50 +4,74 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
 namespace ovoid::testkit {
 namespace {
 
-using Rational = mpq_class;
-using Poly = std::vector<Rational>;  // low to high
-using Matrix4 = std::array<std::array<Rational, 4>, 4>;
+using Integer = mpz_class;
+using Poly = std::vector<Integer>;  // low to high
+using Matrix4 = std::array<std::array<Integer, 4>, 4>;
 
-Rational exact(double x) { return Rational(x); }  // mpq_set_d is exact for finite doubles
+// The exponent e such that x·2^-e is an integer (x a finite double).
+long integer_exponent(double x) {
+  if (x == 0) return 0;
+  int e = 0;
+  std::frexp(x, &e);
+  return e - 53;
+}
 
-Matrix4 world_quadric(const Ellipsoid& e) {
-  const Eigen::Quaterniond& q = e.orientation();
-  const Rational w = exact(q.w()), x = exact(q.x()), y = exact(q.y()), z = exact(q.z());
-  const Rational n = w * w + x * x + y * y + z * z;
-  Rational r[3][3];
-  r[0][0] = (w * w + x * x - y * y - z * z) / n;
-  r[1][1] = (w * w - x * x + y * y - z * z) / n;
-  r[2][2] = (w * w - x * x - y * y + z * z) / n;
-  r[0][1] = 2 * (x * y - w * z) / n;
-  r[1][0] = 2 * (x * y + w * z) / n;
-  r[0][2] = 2 * (x * z + w * y) / n;
-  r[2][0] = 2 * (x * z - w * y) / n;
-  r[1][2] = 2 * (y * z - w * x) / n;
-  r[2][1] = 2 * (y * z + w * x) / n;
-  Rational inv2[3];
-  for (int k = 0; k < 3; ++k) {
-    const Rational rk = exact(e.radii()(k));
-    inv2[k] = 1 / (rk * rk);
+Integer scaled_integer(double x, long shift) {  // x·2^shift, exactly an integer by construction
+  mpq_class q(x);
+  if (shift >= 0) {
+    mpq_mul_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(shift));
+  } else {
+    mpq_div_2exp(q.get_mpq_t(), q.get_mpq_t(), static_cast<mp_bitcnt_t>(-shift));
   }
-  // Q = R diag(1/r²) R^T; A = [Q, -Qc; -c^T Q, c^T Q c - 1].
-  Rational qm[3][3];
+  if (q.get_den() != 1) throw std::logic_error("oracle: scaling did not give an integer");
+  return q.get_num();
+}
+
+// Both ellipsoids with every length (centres, semi-axes) multiplied by 2^length_shift and every
+// quaternion by 2^quaternion_shift, all integers: the relation is unchanged (a common scaling, and
+// R(q)/|q|² does not depend on |q|). The scaled quadric n²(r0 r1 r2)² A is then an integer matrix:
+//   Q̃ = P diag((r1 r2)², (r0 r2)², (r0 r1)²) P^T,  Ã = [Q̃, -Q̃c; -c^T Q̃, c^T Q̃ c - n²(r0 r1 r2)²],
+// with P = |q|² R(q) the rotation polynomial. (Positive multiples of A and B keep the roots'
+// signs and multiplicities.)
+Matrix4 integer_quadric(const Ellipsoid& e, long length_shift, long quaternion_shift) {
+  const Eigen::Quaterniond& q = e.orientation();
+  const Integer w = scaled_integer(q.w(), quaternion_shift), x = scaled_integer(q.x(), quaternion_shift),
+                y = scaled_integer(q.y(), quaternion_shift), z = scaled_integer(q.z(), quaternion_shift);
+  const Integer n = w * w + x * x + y * y + z * z;
+  Integer p[3][3];
+  p[0][0] = w * w + x * x - y * y - z * z;
+  p[1][1] = w * w - x * x + y * y - z * z;
+  p[2][2] = w * w - x * x - y * y + z * z;
+  p[0][1] = 2 * (x * y - w * z);
+  p[1][0] = 2 * (x * y + w * z);
+  p[0][2] = 2 * (x * z + w * y);
+  p[2][0] = 2 * (x * z - w * y);
+  p[1][2] = 2 * (y * z - w * x);
+  p[2][1] = 2 * (y * z + w * x);
+  Integer r[3], c[3];
+  for (int k = 0; k < 3; ++k) {
+    r[k] = scaled_integer(e.radii()(k), length_shift);
+    c[k] = scaled_integer(e.center()(k), length_shift);
+  }
+  const Integer weight[3] = {r[1] * r[1] * r[2] * r[2], r[0] * r[0] * r[2] * r[2], r[0] * r[0] * r[1] * r[1]};
+  Integer qm[3][3];
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
       qm[i][j] = 0;
-      for (int k = 0; k < 3; ++k) qm[i][j] += r[i][k] * inv2[k] * r[j][k];
+      for (int k = 0; k < 3; ++k) qm[i][j] += p[i][k] * weight[k] * p[j][k];
     }
   }
-  const Rational c[3] = {exact(e.center()(0)), exact(e.center()(1)), exact(e.center()(2))};
   Matrix4 a;
-  Rational cqc = 0;
+  Integer cqc = 0;
   for (int i = 0; i < 3; ++i) {
-    Rational qc = 0;
+    Integer qc = 0;
     for (int j = 0; j < 3; ++j) {
       a[i][j] = qm[i][j];
       qc += qm[i][j] * c[j];
@@ -56,12 +80,13 @@ Matrix4 world_quadric(const Ellipsoid& e) {
     a[3][i] = -qc;
     cqc += c[i] * qc;
   }
-  a[3][3] = cqc - 1;
+  const Integer volume = r[0] * r[1] * r[2];
+  a[3][3] = cqc - n * n * volume * volume;
   return a;
 }
 
 Poly multiply(const Poly& p, const Poly& q) {
-  Poly r(p.size() + q.size() - 1, Rational(0));
+  Poly r(p.size() + q.size() - 1, Integer(0));
   for (size_t i = 0; i < p.size(); ++i) {
     for (size_t j = 0; j < q.size(); ++j) r[i + j] += p[i] * q[j];
   }
@@ -74,7 +99,7 @@ void trim(Poly& p) {
 
 // det(λA + B) by Leibniz: the sum over the 24 permutations σ of sign(σ) Π_i (λ A_iσ(i) + B_iσ(i)).
 Poly characteristic(const Matrix4& a, const Matrix4& b) {
-  Poly f(5, Rational(0));
+  Poly f(5, Integer(0));
   int perm[4] = {0, 1, 2, 3};
   auto parity = [](const int* p) {
     int inversions = 0;
@@ -83,47 +108,66 @@ Poly characteristic(const Matrix4& a, const Matrix4& b) {
     return inversions % 2 ? -1 : 1;
   };
   do {
-    Poly term{Rational(1)};
+    Poly term{Integer(1)};
     for (int i = 0; i < 4; ++i) term = multiply(term, Poly{b[i][perm[i]], a[i][perm[i]]});
     const int s = parity(perm);
-    for (size_t k = 0; k < term.size(); ++k) f[k] += s > 0 ? term[k] : Rational(-term[k]);
+    for (size_t k = 0; k < term.size(); ++k) {
+      if (s > 0) {
+        f[k] += term[k];
+      } else {
+        f[k] -= term[k];
+      }
+    }
   } while (std::next_permutation(perm, perm + 4));
   trim(f);
   return f;
 }
 
-// Euclidean remainder of f by g over the rationals.
-Poly remainder(Poly f, const Poly& g) {
+// A positive multiple of the Euclidean remainder of f by g: f is multiplied by lc(g)² before each
+// reduction step (a positive factor), so no division is needed.
+Poly positive_remainder(Poly f, const Poly& g) {
+  const Integer lead2 = g.back() * g.back();
   while (!f.empty() && f.size() >= g.size()) {
-    const Rational factor = f.back() / g.back();
     const size_t shift = f.size() - g.size();
-    for (size_t k = 0; k < g.size(); ++k) f[k + shift] -= factor * g[k];
-    f.pop_back();
+    const Integer top = f.back() * g.back();  // f·lc(g)² - (lc(f)·lc(g))·x^shift·g kills the top
+    for (Integer& c : f) c *= lead2;
+    for (size_t k = 0; k < g.size(); ++k) f[k + shift] -= top * g[k];
     trim(f);
   }
   return f;
 }
 
-int sign(const Rational& x) { return sgn(x); }
-
 }  // namespace
 
 int oracle_positive_roots(const Ellipsoid& ea, const Ellipsoid& eb) {
-  const Poly f = characteristic(world_quadric(ea), world_quadric(eb));
+  long length_shift = 0, quaternion_shift = 0;
+  for (const Ellipsoid* e : {&ea, &eb}) {
+    for (int k = 0; k < 3; ++k) {
+      length_shift = std::max({length_shift, -integer_exponent(e->radii()(k)), -integer_exponent(e->center()(k))});
+    }
+    for (double c : {e->orientation().w(), e->orientation().x(), e->orientation().y(), e->orientation().z()}) {
+      quaternion_shift = std::max(quaternion_shift, -integer_exponent(c));
+    }
+  }
+  const Poly f = characteristic(integer_quadric(ea, length_shift, quaternion_shift),
+                                integer_quadric(eb, length_shift, quaternion_shift));
   if (f.size() != 5 || f[0] == 0) throw std::logic_error("oracle: degenerate characteristic quartic");
   std::vector<Poly> seq{f};
   Poly d;
-  for (size_t k = 1; k < f.size(); ++k) d.push_back(Rational(static_cast<long>(k)) * f[k]);
+  for (size_t k = 1; k < f.size(); ++k) d.push_back(Integer(static_cast<long>(k)) * f[k]);
   seq.push_back(d);
   while (true) {
-    Poly r = remainder(seq[seq.size() - 2], seq.back());
+    Poly r = positive_remainder(seq[seq.size() - 2], seq.back());
     if (r.empty()) break;
-    for (Rational& c : r) c = -c;
+    for (Integer& c : r) c = -c;
+    Integer g = 0;  // divide out the content (positive) to keep the numbers small
+    for (const Integer& c : r) mpz_gcd(g.get_mpz_t(), g.get_mpz_t(), c.get_mpz_t());
+    for (Integer& c : r) mpz_divexact(c.get_mpz_t(), c.get_mpz_t(), g.get_mpz_t());
     seq.push_back(r);
   }
   int v0 = 0, vinf = 0, last0 = 0, lastinf = 0;
   for (const Poly& p : seq) {
-    const int s0 = sign(p.front()), sinf = sign(p.back());
+    const int s0 = sgn(p.front()), sinf = sgn(p.back());
     if (s0 != 0) {
       if (last0 != 0 && s0 != last0) ++v0;
       last0 = s0;

@@ -1,10 +1,12 @@
 // The exact oracle: the relation of two ellipsoids by the definition, in rational arithmetic.
 //
-// Independent of ovoid's certified path on purpose (it shares no code with core/exact.cpp): the
-// quadrics A and B are built in world coordinates with mpq_class from R = P(q)/|q|² (the exact
-// definition of core/ellipsoid.h), f(λ) = det(λA + B) is expanded by the Leibniz formula over the
-// 24 permutations, and the distinct positive roots are counted by a Sturm sequence of exact
-// rational remainders (Euclidean division). Slow (about a millisecond a pair) and certain.
+// Independent of ovoid's certified path on purpose (it shares no code with core/): both
+// ellipsoids are scaled by powers of two until every input is an integer (which changes neither
+// the relation nor R = P(q)/|q|², the exact definition of core/ellipsoid.h); the quadrics A and B
+// are built in world coordinates as integer matrices (positive multiples of the exact ones);
+// f(λ) = det(λA + B) is expanded by the Leibniz formula over the 24 permutations; the distinct
+// positive roots are counted by a Sturm sequence of positive multiples of the Euclidean
+// remainders. GMP integers throughout; about a tenth of a millisecond a pair.
 #pragma once
 
 #include "core/ellipsoid.h"

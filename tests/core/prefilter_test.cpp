@@ -22,6 +22,14 @@ TEST_CASE("certified pre-tests never contradict the oracle", "[prefilter]") {
         REQUIRE(p.truth == Relation::Separated);
         ++decided;
       }
+      if (centre_line_separated(p.a, p.b)) {
+        REQUIRE(p.truth == Relation::Separated);
+        ++decided;
+      }
+      if (centre_segment_overlap(p.a, p.b)) {
+        REQUIRE(p.truth == Relation::Overlapping);
+        ++decided;
+      }
       if (core_spheres_overlap(p.a, p.b)) {
         REQUIRE(p.truth == Relation::Overlapping);
         ++decided;
