@@ -97,6 +97,11 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     }
   }
   const int n = static_cast<int>(bodies.size());
+  if (n == 0) {
+    throw InputError(scene.path +
+                     ": no ellipsoids to check (no skeleton: no skin, no animated joints, no "
+                     "ellipsoids in the scene); static multi-object files are not supported yet");
+  }
   // Name ranks, so that ordering a pair by its names costs no string comparison in the loop.
   std::vector<int> rank(n);
   {
