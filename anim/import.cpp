@@ -260,6 +260,34 @@ Character import_character(const std::string& path) {
       }
     }
   }
+  // Skin vertices: each goes to the bone with its largest weight, in that bone's space (assimp's
+  // offset matrix maps the mesh's bind-pose space to the bone's).
+  if (!skin_bones.empty()) {
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+      const aiMesh& mesh = *scene->mMeshes[m];
+      std::vector<std::pair<double, int>> best(mesh.mNumVertices, {0.0, -1});
+      for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+        const aiBone& bone = *mesh.mBones[b];
+        for (unsigned w = 0; w < bone.mNumWeights; ++w) {
+          const aiVertexWeight& vw = bone.mWeights[w];
+          if (vw.mVertexId < mesh.mNumVertices && vw.mWeight > best[vw.mVertexId].first) {
+            best[vw.mVertexId] = {vw.mWeight, static_cast<int>(b)};
+          }
+        }
+      }
+      std::vector<int> joint_of(mesh.mNumBones, -1);
+      for (unsigned b = 0; b < mesh.mNumBones; ++b) {
+        joint_of[b] = skeleton.find_joint(mesh.mBones[b]->mName.C_Str()).value_or(-1);
+      }
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+        if (best[v].second < 0 || joint_of[best[v].second] < 0) continue;
+        const aiBone& bone = *mesh.mBones[best[v].second];
+        const aiVector3D p = bone.mOffsetMatrix * mesh.mVertices[v];
+        character.skin.push_back(
+            {joint_of[best[v].second], best[v].first, Eigen::Vector3d(p.x, p.y, p.z)});
+      }
+    }
+  }
   std::set<std::string> animated;
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
     for (unsigned c = 0; c < scene->mAnimations[a]->mNumChannels; ++c) {

@@ -29,6 +29,13 @@
 
 namespace ovoid::anim {
 
+/// One vertex of a skinned mesh in the bind pose, in the frame of the bone that moves it most.
+struct SkinVertex {
+  int joint = -1;       ///< the bone (joint index) with the largest weight on this vertex
+  double weight = 0.0;  ///< that largest weight, in (0, 1]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< bone space (bone offset × mesh vertex)
+};
+
 struct Character {
   std::string path;
   Skeleton skeleton;
@@ -36,6 +43,8 @@ struct Character {
   std::vector<char> is_end_site;  ///< per joint: a BVH End Site or a leaf "Nub" (segment end only)
   std::vector<Clip> clips;        ///< every animation of the file, in file order (may be empty)
   bool is_bvh = false;
+  /// Skinned meshes' vertices (empty without a skin), for per-bone fits (rig.h).
+  std::vector<SkinVertex> skin;
   std::vector<std::string> warnings;  ///< file-level (not clip) warnings
 };
 
