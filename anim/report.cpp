@@ -10,6 +10,9 @@ namespace {
 
 using nlohmann::json;
 
+/// Tunnelling warnings shown in the text summary (all are in the JSON).
+constexpr int kTextTunnellingWarnings = 5;
+
 json vec(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
 }
@@ -177,7 +180,17 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
     }
     out << " (listed in the JSON report)\n";
   }
-  for (const std::string& w : r.warnings) out << "warning: " << w << "\n";
+  // The text shows the load warnings and the first few tunnelling ones; the JSON has them all.
+  int tunnelling = 0;
+  for (const std::string& w : r.warnings) {
+    const bool tunnel = w.rfind("possible tunnelling", 0) == 0;
+    if (tunnel && ++tunnelling > kTextTunnellingWarnings) continue;
+    out << "warning: " << w << "\n";
+  }
+  if (tunnelling > kTextTunnellingWarnings) {
+    out << "warning: possible tunnelling of " << tunnelling - kTextTunnellingWarnings
+        << " more ellipsoids (listed in the JSON report)\n";
+  }
   return out.str();
 }
 

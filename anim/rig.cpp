@@ -217,7 +217,11 @@ Rig build_segment_rig(const Character& character) {
     if (ends.empty()) {
       // A leaf bone of a skin: continue its parent's direction by half the incoming segment.
       const LocalTransform& rest = skeleton.joints[j].rest;
-      if (rest.translation.norm() <= 0 || skeleton.joints[j].parent < 0) continue;
+      const int parent = skeleton.joints[j].parent;
+      if (character.skin.empty() || parent < 0 || !character.is_bone[parent] ||
+          rest.translation.norm() <= 0) {
+        continue;
+      }
       end = 0.5 * (rest.rotation.conjugate() * rest.translation).cwiseQuotient(rest.scale);
     } else {
       Eigen::Vector3d mean = Eigen::Vector3d::Zero(), far = ends.front();

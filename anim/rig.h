@@ -10,6 +10,8 @@
 // Torso parts and the head are body-shaped: their wider cross axis points along the character's
 // left–right direction (from its right-side joints to its left-side ones in the rest pose).
 // A joint with several children aims at their mean when that is long enough, else at the farthest.
+// A leaf bone of a skin (no child, no end site) continues its parent bone's direction by half the
+// incoming segment; other joints without a segment (zero offsets) get no ellipsoid.
 // Every value can be overridden by a scene file (scene.h).
 //
 // world_ellipsoid places a rig ellipsoid with its joint's world transform. Joint transforms may

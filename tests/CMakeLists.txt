@@ -33,6 +33,7 @@ add_test(NAME "install: outside consumer builds against the installed package"
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSANITIZE=${OVOID_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 
 ovoid_test(anim_tests
+  anim/skeleton_test.cpp
   anim/import_test.cpp
   anim/step_test.cpp
   anim/scene_test.cpp
