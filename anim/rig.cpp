@@ -30,6 +30,17 @@ const std::initializer_list<const char*> kSidePrefixed = {
     "thigh", "shin",   "foot",  "buttock", "eye",    "shoulder", "elbow",
     "wrist", "knee",   "ankle", "toe",     "upleg",  "arm",      "leg"};
 
+/// A child joint that is neither bone nor end site still ends a segment when it is a plain joint
+/// of the hierarchy: not a helper (Biped footsteps), with children of its own or a "Nub" below.
+bool is_segment_joint(const Character& character, int joint) {
+  const std::string l = lower(character.skeleton.joints[joint].name);
+  if (l.empty() || has_any(l, {"footsteps", "schritte", "$"})) return false;
+  for (const Joint& j : character.skeleton.joints) {
+    if (j.parent == joint) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 const char* to_string(BodyPart part) {
@@ -206,7 +217,11 @@ Rig build_segment_rig(const Character& character) {
     std::string child_name;
     double longest = 0.0;
     for (int c : children[j]) {
-      if (!character.is_bone[c] && !character.is_end_site[c]) continue;
+      // Any child joint ends a segment: bones, end sites, and un-animated joints of a node
+      // hierarchy (3ds Max Biped fingers and neck); helpers and mesh-only nodes do not (they are
+      // neither bones nor animated, and carry no children of their own here).
+      if (!character.is_bone[c] && !character.is_end_site[c] && !is_segment_joint(character, c))
+        continue;
       const Eigen::Vector3d offset = skeleton.joints[c].rest.translation;
       const double world_length = (world[c].translation() - world[j].translation()).norm();
       if (world_length <= kMinSegmentFraction * size) continue;
