@@ -28,6 +28,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
 find_package(nlohmann_json 3 REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(app)
 
@@ -44,7 +45,6 @@ if(OVOID_BUILD_BENCH)
 endif()
 
 # Installation: headers under <prefix>/include/ovoid/{core,...}, the library, and a package config.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS ovoid_core EXPORT ovoidTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

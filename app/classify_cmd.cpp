@@ -13,21 +13,24 @@
 namespace ovoid::cli {
 
 int run_classify(const Args& args) {
-  ArgParser parser("classify", "[--method M] [--json PATH] FILE.csv",
-                   "Classifies each ellipsoid pair of FILE.csv (header " + pairs_csv_header() +
-                       "; '-' reads standard input) and prints one word per row on stdout:\n"
-                       "separated, touching or overlapping. The whole file is validated first;\n"
-                       "a bad row is an error naming its line and field (exit 2, nothing printed).");
-  parser.option("--method", "M",
-                "certified (default, never wrong), cofactor-sturm, cofactor-descartes,\n"
-                "                         rearranged-sturm, rearranged-descartes, contact-function");
+  ArgParser parser(
+      "classify", "[--method M] [--json PATH] FILE.csv",
+      "Classifies each ellipsoid pair of FILE.csv (header " + pairs_csv_header() +
+          "; '-' reads standard input) and prints one word per row on stdout:\n"
+          "separated, touching or overlapping. The whole file is validated first;\n"
+          "a bad row is an error naming its line and field (exit 2, nothing printed).");
+  parser.option(
+      "--method", "M",
+      "certified (default, never wrong), cofactor-sturm, cofactor-descartes,\n"
+      "                         rearranged-sturm, rearranged-descartes, contact-function");
   parser.option("--json", "PATH", "also write the results as JSON ('-' for stdout)");
   parser.positional("FILE.csv", 1, 1);
   if (!parser.parse(args, std::cout)) return 0;
 
   const std::string method_name = parser.value("--method", "certified");
   const std::optional<Method> method = parse_method(method_name);
-  if (!method) throw UsageError("unknown method '" + method_name + "' (see 'ovoid classify --help')");
+  if (!method)
+    throw UsageError("unknown method '" + method_name + "' (see 'ovoid classify --help')");
   const std::string path = parser.positionals().front();
   const std::vector<PairRow> rows = read_pairs_csv(path);
 
@@ -52,12 +55,14 @@ int run_classify(const Args& args) {
     results.push_back(entry);
     words << to_string(relation) << '\n';
   }
-  const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
   const bool json_to_stdout = parser.value("--json") == "-";
   if (!json_to_stdout) std::cout << words.str() << std::flush;
-  std::cerr << "ovoid classify: " << rows.size() << " pairs from " << path << " (" << method_name << "): "
-            << counts[0] << " separated, " << counts[1] << " touching, " << counts[2] << " overlapping";
+  std::cerr << "ovoid classify: " << rows.size() << " pairs from " << path << " (" << method_name
+            << "): " << counts[0] << " separated, " << counts[1] << " touching, " << counts[2]
+            << " overlapping";
   if (*method == Method::Certified) {
     std::cerr << "; decided by";
     const char* sep = " ";
@@ -70,13 +75,14 @@ int run_classify(const Args& args) {
   std::cerr << "; " << ms << " ms\n";
 
   if (parser.has("--json")) {
-    nlohmann::json doc = {{"version", 1},
-                          {"command", "classify"},
-                          {"file", path},
-                          {"method", method_name},
-                          {"pairs", results},
-                          {"counts", {{"separated", counts[0]}, {"touching", counts[1]}, {"overlapping", counts[2]}}},
-                          {"milliseconds", ms}};
+    nlohmann::json doc = {
+        {"version", 1},
+        {"command", "classify"},
+        {"file", path},
+        {"method", method_name},
+        {"pairs", results},
+        {"counts", {{"separated", counts[0]}, {"touching", counts[1]}, {"overlapping", counts[2]}}},
+        {"milliseconds", ms}};
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
   return 0;

@@ -10,13 +10,16 @@
 namespace ovoid::cli {
 
 ArgParser::ArgParser(std::string command, std::string synopsis, std::string description)
-    : command_(std::move(command)), synopsis_(std::move(synopsis)), description_(std::move(description)) {}
+    : command_(std::move(command)),
+      synopsis_(std::move(synopsis)),
+      description_(std::move(description)) {}
 
 void ArgParser::flag(const std::string& name, const std::string& help) {
   specs_.push_back({name, "", help, false});
 }
 
-void ArgParser::option(const std::string& name, const std::string& metavar, const std::string& help) {
+void ArgParser::option(const std::string& name, const std::string& metavar,
+                       const std::string& help) {
   specs_.push_back({name, metavar, help, true});
 }
 
@@ -54,7 +57,8 @@ bool ArgParser::parse(const std::vector<std::string>& args, std::ostream& out) {
       } else if (has_inline) {
         values_[name] = inline_value;
       } else {
-        if (i + 1 >= args.size()) throw UsageError("option '" + name + "' needs a value " + spec->metavar + see);
+        if (i + 1 >= args.size())
+          throw UsageError("option '" + name + "' needs a value " + spec->metavar + see);
         values_[name] = args[++i];
       }
     } else if (arg.size() > 1 && arg[0] == '-' && arg != "-") {
@@ -65,9 +69,11 @@ bool ArgParser::parse(const std::vector<std::string>& args, std::ostream& out) {
   }
   const int n = static_cast<int>(positionals_.size());
   if (n < min_positional_ || n > max_positional_) {
-    if (max_positional_ == 0) throw UsageError("unexpected argument '" + positionals_.front() + "'" + see);
-    throw UsageError(std::string(n < min_positional_ ? "missing " : "too many arguments: expected ") +
-                     positional_metavar_ + see);
+    if (max_positional_ == 0)
+      throw UsageError("unexpected argument '" + positionals_.front() + "'" + see);
+    throw UsageError(
+        std::string(n < min_positional_ ? "missing " : "too many arguments: expected ") +
+        positional_metavar_ + see);
   }
   return true;
 }

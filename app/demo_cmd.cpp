@@ -32,11 +32,12 @@ std::vector<std::string> read_words(const std::string& path) {
 }  // namespace
 
 int run_demo(const Args& args) {
-  ArgParser parser("demo", "[--out DIR]",
-                   "Runs the built-in demonstration: classifies the shipped sample of ellipsoid pairs\n"
-                   "(near-tangent, touching, nested, needle-thin, far from the origin) with the certified\n"
-                   "test and the thesis's four plain-double variants, and compares them with the exact\n"
-                   "answers. Exit 0 when the certified answers are the expected ones.");
+  ArgParser parser(
+      "demo", "[--out DIR]",
+      "Runs the built-in demonstration: classifies the shipped sample of ellipsoid pairs\n"
+      "(near-tangent, touching, nested, needle-thin, far from the origin) with the certified\n"
+      "test and the thesis's four plain-double variants, and compares them with the exact\n"
+      "answers. Exit 0 when the certified answers are the expected ones.");
   parser.option("--out", "DIR", "where to write the results (default output/demo)");
   if (!parser.parse(args, std::cout)) return 0;
   const std::string out_dir = parser.value("--out", "output/demo");
@@ -58,7 +59,8 @@ int run_demo(const Args& args) {
                             {"expected", expected[i]},
                             {"decided_by", to_string(certified.decided_by)}};
     for (int m = 0; m < kMethodCount; ++m) {
-      const Relation r = m == 0 ? certified.relation : classify_with(static_cast<Method>(m), rows[i].a, rows[i].b);
+      const Relation r =
+          m == 0 ? certified.relation : classify_with(static_cast<Method>(m), rows[i].a, rows[i].b);
       entry[to_string(static_cast<Method>(m))] = to_string(r);
       if (expected[i] != to_string(r)) ++wrong[m];
     }

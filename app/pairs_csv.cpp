@@ -16,12 +16,14 @@ namespace ovoid::cli {
 namespace {
 
 constexpr int kFields = 20;
-const char* const kNames[kFields] = {"ax",  "ay",  "az",  "aqw", "aqx", "aqy", "aqz", "ara", "arb", "arc",
-                                     "bx",  "by",  "bz",  "bqw", "bqx", "bqy", "bqz", "bra", "brb", "brc"};
+const char* const kNames[kFields] = {"ax",  "ay",  "az",  "aqw", "aqx", "aqy", "aqz",
+                                     "ara", "arb", "arc", "bx",  "by",  "bz",  "bqw",
+                                     "bqx", "bqy", "bqz", "bra", "brb", "brc"};
 
 std::string_view trim(std::string_view s) {
   while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
+    s.remove_suffix(1);
   return s;
 }
 
@@ -30,7 +32,8 @@ std::vector<std::string_view> split(std::string_view line) {
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
+    fields.push_back(trim(line.substr(
+        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
@@ -55,9 +58,11 @@ double parse_number(std::string_view field, const std::string& name, int line, i
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size()) fail(name, line, where + "not a number (got " + quoted(field) + ")");
+  if (end != text.c_str() + text.size())
+    fail(name, line, where + "not a number (got " + quoted(field) + ")");
   if (!std::isfinite(value)) fail(name, line, where + "must be finite (got " + quoted(field) + ")");
-  if (errno == ERANGE && value != 0.0) fail(name, line, where + "out of range (got " + quoted(field) + ")");
+  if (errno == ERANGE && value != 0.0)
+    fail(name, line, where + "out of range (got " + quoted(field) + ")");
   return value;
 }
 
@@ -67,13 +72,15 @@ Ellipsoid parse_ellipsoid(const double* v, int offset, const std::string& name, 
       std::ostringstream got;
       got.precision(17);
       got << v[k];
-      fail(name, line, "field '" + std::string(kNames[offset + k]) + "': semi-axis must be > 0 (got " +
-                           got.str() + ")");
+      fail(name, line,
+           "field '" + std::string(kNames[offset + k]) + "': semi-axis must be > 0 (got " +
+               got.str() + ")");
     }
   }
   if (v[3] == 0 && v[4] == 0 && v[5] == 0 && v[6] == 0) {
-    fail(name, line, "fields '" + std::string(kNames[offset + 3]) + "'..'" + kNames[offset + 6] +
-                         "': quaternion must not be zero");
+    fail(name, line,
+         "fields '" + std::string(kNames[offset + 3]) + "'..'" + kNames[offset + 6] +
+             "': quaternion must not be zero");
   }
   return Ellipsoid(Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond(v[3], v[4], v[5], v[6]),
                    Eigen::Vector3d(v[7], v[8], v[9]));
@@ -98,29 +105,35 @@ std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& n
   if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;  // UTF-8 byte-order mark
   while (pos < text.size()) {
     const size_t newline = text.find('\n', pos);
-    const std::string_view raw = text.substr(pos, newline == std::string_view::npos ? std::string_view::npos : newline - pos);
+    const std::string_view raw = text.substr(
+        pos, newline == std::string_view::npos ? std::string_view::npos : newline - pos);
     pos = newline == std::string_view::npos ? text.size() : newline + 1;
     ++line_number;
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
-    if (line.find('\0') != std::string_view::npos) fail(name, line_number, "binary data (NUL byte) in a text file");
+    if (line.find('\0') != std::string_view::npos)
+      fail(name, line_number, "binary data (NUL byte) in a text file");
     const std::vector<std::string_view> fields = split(line);
     if (!seen_header) {
       bool ok = fields.size() == kFields;
       for (int i = 0; ok && i < kFields; ++i) ok = fields[i] == kNames[i];
-      if (!ok) fail(name, line_number, "header must be '" + pairs_csv_header() + "' (got " + quoted(line) + ")");
+      if (!ok)
+        fail(name, line_number,
+             "header must be '" + pairs_csv_header() + "' (got " + quoted(line) + ")");
       seen_header = true;
       continue;
     }
     if (fields.size() != kFields) {
-      fail(name, line_number, "expected " + std::to_string(kFields) + " fields, got " + std::to_string(fields.size()));
+      fail(name, line_number,
+           "expected " + std::to_string(kFields) + " fields, got " + std::to_string(fields.size()));
     }
     double v[kFields];
     for (int i = 0; i < kFields; ++i) v[i] = parse_number(fields[i], name, line_number, i);
     rows.push_back(PairRow{line_number, parse_ellipsoid(v, 0, name, line_number),
                            parse_ellipsoid(v + 10, 10, name, line_number)});
   }
-  if (!seen_header) throw InputError(name + ": empty file (expected the header '" + pairs_csv_header() + "')");
+  if (!seen_header)
+    throw InputError(name + ": empty file (expected the header '" + pairs_csv_header() + "')");
   return rows;
 }
 
@@ -130,7 +143,8 @@ std::vector<PairRow> read_pairs_csv(const std::string& path) {
     text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
     return parse_pairs_csv(text, "<stdin>");
   }
-  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a directory, not a CSV file");
+  if (std::filesystem::is_directory(path))
+    throw InputError(path + ": is a directory, not a CSV file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open (no such file, or not readable)");
   text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());

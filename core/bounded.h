@@ -55,11 +55,14 @@ inline Bounded<double> operator-(const Bounded<double>& x, const Bounded<double>
   const double v = x.v - y.v;
   return {v, (x.e + y.e + B::kU * std::fabs(v) + B::kEta) * (1 + 4 * B::kU)};
 }
-inline Bounded<double> operator-(const Bounded<double>& x) { return {-x.v, x.e}; }
+inline Bounded<double> operator-(const Bounded<double>& x) {
+  return {-x.v, x.e};
+}
 inline Bounded<double> operator*(const Bounded<double>& x, const Bounded<double>& y) {
   using B = Bounded<double>;
   const double v = x.v * y.v;
-  return {v, (std::fabs(x.v) * y.e + std::fabs(y.v) * x.e + x.e * y.e + B::kU * std::fabs(v) + 4 * B::kEta) *
+  return {v, (std::fabs(x.v) * y.e + std::fabs(y.v) * x.e + x.e * y.e + B::kU * std::fabs(v) +
+              4 * B::kEta) *
                  (1 + 8 * B::kU)};
 }
 
@@ -83,7 +86,8 @@ struct Bounded<DoubleDouble> {
     return v.hi > 0 ? 1 : -1;
   }
   Bounded scaled(int k) const {
-    return {DoubleDouble{std::ldexp(v.hi, k), std::ldexp(v.lo, k)}, std::ldexp(e, k) * (1 + 2 * kU) + kEta};
+    return {DoubleDouble{std::ldexp(v.hi, k), std::ldexp(v.lo, k)},
+            std::ldexp(e, k) * (1 + 2 * kU) + kEta};
   }
 };
 
@@ -94,17 +98,23 @@ inline double bounded_dd_error(double e, const DoubleDouble& v) {
 }
 }  // namespace detail
 
-inline Bounded<DoubleDouble> operator+(const Bounded<DoubleDouble>& x, const Bounded<DoubleDouble>& y) {
+inline Bounded<DoubleDouble> operator+(const Bounded<DoubleDouble>& x,
+                                       const Bounded<DoubleDouble>& y) {
   using B = Bounded<DoubleDouble>;
   const DoubleDouble v = dd::add(x.v, y.v);
-  const double e = (x.e + y.e + B::kRho * std::fabs(v.hi) * (1 + 2 * B::kU) + B::kEta) * (1 + 4 * B::kU);
+  const double e =
+      (x.e + y.e + B::kRho * std::fabs(v.hi) * (1 + 2 * B::kU) + B::kEta) * (1 + 4 * B::kU);
   return {v, detail::bounded_dd_error(e, v)};
 }
-inline Bounded<DoubleDouble> operator-(const Bounded<DoubleDouble>& x) { return {dd::negate(x.v), x.e}; }
-inline Bounded<DoubleDouble> operator-(const Bounded<DoubleDouble>& x, const Bounded<DoubleDouble>& y) {
+inline Bounded<DoubleDouble> operator-(const Bounded<DoubleDouble>& x) {
+  return {dd::negate(x.v), x.e};
+}
+inline Bounded<DoubleDouble> operator-(const Bounded<DoubleDouble>& x,
+                                       const Bounded<DoubleDouble>& y) {
   return x + (-y);
 }
-inline Bounded<DoubleDouble> operator*(const Bounded<DoubleDouble>& x, const Bounded<DoubleDouble>& y) {
+inline Bounded<DoubleDouble> operator*(const Bounded<DoubleDouble>& x,
+                                       const Bounded<DoubleDouble>& y) {
   using B = Bounded<DoubleDouble>;
   if (!(std::fabs(x.v.hi) < B::kLimit && std::fabs(y.v.hi) < B::kLimit)) {
     return {DoubleDouble{x.v.hi * y.v.hi, 0}, std::numeric_limits<double>::infinity()};

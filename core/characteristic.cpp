@@ -24,7 +24,8 @@ PairFrame<T> frame_from(MakeW w_b, MakeS s_a, MakeDiff diff) {
   }
   PairFrame<T> f;
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) f.g[i][j] = w[i][0] * s[0][j] + w[i][1] * s[1][j] + w[i][2] * s[2][j];
+    for (int j = 0; j < 3; ++j)
+      f.g[i][j] = w[i][0] * s[0][j] + w[i][1] * s[1][j] + w[i][2] * s[2][j];
     f.h[i] = w[i][0] * dc[0] + w[i][1] * dc[1] + w[i][2] * dc[2];
   }
   f.kappa2 = Constant<T>::of(1);
@@ -52,7 +53,9 @@ PairFrame<T> stored_frame(const Ellipsoid& a, const Ellipsoid& b, Entry entry) {
   const Eigen::Vector3d& inv_rb = b.inverse_radii();
   const Eigen::Vector3d& ra = a.radii();
   return frame_from<T>(
-      [&](int i, int j) { return entry(wb(i, j), inv_rb(i) * kMagnitudeSlack, kInverseScaledAxisError); },
+      [&](int i, int j) {
+        return entry(wb(i, j), inv_rb(i) * kMagnitudeSlack, kInverseScaledAxisError);
+      },
       [&](int i, int j) { return entry(sa(i, j), ra(j) * kMagnitudeSlack, kScaledAxisError); },
       [&](int i) { return T::exact_difference(a.center()(i), b.center()(i)); });
 }
@@ -62,9 +65,12 @@ PairFrame<T> stored_frame(const Ellipsoid& a, const Ellipsoid& b, Entry entry) {
 // coefficients of stored_frame.
 const Quartic<Filtered<double>>& filtered_coefficient_shapes() {
   static const Quartic<Filtered<double>> shapes = [] {
-    Ellipsoid unit(Eigen::Vector3d::Zero(), Eigen::Quaterniond(1, 0, 0, 0), Eigen::Vector3d(1, 1, 1));
-    return rearranged_from_frame(stored_frame<Filtered<double>>(
-        unit, unit, [](double v, double m, double d) { return Filtered<double>{v, m, d}; }));
+    Ellipsoid unit(Eigen::Vector3d::Zero(), Eigen::Quaterniond(1, 0, 0, 0),
+                   Eigen::Vector3d(1, 1, 1));
+    return rearranged_from_frame(
+        stored_frame<Filtered<double>>(unit, unit, [](double v, double m, double d) {
+          return Filtered<double>{v, m, d};
+        }));
   }();
   return shapes;
 }
@@ -73,8 +79,10 @@ const Quartic<Filtered<double>>& filtered_coefficient_shapes() {
 
 Quartic<Filtered<double>> filtered_quartic(const Ellipsoid& a, const Ellipsoid& b) {
   const Quartic<Filtered<double>>& shapes = filtered_coefficient_shapes();
-  const Quartic<Tracked<double>> q = rearranged_from_frame(
-      stored_frame<Tracked<double>>(a, b, [](double v, double m, double) { return Tracked<double>{v, m}; }));
+  const Quartic<Tracked<double>> q =
+      rearranged_from_frame(stored_frame<Tracked<double>>(a, b, [](double v, double m, double) {
+        return Tracked<double>{v, m};
+      }));
   Quartic<Filtered<double>> f;
   for (int k = 0; k < 5; ++k) f.c[k] = Filtered<double>{q.c[k].v, q.c[k].m, shapes.c[k].d};
   return f;
@@ -141,9 +149,10 @@ Quartic<double> pencil_determinant(const Eigen::Matrix4d& a, const Eigen::Matrix
     double q2, q1, q0;
   };
   auto minor = [&](int r0, int r1, int j, int k) {
-    return Quadratic{a(r0, j) * a(r1, k) - a(r0, k) * a(r1, j),
-                     a(r0, j) * b(r1, k) + b(r0, j) * a(r1, k) - a(r0, k) * b(r1, j) - b(r0, k) * a(r1, j),
-                     b(r0, j) * b(r1, k) - b(r0, k) * b(r1, j)};
+    return Quadratic{
+        a(r0, j) * a(r1, k) - a(r0, k) * a(r1, j),
+        a(r0, j) * b(r1, k) + b(r0, j) * a(r1, k) - a(r0, k) * b(r1, j) - b(r0, k) * a(r1, j),
+        b(r0, j) * b(r1, k) - b(r0, k) * b(r1, j)};
   };
   static constexpr int kPairs[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
                                        {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};

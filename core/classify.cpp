@@ -29,7 +29,8 @@ std::optional<Relation> double_filter_level(const Ellipsoid& a, const Ellipsoid&
 
 std::optional<Relation> double_double_level(const Ellipsoid& a, const Ellipsoid& b) {
   using B = Bounded<DoubleDouble>;
-  const PairFrame<B> frame = division_free_frame<B>(frame_inputs(a, b), [](double x) { return B::exact(x); });
+  const PairFrame<B> frame =
+      division_free_frame<B>(frame_inputs(a, b), [](double x) { return B::exact(x); });
   return sturm_decide(normalized_roots(rearranged_from_frame(frame))).relation;
 }
 
@@ -46,17 +47,23 @@ ClassifyResult classify(const Ellipsoid& a, const Ellipsoid& b) {
   if (centre_segment_overlap(a, b)) return {Relation::Overlapping, Decider::CentreSegmentOverlap};
   if (std::optional<Relation> r = double_filter_level(a, b)) return {*r, Decider::DoubleFilter};
   if (a.is_sphere() && b.is_sphere()) return {exact_sphere_relation(a, b), Decider::ExactSpheres};
-  if (std::optional<Relation> r = double_double_level(a, b)) return {*r, Decider::DoubleDoubleFilter};
+  if (std::optional<Relation> r = double_double_level(a, b))
+    return {*r, Decider::DoubleDoubleFilter};
   return {exact_relation(a, b), Decider::Exact};
 }
 
 Relation classify_with(Method method, const Ellipsoid& a, const Ellipsoid& b) {
   switch (method) {
-    case Method::Certified: return classify(a, b).relation;
-    case Method::CofactorSturm: return sturm_relation(cofactor_quartic(a, b));
-    case Method::CofactorDescartes: return descartes_relation(cofactor_quartic(a, b));
-    case Method::RearrangedSturm: return sturm_relation(rearranged_quartic(a, b));
-    case Method::RearrangedDescartes: return descartes_relation(rearranged_quartic(a, b));
+    case Method::Certified:
+      return classify(a, b).relation;
+    case Method::CofactorSturm:
+      return sturm_relation(cofactor_quartic(a, b));
+    case Method::CofactorDescartes:
+      return descartes_relation(cofactor_quartic(a, b));
+    case Method::RearrangedSturm:
+      return sturm_relation(rearranged_quartic(a, b));
+    case Method::RearrangedDescartes:
+      return descartes_relation(rearranged_quartic(a, b));
     case Method::ContactFunction: {
       const double s = contact(a, b).scale;
       if (s > 1) return Relation::Separated;
@@ -69,15 +76,24 @@ Relation classify_with(Method method, const Ellipsoid& a, const Ellipsoid& b) {
 
 const char* to_string(Decider decider) {
   switch (decider) {
-    case Decider::SphereSeparation: return "sphere-separation";
-    case Decider::SphereOverlap: return "sphere-overlap";
-    case Decider::BoxSeparation: return "box-separation";
-    case Decider::CentreLineSeparation: return "centre-line-separation";
-    case Decider::CentreSegmentOverlap: return "centre-segment-overlap";
-    case Decider::DoubleFilter: return "double-filter";
-    case Decider::DoubleDoubleFilter: return "double-double-filter";
-    case Decider::ExactSpheres: return "exact-spheres";
-    case Decider::Exact: return "exact";
+    case Decider::SphereSeparation:
+      return "sphere-separation";
+    case Decider::SphereOverlap:
+      return "sphere-overlap";
+    case Decider::BoxSeparation:
+      return "box-separation";
+    case Decider::CentreLineSeparation:
+      return "centre-line-separation";
+    case Decider::CentreSegmentOverlap:
+      return "centre-segment-overlap";
+    case Decider::DoubleFilter:
+      return "double-filter";
+    case Decider::DoubleDoubleFilter:
+      return "double-double-filter";
+    case Decider::ExactSpheres:
+      return "exact-spheres";
+    case Decider::Exact:
+      return "exact";
   }
   return "?";
 }
@@ -88,7 +104,9 @@ constexpr const char* kMethodNames[kMethodCount] = {
     "rearranged-sturm", "rearranged-descartes", "contact-function"};
 }  // namespace
 
-const char* to_string(Method method) { return kMethodNames[static_cast<int>(method)]; }
+const char* to_string(Method method) {
+  return kMethodNames[static_cast<int>(method)];
+}
 
 std::optional<Method> parse_method(const std::string& name) {
   for (int i = 0; i < kMethodCount; ++i) {

@@ -32,15 +32,15 @@ namespace ovoid {
 
 /// Which level of classify decided the answer.
 enum class Decider {
-  SphereSeparation,  ///< enclosing spheres disjoint
-  SphereOverlap,     ///< core spheres overlap
+  SphereSeparation,      ///< enclosing spheres disjoint
+  SphereOverlap,         ///< core spheres overlap
   BoxSeparation,         ///< axis-aligned boxes disjoint
   CentreLineSeparation,  ///< projections on the centre line disjoint
   CentreSegmentOverlap,  ///< a point of the centre segment inside both
-  DoubleFilter,        ///< certified Sturm signs in double
-  ExactSpheres,        ///< both spheres: exact distance comparison
-  DoubleDoubleFilter,  ///< certified Sturm signs in double-double
-  Exact,               ///< exact quartic and exact Sturm signs
+  DoubleFilter,          ///< certified Sturm signs in double
+  ExactSpheres,          ///< both spheres: exact distance comparison
+  DoubleDoubleFilter,    ///< certified Sturm signs in double-double
+  Exact,                 ///< exact quartic and exact Sturm signs
 };
 inline constexpr int kDeciderCount = 9;
 
@@ -66,7 +66,7 @@ enum class Method {
   CofactorDescartes,    ///< thesis: cofactor quartic, discriminant + Descartes, plain double
   RearrangedSturm,      ///< thesis: rearranged quartic, Sturm sequence, plain double
   RearrangedDescartes,  ///< thesis: rearranged quartic, discriminant + Descartes, plain double
-  ContactFunction,      ///< Perram–Wertheim scale s: s > 1 separated, s = 1 touching, s < 1 overlap
+  ContactFunction,  ///< Perram–Wertheim scale s: s > 1 separated, s = 1 touching, s < 1 overlap
 };
 inline constexpr int kMethodCount = 6;
 

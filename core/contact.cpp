@@ -8,8 +8,8 @@
 namespace ovoid {
 
 Contact contact(const Ellipsoid& a, const Ellipsoid& b) {
-  // A's frame: u = D_A^-1 R_A^T (x - c_A). There Σ_A = I, Σ_B = L L^T with L = D_A^-1 R_A^T R_B D_B,
-  // and r = D_A^-1 R_A^T (c_B - c_A).
+  // A's frame: u = D_A^-1 R_A^T (x - c_A). There Σ_A = I, Σ_B = L L^T with L = D_A^-1 R_A^T R_B
+  // D_B, and r = D_A^-1 R_A^T (c_B - c_A).
   const Eigen::Matrix3d l = a.inverse_scaled_axes() * b.scaled_axes();
   const Eigen::Matrix3d sigma_b = l * l.transpose();
   const Eigen::Vector3d r = a.inverse_scaled_axes() * (b.center() - a.center());
@@ -72,8 +72,8 @@ Contact contact(const Ellipsoid& a, const Ellipsoid& b) {
   // n_u = C^-1 r (A's frame), contact point x_u = (1 - λ) n_u; normals map by R_A D_A^-1.
   Eigen::Vector3d inv_c;
   for (int i = 0; i < 3; ++i) inv_c(i) = 1 / (1 - t + t * mu(i));
-  const Eigen::Vector3d n_u = eigen.eigenvectors() * inv_c.asDiagonal() *
-                              (eigen.eigenvectors().transpose() * r);
+  const Eigen::Vector3d n_u =
+      eigen.eigenvectors() * inv_c.asDiagonal() * (eigen.eigenvectors().transpose() * r);
   Eigen::Vector3d normal = a.inverse_scaled_axes().transpose() * n_u;
   if (normal.norm() > 0) {
     normal.normalize();

@@ -55,7 +55,9 @@ inline DoubleDouble add(const DoubleDouble& x, const DoubleDouble& y) {
   return fast_two_sum(v.hi, t.lo + v.lo);
 }
 
-inline DoubleDouble negate(const DoubleDouble& x) { return {-x.hi, -x.lo}; }
+inline DoubleDouble negate(const DoubleDouble& x) {
+  return {-x.hi, -x.lo};
+}
 
 inline DoubleDouble mul(const DoubleDouble& x, const DoubleDouble& y) {
   const DoubleDouble c = two_prod(x.hi, y.hi);

@@ -35,7 +35,8 @@ std::string format_vector(const double* v, int n) {
 // about 9u. The stored bound is 16u (kRotationEntryError), and |R̂_ij| <= 1 + 9u.
 template <class F>
 void rotation_from_quaternion(const Eigen::Quaterniond& q, F r[3][3]) {
-  double largest = std::max({std::fabs(q.w()), std::fabs(q.x()), std::fabs(q.y()), std::fabs(q.z())});
+  double largest =
+      std::max({std::fabs(q.w()), std::fabs(q.x()), std::fabs(q.y()), std::fabs(q.z())});
   int exponent = 0;
   std::frexp(largest, &exponent);
   const F w = static_cast<F>(std::ldexp(q.w(), -exponent));
@@ -61,14 +62,17 @@ Ellipsoid::Ellipsoid(const Eigen::Vector3d& center, const Eigen::Quaterniond& or
                      const Eigen::Vector3d& radii)
     : center_(center), orientation_(orientation), radii_(radii) {
   if (!center.allFinite()) {
-    throw InputError("ellipsoid: centre must be finite (got " + format_vector(center.data(), 3) + ")");
+    throw InputError("ellipsoid: centre must be finite (got " + format_vector(center.data(), 3) +
+                     ")");
   }
   const double qv[4] = {orientation.w(), orientation.x(), orientation.y(), orientation.z()};
   if (!orientation.coeffs().allFinite()) {
-    throw InputError("ellipsoid: quaternion must be finite (got w x y z = " + format_vector(qv, 4) + ")");
+    throw InputError("ellipsoid: quaternion must be finite (got w x y z = " + format_vector(qv, 4) +
+                     ")");
   }
   if (orientation.coeffs().isZero(0.0)) {
-    throw InputError("ellipsoid: quaternion must not be zero (got w x y z = " + format_vector(qv, 4) + ")");
+    throw InputError(
+        "ellipsoid: quaternion must not be zero (got w x y z = " + format_vector(qv, 4) + ")");
   }
   for (int i = 0; i < 3; ++i) {
     if (!(std::isfinite(radii(i)) && radii(i) > 0.0)) {

@@ -72,8 +72,12 @@ Dyadic Dyadic::add(const Dyadic& x, const Dyadic& y, bool subtract) {
   return r;
 }
 
-Dyadic operator+(const Dyadic& x, const Dyadic& y) { return Dyadic::add(x, y, false); }
-Dyadic operator-(const Dyadic& x, const Dyadic& y) { return Dyadic::add(x, y, true); }
+Dyadic operator+(const Dyadic& x, const Dyadic& y) {
+  return Dyadic::add(x, y, false);
+}
+Dyadic operator-(const Dyadic& x, const Dyadic& y) {
+  return Dyadic::add(x, y, true);
+}
 
 Dyadic operator*(const Dyadic& x, const Dyadic& y) {
   Dyadic r;
@@ -184,10 +188,14 @@ Relation exact_relation(const Ellipsoid& a, const Ellipsoid& b) {
   if (closed_form.relation) return *closed_form.relation;
   const int roots = exact_positive_root_count(Polynomial(p.c, p.c + 5));
   switch (roots) {
-    case 0: return Relation::Overlapping;
-    case 1: return Relation::Touching;
-    case 2: return Relation::Separated;
-    default: throw std::logic_error("exact_relation: impossible positive root count");
+    case 0:
+      return Relation::Overlapping;
+    case 1:
+      return Relation::Touching;
+    case 2:
+      return Relation::Separated;
+    default:
+      throw std::logic_error("exact_relation: impossible positive root count");
   }
 }
 

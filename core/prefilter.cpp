@@ -64,7 +64,8 @@ bool centre_segment_overlap(const Ellipsoid& a, const Ellipsoid& b) {
   const double beta = (b.inverse_scaled_axes() * n).norm();
   const double aspect = std::max(a.max_radius() / a.min_radius(), b.max_radius() / b.min_radius());
   const double delta = 2 * (75 * u * aspect * (1 + 4 * u) + 4 * u);
-  return (alpha + beta) * (1 - delta) * (1 - 4 * u) > alpha * beta * (1 + delta) * (1 + delta) * (1 + 4 * u);
+  return (alpha + beta) * (1 - delta) * (1 - 4 * u) >
+         alpha * beta * (1 + delta) * (1 + delta) * (1 + 4 * u);
 }
 
 namespace {

@@ -8,7 +8,9 @@
 namespace ovoid {
 namespace {
 
-int sign_of(double x) { return (x > 0) - (x < 0); }
+int sign_of(double x) {
+  return (x > 0) - (x < 0);
+}
 
 // Sign changes in a sequence, zeros skipped (Sturm's and Descartes' convention).
 int sign_changes(const int* signs, int n) {
@@ -25,9 +27,12 @@ int sign_changes(const int* signs, int n) {
 
 const char* to_string(Relation relation) {
   switch (relation) {
-    case Relation::Separated: return "separated";
-    case Relation::Touching: return "touching";
-    case Relation::Overlapping: return "overlapping";
+    case Relation::Separated:
+      return "separated";
+    case Relation::Touching:
+      return "touching";
+    case Relation::Overlapping:
+      return "overlapping";
   }
   return "?";
 }
@@ -115,8 +120,12 @@ constexpr bool kExact = false;
 template <>
 constexpr bool kExact<Dyadic> = true;
 
-double leading_magnitude(const Bounded<double>& x) { return x.v; }
-double leading_magnitude(const Bounded<DoubleDouble>& x) { return x.v.hi; }
+double leading_magnitude(const Bounded<double>& x) {
+  return x.v;
+}
+double leading_magnitude(const Bounded<DoubleDouble>& x) {
+  return x.v.hi;
+}
 
 }  // namespace
 

@@ -42,8 +42,10 @@ Integer scaled_integer(double x, long shift) {  // x·2^shift, exactly an intege
 // signs and multiplicities.)
 Matrix4 integer_quadric(const Ellipsoid& e, long length_shift, long quaternion_shift) {
   const Eigen::Quaterniond& q = e.orientation();
-  const Integer w = scaled_integer(q.w(), quaternion_shift), x = scaled_integer(q.x(), quaternion_shift),
-                y = scaled_integer(q.y(), quaternion_shift), z = scaled_integer(q.z(), quaternion_shift);
+  const Integer w = scaled_integer(q.w(), quaternion_shift),
+                x = scaled_integer(q.x(), quaternion_shift),
+                y = scaled_integer(q.y(), quaternion_shift),
+                z = scaled_integer(q.z(), quaternion_shift);
   const Integer n = w * w + x * x + y * y + z * z;
   Integer p[3][3];
   p[0][0] = w * w + x * x - y * y - z * z;
@@ -60,7 +62,8 @@ Matrix4 integer_quadric(const Ellipsoid& e, long length_shift, long quaternion_s
     r[k] = scaled_integer(e.radii()(k), length_shift);
     c[k] = scaled_integer(e.center()(k), length_shift);
   }
-  const Integer weight[3] = {r[1] * r[1] * r[2] * r[2], r[0] * r[0] * r[2] * r[2], r[0] * r[0] * r[1] * r[1]};
+  const Integer weight[3] = {r[1] * r[1] * r[2] * r[2], r[0] * r[0] * r[2] * r[2],
+                             r[0] * r[0] * r[1] * r[1]};
   Integer qm[3][3];
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) {
@@ -143,15 +146,18 @@ int oracle_positive_roots(const Ellipsoid& ea, const Ellipsoid& eb) {
   long length_shift = 0, quaternion_shift = 0;
   for (const Ellipsoid* e : {&ea, &eb}) {
     for (int k = 0; k < 3; ++k) {
-      length_shift = std::max({length_shift, -integer_exponent(e->radii()(k)), -integer_exponent(e->center()(k))});
+      length_shift = std::max(
+          {length_shift, -integer_exponent(e->radii()(k)), -integer_exponent(e->center()(k))});
     }
-    for (double c : {e->orientation().w(), e->orientation().x(), e->orientation().y(), e->orientation().z()}) {
+    for (double c :
+         {e->orientation().w(), e->orientation().x(), e->orientation().y(), e->orientation().z()}) {
       quaternion_shift = std::max(quaternion_shift, -integer_exponent(c));
     }
   }
   const Poly f = characteristic(integer_quadric(ea, length_shift, quaternion_shift),
                                 integer_quadric(eb, length_shift, quaternion_shift));
-  if (f.size() != 5 || f[0] == 0) throw std::logic_error("oracle: degenerate characteristic quartic");
+  if (f.size() != 5 || f[0] == 0)
+    throw std::logic_error("oracle: degenerate characteristic quartic");
   std::vector<Poly> seq{f};
   Poly d;
   for (size_t k = 1; k < f.size(); ++k) d.push_back(Integer(static_cast<long>(k)) * f[k]);
@@ -178,12 +184,20 @@ int oracle_positive_roots(const Ellipsoid& ea, const Ellipsoid& eb) {
   return v0 - vinf;
 }
 
+std::string oracle_stamp() {
+  return std::string(__DATE__) + " " + __TIME__;
+}
+
 Relation oracle_relation(const Ellipsoid& a, const Ellipsoid& b) {
   switch (oracle_positive_roots(a, b)) {
-    case 0: return Relation::Overlapping;
-    case 1: return Relation::Touching;
-    case 2: return Relation::Separated;
-    default: throw std::logic_error("oracle: impossible positive root count");
+    case 0:
+      return Relation::Overlapping;
+    case 1:
+      return Relation::Touching;
+    case 2:
+      return Relation::Separated;
+    default:
+      throw std::logic_error("oracle: impossible positive root count");
   }
 }
 

@@ -9,6 +9,8 @@
 // remainders. GMP integers throughout; about a tenth of a millisecond a pair.
 #pragma once
 
+#include <string>
+
 #include "core/ellipsoid.h"
 #include "core/relation.h"
 
@@ -18,5 +20,8 @@ Relation oracle_relation(const Ellipsoid& a, const Ellipsoid& b);
 
 /// Number of distinct positive roots of det(λA + B), exactly (0, 1 or 2).
 int oracle_positive_roots(const Ellipsoid& a, const Ellipsoid& b);
+
+/// The compile time of the oracle (part of generator_stamp).
+std::string oracle_stamp();
 
 }  // namespace ovoid::testkit

@@ -1,6 +1,10 @@
 #include "testkit/pairsets.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
 
 #include "core/contact.h"
 #include "testkit/oracle.h"
@@ -36,7 +40,8 @@ Eigen::Vector3d random_direction(std::mt19937& rng) {
 }
 
 Eigen::Quaterniond random_orientation(std::mt19937& rng) {
-  return euler_quaternion(uniform(rng, 0, kTwoPi), uniform(rng, 0, kTwoPi), uniform(rng, 0, kTwoPi));
+  return euler_quaternion(uniform(rng, 0, kTwoPi), uniform(rng, 0, kTwoPi),
+                          uniform(rng, 0, kTwoPi));
 }
 
 // A non-zero quaternion with small integer components: R = P/n has P integer.
@@ -49,15 +54,16 @@ Eigen::Quaterniond integer_quaternion(std::mt19937& rng, Eigen::Matrix3i& p, int
     z = uniform_int(rng, -4, 4);
   } while (w == 0 && x == 0 && y == 0 && z == 0);
   n = w * w + x * x + y * y + z * z;
-  p << w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y),
-      2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x),
-      2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z;
+  p << w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y), 2 * (x * y + w * z),
+      w * w - x * x + y * y - z * z, 2 * (y * z - w * x), 2 * (x * z - w * y), 2 * (y * z + w * x),
+      w * w - x * x - y * y + z * z;
   return Eigen::Quaterniond(w, x, y, z);
 }
 
 // A dyadic number k/16 drawn from [lo, hi] (few significant bits: sums stay exact).
 double dyadic(std::mt19937& rng, double lo, double hi) {
-  return uniform_int(rng, static_cast<int>(std::ceil(lo * 16)), static_cast<int>(std::floor(hi * 16))) /
+  return uniform_int(rng, static_cast<int>(std::ceil(lo * 16)),
+                     static_cast<int>(std::floor(hi * 16))) /
          16.0;
 }
 
@@ -89,7 +95,8 @@ Eigen::Quaterniond euler_quaternion(double z, double y, double x) {
 }
 
 Ellipsoid random_ellipsoid(std::mt19937& rng, double side, double rmin, double rmax) {
-  const Eigen::Vector3d radii(uniform(rng, rmin, rmax), uniform(rng, rmin, rmax), uniform(rng, rmin, rmax));
+  const Eigen::Vector3d radii(uniform(rng, rmin, rmax), uniform(rng, rmin, rmax),
+                              uniform(rng, rmin, rmax));
   const Eigen::Vector3d center(uniform(rng, 0, side), uniform(rng, 0, side), uniform(rng, 0, side));
   return Ellipsoid(center, random_orientation(rng), radii);
 }
@@ -109,7 +116,8 @@ PairSet generic_set(std::uint32_t seed, int colliding, int separated) {
   return set;
 }
 
-PairSet near_tangent_set(std::uint32_t seed, int pairs_per_epsilon, const std::vector<double>& epsilons) {
+PairSet near_tangent_set(std::uint32_t seed, int pairs_per_epsilon,
+                         const std::vector<double>& epsilons) {
   PairSet set{"near-tangent", seed, {}};
   std::mt19937 rng(seed);
   for (double epsilon : epsilons) {
@@ -117,7 +125,8 @@ PairSet near_tangent_set(std::uint32_t seed, int pairs_per_epsilon, const std::v
       const Ellipsoid a = random_ellipsoid(rng, kGenericCubeSide);
       const Ellipsoid b = random_ellipsoid(rng, kGenericCubeSide);
       LabelledPair outside{a, b, Relation::Separated, 0}, inside{a, b, Relation::Separated, 0};
-      if (!near_tangent_pair(a, b, epsilon, outside) || !near_tangent_pair(a, b, -epsilon, inside)) continue;
+      if (!near_tangent_pair(a, b, epsilon, outside) || !near_tangent_pair(a, b, -epsilon, inside))
+        continue;
       set.pairs.push_back(outside);
       set.pairs.push_back(inside);
       ++k;
@@ -129,9 +138,10 @@ PairSet near_tangent_set(std::uint32_t seed, int pairs_per_epsilon, const std::v
 PairSet touching_set(std::uint32_t seed, int count) {
   PairSet set{"touching", seed, {}};
   std::mt19937 rng(seed);
-  static const int kQuadruples[][4] = {{1, 2, 2, 3},  {2, 3, 6, 7},   {1, 4, 8, 9},  {4, 4, 7, 9},
-                                       {2, 6, 9, 11}, {6, 6, 7, 11},  {3, 4, 12, 13}, {2, 10, 11, 15},
-                                       {1, 12, 12, 17}, {8, 9, 12, 17}, {0, 3, 4, 5},  {0, 0, 1, 1}};
+  static const int kQuadruples[][4] = {{1, 2, 2, 3},   {2, 3, 6, 7},    {1, 4, 8, 9},
+                                       {4, 4, 7, 9},   {2, 6, 9, 11},   {6, 6, 7, 11},
+                                       {3, 4, 12, 13}, {2, 10, 11, 15}, {1, 12, 12, 17},
+                                       {8, 9, 12, 17}, {0, 3, 4, 5},    {0, 0, 1, 1}};
   for (int k = 0; k < count; ++k) {
     if (k % 2 == 0) {
       // Two spheres at a distance d that is exactly r_A + r_B.
@@ -140,13 +150,15 @@ PairSet touching_set(std::uint32_t seed, int count) {
       std::shuffle(axes, axes + 3, rng);
       const double scale = std::ldexp(1.0, uniform_int(rng, -4, 4));
       Eigen::Vector3d offset;
-      for (int i = 0; i < 3; ++i) offset(axes[i]) = quad[i] * scale * (uniform_int(rng, 0, 1) ? 1 : -1);
+      for (int i = 0; i < 3; ++i)
+        offset(axes[i]) = quad[i] * scale * (uniform_int(rng, 0, 1) ? 1 : -1);
       const double d = quad[3] * scale;
       const double ra = d * uniform_int(rng, 1, 31) / 32.0;
       const double rb = d - ra;
       const Eigen::Vector3d ca = dyadic_point(rng, 64);
-      set.pairs.push_back(labelled(Ellipsoid(ca, random_orientation(rng), Eigen::Vector3d::Constant(ra)),
-                                   Ellipsoid(ca + offset, random_orientation(rng), Eigen::Vector3d::Constant(rb))));
+      set.pairs.push_back(
+          labelled(Ellipsoid(ca, random_orientation(rng), Eigen::Vector3d::Constant(ra)),
+                   Ellipsoid(ca + offset, random_orientation(rng), Eigen::Vector3d::Constant(rb))));
     } else {
       // Equally oriented ellipsoids touching at the end of principal axis `axis`: the offset
       // (r_A + r_B) R e_axis = t P e_axis with r_A + r_B = n t is exact.
@@ -243,9 +255,10 @@ PairSet extreme_set(std::uint32_t seed, int count) {
         const Eigen::Vector3d dir = random_direction(rng);
         // The surface point along dir: x = dir / |D^-1 R^T dir|.
         const Eigen::Vector3d surface = dir / std::sqrt(huge.level(dir));
-        const Ellipsoid tiny(surface + dir * 2e-6, random_orientation(rng),
-                             Eigen::Vector3d(1e-6 * uniform(rng, 0.5, 2), 1e-6 * uniform(rng, 0.5, 2),
-                                             1e-6 * uniform(rng, 0.5, 2)));
+        const Ellipsoid tiny(
+            surface + dir * 2e-6, random_orientation(rng),
+            Eigen::Vector3d(1e-6 * uniform(rng, 0.5, 2), 1e-6 * uniform(rng, 0.5, 2),
+                            1e-6 * uniform(rng, 0.5, 2)));
         add(tiny, huge, near);
         break;
       }
@@ -260,6 +273,59 @@ PairSet extreme_set(std::uint32_t seed, int count) {
     }
   }
   return set;
+}
+
+std::string serialize(const PairSet& set) {
+  std::string out =
+      set.name + " " + std::to_string(set.seed) + " " + std::to_string(set.pairs.size()) + "\n";
+  char buffer[40];
+  auto put = [&](double x) {
+    std::snprintf(buffer, sizeof buffer, "%a ", x);
+    out += buffer;
+  };
+  for (const LabelledPair& p : set.pairs) {
+    for (const Ellipsoid* e : {&p.a, &p.b}) {
+      for (int i = 0; i < 3; ++i) put(e->center()(i));
+      put(e->orientation().w());
+      put(e->orientation().x());
+      put(e->orientation().y());
+      put(e->orientation().z());
+      for (int i = 0; i < 3; ++i) put(e->radii()(i));
+    }
+    put(p.epsilon);
+    out += std::to_string(static_cast<int>(p.truth)) + "\n";
+  }
+  return out;
+}
+
+PairSet deserialize(const std::string& text) {
+  std::istringstream in(text);
+  PairSet set;
+  size_t count = 0;
+  in >> set.name >> set.seed >> count;
+  auto get = [&] {
+    std::string token;
+    in >> token;
+    return std::strtod(token.c_str(), nullptr);
+  };
+  for (size_t k = 0; k < count && in; ++k) {
+    double v[21];
+    for (double& x : v) x = get();
+    int truth = 0;
+    in >> truth;
+    auto make = [](const double* w) {
+      return Ellipsoid(Eigen::Vector3d(w[0], w[1], w[2]),
+                       Eigen::Quaterniond(w[3], w[4], w[5], w[6]),
+                       Eigen::Vector3d(w[7], w[8], w[9]));
+    };
+    set.pairs.push_back(LabelledPair{make(v), make(v + 10), static_cast<Relation>(truth), v[20]});
+  }
+  if (!in || set.pairs.size() != count) throw std::runtime_error("deserialize: truncated pair set");
+  return set;
+}
+
+std::string generator_stamp() {
+  return std::string(__DATE__) + " " + __TIME__ + " " + oracle_stamp();
 }
 
 double share(const PairSet& set, Relation relation) {

@@ -65,4 +65,13 @@ PairSet extreme_set(std::uint32_t seed, int count);
 /// Fraction of pairs in a set whose truth is `relation` (for the representativeness checks).
 double share(const PairSet& set, Relation relation);
 
+/// A set as text (every double in hexadecimal floating point, so it reads back exactly) and back;
+/// used to cache generated, oracle-labelled sets between test processes.
+std::string serialize(const PairSet& set);
+PairSet deserialize(const std::string& text);
+
+/// Identifies the build of the generator and the oracle (their compile time): a cache made by
+/// another build is never reused.
+std::string generator_stamp();
+
 }  // namespace ovoid::testkit

@@ -6,7 +6,8 @@ function(ovoid_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ovoid_testkit ovoid_core ovoid_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             OVOID_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache")
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
 endfunction()
 

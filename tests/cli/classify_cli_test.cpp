@@ -1,6 +1,7 @@
 // `ovoid classify` and `ovoid demo` as a user runs them: words on stdout, errors naming the line
 // and field with exit code 2 and nothing on stdout.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -27,8 +28,9 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// One folder per test process: CTest runs the test cases in parallel processes.
 fs::path temp_dir() {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / "cli";
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("cli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
@@ -41,7 +43,8 @@ fs::path write_file(const std::string& name, const std::string& text) {
 
 Run run_ovoid(const std::string& arguments) {
   const fs::path out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
-  const std::string command = std::string("'") + OVOID_EXE + "' " + arguments + " > '" + out.string() + "' 2> '" + err.string() + "'";
+  const std::string command = std::string("'") + OVOID_EXE + "' " + arguments + " > '" +
+                              out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -93,7 +96,8 @@ TEST_CASE("classify writes JSON with version 1", "[cli]") {
   CHECK(doc["pairs"][3]["line"] == 6);
 }
 
-TEST_CASE("bad input is an error naming the line and field, with exit code 2 and no output", "[cli]") {
+TEST_CASE("bad input is an error naming the line and field, with exit code 2 and no output",
+          "[cli]") {
   struct Case {
     const char* name;
     std::string text;
@@ -101,17 +105,30 @@ TEST_CASE("bad input is an error naming the line and field, with exit code 2 and
   };
   const std::string ok = "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,3\n";
   const Case cases[] = {
-      {"NaN", kHeader + ok + "nan,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,3\n", ":3: field 'ax': must be finite"},
-      {"Inf", kHeader + ok + "0,0,0,1,0,0,0,1,1,1,5,0,inf,1,0,0,0,1,2,3\n", ":3: field 'bz': must be finite"},
-      {"zero radius", kHeader + "0,0,0,1,0,0,0,1,0,1,5,0,0,1,0,0,0,1,2,3\n", ":2: field 'arb': semi-axis must be > 0"},
-      {"negative radius", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,-3\n", ":2: field 'brc': semi-axis must be > 0"},
-      {"zero quaternion", kHeader + "0,0,0,0,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,3\n", ":2: fields 'aqw'..'aqz': quaternion must not be zero"},
-      {"short row", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2\n", ":2: expected 20 fields, got 19"},
-      {"non-numeric", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,zero,0,1,2,3\n", ":2: field 'bqy': not a number ('zero')"},
-      {"empty field", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,,0,1,2,3\n", ":2: field 'bqy': empty"},
-      {"empty file", "", "empty file"},
+      {"NaN", kHeader + ok + "nan,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,3\n",
+       ":3: field 'ax': must be finite"},
+      {"Inf", kHeader + ok + "0,0,0,1,0,0,0,1,1,1,5,0,inf,1,0,0,0,1,2,3\n",
+       ":3: field 'bz': must be finite"},
+      {"zero radius", kHeader + "0,0,0,1,0,0,0,1,0,1,5,0,0,1,0,0,0,1,2,3\n",
+       ":2: field 'arb': semi-axis must be > 0"},
+      {"negative radius", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,-3\n",
+       ":2: field 'brc': semi-axis must be > 0"},
+      {"zero quaternion", kHeader + "0,0,0,0,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,3\n",
+       ":2: fields 'aqw'..'aqz': quaternion must not be zero"},
+      {"short row", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2\n",
+       ":2: expected 20 fields, got 19"},
+      {"non-numeric", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,zero,0,1,2,3\n",
+       ":2: field 'bqy': not a number (got 'zero')"},
+      {"empty field", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,,0,1,2,3\n",
+       ":2: field 'bqy': empty"},
+      {"empty file", "", ": empty file"},
       {"wrong header", "x,y,z\n" + ok, ":1: header must be"},
-      {"binary garbage", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10) + "\n", ":1:"},
+      {"binary garbage",
+       std::string("\x7f"
+                   "ELF\x02\x01\x01\0\0\0",
+                   10) +
+           "\n",
+       ":1:"},
   };
   for (const Case& c : cases) {
     CAPTURE(c.name);

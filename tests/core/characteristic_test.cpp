@@ -25,9 +25,11 @@ mpq_class to_rational(const Dyadic& x) {
 
 }  // namespace
 
-TEST_CASE("det(λA + B) of diagonal matrices is the product of the diagonal pencils", "[characteristic]") {
+TEST_CASE("det(λA + B) of diagonal matrices is the product of the diagonal pencils",
+          "[characteristic]") {
   const Eigen::Vector4d a(1, 2, -3, 0.5), b(4, -1, 2, 3);
-  const Quartic<double> f = pencil_determinant(a.asDiagonal().toDenseMatrix(), b.asDiagonal().toDenseMatrix());
+  const Quartic<double> f =
+      pencil_determinant(a.asDiagonal().toDenseMatrix(), b.asDiagonal().toDenseMatrix());
   for (double lambda : {-2.0, -0.5, 0.0, 0.7, 3.0}) {
     double expected = 1, got = 0;
     for (int i = 0; i < 4; ++i) expected *= lambda * a(i) + b(i);
@@ -56,20 +58,24 @@ TEST_CASE("the cofactor and rearranged quartics are the same polynomial up to -(
 // Premise: the exact frame is the double frame scaled by κ, so the exact monic coefficients are
 // p_k = p̃_k / κ^(2(4-k)); every filtered coefficient must lie within its bound of that value, and
 // every double-double coefficient of the division-free frame within its bound of p̃_k itself.
-TEST_CASE("filtered and double-double coefficients lie within their certified bounds of the exact ones",
-          "[characteristic]") {
+TEST_CASE(
+    "filtered and double-double coefficients lie within their certified bounds of the exact ones",
+    "[characteristic]") {
   using DD = Bounded<DoubleDouble>;
-  const testkit::PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(), &test::extreme_pairs()};
+  const testkit::PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(),
+                                    &test::extreme_pairs()};
   int checked = 0;
   for (const testkit::PairSet* set : sets) {
     for (size_t i = 0; i < set->pairs.size(); i += 11) {
       const testkit::LabelledPair& p = set->pairs[i];
       const FrameInputs in = frame_inputs(p.a, p.b);
-      const PairFrame<Dyadic> exact_frame = division_free_frame<Dyadic>(in, [](double x) { return Dyadic(x); });
+      const PairFrame<Dyadic> exact_frame =
+          division_free_frame<Dyadic>(in, [](double x) { return Dyadic(x); });
       const Quartic<Dyadic> exact = rearranged_from_frame(exact_frame);
       const mpq_class kappa2 = to_rational(exact_frame.kappa2);
       const Quartic<Filtered<double>> fd = filtered_quartic(p.a, p.b);
-      const Quartic<DD> dd = rearranged_from_frame(division_free_frame<DD>(in, [](double x) { return DD::exact(x); }));
+      const Quartic<DD> dd =
+          rearranged_from_frame(division_free_frame<DD>(in, [](double x) { return DD::exact(x); }));
       mpq_class scale = 1;
       for (int k = 4; k >= 0; --k) {
         const mpq_class exact_k = to_rational(exact.c[k]);

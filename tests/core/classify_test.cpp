@@ -6,8 +6,8 @@
 
 #include "core/contact.h"
 #include "core/exact.h"
-#include "tests/core/sets.h"
 #include "testkit/oracle.h"
+#include "tests/core/sets.h"
 
 namespace ovoid {
 namespace {
@@ -28,11 +28,13 @@ Tally check_against_oracle(const PairSet& set) {
     if (r.relation != p.truth) {
       ++tally.errors;
       UNSCOPED_INFO("wrong: truth " << to_string(p.truth) << ", classify " << to_string(r.relation)
-                                    << " by " << to_string(r.decided_by) << ", epsilon " << p.epsilon);
+                                    << " by " << to_string(r.decided_by) << ", epsilon "
+                                    << p.epsilon);
     }
   }
   std::cout << "  " << set.name << ": decided by";
-  for (int i = 0; i < kDeciderCount; ++i) std::cout << ' ' << to_string(static_cast<Decider>(i)) << '=' << tally.deciders[i];
+  for (int i = 0; i < kDeciderCount; ++i)
+    std::cout << ' ' << to_string(static_cast<Decider>(i)) << '=' << tally.deciders[i];
   std::cout << '\n';
   return tally;
 }
@@ -67,7 +69,8 @@ TEST_CASE("containment and internal tangency are overlap", "[classify]") {
   CHECK(check_against_oracle(set).errors == 0);
 }
 
-TEST_CASE("classify agrees with the exact oracle on needles, pancakes, far and tiny pairs", "[classify]") {
+TEST_CASE("classify agrees with the exact oracle on needles, pancakes, far and tiny pairs",
+          "[classify]") {
   const PairSet& set = test::extreme_pairs();
   const double separated = testkit::share(set, Relation::Separated);
   CHECK(separated > 0.2);
@@ -76,8 +79,9 @@ TEST_CASE("classify agrees with the exact oracle on needles, pancakes, far and t
 }
 
 TEST_CASE("every level of classify is sound on its own", "[classify]") {
-  const PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(), &test::touching_pairs(),
-                           &test::containment_pairs(), &test::extreme_pairs()};
+  const PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(),
+                           &test::touching_pairs(), &test::containment_pairs(),
+                           &test::extreme_pairs()};
   for (const PairSet* set : sets) {
     CAPTURE(set->name);
     int prefilter = 0, filtered = 0, wider = 0, wrong = 0;
@@ -98,30 +102,34 @@ TEST_CASE("every level of classify is sound on its own", "[classify]") {
       }
       if (i % stride == 0) wrong += exact_level(p.a, p.b) != p.truth;
     }
-    std::cout << "  " << set->name << ": prefilter decides " << prefilter << ", double filter " << filtered
-              << ", double-double " << wider << " of " << set->pairs.size() << '\n';
+    std::cout << "  " << set->name << ": prefilter decides " << prefilter << ", double filter "
+              << filtered << ", double-double " << wider << " of " << set->pairs.size() << '\n';
     CHECK(wrong == 0);
   }
 }
 
 TEST_CASE("the exact level decides every near-tangent pair alone", "[classify]") {
-  for (const LabelledPair& p : test::near_tangent_pairs().pairs) REQUIRE(exact_relation(p.a, p.b) == p.truth);
+  for (const LabelledPair& p : test::near_tangent_pairs().pairs)
+    REQUIRE(exact_relation(p.a, p.b) == p.truth);
 }
 
 TEST_CASE("the thesis variants are right on the generic set", "[classify]") {
-  const Method method = GENERATE(Method::CofactorSturm, Method::CofactorDescartes, Method::RearrangedSturm,
-                                 Method::RearrangedDescartes, Method::ContactFunction);
+  const Method method =
+      GENERATE(Method::CofactorSturm, Method::CofactorDescartes, Method::RearrangedSturm,
+               Method::RearrangedDescartes, Method::ContactFunction);
   CAPTURE(to_string(method));
   int wrong = 0;
-  for (const LabelledPair& p : test::generic_pairs().pairs) wrong += classify_with(method, p.a, p.b) != p.truth;
+  for (const LabelledPair& p : test::generic_pairs().pairs)
+    wrong += classify_with(method, p.a, p.b) != p.truth;
   CHECK(wrong == 0);
 }
 
 TEST_CASE("classify is symmetric", "[classify]") {
-  const PairSet* sets[] = {&test::near_tangent_pairs(), &test::touching_pairs(), &test::containment_pairs(),
-                           &test::extreme_pairs()};
+  const PairSet* sets[] = {&test::near_tangent_pairs(), &test::touching_pairs(),
+                           &test::containment_pairs(), &test::extreme_pairs()};
   for (const PairSet* set : sets) {
-    for (const LabelledPair& p : set->pairs) REQUIRE(classify(p.a, p.b).relation == classify(p.b, p.a).relation);
+    for (const LabelledPair& p : set->pairs)
+      REQUIRE(classify(p.a, p.b).relation == classify(p.b, p.a).relation);
   }
 }
 
@@ -134,10 +142,12 @@ TEST_CASE("classify is invariant under a common scaling and a common rigid motio
     const int exponent = GENERATE(-40, -3, 5, 60);
     CAPTURE(exponent);
     const double k = std::ldexp(1.0, exponent);
-    const PairSet* sets[] = {&test::near_tangent_pairs(), &test::touching_pairs(), &test::containment_pairs()};
+    const PairSet* sets[] = {&test::near_tangent_pairs(), &test::touching_pairs(),
+                             &test::containment_pairs()};
     for (const PairSet* set : sets) {
       for (const LabelledPair& p : set->pairs) {
-        const Ellipsoid a(p.a.center() * k, Eigen::Quaterniond(p.a.orientation().coeffs() * 4.0), p.a.radii() * k);
+        const Ellipsoid a(p.a.center() * k, Eigen::Quaterniond(p.a.orientation().coeffs() * 4.0),
+                          p.a.radii() * k);
         const Ellipsoid b(p.b.center() * k, p.b.orientation(), p.b.radii() * k);
         REQUIRE(classify(a, b).relation == p.truth);
       }

@@ -14,8 +14,10 @@ TEST_CASE("the contact function is analytic for two spheres", "[contact]") {
   const double rb = GENERATE(0.25, 2.0);
   const double d = GENERATE(0.5, 2.0, 4.0, 7.5);
   const Eigen::Vector3d dir = Eigen::Vector3d(1, -2, 0.5).normalized();
-  const Ellipsoid a(Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond(0.2, 0.3, 0.1, 0.9), Eigen::Vector3d::Constant(ra));
-  const Ellipsoid b(a.center() + d * dir, Eigen::Quaterniond(1, 0, 0, 0), Eigen::Vector3d::Constant(rb));
+  const Ellipsoid a(Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond(0.2, 0.3, 0.1, 0.9),
+                    Eigen::Vector3d::Constant(ra));
+  const Ellipsoid b(a.center() + d * dir, Eigen::Quaterniond(1, 0, 0, 0),
+                    Eigen::Vector3d::Constant(rb));
   const Contact c = contact(a, b);
   CAPTURE(ra, rb, d);
   CHECK(c.converged);
@@ -35,8 +37,10 @@ TEST_CASE("the contact point lies on both scaled surfaces with opposite normals"
     REQUIRE(p.a.level(c.point) == Approx(s2).epsilon(1e-9));
     REQUIRE(p.b.level(c.point) == Approx(s2).epsilon(1e-9));
     // Gradients of the two level functions at the point: 2 W^T W (x - c).
-    const Eigen::Vector3d ga = p.a.inverse_scaled_axes().transpose() * (p.a.inverse_scaled_axes() * (c.point - p.a.center()));
-    const Eigen::Vector3d gb = p.b.inverse_scaled_axes().transpose() * (p.b.inverse_scaled_axes() * (c.point - p.b.center()));
+    const Eigen::Vector3d ga = p.a.inverse_scaled_axes().transpose() *
+                               (p.a.inverse_scaled_axes() * (c.point - p.a.center()));
+    const Eigen::Vector3d gb = p.b.inverse_scaled_axes().transpose() *
+                               (p.b.inverse_scaled_axes() * (c.point - p.b.center()));
     REQUIRE(ga.normalized().dot(c.normal) == Approx(1).epsilon(1e-9));
     REQUIRE(gb.normalized().dot(c.normal) == Approx(-1).epsilon(1e-9));
     if (c.scale > 1 + 1e-9) {
@@ -50,8 +54,10 @@ TEST_CASE("the contact point lies on both scaled surfaces with opposite normals"
 }
 
 TEST_CASE("concentric ellipsoids have contact scale zero", "[contact]") {
-  const Ellipsoid a(Eigen::Vector3d(1, 1, 1), Eigen::Quaterniond(1, 0, 0, 0), Eigen::Vector3d(1, 2, 3));
-  const Ellipsoid b(Eigen::Vector3d(1, 1, 1), Eigen::Quaterniond(0.5, 0.5, 0, 0), Eigen::Vector3d(3, 1, 1));
+  const Ellipsoid a(Eigen::Vector3d(1, 1, 1), Eigen::Quaterniond(1, 0, 0, 0),
+                    Eigen::Vector3d(1, 2, 3));
+  const Ellipsoid b(Eigen::Vector3d(1, 1, 1), Eigen::Quaterniond(0.5, 0.5, 0, 0),
+                    Eigen::Vector3d(3, 1, 1));
   const Contact c = contact(a, b);
   CHECK(c.scale == 0);
   CHECK(c.depth > 0);

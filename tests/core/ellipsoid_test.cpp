@@ -18,9 +18,10 @@ const Eigen::Quaterniond kIdentity(1, 0, 0, 0);
 mpq_class exact_rotation(const Eigen::Quaterniond& q, int i, int j) {
   const mpq_class w(q.w()), x(q.x()), y(q.y()), z(q.z());
   const mpq_class n = w * w + x * x + y * y + z * z;
-  const mpq_class p[3][3] = {{w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
-                             {2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
-                             {2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
+  const mpq_class p[3][3] = {
+      {w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
+      {2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
+      {2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
   return p[i][j] / n;
 }
 
@@ -37,17 +38,26 @@ TEST_CASE("ellipsoid rejects invalid input, naming what is wrong", "[ellipsoid]"
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
   using Catch::Matchers::Contains;
-  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d(nan, 0, 0), kIdentity, Eigen::Vector3d(1, 1, 1)), Contains("centre"));
-  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d(0, inf, 0), kIdentity, Eigen::Vector3d(1, 1, 1)), Contains("centre"));
-  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(1, 0, 1)), Contains("semi-axes"));
-  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(1, -2, 1)), Contains("semi-axes"));
-  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(1, nan, 1)), Contains("semi-axes"));
-  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(inf, 1, 1)), Contains("semi-axes"));
-  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), Eigen::Quaterniond(0, 0, 0, 0), Eigen::Vector3d(1, 1, 1)),
+  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d(nan, 0, 0), kIdentity, Eigen::Vector3d(1, 1, 1)),
+                    Contains("centre"));
+  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d(0, inf, 0), kIdentity, Eigen::Vector3d(1, 1, 1)),
+                    Contains("centre"));
+  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(1, 0, 1)),
+                    Contains("semi-axes"));
+  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(1, -2, 1)),
+                    Contains("semi-axes"));
+  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(1, nan, 1)),
+                    Contains("semi-axes"));
+  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(inf, 1, 1)),
+                    Contains("semi-axes"));
+  CHECK_THROWS_WITH(
+      Ellipsoid(Eigen::Vector3d::Zero(), Eigen::Quaterniond(0, 0, 0, 0), Eigen::Vector3d(1, 1, 1)),
+      Contains("quaternion"));
+  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), Eigen::Quaterniond(nan, 0, 0, 0),
+                              Eigen::Vector3d(1, 1, 1)),
                     Contains("quaternion"));
-  CHECK_THROWS_WITH(Ellipsoid(Eigen::Vector3d::Zero(), Eigen::Quaterniond(nan, 0, 0, 0), Eigen::Vector3d(1, 1, 1)),
-                    Contains("quaternion"));
-  CHECK_THROWS_AS(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(0, 0, 0)), InputError);
+  CHECK_THROWS_AS(Ellipsoid(Eigen::Vector3d::Zero(), kIdentity, Eigen::Vector3d(0, 0, 0)),
+                  InputError);
 }
 
 TEST_CASE("rotation entries lie within the stated bound of the exact R(q)/|q|^2", "[ellipsoid]") {
@@ -74,7 +84,8 @@ TEST_CASE("scaled axes and inverse scaled axes lie within their stated bounds", 
     for (int i = 0; i < 3; ++i) {
       for (int j = 0; j < 3; ++j) {
         const mpq_class exact_s = exact_rotation(q, i, j) * mpq_class(radii(j));
-        REQUIRE(mpq_class(abs(mpq_class(e.scaled_axes()(i, j)) - exact_s)).get_d() <= kScaledAxisError * radii(j));
+        REQUIRE(mpq_class(abs(mpq_class(e.scaled_axes()(i, j)) - exact_s)).get_d() <=
+                kScaledAxisError * radii(j));
         const mpq_class exact_w = exact_rotation(q, j, i) / mpq_class(radii(i));
         REQUIRE(mpq_class(abs(mpq_class(e.inverse_scaled_axes()(i, j)) - exact_w)).get_d() <=
                 kInverseScaledAxisError * e.inverse_radii()(i));
@@ -129,7 +140,8 @@ TEST_CASE("the quadric is negative inside, zero on the surface, positive outside
 }
 
 TEST_CASE("enclosing and core spheres bracket the ellipsoid", "[ellipsoid]") {
-  const Ellipsoid e(Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond(0.3, 0.1, -0.7, 0.2), Eigen::Vector3d(0.5, 2, 1.25));
+  const Ellipsoid e(Eigen::Vector3d(1, 2, 3), Eigen::Quaterniond(0.3, 0.1, -0.7, 0.2),
+                    Eigen::Vector3d(0.5, 2, 1.25));
   CHECK(e.enclosing_sphere().radius == 2);
   CHECK(e.core_sphere().radius == 0.5);
   CHECK(e.enclosing_sphere().center == e.center());

@@ -45,18 +45,20 @@ TEST_CASE("Dyadic arithmetic equals rational arithmetic", "[exact]") {
     REQUIRE((dx - dx).is_zero());
     REQUIRE((dx - dy).sign() == sgn(qx - qy));
   }
-  CHECK(Dyadic(std::numeric_limits<double>::denorm_min()).to_double() == std::numeric_limits<double>::denorm_min());
+  CHECK(Dyadic(std::numeric_limits<double>::denorm_min()).to_double() ==
+        std::numeric_limits<double>::denorm_min());
 }
 
-TEST_CASE("the exact Sturm count counts distinct positive roots, repeated roots included", "[exact]") {
-  CHECK(exact_positive_root_count(poly({1, 4, 6, 4, 1})) == 0);     // (x+1)^4
-  CHECK(exact_positive_root_count(poly({1, -4, 6, -4, 1})) == 1);   // (x-1)^4
-  CHECK(exact_positive_root_count(poly({4, -12, 13, -6, 1})) == 2); // (x-1)^2 (x-2)^2
-  CHECK(exact_positive_root_count(poly({-2, -5, -3, 1, 1})) == 1);  // (x+1)^3 (x-2)
-  CHECK(exact_positive_root_count(poly({2, 1, -3, -1, 1})) == 2);   // (x+1)^2 (x-1)(x-2)
-  CHECK(exact_positive_root_count(poly({1, 0, 1, 0, 1})) == 0);     // (x²+x+1)(x²-x+1)
-  CHECK(exact_positive_root_count(poly({6, 2, -3, 2, 1})) == 0);    // (x²-2x+2)(x+1)(x+3)
-  CHECK(exact_positive_root_count(poly({-1, 0, 1})) == 1);          // x² - 1
+TEST_CASE("the exact Sturm count counts distinct positive roots, repeated roots included",
+          "[exact]") {
+  CHECK(exact_positive_root_count(poly({1, 4, 6, 4, 1})) == 0);      // (x+1)^4
+  CHECK(exact_positive_root_count(poly({1, -4, 6, -4, 1})) == 1);    // (x-1)^4
+  CHECK(exact_positive_root_count(poly({4, -12, 13, -6, 1})) == 2);  // (x-1)^2 (x-2)^2
+  CHECK(exact_positive_root_count(poly({-2, -5, -3, 1, 1})) == 1);   // (x+1)^3 (x-2)
+  CHECK(exact_positive_root_count(poly({2, 1, -3, -1, 1})) == 2);    // (x+1)^2 (x-1)(x-2)
+  CHECK(exact_positive_root_count(poly({1, 0, 1, 0, 1})) == 0);      // (x²+x+1)(x²-x+1)
+  CHECK(exact_positive_root_count(poly({6, 2, -3, 2, 1})) == 0);     // (x²-2x+2)(x+1)(x+3)
+  CHECK(exact_positive_root_count(poly({-1, 0, 1})) == 1);           // x² - 1
 }
 
 TEST_CASE("exact sphere comparison and the exact quartic agree on sphere pairs", "[exact]") {

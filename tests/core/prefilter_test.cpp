@@ -9,8 +9,9 @@
 namespace ovoid {
 
 TEST_CASE("certified pre-tests never contradict the oracle", "[prefilter]") {
-  const testkit::PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(), &test::touching_pairs(),
-                                    &test::containment_pairs(), &test::extreme_pairs()};
+  const testkit::PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(),
+                                    &test::touching_pairs(), &test::containment_pairs(),
+                                    &test::extreme_pairs()};
   int decided = 0;
   for (const testkit::PairSet* set : sets) {
     for (const testkit::LabelledPair& p : set->pairs) {
@@ -39,7 +40,8 @@ TEST_CASE("certified pre-tests never contradict the oracle", "[prefilter]") {
   CHECK(decided > 3000);
 }
 
-TEST_CASE("enclosing volumes only ever err towards collision, core spheres towards separation", "[prefilter]") {
+TEST_CASE("enclosing volumes only ever err towards collision, core spheres towards separation",
+          "[prefilter]") {
   int false_collide = 0, false_separate = 0;
   for (const testkit::LabelledPair& p : test::generic_pairs().pairs) {
     const bool truly = collides(p.truth);

@@ -13,7 +13,8 @@ namespace ovoid {
 namespace {
 
 // Monic quartic with real roots `real` and complex pairs alpha ± i beta.
-Quartic<double> from_roots(std::vector<double> real, std::vector<std::pair<double, double>> complex = {}) {
+Quartic<double> from_roots(std::vector<double> real,
+                           std::vector<std::pair<double, double>> complex = {}) {
   std::vector<double> p{1};
   auto times = [&](const std::vector<double>& q) {
     std::vector<double> r(p.size() + q.size() - 1, 0.0);
@@ -33,7 +34,9 @@ Quartic<Bounded<double>> exact_inputs(const Quartic<double>& f) {
   return g;
 }
 
-std::optional<Relation> certified(const Quartic<double>& f) { return sturm_decide(exact_inputs(f)).relation; }
+std::optional<Relation> certified(const Quartic<double>& f) {
+  return sturm_decide(exact_inputs(f)).relation;
+}
 
 int exact_count(const Quartic<double>& f) {
   std::vector<Dyadic> p;
@@ -43,7 +46,8 @@ int exact_count(const Quartic<double>& f) {
 
 }  // namespace
 
-TEST_CASE("Sturm, Descartes and the certified and exact counts on quartics with known roots", "[roots]") {
+TEST_CASE("Sturm, Descartes and the certified and exact counts on quartics with known roots",
+          "[roots]") {
   struct Case {
     const char* name;
     Quartic<double> f;
@@ -52,8 +56,10 @@ TEST_CASE("Sturm, Descartes and the certified and exact counts on quartics with 
   const Case cases[] = {
       {"two negative, two positive", from_roots({-1, -2, 0.5, 3}), Relation::Separated},
       {"four negative", from_roots({-1, -2, -3, -4}), Relation::Overlapping},
-      {"two negative, complex pair with positive real part", from_roots({-1, -2}, {{0.5, 1}}), Relation::Overlapping},
-      {"two negative, complex pair with negative real part", from_roots({-1, -3}, {{-2, 0.5}}), Relation::Overlapping},
+      {"two negative, complex pair with positive real part", from_roots({-1, -2}, {{0.5, 1}}),
+       Relation::Overlapping},
+      {"two negative, complex pair with negative real part", from_roots({-1, -3}, {{-2, 0.5}}),
+       Relation::Overlapping},
   };
   for (const Case& c : cases) {
     CAPTURE(c.name);
@@ -67,7 +73,8 @@ TEST_CASE("Sturm, Descartes and the certified and exact counts on quartics with 
 // Premise (STUDY.md §2): every pair of spheres gives f an exact negative double root, where the
 // discriminant vanishes. The certified Sturm test must still decide (the last Sturm element then
 // has the same sign at 0 and at infinity as its predecessor allows), and the exact count too.
-TEST_CASE("an exact negative double root defeats the discriminant but not the certified Sturm test", "[roots]") {
+TEST_CASE("an exact negative double root defeats the discriminant but not the certified Sturm test",
+          "[roots]") {
   const Quartic<double> separated = from_roots({-1, -1, 1, 2});
   const Quartic<double> overlapping = from_roots({-1, -1}, {{0.5, 1}});
   CHECK(quartic_discriminant(separated) == 0);
@@ -89,7 +96,8 @@ TEST_CASE("the quartic discriminant is the product of squared root differences",
   CHECK(quartic_discriminant(from_roots({-1, -2}, {{0.5, 1}})) < 0);
 }
 
-TEST_CASE("the thesis Sturm count matches the number of positive roots on random quartics", "[roots]") {
+TEST_CASE("the thesis Sturm count matches the number of positive roots on random quartics",
+          "[roots]") {
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> root(0.2, 5);
   int positive_total = 0;
