@@ -13,6 +13,9 @@ namespace ovoid::testkit {
 namespace {
 
 constexpr double kTwoPi = 6.283185307179586;
+// Cap on random draws per requested pair in the rejection loops (each draw is kept with
+// probability about 1/2 or better), so a mis-sized generator fails loudly instead of hanging.
+constexpr long kDrawsPerPair = 100;
 
 double uniform(std::mt19937& rng, double lo, double hi) {
   return std::uniform_real_distribution<double>(lo, hi)(rng);
@@ -105,7 +108,10 @@ PairSet generic_set(std::uint32_t seed, int colliding, int separated) {
   PairSet set{"generic", seed, {}};
   std::mt19937 rng(seed);
   int have_colliding = 0, have_separated = 0;
-  while (have_colliding < colliding || have_separated < separated) {
+  const long cap = kDrawsPerPair * (colliding + separated + 1);
+  for (long draws = 0; have_colliding < colliding || have_separated < separated; ++draws) {
+    if (draws == cap)
+      throw std::runtime_error("generic_set: too many draws (cube side mis-sized?)");
     const Ellipsoid a = random_ellipsoid(rng, kGenericCubeSide);
     const Ellipsoid b = random_ellipsoid(rng, kGenericCubeSide);
     const Relation truth = oracle_relation(a, b);
@@ -121,7 +127,10 @@ PairSet near_tangent_set(std::uint32_t seed, int pairs_per_epsilon,
   PairSet set{"near-tangent", seed, {}};
   std::mt19937 rng(seed);
   for (double epsilon : epsilons) {
-    for (int k = 0; k < pairs_per_epsilon;) {
+    long draws = 0;
+    for (int k = 0; k < pairs_per_epsilon; ++draws) {
+      if (draws == kDrawsPerPair * (pairs_per_epsilon + 1))
+        throw std::runtime_error("near_tangent_set: too many draws");
       const Ellipsoid a = random_ellipsoid(rng, kGenericCubeSide);
       const Ellipsoid b = random_ellipsoid(rng, kGenericCubeSide);
       LabelledPair outside{a, b, Relation::Separated, 0}, inside{a, b, Relation::Separated, 0};
@@ -228,7 +237,9 @@ PairSet extreme_set(std::uint32_t seed, int count) {
     }
     ++k;
   };
-  while (k < count) {
+  for (long draws = 0; k < count; ++draws) {
+    if (draws == kDrawsPerPair * (count + 1))
+      throw std::runtime_error("extreme_set: too many draws");
     const bool near = uniform_int(rng, 0, 1) == 1;
     switch (k % 4) {
       case 0: {  // needle against pancake, aspect ratios up to 1e5

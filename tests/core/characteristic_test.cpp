@@ -2,8 +2,6 @@
 // error bounds contain the exact coefficients.
 #include "core/characteristic.h"
 
-#include <gmpxx.h>
-
 #include <catch2/catch.hpp>
 
 #include "core/bounded.h"
@@ -11,19 +9,6 @@
 #include "tests/core/sets.h"
 
 namespace ovoid {
-namespace {
-
-mpq_class to_rational(const Dyadic& x) {
-  mpq_class r(x.mantissa());
-  if (x.exponent() >= 0) {
-    mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(x.exponent()));
-  } else {
-    mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-x.exponent()));
-  }
-  return r;
-}
-
-}  // namespace
 
 TEST_CASE("det(λA + B) of diagonal matrices is the product of the diagonal pencils",
           "[characteristic]") {
@@ -72,21 +57,23 @@ TEST_CASE(
       const PairFrame<Dyadic> exact_frame =
           division_free_frame<Dyadic>(in, [](double x) { return Dyadic(x); });
       const Quartic<Dyadic> exact = rearranged_from_frame(exact_frame);
-      const mpq_class kappa2 = to_rational(exact_frame.kappa2);
       const Quartic<Filtered<double>> fd = filtered_quartic(p.a, p.b);
       const Quartic<DD> dd =
           rearranged_from_frame(division_free_frame<DD>(in, [](double x) { return DD::exact(x); }));
-      mpq_class scale = 1;
+      // |x - y| <= bound, in exact dyadic arithmetic.
+      auto within = [](const Dyadic& x, const Dyadic& y, const Dyadic& bound) {
+        return (bound - (x - y)).sign() >= 0 && (bound + (x - y)).sign() >= 0;
+      };
+      Dyadic scale(1);
       for (int k = 4; k >= 0; --k) {
-        const mpq_class exact_k = to_rational(exact.c[k]);
         if (std::isfinite(fd.c[k].bound())) {
-          REQUIRE(abs(mpq_class(fd.c[k].v) - exact_k / scale) <= mpq_class(fd.c[k].bound()));
+          REQUIRE(within(Dyadic(fd.c[k].v) * scale, exact.c[k], Dyadic(fd.c[k].bound()) * scale));
         }
         if (std::isfinite(dd.c[k].e)) {
-          const mpq_class v = mpq_class(dd.c[k].v.hi) + mpq_class(dd.c[k].v.lo);
-          REQUIRE(abs(v - exact_k) <= mpq_class(dd.c[k].e));
+          REQUIRE(
+              within(Dyadic(dd.c[k].v.hi) + Dyadic(dd.c[k].v.lo), exact.c[k], Dyadic(dd.c[k].e)));
         }
-        scale *= kappa2;
+        scale = scale * exact_frame.kappa2;
         ++checked;
       }
     }
