@@ -1,12 +1,47 @@
 // ovoid rig CLIP|SCENE --out SCENE.json — the scene with every ellipsoid spelled out, to edit.
+#include <cctype>
 #include <iostream>
-#include <regex>
 
 #include "anim/scene.h"
 #include "app/cli.h"
 #include "app/commands.h"
 
 namespace ovoid::cli {
+namespace {
+
+/// Rewrites every JSON array that holds only numbers as "[a, b, c]" on one line.
+std::string numeric_arrays_on_one_line(const std::string& text) {
+  std::string result;
+  size_t i = 0;
+  while (i < text.size()) {
+    if (text[i] == '[') {
+      const size_t close = text.find(']', i);
+      bool numeric = close != std::string::npos;
+      for (size_t k = i + 1; numeric && k < close; ++k) {
+        const char c = text[k];
+        numeric = std::isdigit(static_cast<unsigned char>(c)) ||
+                  std::isspace(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' ||
+                  c == 'e' || c == 'E' || c == ',';
+      }
+      if (numeric && close > i + 1) {
+        result += '[';
+        for (size_t k = i + 1; k < close; ++k) {
+          const char c = text[k];
+          if (std::isspace(static_cast<unsigned char>(c))) continue;
+          result += c;
+          if (c == ',') result += ' ';
+        }
+        result += ']';
+        i = close + 1;
+        continue;
+      }
+    }
+    result += text[i++];
+  }
+  return result;
+}
+
+}  // namespace
 
 int run_rig(const Args& args) {
   ArgParser parser(
@@ -22,18 +57,8 @@ int run_rig(const Args& args) {
   const std::string out = parser.value("--out");
   const anim::Scene scene = anim::load_scene_or_clip(parser.positionals().front());
   // Indented JSON, with each numeric array on one line so that a rig reads and edits easily.
-  const std::string text = anim::scene_to_json(scene, out == "-" ? "./scene.json" : out).dump(2);
-  static const std::regex number_array(
-      R"(\[\s+(-?[0-9][-+0-9.eE]*(,\s+-?[0-9][-+0-9.eE]*)*)\s+\])");
-  std::string compact;
-  std::sregex_iterator it(text.begin(), text.end(), number_array), end;
-  size_t last = 0;
-  for (; it != end; ++it) {
-    compact += text.substr(last, it->position() - last);
-    compact += "[" + std::regex_replace(it->str(1), std::regex(R"(,\s+)"), ", ") + "]";
-    last = it->position() + it->length();
-  }
-  compact += text.substr(last);
+  const std::string compact = numeric_arrays_on_one_line(
+      anim::scene_to_json(scene, out == "-" ? "./scene.json" : out).dump(2));
   write_text(out, compact + "\n");
   size_t count = 0;
   for (const anim::SceneCharacter& c : scene.characters) count += c.rig.ellipsoids.size();
