@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "anim/report.h"
+#include "anim/rig.h"
 #include "anim/scene.h"
 #include "anim/step.h"
 #include "tests/support/shared_data.h"
@@ -24,4 +25,28 @@ TEST_CASE("the shared clips and characters load and check", "[anim][data]") {
   CHECK(r.frames == options.last_frame + 1);
   CHECK(r.pairs_considered > 0);
   std::cout << ovoid::anim::report_text(r, name, 0.0).substr(0, 2000) << "\n";
+}
+
+TEST_CASE("every segment ellipsoid of the shared clips holds its bone's two ends",
+          "[anim][rig][data]") {
+  // Premise: the long semi-axis is half the segment plus a margin, centred on the segment's
+  // midpoint along it, so both ends lie strictly inside (level < 1) in the rest pose.
+  const std::string name =
+      GENERATE(as<std::string>{}, "cmu_131_01_mj_start_walk_stop.bvh", "boxing_toes.bvh",
+               "cmu_60_10_salsa_lead_scaled.bvh", "motion_capture_rom.ase");
+  CAPTURE(name);
+  const ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(ovoid::test::shared_data(name));
+  const ovoid::anim::Character& c = scene.characters[0].character;
+  const std::vector<Eigen::Affine3d> world =
+      ovoid::anim::forward_kinematics(c.skeleton, ovoid::anim::rest_pose(c.skeleton));
+  int checked = 0;
+  for (const ovoid::anim::RigEllipsoid& e : scene.characters[0].rig.ellipsoids) {
+    const ovoid::Ellipsoid placed = ovoid::anim::world_ellipsoid(world[e.joint], e);
+    CAPTURE(e.name);
+    CHECK(placed.level(world[e.joint].translation()) < 1.0);
+    const Eigen::Vector3d far_end = world[e.joint] * (2.0 * e.center);
+    CHECK(placed.level(far_end) < 1.0);
+    ++checked;
+  }
+  CHECK(checked >= 18);
 }
