@@ -146,16 +146,18 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
     out << "no interpenetration\n";
   } else {
     out << r.collisions.size() << " colliding pairs in " << colliding_frames(r) << " frames:\n";
-    size_t wa = 1, wb = 1;
+    size_t wa = 1, wb = 1, wf = 6, ws = 7;
     for (const PairSummary& p : r.collisions) {
       wa = std::max(wa, r.names[p.a].size());
       wb = std::max(wb, r.names[p.b].size());
+      wf = std::max(wf, intervals_text(p, false, r).size());
+      ws = std::max(ws, intervals_text(p, true, r).size());
     }
-    out << "  " << pad("a", wa) << pad("b", wb) << pad("frames", 20) << pad("seconds", 26)
+    out << "  " << pad("a", wa) << pad("b", wb) << pad("frames", wf) << pad("seconds", ws)
         << pad("deepest", 7) << pad("min s", 8) << "depth (" << units << ")\n";
     for (const PairSummary& p : r.collisions) {
       out << "  " << pad(r.names[p.a], wa) << pad(r.names[p.b], wb)
-          << pad(intervals_text(p, false, r), 20) << pad(intervals_text(p, true, r), 26)
+          << pad(intervals_text(p, false, r), wf) << pad(intervals_text(p, true, r), ws)
           << pad(std::to_string(p.deepest_frame), 7) << pad(fixed(p.min_scale, 4), 8)
           << fixed(p.max_depth, 4) << "\n";
     }

@@ -212,20 +212,28 @@ Rig build_segment_rig(const Character& character) {
   Rig rig;
   for (int j = 0; j < skeleton.size(); ++j) {
     if (!character.is_bone[j]) continue;
-    // Segment ends in the joint's frame: its bone or end-site children with non-zero offsets.
+    // Segment ends in the joint's frame: its child joints at a non-zero distance, looking through
+    // children that sit on the joint itself (CMU's Chest2 → lowerneck / collars, LeftWrist →
+    // lhand are zero offsets: the segment goes on to their own children).
     std::vector<Eigen::Vector3d> ends;
     std::string child_name;
     double longest = 0.0;
-    for (int c : children[j]) {
+    const Eigen::Affine3d to_joint = world[j].inverse();
+    std::vector<int> pending(children[j].begin(), children[j].end());
+    while (!pending.empty()) {
+      const int c = pending.back();
+      pending.pop_back();
       // Any child joint ends a segment: bones, end sites, and un-animated joints of a node
-      // hierarchy (3ds Max Biped fingers and neck); helpers and mesh-only nodes do not (they are
-      // neither bones nor animated, and carry no children of their own here).
-      if (!character.is_bone[c] && !character.is_end_site[c] && !is_segment_joint(character, c))
+      // hierarchy (3ds Max Biped fingers and neck); helpers and mesh-only nodes do not.
+      if (!character.is_bone[c] && !character.is_end_site[c] && !is_segment_joint(character, c)) {
         continue;
-      const Eigen::Vector3d offset = skeleton.joints[c].rest.translation;
+      }
       const double world_length = (world[c].translation() - world[j].translation()).norm();
-      if (world_length <= kMinSegmentFraction * size) continue;
-      ends.push_back(offset);
+      if (world_length <= kMinSegmentFraction * size) {
+        pending.insert(pending.end(), children[c].begin(), children[c].end());
+        continue;
+      }
+      ends.push_back(to_joint * world[c].translation());
       if (world_length > longest) longest = world_length, child_name = skeleton.joints[c].name;
     }
     Eigen::Vector3d end;
