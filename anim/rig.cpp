@@ -236,7 +236,9 @@ Rig build_segment_rig(const Character& character) {
       ends.push_back(to_joint * world[c].translation());
       if (world_length > longest) longest = world_length, child_name = skeleton.joints[c].name;
     }
-    Eigen::Vector3d end;
+    // The segment: centre, unit axis and half length, in the joint's frame.
+    Eigen::Vector3d center, axis;
+    double half_length;
     if (ends.empty()) {
       // A leaf bone of a skin: continue its parent's direction by half the incoming segment.
       const LocalTransform& rest = skeleton.joints[j].rest;
@@ -245,7 +247,11 @@ Rig build_segment_rig(const Character& character) {
           rest.translation.norm() <= 0) {
         continue;
       }
-      end = 0.5 * (rest.rotation.conjugate() * rest.translation).cwiseQuotient(rest.scale);
+      const Eigen::Vector3d end =
+          0.5 * (rest.rotation.conjugate() * rest.translation).cwiseQuotient(rest.scale);
+      center = 0.5 * end;
+      axis = end.normalized();
+      half_length = 0.5 * end.norm();
     } else {
       Eigen::Vector3d mean = Eigen::Vector3d::Zero(), far = ends.front();
       for (const Eigen::Vector3d& e : ends) {
@@ -253,7 +259,24 @@ Rig build_segment_rig(const Character& character) {
         if (e.norm() > far.norm()) far = e;
       }
       mean /= static_cast<double>(ends.size());
-      end = mean.norm() >= 0.5 * far.norm() ? mean : far;
+      if (ends.size() == 1 || mean.norm() >= 0.5 * far.norm()) {
+        center = 0.5 * mean;
+        axis = mean.normalized();
+        half_length = 0.5 * mean.norm();
+      } else {
+        // Ends spread around the joint (a pelvis between hips and spine): centre on the centroid
+        // of the joint and its ends, the axis towards the end farthest from it, long enough to
+        // reach every end's projection.
+        center = mean * (static_cast<double>(ends.size()) / (ends.size() + 1));
+        Eigen::Vector3d farthest = ends.front() - center;
+        for (const Eigen::Vector3d& e : ends) {
+          if ((e - center).norm() > farthest.norm()) farthest = e - center;
+        }
+        axis = farthest.normalized();
+        half_length = std::abs(center.dot(axis));
+        for (const Eigen::Vector3d& e : ends)
+          half_length = std::max(half_length, std::abs((e - center).dot(axis)));
+      }
     }
     const BodyPart part = body_part(skeleton.joints[j].name, child_name);
     // The joint frame may scale: convert world-sized radii into joint units.
@@ -261,8 +284,6 @@ Rig build_segment_rig(const Character& character) {
     const double joint_scale = std::cbrt(std::abs(linear.determinant()));
     if (!(joint_scale > 0)) continue;
     const Eigen::Vector2d cross = cross_radii_fraction(part) * size / joint_scale;
-    const double length = end.norm();
-    const Eigen::Vector3d axis = end / length;
     // The wide cross axis along the lateral direction, in the joint's frame.
     Eigen::Vector3d wide = linear.inverse() * lateral;
     wide -= wide.dot(axis) * axis;
@@ -276,9 +297,9 @@ Rig build_segment_rig(const Character& character) {
     RigEllipsoid e;
     e.name = skeleton.joints[j].name;
     e.joint = j;
-    e.center = 0.5 * end;
+    e.center = center;
     e.rotation = Eigen::Quaterniond(frame).normalized();
-    e.radii = Eigen::Vector3d(0.5 * length + kSegmentMarginFraction * cross.maxCoeff(), cross(0),
+    e.radii = Eigen::Vector3d(half_length + kSegmentMarginFraction * cross.maxCoeff(), cross(0),
                               cross(1));
     rig.ellipsoids.push_back(e);
   }

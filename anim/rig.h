@@ -9,7 +9,9 @@
 // names), as fractions of the character's size H (the largest extent of its rest-pose joints).
 // Torso parts and the head are body-shaped: their wider cross axis points along the character's
 // left–right direction (from its right-side joints to its left-side ones in the rest pose).
-// A joint with several children aims at their mean when that is long enough, else at the farthest.
+// A joint with several children aims at their mean when that is long enough; when the ends
+// spread around the joint (a pelvis between the hips and the spine) the ellipsoid is centred on
+// the centroid of the joint and its ends instead, its axis towards the farthest of them.
 // A leaf bone of a skin (no child, no end site) continues its parent bone's direction by half the
 // incoming segment; other joints without a segment (zero offsets) get no ellipsoid.
 // Every value can be overridden by a scene file (scene.h).

@@ -30,7 +30,9 @@ TEST_CASE("the shared clips and characters load and check", "[anim][data]") {
 TEST_CASE("every segment ellipsoid of the shared clips holds its bone's two ends",
           "[anim][rig][data]") {
   // Premise: the long semi-axis is half the segment plus a margin, centred on the segment's
-  // midpoint along it, so both ends lie strictly inside (level < 1) in the rest pose.
+  // midpoint along it, so both ends (the joint and 2 × centre) lie strictly inside (level < 1) in
+  // the rest pose; for ends spread around a joint the centre is their centroid with the joint, and
+  // the axis reaches every end's projection, which keeps the joint and 2 × centre inside too.
   const std::string name =
       GENERATE(as<std::string>{}, "cmu_131_01_mj_start_walk_stop.bvh", "boxing_toes.bvh",
                "cmu_60_10_salsa_lead_scaled.bvh", "motion_capture_rom.ase");
