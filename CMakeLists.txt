@@ -26,9 +26,12 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
+pkg_check_modules(QHULL_R REQUIRED IMPORTED_TARGET qhull_r)
+find_package(assimp 5.2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(anim)
 add_subdirectory(app)
 
 if(OVOID_BUILD_TESTS OR OVOID_BUILD_BENCH)

@@ -1,3 +1,10 @@
 # Generators of the shipped assets (run by hand; their outputs are committed beside them).
 add_executable(make_demo_pairs pairs/make_demo_pairs.cpp)
 target_link_libraries(make_demo_pairs PRIVATE ovoid_testkit ovoid_cli ovoid_warnings)
+
+# --- generated meshes (issue 4): the head-like mesh of the fitting tests and benchmarks ---
+add_library(ovoid_assets_meshes STATIC meshes/head_mesh.cpp)
+target_include_directories(ovoid_assets_meshes PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ovoid_assets_meshes PUBLIC ovoid_core PRIVATE ovoid_warnings)
+add_executable(make_head meshes/make_head.cpp)
+target_link_libraries(make_head PRIVATE ovoid_assets_meshes ovoid_warnings)

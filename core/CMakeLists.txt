@@ -6,6 +6,11 @@ add_library(ovoid_core STATIC
   prefilter.cpp
   classify.cpp
   contact.cpp
+  fit_input.cpp
+  hull.cpp
+  enclose.cpp
+  mvee.cpp
+  fit.cpp
 )
 add_library(ovoid::core ALIAS ovoid_core)
 set_target_properties(ovoid_core PROPERTIES OUTPUT_NAME ovoid_core EXPORT_NAME core)
@@ -15,4 +20,4 @@ target_include_directories(ovoid_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovoid>)
-target_link_libraries(ovoid_core PUBLIC Eigen3::Eigen PkgConfig::GMPXX PRIVATE $<BUILD_INTERFACE:ovoid_warnings>)
+target_link_libraries(ovoid_core PUBLIC Eigen3::Eigen PkgConfig::GMPXX PRIVATE PkgConfig::QHULL_R $<BUILD_INTERFACE:ovoid_warnings>)

@@ -16,4 +16,47 @@ inline constexpr int kContactMaxIterations = 64;
 /// [0, 1]). F is flat at its maximum, so s = √F is then accurate to about machine precision.
 inline constexpr double kContactLambdaTolerance = 1e-15;
 
+// --- Bounding ellipsoids (core/fit.h, core/mvee.h, core/hull.h) ---
+
+/// Relative duality-gap tolerance of the minimum-volume enclosing ellipsoid (dimensionless): the
+/// iteration stops when every point p satisfies κ(p) <= (1 + ε)(d + 1) in the lifted problem
+/// (Todd & Yildirim 2007, §2). The ellipsoid E(u) grown by √(1 + ε(d+1)/d) then encloses every
+/// point and its volume is within (1 + ε)^((d+1)/2) - 1 ≈ 2ε of the minimum (Kumar & Yildirim
+/// 2005, Lemma 2.2): 2e-10 relative, far below any ratio reported, and tight enough that radii
+/// recovered from points on an ellipsoid are within 1e-6 relative.
+inline constexpr double kMveeTolerance = 1e-10;
+
+/// Cap on Todd–Yildirim steps (Frank–Wolfe or away steps), summed over all active-set rounds.
+/// With away steps the iteration converges linearly (Ahipasaoglu, Sun & Todd 2008); on the meshes
+/// and samples in the tests it needs a few thousand. Reaching the cap is reported
+/// (converged = false) and the result is still grown to enclose every point.
+inline constexpr int kMveeMaxIterations = 200000;
+
+/// Cap on active-set rounds of the MVEE: each round solves on the active set, then scans every
+/// point and adds the worst violators. Each round adds at least one point, and in practice the
+/// support (at most d(d+3)/2 = 9 points for a generic input) is found in a dozen rounds.
+inline constexpr int kMveeMaxRounds = 200;
+
+/// Points added to the MVEE active set per round at most (the largest violators of the scan).
+inline constexpr int kMveeAddPerRound = 64;
+
+/// Every so many Todd–Yildirim steps the moment matrix and κ are recomputed from the weights
+/// instead of by rank-one updates, so that rounding error does not accumulate.
+inline constexpr int kMveeRefreshInterval = 64;
+
+/// Inputs whose covariance has λ_min <= kFitFlatness · λ_max (dimensionless) are treated as flat
+/// (coplanar or collinear): an enclosing ellipsoid would need a semi-axis below ~1e-6 of the
+/// largest, and fit rejects them with InputError instead of returning a needle or a disc.
+inline constexpr double kFitFlatness = 1e-12;
+
+/// Relative margin by which every fitted ellipsoid's semi-axes are inflated after the
+/// double-precision grow step, so that every input point is inside by the exact definition
+/// (core/ellipsoid.h). The rounding error of a computed level is below 256 u (r_max / r_min)
+/// relative (derivation in core/fit_grow.cpp); the margin used is the larger of this constant and
+/// 512 u (r_max / r_min), i.e. 1e-9 for any aspect up to 1:17,000.
+inline constexpr double kFitEnclosureMargin = 1e-9;
+
+/// Cap on grow-and-verify passes of the enclosure step (one suffices; the cap guards the loop).
+inline constexpr int kFitGrowMaxPasses = 4;
+
 }  // namespace ovoid

@@ -20,6 +20,11 @@ ovoid_test(core_tests
   core/prefilter_test.cpp
 )
 
+# --- fit (issue 4): bounding ellipsoids, mesh import, the fit command ---
+ovoid_test(fit_tests core/fit_test.cpp)
+target_link_libraries(fit_tests PRIVATE ovoid_assets_meshes)
+# --- end fit ---
+
 ovoid_test(cli_tests cli/classify_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE ovoid_cli nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"

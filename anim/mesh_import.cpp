@@ -1,0 +1,148 @@
+#include "anim/mesh_import.h"
+
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <assimp/Importer.hpp>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <unordered_map>
+
+#include "core/error.h"
+
+namespace ovoid::anim {
+
+namespace {
+
+// Exact-coordinate key for welding (bit patterns; -0 and +0 are unified first).
+struct Key {
+  double x, y, z;
+  bool operator==(const Key& o) const { return std::memcmp(this, &o, sizeof(Key)) == 0; }
+};
+struct KeyHash {
+  size_t operator()(const Key& k) const {
+    uint64_t h[3];
+    std::memcpy(h, &k, sizeof h);
+    uint64_t v = h[0] * 0x9E3779B97F4A7C15ull;
+    v ^= h[1] + 0x7F4A7C159E3779B9ull + (v << 6) + (v >> 2);
+    v ^= h[2] + 0x94D049BB133111EBull + (v << 6) + (v >> 2);
+    return static_cast<size_t>(v ^ (v >> 31));
+  }
+};
+
+class MeshBuilder {
+ public:
+  explicit MeshBuilder(std::string name) { mesh_.name = std::move(name); }
+
+  void add(const std::string& path, const aiMesh& source, const Eigen::Matrix4d& transform) {
+    std::vector<int> remap(source.mNumVertices);
+    for (unsigned i = 0; i < source.mNumVertices; ++i) {
+      const aiVector3D& v = source.mVertices[i];
+      const Eigen::Vector3d p = (transform * Eigen::Vector4d(v.x, v.y, v.z, 1)).head<3>();
+      if (!p.allFinite()) {
+        std::ostringstream s;
+        s << path << ": mesh '" << source.mName.C_Str() << "' vertex " << i
+          << ": coordinate is not finite (got " << v.x << ' ' << v.y << ' ' << v.z << ")";
+        throw InputError(s.str());
+      }
+      const Key key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
+      const auto [it, inserted] = index_.try_emplace(key, static_cast<int>(mesh_.vertices.size()));
+      if (inserted) {
+        mesh_.vertices.push_back(p);
+      } else {
+        ++mesh_.corners_welded;
+      }
+      remap[i] = it->second;
+    }
+    for (unsigned f = 0; f < source.mNumFaces; ++f) {
+      const aiFace& face = source.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines
+      const ovoid::Triangle t{remap[face.mIndices[0]], remap[face.mIndices[1]],
+                              remap[face.mIndices[2]]};
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+        ++mesh_.degenerate_dropped;
+        continue;
+      }
+      mesh_.triangles.push_back(t);
+    }
+  }
+
+  ImportedMesh take() { return std::move(mesh_); }
+
+ private:
+  ImportedMesh mesh_;
+  std::unordered_map<Key, int, KeyHash> index_;
+};
+
+Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d e;
+  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
+  return e;
+}
+
+// Reads the scene; the Importer owns it, so the caller keeps the Importer alive.
+const aiScene& read_scene(Assimp::Importer& importer, const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": cannot open the file (no such file)");
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
+                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+  if (!scene) throw InputError(path + ": cannot read the mesh: " + importer.GetErrorString());
+  if (!scene->mRootNode)
+    throw InputError(path + ": cannot read the mesh: the file has no node hierarchy");
+  return *scene;
+}
+
+// Depth-first over the nodes with the accumulated transform.
+template <class Visit>
+void visit_nodes(const aiNode& node, const Eigen::Matrix4d& parent, Visit&& visit) {
+  const Eigen::Matrix4d transform = parent * to_eigen(node.mTransformation);
+  visit(node, transform);
+  for (unsigned c = 0; c < node.mNumChildren; ++c)
+    visit_nodes(*node.mChildren[c], transform, visit);
+}
+
+void require_triangles(const std::string& path, size_t triangles) {
+  if (triangles == 0) throw InputError(path + ": the file has no triangles");
+}
+
+}  // namespace
+
+ImportedMesh import_mesh(const std::string& path) {
+  Assimp::Importer importer;
+  const aiScene& scene = read_scene(importer, path);
+  MeshBuilder builder(std::filesystem::path(path).filename().string());
+  visit_nodes(*scene.mRootNode, Eigen::Matrix4d::Identity(),
+              [&](const aiNode& node, const Eigen::Matrix4d& t) {
+                for (unsigned k = 0; k < node.mNumMeshes; ++k)
+                  builder.add(path, *scene.mMeshes[node.mMeshes[k]], t);
+              });
+  ImportedMesh mesh = builder.take();
+  require_triangles(path, mesh.triangles.size());
+  return mesh;
+}
+
+std::vector<ImportedMesh> import_mesh_parts(const std::string& path) {
+  Assimp::Importer importer;
+  const aiScene& scene = read_scene(importer, path);
+  std::vector<ImportedMesh> parts;
+  size_t triangles = 0;
+  visit_nodes(*scene.mRootNode, Eigen::Matrix4d::Identity(),
+              [&](const aiNode& node, const Eigen::Matrix4d& t) {
+                for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+                  const aiMesh& source = *scene.mMeshes[node.mMeshes[k]];
+                  MeshBuilder builder(std::string(node.mName.C_Str()) + "/" + source.mName.C_Str());
+                  builder.add(path, source, t);
+                  ImportedMesh part = builder.take();
+                  triangles += part.triangles.size();
+                  if (!part.triangles.empty()) parts.push_back(std::move(part));
+                }
+              });
+  require_triangles(path, triangles);
+  return parts;
+}
+
+}  // namespace ovoid::anim

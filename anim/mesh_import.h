@@ -1,0 +1,42 @@
+// ovoid::anim::import_mesh — static triangle meshes from files, through assimp, for fitting.
+//
+// Reads any format assimp 5.2 reads; the project tests .obj .ply .stl .3ds .gltf/.glb .fbx .dae
+// .x .ase. Polygons are triangulated (aiProcess_Triangulate); points and lines are dropped. Each
+// mesh is placed by its node's transform (the product of the transforms from the root down; a
+// mesh used by several nodes appears once per node), in double precision, in the file's units.
+// Vertices are welded by exact equality of their placed coordinates (assimp splits them per face
+// corner wherever normals or texture coordinates differ), and triangles that welding makes
+// degenerate (two equal corners) are dropped. Unreferenced vertices are kept: the fits enclose
+// every vertex of the file.
+//
+// Errors (InputError, the message begins with the path): unreadable or unparsable file (assimp's
+// message), no triangles, a non-finite vertex ("mesh 'NAME' vertex K").
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/hull.h"
+
+namespace ovoid::anim {
+
+struct ImportedMesh {
+  /// The file name for a merged import; "NODE/MESH" (node and mesh names) for a part.
+  std::string name;
+  /// Welded vertices, node transforms applied, in the file's units.
+  std::vector<Eigen::Vector3d> vertices;
+  /// Triangles as indices into vertices, in the file's winding.
+  std::vector<ovoid::Triangle> triangles;
+  int corners_welded = 0;      ///< vertices removed by welding
+  int degenerate_dropped = 0;  ///< triangles dropped because welding merged two of their corners
+};
+
+/// Every mesh of the file, merged into one (welded across meshes too).
+ImportedMesh import_mesh(const std::string& path);
+
+/// One ImportedMesh per (node, mesh) placement, in depth-first node order; each is welded on its
+/// own.
+std::vector<ImportedMesh> import_mesh_parts(const std::string& path);
+
+}  // namespace ovoid::anim

@@ -1,0 +1,60 @@
+#include "core/fit_input.h"
+
+#include <Eigen/Eigenvalues>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/tolerances.h"
+
+namespace ovoid {
+
+void validate_fit_points(const std::vector<Eigen::Vector3d>& points) {
+  if (points.size() < 4) {
+    throw InputError("fit: points: need at least 4 points spanning three dimensions (got " +
+                     std::to_string(points.size()) + ")");
+  }
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (!points[i].allFinite()) {
+      std::ostringstream s;
+      s << "fit: point " << i << ": coordinate is not finite (got " << points[i].transpose() << ")";
+      throw InputError(s.str());
+    }
+  }
+  // Flatness from the covariance about the mean (shifted by the first point for accuracy).
+  const Eigen::Vector3d origin = points.front();
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) mean += p - origin;
+  mean /= static_cast<double>(points.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d d = p - origin - mean;
+    covariance += d * d.transpose();
+  }
+  const Eigen::Vector3d eigenvalues =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance, Eigen::EigenvaluesOnly)
+          .eigenvalues();
+  if (!(eigenvalues(0) > kFitFlatness * eigenvalues(2))) {
+    std::ostringstream s;
+    s << "fit: points: the " << points.size()
+      << " points are coplanar or collinear (covariance eigenvalues " << eigenvalues.transpose()
+      << "); no method fits a solid ellipsoid to flat input";
+    throw InputError(s.str());
+  }
+}
+
+void validate_fit_mesh(const std::vector<Eigen::Vector3d>& points,
+                       const std::vector<Triangle>& triangles) {
+  validate_fit_points(points);
+  const long n = static_cast<long>(points.size());
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) {
+      if (triangles[t][k] < 0 || triangles[t][k] >= n) {
+        throw InputError("fit: triangle " + std::to_string(t) + ": vertex index " +
+                         std::to_string(triangles[t][k]) + " is out of range [0, " +
+                         std::to_string(n) + ")");
+      }
+    }
+  }
+}
+
+}  // namespace ovoid

@@ -1,0 +1,242 @@
+#include "core/mvee.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/enclose.h"
+#include "core/fit_input.h"
+#include "core/tolerances.h"
+
+namespace ovoid {
+
+namespace {
+
+constexpr double kLift = 4;  // d + 1 for d = 3
+
+// The working state on the active set: lifted points, weights, κ and M(u)^-1.
+struct ActiveSet {
+  std::vector<int> index;  // into the input
+  std::vector<Eigen::Vector4d> q;
+  std::vector<double> u;
+  std::vector<double> kappa;
+  Eigen::Matrix4d m_inverse = Eigen::Matrix4d::Identity();
+
+  void add(int i, const Eigen::Vector4d& lifted, double weight) {
+    index.push_back(i);
+    q.push_back(lifted);
+    u.push_back(weight);
+    kappa.push_back(0);
+  }
+
+  // M(u) and κ from the weights, discarding the rank-one updates' accumulated rounding.
+  void refresh() {
+    Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+    for (size_t i = 0; i < q.size(); ++i) {
+      if (u[i] > 0) m.noalias() += u[i] * q[i] * q[i].transpose();
+    }
+    m_inverse = m.llt().solve(Eigen::Matrix4d::Identity());
+    for (size_t i = 0; i < q.size(); ++i) kappa[i] = q[i].dot(m_inverse * q[i]);
+  }
+};
+
+struct Solve {
+  int iterations = 0;
+  bool converged = false;
+};
+
+// Todd–Yildirim with away steps on the active set (Todd & Yildirim 2007, Algorithm 4.1 "WA-TY"),
+// until max κ <= (1 + ε)(d + 1) or the step budget is spent.
+//   Step toward j = argmax κ: u <- (1 - τ) u + τ e_j, τ = (κ_j - (d+1)) / ((d+1)(κ_j - 1)) > 0
+//   (the exact maximiser of log det M along the segment, eq. (2.9)).
+//   Away from k = argmin {κ_k : u_k > 0}: the same formula gives τ < 0, clipped at
+//   -u_k / (1 - u_k), where u_k becomes 0 (a drop step).
+//   The larger of ε+ = κ_j/(d+1) - 1 and ε- = 1 - κ_k/(d+1) picks the step.
+// With g = M^-1 q_j and κ_j = q_jᵀ g, Sherman–Morrison gives
+//   M'^-1 = (M^-1 - τ g gᵀ / (1 - τ + τ κ_j)) / (1 - τ),
+//   κ'_i = (κ_i - τ (q_i·g)² / (1 - τ + τ κ_j)) / (1 - τ).
+Solve solve_on_active_set(ActiveSet& s, int budget) {
+  Solve result;
+  const double bound = (1 + kMveeTolerance) * kLift;
+  s.refresh();
+  int since_refresh = 0;
+  while (true) {
+    size_t j = 0, k = 0;
+    double kappa_min = INFINITY;
+    for (size_t i = 0; i < s.q.size(); ++i) {
+      if (s.kappa[i] > s.kappa[j]) j = i;
+      if (s.u[i] > 0 && s.kappa[i] < kappa_min) {
+        kappa_min = s.kappa[i];
+        k = i;
+      }
+    }
+    if (s.kappa[j] <= bound) {
+      if (since_refresh == 0) {
+        result.converged = true;
+        return result;
+      }
+      s.refresh();  // confirm on freshly computed κ
+      since_refresh = 0;
+      continue;
+    }
+    if (result.iterations >= budget) return result;
+
+    const double eps_plus = s.kappa[j] / kLift - 1;
+    const double eps_minus = 1 - kappa_min / kLift;
+    size_t idx = j;
+    double tau = (s.kappa[j] - kLift) / (kLift * (s.kappa[j] - 1));
+    bool drop = false;
+    if (eps_minus > eps_plus && s.u[k] < 1) {
+      idx = k;
+      const double floor = -s.u[k] / (1 - s.u[k]);
+      tau = s.kappa[k] > 1 ? (s.kappa[k] - kLift) / (kLift * (s.kappa[k] - 1)) : floor;
+      if (tau <= floor) {
+        tau = floor;
+        drop = true;
+      }
+    }
+    const Eigen::Vector4d g = s.m_inverse * s.q[idx];
+    const double denominator = 1 - tau + tau * s.q[idx].dot(g);
+    const double a = tau / denominator, b = 1 / (1 - tau);
+    s.m_inverse = b * (s.m_inverse - a * g * g.transpose());
+    for (size_t i = 0; i < s.q.size(); ++i) {
+      const double t = s.q[i].dot(g);
+      s.kappa[i] = b * (s.kappa[i] - a * t * t);
+      s.u[i] *= 1 - tau;
+    }
+    s.u[idx] = drop ? 0 : s.u[idx] + tau;
+    ++result.iterations;
+    if (++since_refresh >= kMveeRefreshInterval) {
+      s.refresh();
+      since_refresh = 0;
+    }
+  }
+}
+
+int argmax_along(const std::vector<Eigen::Vector4d>& q, const Eigen::Vector3d& b) {
+  int best = 0;
+  double best_value = -INFINITY;
+  for (size_t i = 0; i < q.size(); ++i) {
+    const double v = b.dot(q[i].head<3>());
+    if (v > best_value) {
+      best_value = v;
+      best = static_cast<int>(i);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+MveeResult minimum_volume_ellipsoid(const std::vector<Eigen::Vector3d>& points) {
+  const auto start = std::chrono::steady_clock::now();
+  validate_fit_points(points);
+
+  // Conditioning: the bounding box's centre to the origin, its largest half-extent to 1.
+  Eigen::Vector3d lo = points.front(), hi = points.front();
+  for (const Eigen::Vector3d& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector3d origin = 0.5 * (lo + hi);
+  const double scale = 0.5 * (hi - lo).maxCoeff();
+  std::vector<Eigen::Vector4d> lifted(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    lifted[i] << (points[i] - origin) / scale, 1;
+  }
+
+  // Kumar–Yildirim initialisation: extreme points along d mutually orthogonal directions, each
+  // orthogonal to the previous extreme pairs' differences; uniform weights on these 2d points.
+  ActiveSet s;
+  std::vector<char> in_set(points.size(), 0);
+  const auto add_point = [&](int i, double weight) {
+    if (in_set[i]) return false;
+    in_set[i] = 1;
+    s.add(i, lifted[i], weight);
+    return true;
+  };
+  std::vector<int> initial;
+  Eigen::Vector3d b = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d w0 = Eigen::Vector3d::Zero();
+  for (int axis = 0; axis < 3; ++axis) {
+    const int plus = argmax_along(lifted, b), minus = argmax_along(lifted, -b);
+    initial.push_back(plus);
+    initial.push_back(minus);
+    const Eigen::Vector3d w = (lifted[plus] - lifted[minus]).head<3>();
+    if (axis == 0) {
+      w0 = w;
+      Eigen::Index least = 0;
+      w0.cwiseAbs().minCoeff(&least);
+      b = w0.cross(Eigen::Vector3d::Unit(least)).normalized();
+    } else if (axis == 1) {
+      b = w0.cross(w).normalized();
+    }
+  }
+  std::sort(initial.begin(), initial.end());
+  initial.erase(std::unique(initial.begin(), initial.end()), initial.end());
+  for (int i : initial) add_point(i, 1.0 / static_cast<double>(initial.size()));
+  // Extra candidates with zero weight: the extremes along the 13 directions of a cube's faces,
+  // edges and corners, which usually contain most of the support.
+  for (int x = -1; x <= 1; ++x) {
+    for (int y = -1; y <= 1; ++y) {
+      for (int z = -1; z <= 1; ++z) {
+        if (x == 0 && y == 0 && z == 0) continue;
+        add_point(argmax_along(lifted, Eigen::Vector3d(x, y, z)), 0);
+      }
+    }
+  }
+
+  MveeResult result{
+      Ellipsoid(points.front(), Eigen::Quaterniond::Identity(), Eigen::Vector3d::Ones())};
+  const double bound = (1 + kMveeTolerance) * kLift;
+  std::vector<std::pair<double, int>> violators;
+  for (result.rounds = 1; result.rounds <= kMveeMaxRounds; ++result.rounds) {
+    const Solve solve = solve_on_active_set(s, kMveeMaxIterations - result.iterations);
+    result.iterations += solve.iterations;
+    // Scan every point with the active set's M^-1.
+    violators.clear();
+    double kappa_max = 0;
+    for (size_t i = 0; i < lifted.size(); ++i) {
+      const double kappa = lifted[i].dot(s.m_inverse * lifted[i]);
+      kappa_max = std::max(kappa_max, kappa);
+      if (kappa > bound && !in_set[i]) violators.emplace_back(kappa, static_cast<int>(i));
+    }
+    result.gap = kappa_max / kLift - 1;
+    if (violators.empty() || !solve.converged) {
+      result.converged = solve.converged && kappa_max <= bound;
+      break;
+    }
+    const size_t take = std::min(violators.size(), static_cast<size_t>(kMveeAddPerRound));
+    std::partial_sort(violators.begin(), violators.begin() + take, violators.end(),
+                      [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (size_t t = 0; t < take; ++t) add_point(violators[t].second, 0);
+  }
+  result.rounds = std::min(result.rounds, kMveeMaxRounds);
+  result.active_points = static_cast<int>(s.q.size());
+  result.support_points =
+      static_cast<int>(std::count_if(s.u.begin(), s.u.end(), [](double w) { return w > 0; }));
+
+  // E(u) in the input's coordinates: c = origin + scale c', d Σ = d scale² Σ'.
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (size_t i = 0; i < s.q.size(); ++i) c += s.u[i] * s.q[i].head<3>();
+  Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < s.q.size(); ++i) {
+    if (s.u[i] <= 0) continue;
+    const Eigen::Vector3d d = s.q[i].head<3>() - c;
+    sigma.noalias() += s.u[i] * d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(3 * scale * scale * sigma);
+  const Eigen::Vector3d lambda =
+      eigen.eigenvalues().cwiseMax(1e-30 * eigen.eigenvalues().maxCoeff());
+  const Enclosure enclosure =
+      enclose(points, origin + scale * c, eigen.eigenvectors(), lambda.cwiseSqrt());
+  result.ellipsoid = enclosure.ellipsoid;
+  result.outside_before_grow = enclosure.outside_before_grow;
+  result.milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace ovoid
