@@ -10,5 +10,6 @@ using Args = std::vector<std::string>;
 
 int run_classify(const Args& args);  // classify_cmd.cpp
 int run_demo(const Args& args);      // demo_cmd.cpp
+int run_fit(const Args& args);       // fit_cmd.cpp
 
 }  // namespace ovoid::cli

@@ -19,6 +19,7 @@ struct Command {
 const Command kCommands[] = {
     {"classify", ovoid::cli::run_classify, "classify ellipsoid pairs from a CSV file"},
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
+    {"fit", ovoid::cli::run_fit, "bounding ellipsoids of a mesh, compared with the minimum-volume one"},
 };
 
 void print_usage(std::ostream& out) {

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -16,15 +17,21 @@ namespace {
 
 constexpr double kLift = 4;  // d + 1 for d = 3
 
-// The working state on the active set: lifted points, weights, κ and M(u)^-1.
+// The working state on the active set: lifted points, weights, κ and M(u)^-1, and a flag per input
+// point saying whether it is in the set.
 struct ActiveSet {
   std::vector<int> index;  // into the input
   std::vector<Eigen::Vector4d> q;
   std::vector<double> u;
   std::vector<double> kappa;
   Eigen::Matrix4d m_inverse = Eigen::Matrix4d::Identity();
+  std::vector<char> member;
+
+  explicit ActiveSet(size_t n) : member(n, 0) {}
 
   void add(int i, const Eigen::Vector4d& lifted, double weight) {
+    if (member[i]) return;
+    member[i] = 1;
     index.push_back(i);
     q.push_back(lifted);
     u.push_back(weight);
@@ -40,10 +47,115 @@ struct ActiveSet {
     m_inverse = m.llt().solve(Eigen::Matrix4d::Identity());
     for (size_t i = 0; i < q.size(); ++i) kappa[i] = q[i].dot(m_inverse * q[i]);
   }
+
+  // Drops the points of zero weight whose κ is below kPruneFraction (d + 1): they cost a dot
+  // product every step and, far inside, are unlikely to be needed again. A dropped point that is
+  // needed after all is found by the next scan of every point and joins again.
+  void prune() {
+    size_t kept = 0;
+    for (size_t i = 0; i < q.size(); ++i) {
+      if (u[i] == 0 && kappa[i] < kPruneFraction * kLift) {
+        member[index[i]] = 0;
+        continue;
+      }
+      index[kept] = index[i];
+      q[kept] = q[i];
+      u[kept] = u[i];
+      kappa[kept] = kappa[i];
+      ++kept;
+    }
+    index.resize(kept);
+    q.resize(kept);
+    u.resize(kept);
+    kappa.resize(kept);
+  }
+
+  static constexpr double kPruneFraction = 0.9;
 };
+
+// log det M(u) on the active set (-inf when M is not positive definite).
+double log_det_moment(const ActiveSet& s, const std::vector<double>& u) {
+  Eigen::Matrix4d m = Eigen::Matrix4d::Zero();
+  for (size_t i = 0; i < s.q.size(); ++i) {
+    if (u[i] > 0) m.noalias() += u[i] * s.q[i] * s.q[i].transpose();
+  }
+  const Eigen::LLT<Eigen::Matrix4d> llt(m);
+  if (llt.info() != Eigen::Success) return -INFINITY;
+  double sum = 0;
+  for (int k = 0; k < 4; ++k) sum += std::log(llt.matrixL()(k, k));
+  return 2 * sum;
+}
+
+// A second-order finish (a departure from Todd & Yildirim, whose method is first-order only and
+// converges linearly, slowly when the support has fewer than d(d+3)/2 + 1 points, as on most
+// meshes: some 10^5 steps for ε = 1e-10). On the face F = {i : u_i > 0}, Newton's method for
+// max log det M(u) subject to Σ u_i = 1: with G_ij = q_iᵀ M^-1 q_j, the gradient is κ_i = G_ii and
+// the Hessian -(G ∘ G) (elementwise square), so each step solves the KKT system
+//   [ -(G∘G)  -1 ] [Δ]   [-κ]
+//   [   1ᵀ     0 ] [ν] = [ 0 ],
+// then moves by the largest step in (0, 1] that keeps u >= 0 (a weight reaching 0 leaves F) and
+// increases log det M (halving). It is attempted only when the KKT matrix has full rank (the
+// lifted outer products on F are independent, |F| <= 10); otherwise the first-order steps go on.
+// The stopping test is unchanged, so the result's guarantee does not depend on this finish.
+int newton_polish(ActiveSet& s) {
+  int steps = 0;
+  for (int iteration = 0; iteration < kMveeNewtonMaxIterations; ++iteration) {
+    std::vector<int> face;
+    for (size_t i = 0; i < s.q.size(); ++i) {
+      if (s.u[i] > 0) face.push_back(static_cast<int>(i));
+    }
+    const int m = static_cast<int>(face.size());
+    if (m > 10 || m < 2) return steps;
+    Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(m + 1, m + 1);
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m + 1);
+    for (int a = 0; a < m; ++a) {
+      const Eigen::Vector4d ga = s.m_inverse * s.q[face[a]];
+      for (int b = 0; b < m; ++b) {
+        const double g = ga.dot(s.q[face[b]]);
+        kkt(a, b) = -g * g;
+      }
+      kkt(a, m) = -1;
+      kkt(m, a) = 1;
+      rhs(a) = -s.kappa[face[a]];
+    }
+    const Eigen::FullPivLU<Eigen::MatrixXd> lu(kkt);
+    if (lu.rank() < m + 1) return steps;
+    const Eigen::VectorXd step = lu.solve(rhs);
+    double alpha = 1;
+    int blocking = -1;
+    for (int a = 0; a < m; ++a) {
+      if (step(a) < 0 && -s.u[face[a]] / step(a) < alpha) {
+        alpha = -s.u[face[a]] / step(a);
+        blocking = a;
+      }
+    }
+    const double before = log_det_moment(s, s.u);
+    std::vector<double> trial = s.u;
+    bool improved = false;
+    for (int halving = 0; halving < 30 && !improved; ++halving) {
+      for (int a = 0; a < m; ++a) trial[face[a]] = std::max(0.0, s.u[face[a]] + alpha * step(a));
+      if (blocking >= 0 && halving == 0) trial[face[blocking]] = 0;
+      improved = log_det_moment(s, trial) >= before;
+      if (!improved) {
+        alpha /= 2;
+        blocking = -1;
+      }
+    }
+    if (!improved) return steps;
+    double total = 0;
+    for (double w : trial) total += w;
+    for (double& w : trial) w /= total;
+    s.u = trial;
+    s.refresh();
+    ++steps;
+    if (step.head(m).cwiseAbs().maxCoeff() * alpha < 1e-15) return steps;
+  }
+  return steps;
+}
 
 struct Solve {
   int iterations = 0;
+  int newton_steps = 0;
   bool converged = false;
 };
 
@@ -57,9 +169,9 @@ struct Solve {
 // With g = M^-1 q_j and κ_j = q_jᵀ g, Sherman–Morrison gives
 //   M'^-1 = (M^-1 - τ g gᵀ / (1 - τ + τ κ_j)) / (1 - τ),
 //   κ'_i = (κ_i - τ (q_i·g)² / (1 - τ + τ κ_j)) / (1 - τ).
-Solve solve_on_active_set(ActiveSet& s, int budget) {
+Solve solve_on_active_set(ActiveSet& s, double tolerance, int budget) {
   Solve result;
-  const double bound = (1 + kMveeTolerance) * kLift;
+  const double bound = (1 + tolerance) * kLift;
   s.refresh();
   int since_refresh = 0;
   while (true) {
@@ -110,6 +222,9 @@ Solve solve_on_active_set(ActiveSet& s, int budget) {
     ++result.iterations;
     if (++since_refresh >= kMveeRefreshInterval) {
       s.refresh();
+      s.prune();
+      if (*std::max_element(s.kappa.begin(), s.kappa.end()) < (1 + kMveeNewtonStart) * kLift)
+        result.newton_steps += newton_polish(s);
       since_refresh = 0;
     }
   }
@@ -130,7 +245,7 @@ int argmax_along(const std::vector<Eigen::Vector4d>& q, const Eigen::Vector3d& b
 
 }  // namespace
 
-MveeResult minimum_volume_ellipsoid(const std::vector<Eigen::Vector3d>& points) {
+MveeResult minimum_volume_ellipsoid(const std::vector<Eigen::Vector3d>& points, double tolerance) {
   const auto start = std::chrono::steady_clock::now();
   validate_fit_points(points);
 
@@ -149,14 +264,8 @@ MveeResult minimum_volume_ellipsoid(const std::vector<Eigen::Vector3d>& points) 
 
   // Kumar–Yildirim initialisation: extreme points along d mutually orthogonal directions, each
   // orthogonal to the previous extreme pairs' differences; uniform weights on these 2d points.
-  ActiveSet s;
-  std::vector<char> in_set(points.size(), 0);
-  const auto add_point = [&](int i, double weight) {
-    if (in_set[i]) return false;
-    in_set[i] = 1;
-    s.add(i, lifted[i], weight);
-    return true;
-  };
+  ActiveSet s(points.size());
+  const auto add_point = [&](int i, double weight) { s.add(i, lifted[i], weight); };
   std::vector<int> initial;
   Eigen::Vector3d b = Eigen::Vector3d::UnitX();
   Eigen::Vector3d w0 = Eigen::Vector3d::Zero();
@@ -190,18 +299,19 @@ MveeResult minimum_volume_ellipsoid(const std::vector<Eigen::Vector3d>& points) 
 
   MveeResult result{
       Ellipsoid(points.front(), Eigen::Quaterniond::Identity(), Eigen::Vector3d::Ones())};
-  const double bound = (1 + kMveeTolerance) * kLift;
+  const double bound = (1 + tolerance) * kLift;
   std::vector<std::pair<double, int>> violators;
   for (result.rounds = 1; result.rounds <= kMveeMaxRounds; ++result.rounds) {
-    const Solve solve = solve_on_active_set(s, kMveeMaxIterations - result.iterations);
+    const Solve solve = solve_on_active_set(s, tolerance, kMveeMaxIterations - result.iterations);
     result.iterations += solve.iterations;
+    result.newton_steps += solve.newton_steps;
     // Scan every point with the active set's M^-1.
     violators.clear();
     double kappa_max = 0;
     for (size_t i = 0; i < lifted.size(); ++i) {
       const double kappa = lifted[i].dot(s.m_inverse * lifted[i]);
       kappa_max = std::max(kappa_max, kappa);
-      if (kappa > bound && !in_set[i]) violators.emplace_back(kappa, static_cast<int>(i));
+      if (kappa > bound && !s.member[i]) violators.emplace_back(kappa, static_cast<int>(i));
     }
     result.gap = kappa_max / kLift - 1;
     if (violators.empty() || !solve.converged) {

@@ -14,6 +14,12 @@
 // M^-1 and every κ by a rank-one formula (recomputed from the weights every kMveeRefreshInterval
 // steps). It stops when max κ <= (1 + kMveeTolerance)(d + 1), d = 3.
 //
+// Departure, for speed: a Newton finish. Once max κ <= (1 + kMveeNewtonStart)(d + 1), Newton's
+// method on the face of the current support (at most 10 points) is tried every
+// kMveeRefreshInterval steps; the first-order method converges linearly and slowly on meshes
+// (about 10^5 steps for ε = 1e-10 on the skull, against some 3,500 with the finish). The stopping
+// test is the same, so the guarantee does not depend on the finish.
+//
 // Departure, for speed: an active-set (core-set) iteration. The method runs on a small active set
 // (the Kumar–Yildirim points plus the extreme points along 13 fixed directions); then every input
 // point's κ is computed with the active set's M^-1 and, if any exceeds the bound, up to
@@ -33,6 +39,7 @@
 #include <vector>
 
 #include "core/ellipsoid.h"
+#include "core/tolerances.h"
 
 namespace ovoid {
 
@@ -40,6 +47,7 @@ struct MveeResult {
   Ellipsoid ellipsoid;          ///< encloses every point exactly
   int outside_before_grow = 0;  ///< points with level > 1 against E(u), before enclose's grow
   int iterations = 0;           ///< Todd–Yildirim steps, all rounds together
+  int newton_steps = 0;         ///< steps of the Newton finish (see mvee.cpp), all rounds together
   int rounds = 0;               ///< active-set rounds (solve, then scan every point)
   int active_points = 0;        ///< size of the final active set
   int support_points = 0;       ///< points of positive weight at the end
@@ -48,6 +56,9 @@ struct MveeResult {
   double milliseconds = 0;
 };
 
-MveeResult minimum_volume_ellipsoid(const std::vector<Eigen::Vector3d>& points);
+/// tolerance: ε of the stopping test (dimensionless, > 0); kMveeTolerance unless a caller (a
+/// study of speed against accuracy) asks for another.
+MveeResult minimum_volume_ellipsoid(const std::vector<Eigen::Vector3d>& points,
+                                    double tolerance = kMveeTolerance);
 
 }  // namespace ovoid

@@ -37,6 +37,13 @@ inline constexpr int kMveeMaxIterations = 200000;
 /// support (at most d(d+3)/2 = 9 points for a generic input) is found in a dozen rounds.
 inline constexpr int kMveeMaxRounds = 200;
 
+/// The MVEE's Newton finish (core/mvee.cpp) starts once max κ <= (1 + this)(d + 1): close enough
+/// to the optimum that the support is usually identified (dimensionless).
+inline constexpr double kMveeNewtonStart = 1e-3;
+
+/// Cap on Newton steps per finish attempt; Newton converges quadratically, a handful suffice.
+inline constexpr int kMveeNewtonMaxIterations = 20;
+
 /// Points added to the MVEE active set per round at most (the largest violators of the scan).
 inline constexpr int kMveeAddPerRound = 64;
 
