@@ -16,8 +16,8 @@
 //     e3 = det S - γ E2(S) + tr S |w|^2 - w^T S w
 //     e4 = det M = κ^2 det(G)^2
 //   and p(λ) = λ^4 + e1 λ^3 + e2 λ^2 + e3 λ + e4. The roots of p are those of f, scaled by a
-//   positive constant where κ != 1; positivity and multiplicity, all that Theorem 1 needs, are
-//   kept. This uses far fewer operations than a general 4x4 characteristic polynomial (the thesis's
+//   positive constant where κ != 1; positivity and multiplicity, all that Theorem 1 needs, are kept.
+//   This uses far fewer operations than a general 4x4 characteristic polynomial (the thesis's
 //   count is 204 multiplications; here about 110).
 //
 // The rearranged construction is generic in the scalar type: double (the thesis variant), the
@@ -78,8 +78,7 @@ Quartic<T> rearranged_from_frame(const PairFrame<T>& f) {
   const T det_s = det_g * det_g;
   const T ww = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
   const T cross = s[0][1] * w[0] * w[1] + s[0][2] * w[0] * w[2] + s[1][2] * w[1] * w[2];
-  const T wsw =
-      s[0][0] * w[0] * w[0] + s[1][1] * w[1] * w[1] + s[2][2] * w[2] * w[2] + cross + cross;
+  const T wsw = s[0][0] * w[0] * w[0] + s[1][1] * w[1] * w[1] + s[2][2] * w[2] * w[2] + cross + cross;
   Quartic<T> p;
   p.c[4] = Constant<T>::of(1);
   p.c[3] = trace - gamma;

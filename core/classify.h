@@ -15,8 +15,7 @@
 //      x87 control word set to double precision: checked on every call).
 //   4. exact: spheres by |c_A - c_B|² against (r_A + r_B)²; any other pair by the exact quartic
 //      in dyadic integers and an exact Sturm count (core/exact.h). Always decides; the only level
-//      that can answer Touching (tangency is an equality, which no floating-point filter
-//      certifies).
+//      that can answer Touching (tangency is an equality, which no floating-point filter certifies).
 // The result says which level decided. Cost: ~10 ns for pre-tested pairs, ~50-100 ns through the
 // double filter, ~0.3 µs extended, tens of µs exact (see the README's benchmark table).
 #pragma once
@@ -66,7 +65,7 @@ enum class Method {
   CofactorDescartes,    ///< thesis: cofactor quartic, discriminant + Descartes, plain double
   RearrangedSturm,      ///< thesis: rearranged quartic, Sturm sequence, plain double
   RearrangedDescartes,  ///< thesis: rearranged quartic, discriminant + Descartes, plain double
-  ContactFunction,  ///< Perram–Wertheim scale s: s > 1 separated, s = 1 touching, s < 1 overlap
+  ContactFunction,      ///< Perram–Wertheim scale s: s > 1 separated, s = 1 touching, s < 1 overlap
 };
 inline constexpr int kMethodCount = 6;
 

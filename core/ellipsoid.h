@@ -95,9 +95,9 @@ class Ellipsoid {
 /// Error bounds of the stored rounded quantities, in units of the unit roundoff u = 2^-53.
 /// Derivations are in ellipsoid.cpp above the code that computes each quantity.
 inline constexpr double kUnitRoundoff = 0x1p-53;
-inline constexpr double kRotationEntryError = 16 * kUnitRoundoff;      ///< absolute
-inline constexpr double kScaledAxisError = 18 * kUnitRoundoff;         ///< relative to r_j
-inline constexpr double kInverseScaledAxisError = 20 * kUnitRoundoff;  ///< relative to fl(1/r_i)
+inline constexpr double kRotationEntryError = 16 * kUnitRoundoff;       ///< absolute
+inline constexpr double kScaledAxisError = 18 * kUnitRoundoff;          ///< relative to r_j
+inline constexpr double kInverseScaledAxisError = 20 * kUnitRoundoff;   ///< relative to fl(1/r_i)
 
 /// The rotation R(q)/|q|^2 computed in F (double or long double) from q, with every entry within
 /// 16 u_F of the exact value (u_F the unit roundoff of F); the derivation is in ellipsoid.cpp.

@@ -15,13 +15,11 @@
 //   z = x * y:  v_z = fl(v_x v_y), m_z = fl(m_x m_y) + τ,
 //               |v_x v_y - x y| <= |v_x||v_y - y| + |y||v_x - x| <= m_x m_y (d_x + d_y + d_x d_y),
 //               |v_z - v_x v_y| <= u m_z (τ = 2^-960 absorbs the absolute error of an underflowed
-//               product, which never exceeds 2^-1075 <= u τ), so d_z = u + (1+u)(d_x + d_y + d_x
-//               d_y).
+//               product, which never exceeds 2^-1075 <= u τ), so d_z = u + (1+u)(d_x + d_y + d_x d_y).
 // d itself is computed in F and rounds; each update multiplies by (1 + 4u) or (1 + 8u), which
 // covers the at most three roundings of its formula: (1+4u) >= (1+u)^3 for the sum rule and
 // (1+8u) >= (1+u)^5 for the product rule.
-// Overflow gives m = inf and NaN gives v = NaN; sign() then answers 0 (unknown), never a wrong
-// sign.
+// Overflow gives m = inf and NaN gives v = NaN; sign() then answers 0 (unknown), never a wrong sign.
 //
 // Preconditions: inputs are exact (d = 0) or carry a bound derived where they are made (for example
 // the rotation of an Ellipsoid). Requires round-to-nearest and no contraction into FMA

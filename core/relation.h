@@ -14,8 +14,6 @@ enum class Relation { Separated, Touching, Overlapping };
 const char* to_string(Relation relation);
 
 /// True when the pair collides in ovoid's sense (overlapping or touching).
-inline bool collides(Relation relation) {
-  return relation != Relation::Separated;
-}
+inline bool collides(Relation relation) { return relation != Relation::Separated; }
 
 }  // namespace ovoid
