@@ -87,9 +87,11 @@ const aiScene& read_scene(Assimp::Importer& importer, const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": cannot open the file (no such file)");
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE,
-                              aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_SortByPType);
+  // Read first, then triangulate: given the step directly, ReadFile fails a file of points or
+  // lines with "No meshes remaining", whereas this loader reports "no triangles" itself. Points
+  // and lines stay in the scene and are skipped face by face.
+  const aiScene* scene = importer.ReadFile(path, 0);
+  if (scene) scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
   if (!scene) throw InputError(path + ": cannot read the mesh: " + importer.GetErrorString());
   if (!scene->mRootNode)
     throw InputError(path + ": cannot read the mesh: the file has no node hierarchy");

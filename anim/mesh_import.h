@@ -6,11 +6,12 @@
 // mesh used by several nodes appears once per node), in double precision, in the file's units.
 // Vertices are welded by exact equality of their placed coordinates (assimp splits them per face
 // corner wherever normals or texture coordinates differ), and triangles that welding makes
-// degenerate (two equal corners) are dropped. Unreferenced vertices are kept: the fits enclose
-// every vertex of the file.
+// degenerate (two equal corners) are dropped. Vertices no triangle uses are kept where assimp
+// keeps them (its OBJ reader drops them), so the fits enclose every vertex the file's meshes hold.
 //
 // Errors (InputError, the message begins with the path): unreadable or unparsable file (assimp's
-// message), no triangles, a non-finite vertex ("mesh 'NAME' vertex K").
+// message), no triangles, a non-finite vertex ("mesh 'NAME' vertex K: coordinate is not finite
+// (got X Y Z)", K counting assimp's vertices of that mesh, which split the file's per corner).
 #pragma once
 
 #include <Eigen/Core>

@@ -23,6 +23,14 @@ ovoid_test(core_tests
 # --- fit (issue 4): bounding ellipsoids, mesh import, the fit command ---
 ovoid_test(fit_tests core/fit_test.cpp)
 target_link_libraries(fit_tests PRIVATE ovoid_assets_meshes)
+ovoid_test(mesh_import_tests anim/mesh_import_test.cpp)
+target_link_libraries(mesh_import_tests PRIVATE ovoid_anim)
+target_compile_definitions(mesh_import_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+ovoid_test(fit_cli_tests cli/fit_cli_test.cpp)
+target_link_libraries(fit_cli_tests PRIVATE ovoid_anim nlohmann_json::nlohmann_json)
+target_compile_definitions(fit_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
+                                                 OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(fit_cli_tests ovoid)
 # --- end fit ---
 
 ovoid_test(cli_tests cli/classify_cli_test.cpp)
