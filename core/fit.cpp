@@ -109,9 +109,15 @@ FitResult fit_covariance(const std::vector<Eigen::Vector3d>& points,
     r.method = FitMethod::Covariance;
     return r;
   }
-  Moments m(points.front());
+  // Σ over corners = Σ over vertices weighted by their corner count (valence): one pass over
+  // the triangles counting, one over the vertices accumulating.
+  std::vector<int> corners(points.size(), 0);
   for (const Triangle& t : triangles) {
-    for (int k = 0; k < 3; ++k) m.add(points[t[k]], 1);
+    for (int k = 0; k < 3; ++k) ++corners[t[k]];
+  }
+  Moments m(points.front());
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (corners[i] > 0) m.add(points[i], corners[i]);
   }
   return fit_from_moments(FitMethod::Covariance, points, m.mean(), m.covariance(), start, 0);
 }

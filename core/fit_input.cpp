@@ -20,16 +20,18 @@ void validate_fit_points(const std::vector<Eigen::Vector3d>& points) {
       throw InputError(s.str());
     }
   }
-  // Flatness from the covariance about the mean (shifted by the first point for accuracy).
+  // Flatness from the covariance about the mean, accumulated in one pass about the first point
+  // (so that a large common offset costs no precision).
   const Eigen::Vector3d origin = points.front();
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& p : points) mean += p - origin;
-  mean /= static_cast<double>(points.size());
-  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& p : points) {
-    const Eigen::Vector3d d = p - origin - mean;
-    covariance += d * d.transpose();
+    const Eigen::Vector3d d = p - origin;
+    sum += d;
+    second.noalias() += d * d.transpose();
   }
+  const double n = static_cast<double>(points.size());
+  const Eigen::Matrix3d covariance = second / n - (sum / n) * (sum / n).transpose();
   const Eigen::Vector3d eigenvalues =
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(covariance, Eigen::EigenvaluesOnly)
           .eigenvalues();
