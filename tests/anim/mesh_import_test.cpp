@@ -170,6 +170,43 @@ TEST_CASE("import_mesh applies node transforms; import_mesh_parts keeps placemen
   check_every_method_encloses(merged, false);
 }
 
+TEST_CASE("import_mesh reads a Collada node's transform", "[anim][mesh]") {
+  const std::string dae = R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Y_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="tetra" name="tetra"><mesh>
+      <source id="tetra-pos">
+        <float_array id="tetra-pos-array" count="12">0 0 0 1 0 0 0 1 0 0 0 1</float_array>
+        <technique_common><accessor source="#tetra-pos-array" count="4" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common>
+      </source>
+      <vertices id="tetra-vtx"><input semantic="POSITION" source="#tetra-pos"/></vertices>
+      <triangles count="4"><input semantic="VERTEX" source="#tetra-vtx" offset="0"/>
+        <p>0 2 1 0 1 3 0 3 2 1 2 3</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes><visual_scene id="scene">
+    <node id="placed" name="placed"><translate>10 0 0</translate><scale>3 3 3</scale>
+      <instance_geometry url="#tetra"/></node>
+  </visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+  const ovoid::anim::ImportedMesh m =
+      ovoid::anim::import_mesh(write_file("tetra.dae", dae).string());
+  REQUIRE(m.vertices.size() == 4);
+  CHECK(m.triangles.size() == 4);
+  Eigen::Vector3d lo = m.vertices[0], hi = m.vertices[0];
+  for (const Eigen::Vector3d& v : m.vertices) {
+    lo = lo.cwiseMin(v);
+    hi = hi.cwiseMax(v);
+  }
+  CHECK((lo - Eigen::Vector3d(10, 0, 0)).norm() < 1e-6);
+  CHECK((hi - Eigen::Vector3d(13, 3, 3)).norm() < 1e-6);
+}
+
 TEST_CASE("import_mesh rejects bad files with a message naming the file", "[anim][mesh]") {
   const auto rejects = [](const fs::path& p, const std::string& what) {
     CAPTURE(p.string(), what);

@@ -1,6 +1,7 @@
 // Bounding ellipsoids (core/fit.h, core/mvee.h, core/hull.h, core/enclose.h): the MVEE against
 // analytic answers, exact enclosure of every vertex by every method, the MVEE as a lower bound,
 // invariance under rigid motion, and the rejection of flat or malformed input.
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <iostream>
@@ -324,4 +325,70 @@ TEST_CASE("enclose grows a too-small ellipsoid to hold every point, shape kept",
   CHECK_THAT(e.ellipsoid.radii()(0) / e.ellipsoid.radii()(1), WithinRel(2.0, 1e-12));
   CHECK_THAT(e.ellipsoid.radii()(1) / e.ellipsoid.radii()(2), WithinRel(10.0, 1e-12));
   CHECK(e.margin >= ovoid::kFitEnclosureMargin);
+}
+
+namespace {
+
+struct PerturbationScan {
+  double smallest_ratio = INFINITY;  // min over perturbations of (re-enclosing volume) / volume
+  int valid = 0;
+};
+
+// Perturbs e in its own unit-sphere frame W = D^-1 Rᵀ (so that thin ellipsoids are perturbed as
+// much as round ones): A = Wᵀ W becomes A' = Wᵀ (I + δ S) W and c becomes c + δ W^-1 g, with S
+// symmetric and g random; A' is scaled to hold every point again, and its volume compared.
+PerturbationScan scan_perturbations(const ovoid::Ellipsoid& e, const Points& points,
+                                    std::mt19937& rng) {
+  std::normal_distribution<double> g(0, 1);
+  const Eigen::Matrix3d w = e.inverse_scaled_axes();
+  PerturbationScan scan;
+  for (double delta : {1e-2, 1e-3, 1e-4}) {
+    for (int trial = 0; trial < 20; ++trial) {
+      Eigen::Matrix3d s;
+      for (int i = 0; i < 9; ++i) s(i) = g(rng);
+      const Eigen::Matrix3d inner = Eigen::Matrix3d::Identity() + delta * 0.5 * (s + s.transpose());
+      if (Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(inner).eigenvalues().minCoeff() <= 0)
+        continue;
+      const Eigen::Matrix3d a2 = w.transpose() * inner * w;
+      const Eigen::Vector3d c2 =
+          e.center() + delta * e.scaled_axes() * Eigen::Vector3d(g(rng), g(rng), g(rng));
+      double worst = 0;
+      for (const Eigen::Vector3d& p : points) worst = std::max(worst, (p - c2).dot(a2 * (p - c2)));
+      // Volume ∝ det(A')^-1/2 worst^3/2, relative to e's det(A)^-1/2 (e holds the points at level
+      // <= 1).
+      scan.smallest_ratio =
+          std::min(scan.smallest_ratio, std::pow(worst, 1.5) / std::sqrt(inner.determinant()));
+      ++scan.valid;
+    }
+  }
+  return scan;
+}
+
+}  // namespace
+
+TEST_CASE("no enclosing ellipsoid near the MVEE is smaller", "[fit][mvee]") {
+  // Premise: minimising the volume of an enclosing ellipsoid {x : (x - c)ᵀ A (x - c) <= 1} is a
+  // convex problem in (A, A c) (log det is concave), so the MVEE is optimal iff no nearby
+  // enclosing ellipsoid is smaller. This checks optimality independently of the algorithm's own
+  // certificate (its κ bound). Tolerance: the reported MVEE is within (1 + 1e-10)^2 (1 + 4e-9)^3
+  // of the minimum volume, so a perturbed one may undercut it by at most ~1.3e-8 relative.
+  std::cout << "mvee optimality: seed " << kSeed << '\n';
+  std::mt19937 rng(kSeed + 2);
+  int controls = 0;
+  for (const NamedMesh& mesh : test_meshes()) {
+    const ovoid::MveeResult m = ovoid::minimum_volume_ellipsoid(mesh.points);
+    const PerturbationScan mvee = scan_perturbations(m.ellipsoid, mesh.points, rng);
+    CAPTURE(mesh.name, mvee.smallest_ratio);
+    CHECK(mvee.smallest_ratio >= 1 - 1.3e-8);
+    CHECK(mvee.valid >= 55);  // the sample is representative: nearly all perturbations are valid
+    // The check can fail: near a hull-surface fit 1 % or more above the MVEE (all but the
+    // symmetric box, where the moments give the MVEE itself), it finds smaller ellipsoids.
+    const ovoid::FitResult other =
+        ovoid::fit(ovoid::FitMethod::HullSurface, mesh.points, mesh.triangles);
+    if (other.volume > 1.01 * m.ellipsoid.volume()) {
+      CHECK(scan_perturbations(other.ellipsoid, mesh.points, rng).smallest_ratio < 1 - 1e-4);
+      ++controls;
+    }
+  }
+  CHECK(controls >= 3);
 }
