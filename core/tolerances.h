@@ -2,7 +2,8 @@
 //
 // The certified classifier (core/classify.h) uses none of these: it decides signs with derived
 // error bounds (core/filtered.h) and exact arithmetic (core/exact.h). These constants govern the
-// iterative, approximate parts: the contact function and the generators of test data.
+// iterative, approximate parts: the contact function, the generators of test data and the
+// bounding-ellipsoid fits (whose enclosure is nevertheless exact, see core/enclose.h).
 #pragma once
 
 namespace ovoid {
@@ -21,9 +22,9 @@ inline constexpr double kContactLambdaTolerance = 1e-15;
 /// Relative duality-gap tolerance of the minimum-volume enclosing ellipsoid (dimensionless): the
 /// iteration stops when every point p satisfies κ(p) <= (1 + ε)(d + 1) in the lifted problem
 /// (Todd & Yildirim 2007, §2). The ellipsoid E(u) grown by √(1 + ε(d+1)/d) then encloses every
-/// point and its volume is within (1 + ε)^((d+1)/2) - 1 ≈ 2ε of the minimum (Kumar & Yildirim
-/// 2005, Lemma 2.2): 2e-10 relative, far below any ratio reported, and tight enough that radii
-/// recovered from points on an ellipsoid are within 1e-6 relative.
+/// point, and since det Σ(u) <= det Σ(u*) (u* maximises log det M = log det Σ), its volume is
+/// within (1 + ε(d+1)/d)^(d/2) - 1 ≈ 2ε of the minimum: 2e-10 relative, far below any ratio
+/// reported, and tight enough that radii recovered from points on an ellipsoid are within 1e-6.
 inline constexpr double kMveeTolerance = 1e-10;
 
 /// Cap on Todd–Yildirim steps (Frank–Wolfe or away steps), summed over all active-set rounds.
@@ -59,7 +60,7 @@ inline constexpr double kFitFlatness = 1e-12;
 /// Relative margin by which every fitted ellipsoid's semi-axes are inflated after the
 /// double-precision grow step, so that every input point is inside by the exact definition
 /// (core/ellipsoid.h). The rounding error of a computed level is below 256 u (r_max / r_min)
-/// relative (derivation in core/fit_grow.cpp); the margin used is the larger of this constant and
+/// relative (derivation in core/enclose.cpp); the margin used is the larger of this constant and
 /// 512 u (r_max / r_min), i.e. 1e-9 for any aspect up to 1:17,000.
 inline constexpr double kFitEnclosureMargin = 1e-9;
 

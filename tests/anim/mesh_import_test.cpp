@@ -15,6 +15,13 @@
 #include "tests/support/exact_enclosure.h"
 #include "tests/support/shared_data.h"
 
+// assimp 5.2's STL reader leaks two objects (2,464 bytes) when it throws on the truncated facet of
+// "garbage.stl" below: a third-party leak, seen under -fsanitize=address. LeakSanitizer reads this
+// hook (it has no effect without the sanitizer) and ignores leaks allocated inside libassimp only.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libassimp.so";
+}
+
 namespace {
 
 namespace fs = std::filesystem;
