@@ -1,11 +1,13 @@
 // Bounding-ellipsoid fits (issue 4) on the generated 200,000-triangle head (assets/meshes/
 // head_mesh.h: frequency 100, seed 2026; 100,002 vertices): each thesis method, qhull's hull
 // alone, and the minimum-volume ellipsoid by two routes (the active-set iteration over all
-// vertices, and the same iteration on the hull's vertices). Run with --benchmark_repetitions to
-// get medians; docs/fit.md quotes them.
+// vertices, and the same iteration on the hull's vertices); and, as the hard case, 100,000 points
+// all on an ellipsoid's surface (hence all on their hull). Run with --benchmark_repetitions to get
+// medians; docs/fit.md quotes them.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <random>
 #include <string>
 
 #include "assets/meshes/head_mesh.h"
@@ -23,6 +25,22 @@ const ovoid::assets::HeadMesh& head() {
 const ovoid::ConvexHull& head_hull() {
   static const ovoid::ConvexHull hull = ovoid::convex_hull(head().vertices);
   return hull;
+}
+
+// 100,000 points on the surface of an ellipsoid (semi-axes 11, 10, 8; seed 2026): every point is
+// on its hull, the case where qhull is slowest and the MVEE's support is large.
+const std::vector<Eigen::Vector3d>& surface_cloud() {
+  static const std::vector<Eigen::Vector3d> points = [] {
+    std::mt19937 rng(2026);
+    std::normal_distribution<double> g(0, 1);
+    std::vector<Eigen::Vector3d> p;
+    for (int i = 0; i < 100000; ++i) {
+      const Eigen::Vector3d u = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
+      p.push_back(Eigen::Vector3d(11 * u.x(), 10 * u.y(), 8 * u.z()));
+    }
+    return p;
+  }();
+  return points;
 }
 
 void set_counters(benchmark::State& state) {
@@ -110,6 +128,16 @@ void BM_MveeOnHullVertices(benchmark::State& state) {
   set_counters(state);
 }
 
+void BM_MveeSurfaceCloud(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(ovoid::minimum_volume_ellipsoid(surface_cloud()));
+  state.counters["vertices"] = static_cast<double>(surface_cloud().size());
+}
+
+void BM_ConvexHullSurfaceCloud(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(ovoid::convex_hull(surface_cloud()));
+  state.counters["vertices"] = static_cast<double>(surface_cloud().size());
+}
+
 }  // namespace
 
 BENCHMARK(BM_FitCovariance)->Unit(benchmark::kMillisecond);
@@ -121,6 +149,8 @@ BENCHMARK(BM_FitWeighted)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FitHullSurface)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FitWeightedGivenHull)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MveeOnHullVertices)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MveeSurfaceCloud)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ConvexHullSurfaceCloud)->Unit(benchmark::kMillisecond);
 
 int main(int argc, char** argv) {
   char host[256] = "unknown";
