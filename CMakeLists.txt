@@ -30,6 +30,7 @@ pkg_check_modules(QHULL_R REQUIRED IMPORTED_TARGET qhull_r)
 find_package(assimp 5.2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(anim)
 add_subdirectory(app)
@@ -47,7 +48,6 @@ if(OVOID_BUILD_BENCH)
 endif()
 
 # Installation: headers under <prefix>/include/ovoid/{core,...}, the library, and a package config.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS ovoid_core EXPORT ovoidTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
