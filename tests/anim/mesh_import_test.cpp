@@ -1,6 +1,8 @@
 // anim::import_mesh (assimp): triangulation, node transforms, welding and clear errors on small
 // files written here; and, on the shared meshes ([data]), every fit method's exact enclosure of
 // every vertex with the volume ratios to the MVEE written to the test log.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstring>
@@ -27,7 +29,8 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path write_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / "mesh_import";
+  // One folder per process: ctest -j runs the test cases in parallel processes.
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("mesh_import-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p, std::ios::binary) << text;
@@ -220,7 +223,7 @@ TEST_CASE("import_mesh rejects bad files with a message naming the file", "[anim
     CHECK_THROWS_WITH(ovoid::anim::import_mesh(p.string()),
                       Catch::StartsWith(p.string() + ": ") && Catch::Contains(what));
   };
-  rejects(fs::path(OVOID_TEST_TMP) / "mesh_import" / "missing.obj", "cannot open");
+  rejects(write_file("x", "").parent_path() / "missing.obj", "cannot open");
   rejects(write_file("empty.obj", ""), "cannot read");
   rejects(write_file("empty.ply", ""), "cannot read");
   rejects(write_file("garbage.ply", "garbage, not a ply header\n"), "cannot read");

@@ -1,6 +1,7 @@
 // `ovoid fit` as a user runs it: the table on stdout, the JSON of ../shared/DESIGN.md, each
 // ellipsoid holding every vertex exactly, and errors with exit code 2 and nothing on stdout.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -31,7 +32,8 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path temp_dir() {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / "fit_cli";
+  // One folder per process: ctest -j runs the test cases in parallel processes.
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("fit_cli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
