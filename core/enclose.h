@@ -36,7 +36,9 @@ struct Enclosure {
 };
 
 /// Preconditions: points non-empty and finite; c finite; axes orthonormal to rounding; trial
-/// semi-axes finite and > 0. Throws InputError (from the Ellipsoid constructor) otherwise.
+/// semi-axes finite and > 0 (throws InputError, from the Ellipsoid constructor, otherwise); the
+/// rounding bound, hence `verified`, needs r_max / r_min below about 10^13 (flat input, which
+/// would exceed it, is rejected before any fit by validate_fit_points).
 Enclosure enclose(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& center,
                   const Eigen::Matrix3d& axes, const Eigen::Vector3d& radii);
 

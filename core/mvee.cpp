@@ -98,6 +98,11 @@ double log_det_moment(const ActiveSet& s, const std::vector<double>& u) {
 // lifted outer products on F are independent, |F| <= 10); otherwise the first-order steps go on.
 // The stopping test is unchanged, so the result's guarantee does not depend on this finish.
 int newton_polish(ActiveSet& s) {
+  // The lifted outer products q qᵀ live in the 10-dimensional space of symmetric 4x4 matrices, so
+  // a face of more than 10 points has a singular Hessian.
+  constexpr int kMaxFace = 10;
+  // A step shorter than this (in weight, dimensionless) means Newton has converged in double.
+  constexpr double kStepTolerance = 1e-15;
   int steps = 0;
   for (int iteration = 0; iteration < kMveeNewtonMaxIterations; ++iteration) {
     std::vector<int> face;
@@ -105,7 +110,7 @@ int newton_polish(ActiveSet& s) {
       if (s.u[i] > 0) face.push_back(static_cast<int>(i));
     }
     const int m = static_cast<int>(face.size());
-    if (m > 10 || m < 2) return steps;
+    if (m > kMaxFace || m < 2) return steps;
     Eigen::MatrixXd kkt = Eigen::MatrixXd::Zero(m + 1, m + 1);
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(m + 1);
     for (int a = 0; a < m; ++a) {
@@ -132,7 +137,7 @@ int newton_polish(ActiveSet& s) {
     const double before = log_det_moment(s, s.u);
     std::vector<double> trial = s.u;
     bool improved = false;
-    for (int halving = 0; halving < 30 && !improved; ++halving) {
+    for (int halving = 0; halving < kMveeNewtonMaxHalvings && !improved; ++halving) {
       for (int a = 0; a < m; ++a) trial[face[a]] = std::max(0.0, s.u[face[a]] + alpha * step(a));
       if (blocking >= 0 && halving == 0) trial[face[blocking]] = 0;
       improved = log_det_moment(s, trial) >= before;
@@ -148,7 +153,7 @@ int newton_polish(ActiveSet& s) {
     s.u = trial;
     s.refresh();
     ++steps;
-    if (step.head(m).cwiseAbs().maxCoeff() * alpha < 1e-15) return steps;
+    if (step.head(m).cwiseAbs().maxCoeff() * alpha < kStepTolerance) return steps;
   }
   return steps;
 }

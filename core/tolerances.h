@@ -45,6 +45,10 @@ inline constexpr double kMveeNewtonStart = 1e-3;
 /// Cap on Newton steps per finish attempt; Newton converges quadratically, a handful suffice.
 inline constexpr int kMveeNewtonMaxIterations = 20;
 
+/// Cap on step halvings in one Newton step's line search (2^-30 ≈ 1e-9 of the full step); a step
+/// that does not increase log det M by then ends the finish, and first-order steps go on.
+inline constexpr int kMveeNewtonMaxHalvings = 30;
+
 /// Points added to the MVEE active set per round at most (the largest violators of the scan).
 inline constexpr int kMveeAddPerRound = 64;
 
