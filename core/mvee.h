@@ -30,9 +30,10 @@
 //
 // Result. E(u) = { x : (x - c)ᵀ (d Σ)^-1 (x - c) <= 1 }, c = Σ u_i p_i, Σ = Σ u_i (p_i - c)(p_i -
 // c)ᵀ, holds every point to within level 1 + ε(d+1)/d, and grown to level 1 its volume is within
-// (1 + ε(d+1)/d)^(d/2) ≈ 1 + 2ε of the minimum (core/tolerances.h, kMveeTolerance); it is then passed through enclose() (core/enclose.h), which grows it to hold every
-// point by the exact definition. Frame and units: those of the points. Preconditions:
-// validate_fit_points (core/fit_input.h); it is called, and throws InputError.
+// (1 + ε(d+1)/d)^(d/2) ≈ 1 + 2ε of the minimum (core/tolerances.h, kMveeTolerance); it is then
+// passed through enclose() (core/enclose.h), which grows it to hold every point by the exact
+// definition. Frame and units: those of the points. Preconditions: validate_fit_points
+// (core/fit_input.h); it is called, and throws InputError.
 #pragma once
 
 #include <Eigen/Core>
