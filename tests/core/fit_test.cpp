@@ -392,3 +392,39 @@ TEST_CASE("no enclosing ellipsoid near the MVEE is smaller", "[fit][mvee]") {
   }
   CHECK(controls >= 3);
 }
+
+TEST_CASE("the MVEE converges and encloses exactly on small random sets of every shape",
+          "[fit][mvee]") {
+  // Uniform boxes, Gaussian clouds, integer lattice points (duplicates, exact symmetries, support
+  // faces with many co-spherical points) and flattened 100 : 1 : 0.01 boxes, 4 to 63 points each.
+  std::cout << "mvee small sets: seed " << kSeed << '\n';
+  std::mt19937 rng(kSeed + 3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::normal_distribution<double> g(0, 1);
+  int fitted = 0, rejected_flat = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 4 + trial % 60, kind = trial % 4;
+    Points points;
+    for (int i = 0; i < n; ++i) {
+      if (kind == 0) points.emplace_back(u(rng), u(rng), u(rng));
+      if (kind == 1) points.emplace_back(g(rng), g(rng), g(rng));
+      if (kind == 2)
+        points.emplace_back(std::round(2 * u(rng)), std::round(2 * u(rng)), std::round(2 * u(rng)));
+      if (kind == 3) points.emplace_back(100 * u(rng), u(rng), 0.01 * u(rng));
+    }
+    CAPTURE(trial, n, kind);
+    try {
+      ovoid::validate_fit_points(points);
+    } catch (const ovoid::InputError&) {
+      ++rejected_flat;  // a few tiny lattice sets are coplanar
+      continue;
+    }
+    const ovoid::MveeResult m = ovoid::minimum_volume_ellipsoid(points);
+    CHECK(m.converged);
+    CHECK(m.gap <= ovoid::kMveeTolerance);
+    CHECK(ovoid::test::count_outside_exactly(m.ellipsoid, points) == 0);
+    ++fitted;
+  }
+  std::cout << "  " << fitted << " sets fitted, " << rejected_flat << " rejected as flat\n";
+  CHECK(fitted >= 380);  // the sample is representative: nearly every set is solid
+}
