@@ -16,6 +16,8 @@ namespace ovoid::cli {
 namespace {
 
 constexpr int kFields = 20;
+// About ten million pairs; the whole file is held in memory and validated before any output.
+constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{2} << 30;
 const char* const kNames[kFields] = {"ax",  "ay",  "az",  "aqw", "aqx", "aqy", "aqz",
                                      "ara", "arb", "arc", "bx",  "by",  "bz",  "bqw",
                                      "bqx", "bqy", "bqz", "bra", "brb", "brc"};
