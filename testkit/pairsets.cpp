@@ -339,6 +339,87 @@ std::string generator_stamp() {
   return std::string(__DATE__) + " " + __TIME__ + " " + oracle_stamp();
 }
 
+const char* stress_kind(int k) {
+  static const char* const kKinds[6] = {"aspect-1e6",    "offset-1e8", "sizes-1e-8-1e8",
+                                        "epsilon-1e-15", "congruent",  "internal-tangency"};
+  return kKinds[k % 6];
+}
+
+PairSet stress_set(std::uint32_t seed, int count) {
+  PairSet set{"stress", seed, {}};
+  std::mt19937 rng(seed);
+  for (long draws = 0; static_cast<int>(set.pairs.size()) < count; ++draws) {
+    if (draws == kDrawsPerPair * (count + 1))
+      throw std::runtime_error("stress_set: too many draws");
+    const int kind = static_cast<int>(set.pairs.size()) % 6;
+    const double side = uniform_int(rng, 0, 1) ? 1 : -1;
+    LabelledPair pair{random_ellipsoid(rng, 1), random_ellipsoid(rng, 1), Relation::Separated, 0};
+    bool ok = true;
+    switch (kind) {
+      case 0: {
+        const Ellipsoid needle(Eigen::Vector3d::Zero(), random_orientation(rng),
+                               Eigen::Vector3d(1, 1e-6, 1e-6));
+        const Ellipsoid pancake(
+            Eigen::Vector3d(uniform(rng, -1, 1), uniform(rng, -1, 1), uniform(rng, -1, 1)),
+            random_orientation(rng), Eigen::Vector3d(1, 1, 1e-6));
+        ok = near_tangent_pair(needle, pancake, side * 1e-9, pair);
+        break;
+      }
+      case 1: {
+        const Eigen::Vector3d far(1e8, -1e8, 1e8);
+        const Ellipsoid a0 = random_ellipsoid(rng, kGenericCubeSide),
+                        b0 = random_ellipsoid(rng, kGenericCubeSide);
+        ok = near_tangent_pair(Ellipsoid(a0.center() + far, a0.orientation(), a0.radii()),
+                               Ellipsoid(b0.center() + far, b0.orientation(), b0.radii()),
+                               side * 1e-9, pair);
+        break;
+      }
+      case 2: {
+        const Ellipsoid huge(Eigen::Vector3d::Zero(), random_orientation(rng),
+                             Eigen::Vector3d(1e8 * uniform(rng, 0.5, 2), 1e8 * uniform(rng, 0.5, 2),
+                                             1e8 * uniform(rng, 0.5, 2)));
+        const Eigen::Vector3d dir = random_direction(rng);
+        const Eigen::Vector3d surface = dir / std::sqrt(huge.level(dir));
+        const Ellipsoid tiny(
+            surface + dir * 1e-8 * uniform(rng, 0.5, 3), random_orientation(rng),
+            Eigen::Vector3d(1e-8 * uniform(rng, 0.5, 2), 1e-8 * uniform(rng, 0.5, 2),
+                            1e-8 * uniform(rng, 0.5, 2)));
+        pair = labelled(tiny, huge);
+        break;
+      }
+      case 3: {
+        ok = near_tangent_pair(random_ellipsoid(rng, kGenericCubeSide),
+                               random_ellipsoid(rng, kGenericCubeSide), side * 1e-15, pair);
+        break;
+      }
+      case 4: {
+        // Congruent and equally oriented: A ∩ (A + t) is not empty iff t/2 lies in A - c, so they
+        // touch at |W t/2| = 1 (W = D^-1 R^T).
+        const Ellipsoid a = random_ellipsoid(rng, kGenericCubeSide);
+        const Eigen::Vector3d n = random_direction(rng);
+        const Eigen::Vector3d t = 2 * n / (a.inverse_scaled_axes() * n).norm() * (1 + side * 1e-12);
+        const double grow = uniform_int(rng, 0, 1) ? 1 : 1 + 1e-12;
+        pair = labelled(a, Ellipsoid(a.center() + t, a.orientation(), a.radii() * grow));
+        break;
+      }
+      default: {
+        // B = A shrunk by τ about the end of A's longest axis (aspect 1e3): internally tangent.
+        Eigen::Matrix3i p;
+        int n = 0;
+        const Eigen::Quaterniond q = integer_quaternion(rng, p, n);
+        const Eigen::Vector3d ra(n * 1024.0, n * 1.0, n * 2.0);
+        const double tau = uniform_int(rng, 1, 3) / 4.0;
+        const Eigen::Vector3d ca = dyadic_point(rng, 64);
+        pair = labelled(Ellipsoid(ca, q, ra),
+                        Ellipsoid(ca + (1 - tau) * 1024.0 * p.col(0).cast<double>(), q, ra * tau));
+        break;
+      }
+    }
+    if (ok) set.pairs.push_back(pair);
+  }
+  return set;
+}
+
 double share(const PairSet& set, Relation relation) {
   if (set.pairs.empty()) return 0;
   int n = 0;

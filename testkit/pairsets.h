@@ -61,6 +61,14 @@ PairSet near_tangent_set(std::uint32_t seed, int pairs_per_epsilon,
 PairSet touching_set(std::uint32_t seed, int count);
 PairSet containment_set(std::uint32_t seed, int count);
 PairSet extreme_set(std::uint32_t seed, int count);
+/// The numerical stress set (issue 7): count pairs in six kinds, each on both sides of contact:
+/// needle against pancake at aspect ratio 1e6 (ε = 1e-9), a pair 1e8 from the origin (ε = 1e-9),
+/// a 1e-8 ellipsoid at the surface of a 1e8 one, generic pairs at ε = 1e-15, congruent equally
+/// oriented ellipsoids offset to (1 ± 1e-12) of their touching distance (radii equal or 1e-12
+/// apart: the quartic then has a double root), and internal tangency at aspect ratio 1e3.
+PairSet stress_set(std::uint32_t seed, int count);
+/// The name of kind k (0..5) of the stress set; pair i of stress_set is of kind i % 6.
+const char* stress_kind(int k);
 
 /// Fraction of pairs in a set whose truth is `relation` (for the representativeness checks).
 double share(const PairSet& set, Relation relation);

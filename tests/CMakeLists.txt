@@ -19,6 +19,7 @@ ovoid_test(core_tests
   core/classify_test.cpp
   core/contact_test.cpp
   core/prefilter_test.cpp
+  core/stress_test.cpp
 )
 
 ovoid_test(cli_tests cli/classify_cli_test.cpp)

@@ -77,4 +77,12 @@ inline const testkit::PairSet& extreme_pairs() {
   return set;
 }
 
+inline constexpr std::uint32_t kStressSeed = 20011206;
+/// The numerical stress set (six kinds, pair i of kind i % 6).
+inline const testkit::PairSet& stress_pairs() {
+  static const testkit::PairSet set =
+      cached("stress", [] { return testkit::stress_set(kStressSeed, 600); });
+  return set;
+}
+
 }  // namespace ovoid::test
