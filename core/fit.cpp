@@ -152,7 +152,7 @@ FitResult fit_weighted(const std::vector<Eigen::Vector3d>& points, const ConvexH
 
 // Over a triangle (p, q, r) of area A with uniform density, about the reference o (offsets
 // p, q, r below are from o): ∫ x = A m with m = (p + q + r)/3, and
-// ∫ x xᵀ = A/12 (9 m mᵀ + p pᵀ + q qᵀ + r rᵀ) (Ericson §4.4.3, eq. for C_ij).
+// ∫ x xᵀ = A/12 (9 m mᵀ + p pᵀ + q qᵀ + r rᵀ) (Ericson §4.4, eq. for C_ij).
 FitResult fit_hull_surface(const std::vector<Eigen::Vector3d>& points, const ConvexHull& hull) {
   const Clock::time_point start = Clock::now();
   const Eigen::Vector3d o = points.front();

@@ -23,7 +23,7 @@
 //                        directly (the smallest hull triangle may have zero area after "Qt").
 //   hull-surface         the continuous version: mean and covariance of the hull's surface as a
 //                        uniform area distribution (Ericson, Real-Time Collision Detection (2005),
-//                        §4.4.3, after Gottschalk, Lin & Manocha, OBBTree (1996)):
+//                        §4.4, after Gottschalk, Lin & Manocha, OBBTree (1996)):
 //                        μ = Σ A_i m_i / A,  C = Σ A_i/12 (9 m_i m_iᵀ + p pᵀ + q qᵀ + r rᵀ) / A −
 //                        μμᵀ with m_i the centroid of triangle (p, q, r) and A = Σ A_i.
 //   mvee                 the minimum-volume enclosing ellipsoid (core/mvee.h), the yardstick.
