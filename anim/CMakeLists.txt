@@ -1,5 +1,4 @@
-find_package(assimp REQUIRED)
-
+# Skeletons, clips, rigs, scenes and the frame loop (issue 5), and mesh import for fitting (issue 4).
 add_library(ovoid_anim STATIC
   skeleton.cpp
   clip.cpp
@@ -8,7 +7,9 @@ add_library(ovoid_anim STATIC
   scene.cpp
   step.cpp
   report.cpp
+  mesh_import.cpp
 )
 add_library(ovoid::anim ALIAS ovoid_anim)
+target_include_directories(ovoid_anim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(ovoid_anim PUBLIC ovoid_core nlohmann_json::nlohmann_json
                                  PRIVATE assimp::assimp $<BUILD_INTERFACE:ovoid_warnings>)

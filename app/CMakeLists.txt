@@ -7,6 +7,7 @@ add_library(ovoid_cli STATIC
   demo_cmd.cpp
   check_cmd.cpp
   rig_cmd.cpp
+  fit_cmd.cpp
 )
 target_link_libraries(ovoid_cli PUBLIC ovoid_core ovoid_anim PRIVATE ovoid_warnings)
 target_compile_definitions(ovoid_cli PRIVATE OVOID_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets"

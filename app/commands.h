@@ -12,5 +12,6 @@ int run_classify(const Args& args);  // classify_cmd.cpp
 int run_demo(const Args& args);      // demo_cmd.cpp
 int run_check(const Args& args);     // check_cmd.cpp
 int run_rig(const Args& args);       // rig_cmd.cpp
+int run_fit(const Args& args);       // fit_cmd.cpp
 
 }  // namespace ovoid::cli

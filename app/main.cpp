@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"check", ovoid::cli::run_check, "check a clip or scene for interpenetrating body ellipsoids"},
     {"rig", ovoid::cli::run_rig, "write a clip's or scene's ellipsoid rig as an editable scene"},
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
+    {"fit", ovoid::cli::run_fit, "bounding ellipsoids of a mesh, compared with the minimum-volume one"},
 };
 
 void print_usage(std::ostream& out) {
