@@ -56,3 +56,4 @@ ovoid_test(anim_tests
   anim/gltf_test.cpp
 )
 target_link_libraries(anim_tests PRIVATE ovoid_anim)
+target_compile_definitions(anim_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -1,5 +1,7 @@
 // glTF interpolation modes, which assimp 5.2 drops: STEP is honoured from the file's own JSON,
 // CUBICSPLINE is reported.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -33,7 +35,8 @@ const char* kGltf = R"({
 }  // namespace
 
 TEST_CASE("glTF STEP samplers are honoured and CUBICSPLINE ones are reported", "[anim][gltf]") {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ovoid_anim_tests";
+  const std::filesystem::path dir =
+      std::filesystem::path(OVOID_TEST_TMP) / ("anim-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "interpolation.gltf").string();
   std::ofstream(path) << kGltf;

@@ -2,6 +2,8 @@
 // ZXY, ZYX and XYZ (BVH composes a joint's rotations in the order its CHANNELS line lists them:
 // R = R_first · R_second · R_third acting on column vectors), CRLF files, mixed orders in one
 // file, a header frame count that disagrees with the rows, and sampling between frames.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -19,7 +21,7 @@ using Catch::Matchers::WithinAbs;
 using ovoid::anim::Character;
 
 std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "ovoid_anim_tests";
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("anim-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const fs::path p = dir / name;
   std::ofstream(p, std::ios::binary) << text;

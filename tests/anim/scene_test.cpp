@@ -1,4 +1,6 @@
 // Scene files: every error names its key; a written rig loads back to the same ellipsoids.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -11,7 +13,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path temp_dir() {
-  const fs::path dir = fs::temp_directory_path() / "ovoid_scene_tests";
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("scene-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }

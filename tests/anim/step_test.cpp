@@ -1,4 +1,6 @@
 // The frame loop against analytic answers and against brute force.
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -210,7 +212,8 @@ TEST_CASE("broad phase and skips give brute force's pairs in a two-character sce
           "[anim][step][data]") {
   const std::string lead = ovoid::test::shared_data("cmu_60_10_salsa_lead_scaled.bvh");
   const std::string follow = ovoid::test::shared_data("cmu_61_10_salsa_follow_scaled.bvh");
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "ovoid_anim_tests";
+  const std::filesystem::path dir =
+      std::filesystem::path(OVOID_TEST_TMP) / ("anim-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "salsa.json").string();
   std::ofstream(path)

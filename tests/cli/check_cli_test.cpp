@@ -1,6 +1,7 @@
 // `ovoid check` and `ovoid rig` as a user runs them: exit codes 0 / 1 / 2, the JSON report's
 // schema, errors that name the file or key with nothing on stdout.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -26,7 +27,8 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path temp_dir() {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / "check_cli";
+  // One folder per test process: ctest runs the test cases in parallel processes.
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("check-cli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
