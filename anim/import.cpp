@@ -42,9 +42,15 @@ bool is_synthetic_root(const std::string& name) {
 }
 
 /// Footstep helpers of 3ds Max Biped ("Bip01 Footsteps", German "Bip01 Schritte"): not body parts.
+/// 3ds Max Biped helpers: the footsteps ("Bip01 Footsteps", German "Bip01 Schritte") and the
+/// root "Bip01" itself (the centre-of-mass marker; its mesh is not a body part).
 bool is_helper(const std::string& name) {
   const std::string l = lower(name);
-  return l.find("footsteps") != std::string::npos || l.find("schritte") != std::string::npos;
+  const bool biped_root = l.size() == 5 && l.compare(0, 3, "bip") == 0 &&
+                          std::isdigit(static_cast<unsigned char>(l[3])) &&
+                          std::isdigit(static_cast<unsigned char>(l[4]));
+  return biped_root || l.find("footsteps") != std::string::npos ||
+         l.find("schritte") != std::string::npos;
 }
 
 LocalTransform decompose(const aiMatrix4x4& m) {
@@ -288,6 +294,46 @@ Character import_character(const std::string& path) {
       }
     }
   }
+  // Rigid meshes (no bones of their own) hang on their node and move with it: without a skin,
+  // the node is the body part; with one, the vertices go to the nearest skin bone above the node
+  // (robot_expressive hangs its head and hands this way). BVH's generated stick figure is not the
+  // character.
+  if (!character.is_bvh) {
+    std::vector<const aiNode*> nodes;
+    std::vector<const aiNode*> stack = {scene->mRootNode};
+    while (!stack.empty()) {  // the same pre-order as flatten()
+      const aiNode* node = stack.back();
+      stack.pop_back();
+      nodes.push_back(node);
+      for (unsigned i = node->mNumChildren; i-- > 0;) stack.push_back(node->mChildren[i]);
+    }
+    for (int j = 0; j < static_cast<int>(nodes.size()); ++j) {
+      const std::string name = nodes[j]->mName.C_Str();
+      if (nodes[j]->mNumMeshes == 0 || is_helper(name)) continue;
+      int owner = j;
+      Eigen::Affine3d to_owner = Eigen::Affine3d::Identity();
+      if (!skin_bones.empty()) {
+        owner = -1;
+        for (int a = j; a >= 0; a = skeleton.joints[a].parent) {
+          if (skin_bones.count(skeleton.joints[a].name)) {
+            owner = a;
+            break;
+          }
+          to_owner = to_affine(skeleton.joints[a].rest) * to_owner;
+        }
+        if (owner < 0) continue;  // a mesh outside the skeleton: not part of the body
+      }
+      for (unsigned k = 0; k < nodes[j]->mNumMeshes; ++k) {
+        const aiMesh& mesh = *scene->mMeshes[nodes[j]->mMeshes[k]];
+        if (mesh.mNumBones > 0) continue;  // skinned: handled above
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+          const aiVector3D& p = mesh.mVertices[v];
+          character.skin.push_back({owner, 1.0, to_owner * Eigen::Vector3d(p.x, p.y, p.z)});
+        }
+      }
+    }
+  }
+  character.skinned = !skin_bones.empty();
   std::set<std::string> animated;
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
     for (unsigned c = 0; c < scene->mAnimations[a]->mNumChannels; ++c) {
@@ -309,7 +355,16 @@ Character import_character(const std::string& path) {
         character.is_bone[j] = animated.count(name) > 0 && !character.is_end_site[j];
       }
     }
-    if (is_synthetic_root(name) || is_helper(name)) character.is_bone[j] = 0;
+    if (!character.skinned && !character.is_bvh && !character.is_end_site[j]) {
+      for (const SkinVertex& v : character.skin) {
+        if (v.joint == j) {
+          character.is_bone[j] = 1;
+          break;
+        }
+      }
+    }
+    if (is_helper(name) || (is_synthetic_root(name) && !character.is_bone[j]))
+      character.is_bone[j] = 0;
   }
   if (std::none_of(character.is_bone.begin(), character.is_bone.end(), [](char b) { return b; })) {
     character.warnings.push_back(path + ": no bones found (no skin, no animated joints)");

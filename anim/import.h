@@ -9,7 +9,8 @@
 // but never bones.
 //
 // Bones (the joints that carry ellipsoids): the joints a skin names when the file has skinned
-// meshes; otherwise, for BVH, every joint but the end sites; otherwise the animated joints.
+// meshes; otherwise, for BVH, every joint but the end sites; otherwise the animated joints and
+// the nodes that hold meshes (a rigid body per node).
 //
 // Quirks handled and reported as warnings in the clip:
 // - BVH: per-joint channel orders and mixed orders (assimp composes each joint's rotations in the
@@ -43,8 +44,10 @@ struct Character {
   std::vector<char> is_end_site;  ///< per joint: a BVH End Site or a leaf "Nub" (segment end only)
   std::vector<Clip> clips;        ///< every animation of the file, in file order (may be empty)
   bool is_bvh = false;
-  /// Skinned meshes' vertices (empty without a skin), for per-bone fits (rig.h).
+  /// The body's vertices per joint (empty for BVH and files without meshes), for per-bone fits
+  /// (rig.h).
   std::vector<SkinVertex> skin;
+  bool skinned = false;               ///< the file has a skin (its bones are the skin's)
   std::vector<std::string> warnings;  ///< file-level (not clip) warnings
 };
 

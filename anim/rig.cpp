@@ -5,6 +5,9 @@
 #include <cctype>
 #include <cmath>
 
+#include "core/error.h"
+#include "core/fit.h"
+
 namespace ovoid::anim {
 namespace {
 
@@ -304,6 +307,58 @@ Rig build_segment_rig(const Character& character) {
     rig.ellipsoids.push_back(e);
   }
   return rig;
+}
+
+Rig build_fitted_rig(const Character& character, double weight_threshold) {
+  const Skeleton& skeleton = character.skeleton;
+  std::vector<std::vector<Eigen::Vector3d>> points(skeleton.joints.size());
+  for (const SkinVertex& v : character.skin) {
+    if (v.weight >= weight_threshold) points[v.joint].push_back(v.position);
+  }
+  Rig rig;
+  for (int j = 0; j < skeleton.size(); ++j) {
+    if (!character.is_bone[j]) continue;
+    const std::string& name = skeleton.joints[j].name;
+    if (static_cast<int>(points[j].size()) < kMinFitVertices) {
+      if (!points[j].empty()) {
+        rig.warnings.push_back(
+            character.path + ": bone '" + name + "' has " + std::to_string(points[j].size()) +
+            " vertices with weight >= " + std::to_string(weight_threshold) + " (fewer than " +
+            std::to_string(kMinFitVertices) + "): no ellipsoid");
+      }
+      continue;
+    }
+    try {
+      const FitResult fitted = fit(FitMethod::Mvee, points[j], {});
+      RigEllipsoid e;
+      e.name = name;
+      e.joint = j;
+      e.center = fitted.ellipsoid.center();
+      e.rotation = fitted.ellipsoid.orientation().normalized();
+      e.radii = fitted.ellipsoid.radii();
+      rig.ellipsoids.push_back(e);
+      if (!fitted.converged) {
+        rig.warnings.push_back(character.path + ": bone '" + name +
+                               "': the minimum-volume fit did not converge "
+                               "(the ellipsoid still holds every vertex)");
+      }
+    } catch (const InputError& error) {
+      rig.warnings.push_back(character.path + ": bone '" + name + "': no ellipsoid (" +
+                             error.what() + ")");
+    }
+  }
+  return rig;
+}
+
+Rig build_rig(const Character& character, RigKind kind, double weight_threshold) {
+  if (kind == RigKind::Segments || (kind == RigKind::Auto && character.skin.empty())) {
+    return build_segment_rig(character);
+  }
+  if (character.skin.empty()) {
+    throw InputError(character.path +
+                     ": no skin or meshes to fit ellipsoids to (use the segment rig)");
+  }
+  return build_fitted_rig(character, weight_threshold);
 }
 
 Ellipsoid world_ellipsoid(const Eigen::Affine3d& joint_world, const RigEllipsoid& e) {

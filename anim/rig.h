@@ -42,6 +42,7 @@ struct RigEllipsoid {
 
 struct Rig {
   std::vector<RigEllipsoid> ellipsoids;
+  std::vector<std::string> warnings;  ///< bones left without an ellipsoid, and why
 };
 
 /// The body parts of the proportion table.
@@ -89,6 +90,32 @@ double character_size(const Character& character);
 
 /// The segment rig of a character (one ellipsoid per bone with a segment).
 Rig build_segment_rig(const Character& character);
+
+/// Fitted rig: vertices per bone below this dominant weight are left out (dimensionless, (0, 1]).
+/// 0.5 keeps the vertices a bone moves more than all others together.
+inline constexpr double kDefaultSkinWeightThreshold = 0.5;
+
+/// Bones with fewer body vertices than this get no fitted ellipsoid (a fit needs 4 points that
+/// span space; 10 keeps stray vertices of a neighbour's skin from making a needle).
+inline constexpr int kMinFitVertices = 10;
+
+/// The fitted rig: one ellipsoid per bone holding its body vertices (Character::skin with weight
+/// >= weight_threshold), fitted in the bone's frame by the minimum-volume enclosing ellipsoid
+/// (ovoid::fit, core/fit.h), so it holds every such vertex. Bones with fewer than
+/// kMinFitVertices vertices, or whose vertices are flat, get none (listed in Rig::warnings).
+Rig build_fitted_rig(const Character& character,
+                     double weight_threshold = kDefaultSkinWeightThreshold);
+
+/// Which rig build_rig makes.
+enum class RigKind {
+  Auto,      ///< fitted when the file has body vertices (a skin or rigid meshes), else segments
+  Segments,  ///< build_segment_rig
+  Fitted,    ///< build_fitted_rig
+};
+
+/// The rig of `kind` (Fitted on a character without body vertices throws InputError).
+Rig build_rig(const Character& character, RigKind kind,
+              double weight_threshold = kDefaultSkinWeightThreshold);
 
 /// The world ellipsoid of `e` for its joint's world transform.
 Ellipsoid world_ellipsoid(const Eigen::Affine3d& joint_world, const RigEllipsoid& e);

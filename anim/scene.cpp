@@ -194,7 +194,7 @@ Scene scene_from_clip(const std::string& path) {
   c.clip = path;
   c.clip_path = path;
   load_character_data(c);
-  c.rig = build_segment_rig(c.character);
+  c.rig = build_rig(c.character, RigKind::Auto);
   scene.characters.push_back(std::move(c));
   return scene;
 }
@@ -267,7 +267,31 @@ Scene load_scene(const std::string& path) {
     } catch (const InputError& e) {
       throw InputError(path + ": key '" + k + ".clip': " + e.what());
     }
-    if (generate) c.rig = build_segment_rig(c.character);
+    RigKind kind = RigKind::Auto;
+    if (spec.contains("rig")) {
+      const std::string name = r.text(spec["rig"], k + ".rig");
+      if (name == "auto") {
+        kind = RigKind::Auto;
+      } else if (name == "segments") {
+        kind = RigKind::Segments;
+      } else if (name == "fitted") {
+        kind = RigKind::Fitted;
+      } else {
+        r.fail(k + ".rig", "expected \"auto\", \"segments\" or \"fitted\" (got \"" + name + "\")");
+      }
+    }
+    double threshold = kDefaultSkinWeightThreshold;
+    if (spec.contains("skin_weight_threshold")) {
+      threshold = r.positive(spec["skin_weight_threshold"], k + ".skin_weight_threshold");
+      if (threshold > 1) r.fail(k + ".skin_weight_threshold", "must be in (0, 1]");
+    }
+    if (generate) {
+      try {
+        c.rig = build_rig(c.character, kind, threshold);
+      } catch (const InputError& e) {
+        throw InputError(path + ": key '" + k + ".rig': " + e.what());
+      }
+    }
     if (spec.contains("ellipsoids")) apply_ellipsoids(r, spec["ellipsoids"], k + ".ellipsoids", c);
     if (spec.contains("extra_ellipsoids")) {
       apply_extras(r, spec["extra_ellipsoids"], k + ".extra_ellipsoids", c);

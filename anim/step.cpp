@@ -99,8 +99,8 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   const int n = static_cast<int>(bodies.size());
   if (n == 0) {
     throw InputError(scene.path +
-                     ": no ellipsoids to check (no skeleton: no skin, no animated joints, no "
-                     "ellipsoids in the scene); static multi-object files are not supported yet");
+                     ": no ellipsoids to check (no skin, no meshes, no animated joints, no "
+                     "ellipsoids in the scene)");
   }
   // Name ranks, so that ordering a pair by its names costs no string comparison in the loop.
   std::vector<int> rank(n);
@@ -138,6 +138,7 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   for (const SceneCharacter& c : scene.characters) {
     for (const std::string& w : c.character.warnings) result.warnings.push_back(w);
     for (const std::string& w : c.clip_data.warnings) result.warnings.push_back(w);
+    for (const std::string& w : c.rig.warnings) result.warnings.push_back(w);
   }
 
   // Pairs the scene never needs, decided once.
@@ -177,11 +178,14 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
       if (p.character != q.character) continue;
       char reason = kNone;
       const std::vector<int>& up = carrier_parent[p.character];
+      // A file without animation (static objects) is checked as it stands: only ellipsoids of
+      // one bone are skipped there, since its one frame is its rest pose.
+      const bool animated = !scene.characters[p.character].character.clips.empty();
       if (p.joint == q.joint) {
         reason = kSameBone;
-      } else if (up[p.joint] == q.joint || up[q.joint] == p.joint) {
+      } else if (animated && (up[p.joint] == q.joint || up[q.joint] == p.joint)) {
         reason = kParentChild;
-      } else if (collides(classify(world[i], world[j]).relation)) {
+      } else if (animated && collides(classify(world[i], world[j]).relation)) {
         reason = kRestOverlap;
       }
       skip[at(i, j)] = reason;

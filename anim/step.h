@@ -13,8 +13,8 @@
 //      when neither ellipsoid's world pose changed bit for bit since then (not "the relative pose
 //      did not change": a relative pose computed in floating point is almost never bit-identical
 //      across frames once both bones move, and comparing it with a tolerance would give up the
-//      certified answer; still limbs, frozen channels and held frames do reuse); for colliding pairs
-//      (overlapping or touching) ovoid::contact gives the scale s, depth and contact point;
+//      certified answer; still limbs, frozen channels and held frames do reuse); for colliding
+//      pairs (overlapping or touching) ovoid::contact gives the scale s, depth and contact point;
 //   5. with a clearance D > 0, a separated candidate whose ellipsoids, each grown to contain its
 //      D/2-neighbourhood (radii × (1 + D / (2 r_min)), a conservative superset), collide is a near
 //      miss: no pair closer than D is missed, and some up to a little farther may be listed.

@@ -1,4 +1,5 @@
 // Every shared clip and character loads and checks without error; the summaries go to the log.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <iostream>
 
@@ -37,12 +38,11 @@ TEST_CASE("every segment ellipsoid of the shared clips holds its bone's two ends
       GENERATE(as<std::string>{}, "cmu_131_01_mj_start_walk_stop.bvh", "boxing_toes.bvh",
                "cmu_60_10_salsa_lead_scaled.bvh", "motion_capture_rom.ase");
   CAPTURE(name);
-  const ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(ovoid::test::shared_data(name));
-  const ovoid::anim::Character& c = scene.characters[0].character;
+  const ovoid::anim::Character c = ovoid::anim::import_character(ovoid::test::shared_data(name));
   const std::vector<Eigen::Affine3d> world =
       ovoid::anim::forward_kinematics(c.skeleton, ovoid::anim::rest_pose(c.skeleton));
   int checked = 0;
-  for (const ovoid::anim::RigEllipsoid& e : scene.characters[0].rig.ellipsoids) {
+  for (const ovoid::anim::RigEllipsoid& e : ovoid::anim::build_segment_rig(c).ellipsoids) {
     const ovoid::Ellipsoid placed = ovoid::anim::world_ellipsoid(world[e.joint], e);
     CAPTURE(e.name);
     CHECK(placed.level(world[e.joint].translation()) < 1.0);
@@ -51,4 +51,44 @@ TEST_CASE("every segment ellipsoid of the shared clips holds its bone's two ends
     ++checked;
   }
   CHECK(checked >= 18);
+}
+
+TEST_CASE("per-bone fits of skins and rigid meshes hold their vertices", "[anim][rig][data]") {
+  // Premise: each fitted ellipsoid is ovoid::fit's minimum-volume ellipsoid of the bone's
+  // vertices (dominant weight >= the threshold), in the bone's frame, and holds every one of
+  // them exactly; the level of each vertex is then <= 1 up to the rounding of level() itself.
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x",
+               "motion_capture_rom.ase", "jeep_psionic.3ds");
+  CAPTURE(name);
+  const ovoid::anim::Character c = ovoid::anim::import_character(ovoid::test::shared_data(name));
+  REQUIRE(!c.skin.empty());
+  const ovoid::anim::Rig rig = ovoid::anim::build_fitted_rig(c);
+  REQUIRE(rig.ellipsoids.size() >= 7);
+  long vertices = 0;
+  for (const ovoid::anim::RigEllipsoid& e : rig.ellipsoids) {
+    const ovoid::Ellipsoid placed(e.center, e.rotation, e.radii);
+    double worst = 0;
+    for (const ovoid::anim::SkinVertex& v : c.skin) {
+      if (v.joint != e.joint || v.weight < ovoid::anim::kDefaultSkinWeightThreshold) continue;
+      worst = std::max(worst, placed.level(v.position));
+      ++vertices;
+    }
+    CAPTURE(e.name, worst);
+    CHECK(worst <= 1.0 + 1e-9);
+  }
+  std::cout << name << ": " << rig.ellipsoids.size() << " fitted ellipsoids over " << vertices
+            << " vertices\n";
+}
+
+TEST_CASE("a static multi-object file is checked as a one-frame scene of its objects",
+          "[anim][data]") {
+  const ovoid::anim::Scene scene =
+      ovoid::anim::scene_from_clip(ovoid::test::shared_data("jeep_psionic.3ds"));
+  REQUIRE(scene.characters[0].rig.ellipsoids.size() == 7);  // body and wheels
+  const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, {});
+  CHECK(r.frames == 1);
+  CHECK(r.skipped.empty());  // no rest pose to excuse overlaps in a static file
+  CHECK(r.pairs_considered == 21);
+  std::cout << ovoid::anim::report_text(r, "jeep_psionic.3ds", 0.0);
 }
