@@ -172,6 +172,13 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     world.push_back(world_ellipsoid(joints[b.character][b.joint],
                                     scene.characters[b.character].rig.ellipsoids[b.ellipsoid]));
   }
+  std::vector<char> animated_character(scene.characters.size(), 0);
+  for (size_t c = 0; c < scene.characters.size(); ++c) {
+    for (const JointTrack& t : scene.characters[c].clip_data.tracks) {
+      if (!t.translation.empty() || !t.rotation.empty() || !t.scale.empty())
+        animated_character[c] = 1;
+    }
+  }
   for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j) {
       const Body &p = bodies[i], &q = bodies[j];
@@ -180,7 +187,7 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
       const std::vector<int>& up = carrier_parent[p.character];
       // A file without animation (static objects) is checked as it stands: only ellipsoids of
       // one bone are skipped there, since its one frame is its rest pose.
-      const bool animated = !scene.characters[p.character].character.clips.empty();
+      const bool animated = animated_character[p.character];
       if (p.joint == q.joint) {
         reason = kSameBone;
       } else if (animated && (up[p.joint] == q.joint || up[q.joint] == p.joint)) {
