@@ -5,7 +5,8 @@
 // errors that name the key's path, e.g. "characters[0].ellipsoids.Head.radius"):
 //   { "version": 1, "units": "cm", "fps": 30,
 //     "characters": [ { "name": "lead", "clip": "clips/salsa_lead.bvh", "animation": "",
-//                       "scale": 1, "generate_rig": true,
+//                       "scale": 1, "generate_rig": true, "rig": "auto",
+//                       "skin_weight_threshold": 0.5,
 //                       "placement": { "translation": [0, 0, 0], "rotation": [1, 0, 0, 0] },
 //                       "ellipsoids": { "LeftForeArm": { "radii_scale": [1, 0.9, 0.9] },
 //                                       "Head": { "center": [0, 5, 0], "radii": [9, 12, 10] } },
@@ -64,7 +65,7 @@ struct Scene {
 /// Reads a scene file. Throws InputError naming the file and the key path of what is wrong.
 Scene load_scene(const std::string& path);
 
-/// The one-character scene of a clip or character file, with its generated rig.
+/// The one-character scene of a clip or character file, with its generated rig (RigKind::Auto).
 Scene scene_from_clip(const std::string& path);
 
 /// load_scene for a .json path, scene_from_clip otherwise.
