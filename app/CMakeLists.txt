@@ -3,6 +3,8 @@
 add_library(ovoid_cli STATIC
   cli.cpp
   pairs_csv.cpp
+  bench_cmd.cpp
+  bench_options.cpp
   classify_cmd.cpp
   demo_cmd.cpp
 )

@@ -8,6 +8,7 @@ namespace ovoid::cli {
 
 using Args = std::vector<std::string>;
 
+int run_bench(const Args& args);     // bench_cmd.cpp
 int run_classify(const Args& args);  // classify_cmd.cpp
 int run_demo(const Args& args);      // demo_cmd.cpp
 

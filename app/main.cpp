@@ -17,6 +17,7 @@ struct Command {
 };
 
 const Command kCommands[] = {
+    {"bench", ovoid::cli::run_bench, "the benchmark study: run time against error (writes DIR)"},
     {"classify", ovoid::cli::run_classify, "classify ellipsoid pairs from a CSV file"},
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
 };

@@ -1,0 +1,30 @@
+# --- core benchmarks ---
+# Google Benchmark of ovoid's core against the peers (FCL, libccd), which are linked into bench/
+# targets only, never into the library or the `ovoid` command.
+find_package(benchmark REQUIRED)
+find_package(fcl REQUIRED)
+pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
+
+# The peers and the machine description, shared by the core benchmarks and the study.
+add_library(ovoid_bench_support STATIC machine.cpp peers.cpp polyhedron.cpp)
+target_include_directories(ovoid_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(ovoid_bench_support PUBLIC ovoid_core PRIVATE fcl PkgConfig::CCD ovoid_warnings)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" ovoid_bench_build_type)
+string(STRIP "${CMAKE_BUILD_TYPE} ${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${ovoid_bench_build_type}} -ffp-contract=off"
+       ovoid_bench_build)
+target_compile_definitions(ovoid_bench_support PRIVATE OVOID_BENCH_BUILD="${ovoid_bench_build}")
+
+add_executable(ovoid_core_bench core_bench.cpp)
+target_link_libraries(ovoid_core_bench PRIVATE ovoid_bench_support ovoid_testkit ovoid_core
+                                               benchmark::benchmark ovoid_warnings)
+# --- end core benchmarks ---
+
+# --- study ---
+# The run-time-against-error study (thesis ch. 5) that `ovoid bench` runs: it is looked for beside
+# the `ovoid` binary, in the build tree's bench/ folder, and installed under libexec/ovoid.
+add_executable(ovoid_bench_study study.cpp study_methods.cpp study_report.cpp)
+target_link_libraries(ovoid_bench_study PRIVATE ovoid_bench_support ovoid_cli ovoid_testkit ovoid_core
+                                                nlohmann_json::nlohmann_json ovoid_warnings)
+include(GNUInstallDirs)
+install(TARGETS ovoid_bench_study RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/ovoid)
+# --- end study ---

@@ -1,0 +1,258 @@
+// ovoid_core_bench — ns per pair of ovoid's core tests and of the peer, FCL, in one run on the same
+// pairs (Google Benchmark). The pair sets come from testkit/pairsets.h, labelled by the exact
+// oracle, and are built before anything is timed; ellipsoid and FCL object construction are timed
+// by benchmarks of their own. Each benchmark iteration tests one pair, cycling through its set, so
+// the reported time is ns per pair; run with --benchmark_repetitions (default below) for medians.
+// Counters: pairs (set size), false_collide / false_separate (against the oracle, from an untimed
+// pass), and for classify the share of pairs each level decided (share_<level>).
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+
+#include <cstdint>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "bench/machine.h"
+#include "bench/peers.h"
+#include "core/classify.h"
+#include "core/contact.h"
+#include "core/prefilter.h"
+#include "testkit/pairsets.h"
+
+namespace {
+
+using ovoid::Ellipsoid;
+using ovoid::Relation;
+using ovoid::testkit::PairSet;
+
+// Fixed seeds (printed in the benchmark context).
+constexpr std::uint32_t kGenericSeed = 51001;
+constexpr std::uint32_t kNearTangentSeed = 51002;
+constexpr std::uint32_t kTouchingSeed = 51003;
+constexpr int kGenericPerClass = 5000;      // thesis §5.1.1: 5,000 colliding + 5,000 separated
+constexpr int kNearTangentPerEpsilon = 50;  // x 2 sides x 14 values of ε
+constexpr int kTouchingPairs = 1000;
+constexpr int kRepetitions = 9;
+
+const PairSet& generic_pairs() {
+  static const PairSet set =
+      ovoid::testkit::generic_set(kGenericSeed, kGenericPerClass, kGenericPerClass);
+  return set;
+}
+const PairSet& near_tangent_pairs() {
+  static const PairSet set =
+      ovoid::testkit::near_tangent_set(kNearTangentSeed, kNearTangentPerEpsilon);
+  return set;
+}
+const PairSet& touching_pairs() {
+  static const PairSet set = ovoid::testkit::touching_set(kTouchingSeed, kTouchingPairs);
+  return set;
+}
+
+const PairSet& pairs_named(const std::string& name) {
+  if (name == "generic") return generic_pairs();
+  if (name == "near-tangent") return near_tangent_pairs();
+  return touching_pairs();
+}
+
+// The FCL objects of a set, built once (their construction is timed by BM_construct_fcl).
+struct FclSet {
+  std::vector<ovoid::bench::FclEllipsoid> a, b;
+};
+const FclSet& fcl_objects(const std::string& name) {
+  static std::vector<std::pair<std::string, FclSet>> cache;
+  for (const auto& entry : cache) {
+    if (entry.first == name) return entry.second;
+  }
+  FclSet objects;
+  for (const auto& p : pairs_named(name).pairs) {
+    objects.a.emplace_back(p.a);
+    objects.b.emplace_back(p.b);
+  }
+  cache.emplace_back(name, std::move(objects));
+  return cache.back().second;
+}
+
+// An untimed pass: error counts of a collide/separate answer against the oracle.
+template <class Answer>
+void count_errors(benchmark::State& state, const PairSet& set, Answer collide_of) {
+  int false_collide = 0, false_separate = 0;
+  for (size_t i = 0; i < set.pairs.size(); ++i) {
+    const bool truth = ovoid::collides(set.pairs[i].truth);
+    const bool answer = collide_of(i);
+    false_collide += answer && !truth;
+    false_separate += !answer && truth;
+  }
+  state.counters["pairs"] = static_cast<double>(set.pairs.size());
+  state.counters["false_collide"] = false_collide;
+  state.counters["false_separate"] = false_separate;
+}
+
+// Times `test(i)` for pair i, one pair per iteration, cycling through n pairs.
+template <class Test>
+void time_pairs(benchmark::State& state, size_t n, Test test) {
+  size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(test(i));
+    if (++i == n) i = 0;
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+void BM_thesis_variant(benchmark::State& state, ovoid::Method method, const std::string& set_name) {
+  const PairSet& set = pairs_named(set_name);
+  const auto& p = set.pairs;
+  count_errors(state, set, [&](size_t i) {
+    return ovoid::collides(ovoid::classify_with(method, p[i].a, p[i].b));
+  });
+  time_pairs(state, p.size(),
+             [&](size_t i) { return ovoid::classify_with(method, p[i].a, p[i].b); });
+}
+
+void BM_classify(benchmark::State& state, const std::string& set_name) {
+  const PairSet& set = pairs_named(set_name);
+  const auto& p = set.pairs;
+  int decided[ovoid::kDeciderCount] = {};
+  count_errors(state, set, [&](size_t i) {
+    const ovoid::ClassifyResult r = ovoid::classify(p[i].a, p[i].b);
+    ++decided[static_cast<int>(r.decided_by)];
+    return ovoid::collides(r.relation);
+  });
+  for (int k = 0; k < ovoid::kDeciderCount; ++k) {
+    state.counters[std::string("share_") + ovoid::to_string(static_cast<ovoid::Decider>(k))] =
+        static_cast<double>(decided[k]) / p.size();
+  }
+  time_pairs(state, p.size(), [&](size_t i) { return ovoid::classify(p[i].a, p[i].b).relation; });
+}
+
+void BM_exact_level(benchmark::State& state, const std::string& set_name) {
+  const auto& p = pairs_named(set_name).pairs;
+  count_errors(state, pairs_named(set_name),
+               [&](size_t i) { return ovoid::collides(ovoid::exact_level(p[i].a, p[i].b)); });
+  time_pairs(state, p.size(), [&](size_t i) { return ovoid::exact_level(p[i].a, p[i].b); });
+}
+
+void BM_contact(benchmark::State& state, const std::string& set_name) {
+  const auto& p = pairs_named(set_name).pairs;
+  count_errors(state, pairs_named(set_name),
+               [&](size_t i) { return ovoid::contact(p[i].a, p[i].b).scale <= 1; });
+  time_pairs(state, p.size(), [&](size_t i) { return ovoid::contact(p[i].a, p[i].b).scale; });
+}
+
+void BM_enclosing_spheres_separated(benchmark::State& state) {
+  const auto& p = generic_pairs().pairs;
+  time_pairs(state, p.size(),
+             [&](size_t i) { return ovoid::enclosing_spheres_separated(p[i].a, p[i].b); });
+  state.counters["pairs"] = static_cast<double>(p.size());
+}
+
+void BM_core_spheres_overlap(benchmark::State& state) {
+  const auto& p = generic_pairs().pairs;
+  time_pairs(state, p.size(),
+             [&](size_t i) { return ovoid::core_spheres_overlap(p[i].a, p[i].b); });
+  state.counters["pairs"] = static_cast<double>(p.size());
+}
+
+void BM_boxes_separated(benchmark::State& state) {
+  const auto& p = generic_pairs().pairs;
+  time_pairs(state, p.size(), [&](size_t i) { return ovoid::boxes_separated(p[i].a, p[i].b); });
+  state.counters["pairs"] = static_cast<double>(p.size());
+}
+
+void BM_fcl_collide(benchmark::State& state, ovoid::bench::FclSolver solver,
+                    const std::string& set_name) {
+  const FclSet& objects = fcl_objects(set_name);
+  count_errors(state, pairs_named(set_name), [&](size_t i) {
+    return ovoid::bench::fcl_collide(objects.a[i], objects.b[i], solver);
+  });
+  time_pairs(state, objects.a.size(), [&](size_t i) {
+    return ovoid::bench::fcl_collide(objects.a[i], objects.b[i], solver);
+  });
+}
+
+// Construction from the raw doubles (centre, quaternion, semi-axes), per ellipsoid.
+void BM_construct_ellipsoid(benchmark::State& state) {
+  const auto& p = generic_pairs().pairs;
+  time_pairs(state, p.size(), [&](size_t i) {
+    return Ellipsoid(p[i].a.center(), p[i].a.orientation(), p[i].a.radii()).max_radius();
+  });
+}
+
+void BM_construct_fcl(benchmark::State& state) {
+  const auto& p = generic_pairs().pairs;
+  time_pairs(state, p.size(), [&](size_t i) { return ovoid::bench::FclEllipsoid(p[i].a); });
+}
+
+void register_all() {
+  using ovoid::Method;
+  using ovoid::bench::FclSolver;
+  auto common = [](benchmark::internal::Benchmark* b) {
+    b->Repetitions(kRepetitions)
+        ->ReportAggregatesOnly(true)
+        ->MinTime(0.1)
+        ->Unit(benchmark::kNanosecond);
+    b->ComputeStatistics(
+        "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
+    b->ComputeStatistics(
+        "max", [](const std::vector<double>& v) { return *std::max_element(v.begin(), v.end()); });
+  };
+  for (Method m : {Method::CofactorSturm, Method::CofactorDescartes, Method::RearrangedSturm,
+                   Method::RearrangedDescartes}) {
+    for (const char* set : {"generic", "near-tangent"}) {
+      common(benchmark::RegisterBenchmark(
+          (std::string("thesis/") + ovoid::to_string(m) + "/" + set).c_str(), BM_thesis_variant, m,
+          std::string(set)));
+    }
+  }
+  for (const char* set : {"generic", "near-tangent", "touching"}) {
+    common(benchmark::RegisterBenchmark((std::string("classify/") + set).c_str(), BM_classify,
+                                        std::string(set)));
+  }
+  for (const char* set : {"near-tangent", "touching"}) {
+    common(benchmark::RegisterBenchmark((std::string("exact_level/") + set).c_str(), BM_exact_level,
+                                        std::string(set)));
+  }
+  for (const char* set : {"generic", "near-tangent"}) {
+    common(benchmark::RegisterBenchmark((std::string("contact/") + set).c_str(), BM_contact,
+                                        std::string(set)));
+  }
+  common(benchmark::RegisterBenchmark("pretest/enclosing_spheres_separated/generic",
+                                      BM_enclosing_spheres_separated));
+  common(benchmark::RegisterBenchmark("pretest/core_spheres_overlap/generic",
+                                      BM_core_spheres_overlap));
+  common(benchmark::RegisterBenchmark("pretest/boxes_separated/generic", BM_boxes_separated));
+  for (const char* set : {"generic", "near-tangent", "touching"}) {
+    common(benchmark::RegisterBenchmark((std::string("fcl_collide/libccd/") + set).c_str(),
+                                        BM_fcl_collide, FclSolver::Libccd, std::string(set)));
+    common(benchmark::RegisterBenchmark((std::string("fcl_collide/indep/") + set).c_str(),
+                                        BM_fcl_collide, FclSolver::Indep, std::string(set)));
+  }
+  common(benchmark::RegisterBenchmark("construct/ellipsoid", BM_construct_ellipsoid));
+  common(benchmark::RegisterBenchmark("construct/fcl_object", BM_construct_fcl));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const ovoid::bench::Machine machine = ovoid::bench::this_machine();
+  benchmark::AddCustomContext("cpu_model", machine.cpu);
+  benchmark::AddCustomContext("os", machine.os);
+  benchmark::AddCustomContext("compiler", machine.compiler);
+  benchmark::AddCustomContext("build", machine.build);
+  benchmark::AddCustomContext("seeds", "generic " + std::to_string(kGenericSeed) +
+                                           ", near-tangent " + std::to_string(kNearTangentSeed) +
+                                           ", touching " + std::to_string(kTouchingSeed));
+  benchmark::AddCustomContext("sets", std::to_string(2 * kGenericPerClass) + " generic, " +
+                                          std::to_string(kNearTangentPerEpsilon) +
+                                          " near-tangent per ε and side, " +
+                                          std::to_string(kTouchingPairs) +
+                                          " touching (labelled by the exact oracle before timing)");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  register_all();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
