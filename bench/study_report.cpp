@@ -404,47 +404,85 @@ std::vector<std::string> write_plots(const StudyRun& run, const std::string& dir
   const std::string machine =
       run.machine.cpu + ", " + run.machine.compiler.substr(0, run.machine.compiler.find(' ', 5));
 
-  // Run time against error on all pairs: one point per method; zero errors sit on the floor line.
+  // Run time against error on all pairs: one point per method, grouped by family (one gnuplot
+  // index block each); zero errors sit on the floor line. Labels alternate above and below.
   const StudySet* all = find_set(run, "all");
   const std::string rt_dat = dir + "/runtime_vs_error.dat", rt_gp = dir + "/runtime_vs_error.gp";
+  const char* kFamilies[] = {"thesis variants (plain double)",
+                             "ovoid classify (certified)",
+                             "contact function",
+                             "FCL collide (peer)",
+                             "libccd GJK on polyhedra",
+                             "bounding spheres and boxes"};
+  auto family = [](StudyMethod m) {
+    if (is_thesis_variant(m)) return 0;
+    if (m == StudyMethod::Certified) return 1;
+    if (m == StudyMethod::ContactFunction) return 2;
+    if (m == StudyMethod::FclLibccd || m == StudyMethod::FclIndep) return 3;
+    if (m == StudyMethod::Polyhedra6 || m == StudyMethod::Polyhedra50 ||
+        m == StudyMethod::Polyhedra170)
+      return 4;
+    return 5;
+  };
   if (all && !all->indices.empty()) {
     const double floor = 0.5 / static_cast<double>(all->indices.size());
-    std::ostringstream d;
-    d << "# method ns_per_pair_median error_rate errors (set 'all', " << all->indices.size()
-      << " pairs)\n";
+    double ns_lo = 1e300, ns_hi = 0;
     for (const MethodResult& r : run.results) {
-      if (r.set != "all") continue;
-      d << '"' << to_string(r.method) << "\" " << r.ns_median << ' ' << std::max(rate(r), floor)
-        << ' ' << r.errors() << '\n';
+      if (r.set != "all" || !(r.ns_median > 0)) continue;
+      ns_lo = std::min(ns_lo, r.ns_median);
+      ns_hi = std::max(ns_hi, r.ns_median);
+    }
+    if (ns_hi <= 0) ns_lo = ns_hi = 1;
+    std::ostringstream d;
+    d << "# method ns_per_pair_median error_rate errors label_side (set 'all', "
+      << all->indices.size() << " pairs); one block per family\n";
+    for (int f = 0; f < 6; ++f) {
+      d << '"' << kFamilies[f] << "\" x y e s\n";
+      int k = 0;
+      for (const MethodResult& r : run.results) {
+        if (r.set != "all" || family(r.method) != f) continue;
+        d << '"' << to_string(r.method) << "\" " << r.ns_median << ' ' << std::max(rate(r), floor)
+          << ' ' << r.errors() << ' ' << (k++ % 2 ? -1 : 1) << '\n';
+      }
+      d << "\n\n";
     }
     write_file(rt_dat, d.str());
     std::ostringstream g;
-    g << "set terminal pngcairo size 1100,750 font ',11'\nset output "
-      << gnuplot_string(dir + "/runtime_vs_error.png")
-      << "\nset logscale xy\nset grid\nset key off\n"
+    g << "set terminal pngcairo enhanced size 1100,750 font ',11'\nset output "
+      << gnuplot_string(dir + "/runtime_vs_error.png") << "\nset logscale xy\nset grid\n"
+      << "set format x '10^{%L}'\nset format y '10^{%L}'\nset key bottom left box opaque "
+         "noenhanced\n"
       << "set title "
       << gnuplot_string("Run time against error, all " + std::to_string(all->indices.size()) +
                         " pairs (generic, near-tangent, touching, extreme) - " + machine)
-      << "\nset xlabel 'ns per pair (median of " << run.repetitions << " repetitions)'\n"
+      << " noenhanced\nset xlabel 'ns per pair (median of " << run.repetitions << " repetitions)'\n"
       << "set ylabel 'error rate (false collide + false separate) / pairs'\n"
-      << "set yrange [" << floor / 3 << ":1]\n"
+      << "set yrange [" << floor / 4 << ":1.5]\nset xrange [" << ns_lo / 2 << ':' << ns_hi * 8
+      << "]\n"
       << "set arrow from graph 0, first " << floor << " to graph 1, first " << floor
       << " nohead dashtype 2\n"
       << "set label "
       << gnuplot_string("no error in " + std::to_string(all->indices.size()) + " pairs")
-      << " at graph 0.01, first " << floor * 0.6 << '\n'
-      << "plot " << gnuplot_string(rt_dat)
-      << " using 2:3 with points pointtype 7 pointsize 1.5, '' using 2:3:1 "
-      << "with labels offset 0.8,0.8 left font ',10'\n";
+      << " at graph 0.75, first " << floor * 0.7 << '\n'
+      << "plot for [i=0:5] " << gnuplot_string(rt_dat)
+      << " index i using 2:3 with points pointtype 7+i pointsize 1.8 title columnheader(1), \\\n"
+      << "  for [i=0:5] '' index i using 2:($5 > 0 ? $3 * 1.25 : $3 / 1.3):1 with labels left "
+         "offset 1,0 "
+         "font ',10' noenhanced notitle\n";
     write_file(rt_gp, g.str());
   }
 
-  // Error rate against ε on the near-tangent set, one line per method.
+  // Error rate against ε on the near-tangent set, one line per method that is meant to be exact
+  // on the ellipsoids (the bounding volumes and the coarse polyhedra are wrong on one side at every
+  // ε: their rows are in the summary's table).
   const StudySet* near = find_set(run, "near-tangent");
   const std::string ep_dat = dir + "/error_vs_epsilon.dat", ep_gp = dir + "/error_vs_epsilon.gp";
   std::vector<const MethodResult*> near_results;
   for (const MethodResult& r : run.results) {
-    if (r.set == "near-tangent") near_results.push_back(&r);
+    if (r.set == "near-tangent" && family(r.method) < 5 && r.method != StudyMethod::Polyhedra6 &&
+        r.method != StudyMethod::Polyhedra50) {
+      near_results.push_back(&r);
+    }
   }
   if (near && !near->indices.empty() && !near_results.empty()) {
     std::vector<std::vector<EpsilonErrors>> per;
@@ -465,20 +503,26 @@ std::vector<std::string> write_plots(const StudyRun& run, const std::string& dir
     }
     write_file(ep_dat, d.str());
     std::ostringstream g;
-    g << "set terminal pngcairo size 1100,750 font ',11'\nset output "
+    g << "set terminal pngcairo enhanced size 1100,750 font ',11'\nset output "
       << gnuplot_string(dir + "/error_vs_epsilon.png")
-      << "\nset logscale xy\nset grid\nset key outside right top font ',10'\nset xrange [*:*] "
-         "reverse\n"
+      << "\nset logscale xy\nset grid\nset key outside right top font ',10' noenhanced\nset xrange "
+         "[*:*] reverse\n"
+      << "set format x '10^{%L}'\nset format y '10^{%L}'\n"
       << "set title "
       << gnuplot_string("Error rate against epsilon, near-tangent set (" +
-                        std::to_string(pairs_per_epsilon) + " pairs per epsilon) - " + machine)
-      << "\nset xlabel 'epsilon (pairs scaled to (1 -/+ epsilon) x their touching scale)'\n"
-      << "set ylabel 'error rate at that epsilon'\nset yrange [" << floor / 3 << ":1.5]\n"
+                        std::to_string(pairs_per_epsilon) + " pairs per epsilon, both sides) - " +
+                        machine)
+      << " noenhanced\nset xlabel 'epsilon (each pair scaled to (1 -/+ epsilon) times its touching "
+         "scale)' "
+         "noenhanced\n"
+      << "set ylabel 'error rate at that epsilon'\nset yrange [" << floor / 4 << ":1.5]\n"
       << "set arrow from graph 0, first " << floor << " to graph 1, first " << floor
       << " nohead dashtype 2\n"
-      << "set label 'no error' at graph 0.01, first " << floor * 0.6 << '\n'
+      << "set label 'no error' at graph 0.01, first " << floor * 0.7 << '\n'
       << "plot for [i=2:" << near_results.size() + 1 << "] " << gnuplot_string(ep_dat)
-      << " using 1:i with linespoints linewidth 2 title columnheader(i)\n";
+      << " using 1:(column(i) * (1 + 0.04 * (i - 2))) with linespoints linewidth 2 pointsize 1.3 "
+         "title "
+         "columnheader(i)\n";
     write_file(ep_gp, g.str());
   }
 

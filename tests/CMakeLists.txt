@@ -30,3 +30,14 @@ add_dependencies(cli_tests ovoid)
 add_test(NAME "install: outside consumer builds against the installed package"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSANITIZE=${OVOID_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
+# --- bench cli tests ---
+# `ovoid bench` runs the study program built from bench/, so this test exists only with the bench.
+if(OVOID_BUILD_BENCH)
+  ovoid_test(bench_cli_tests cli/bench_cli_test.cpp)
+  target_link_libraries(bench_cli_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(bench_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
+                                                     OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(bench_cli_tests ovoid ovoid_bench_study)
+endif()
+# --- end bench cli tests ---
