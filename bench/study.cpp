@@ -34,8 +34,8 @@ struct Sizes {
   int extreme;
   int repetitions;
 };
-constexpr Sizes kFull = {5000, 200, 1000, 1000, 11};
-constexpr Sizes kQuick = {1000, 20, 300, 300, 5};
+constexpr Sizes kFull = {5000, 200, 1000, 1000, 15};
+constexpr Sizes kQuick = {1000, 20, 300, 300, 7};
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();

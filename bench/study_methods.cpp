@@ -1,8 +1,8 @@
 #include "bench/study_methods.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "bench/polyhedron.h"
 #include "core/contact.h"
@@ -12,7 +12,13 @@ namespace ovoid::bench {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// The time this thread spent running, in ns: on a shared machine it leaves out the spells when the
+// thread is descheduled, as Google Benchmark's CPU column does.
+double thread_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e9 + static_cast<double>(t.tv_nsec);
+}
 
 constexpr const char* kNames[kStudyMethodCount] = {"cofactor-sturm",    "cofactor-descartes",
                                                    "rearranged-sturm",  "rearranged-descartes",
@@ -92,11 +98,11 @@ double time_passes(StudyMethod m, const PreparedPairs& p, const std::vector<size
                    int passes) {
   return with_method<double>(m, p, [&](auto test) {
     unsigned sink = 0;
-    const Clock::time_point start = Clock::now();
+    const double start = thread_ns();
     for (int k = 0; k < passes; ++k) {
       for (size_t i : indices) sink += static_cast<unsigned>(test(i));
     }
-    const double ns = std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    const double ns = thread_ns() - start;
     g_sink = g_sink + sink;
     return ns / (static_cast<double>(passes) * static_cast<double>(indices.size()));
   });
@@ -173,9 +179,9 @@ ConstructionTiming time_construction(const std::string& what, int objects, int r
                                      F build) {
   std::vector<double> ns;
   for (int r = 0; r < repetitions; ++r) {
-    const Clock::time_point start = Clock::now();
+    const double start = thread_ns();
     build();
-    ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - start).count() / objects);
+    ns.push_back((thread_ns() - start) / objects);
   }
   return {what, objects, median(ns), *std::min_element(ns.begin(), ns.end()),
           *std::max_element(ns.begin(), ns.end())};

@@ -3,10 +3,11 @@
 //
 // All pairs are prepared once (ellipsoids, FCL objects, approximating polyhedra) before anything is
 // timed; a set is a list of indices into that storage, so the same pairs are timed by every method.
-// Timing: one repetition runs each method over every pair of the set, as many passes as it takes
-// to last at least kMinRepetitionSeconds, and reports ns per pair; repetitions of the different
-// methods are interleaved so that a slow spell of the (shared) machine hits all of them alike.
-// Scoring is a separate, untimed pass that records every answer.
+// Timing, in thread CPU time (the machine is shared): one repetition runs each method over every
+// pair of the set, as many passes as it takes to last at least kMinRepetitionSeconds, and reports
+// ns per pair; repetitions of the different methods are interleaved so that a slow spell of the
+// (shared) machine hits all of them alike. Scoring is a separate, untimed pass that records every
+// answer.
 #pragma once
 
 #include <array>

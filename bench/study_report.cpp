@@ -119,7 +119,8 @@ void write_file(const std::string& path, const std::string& text) {
 
 std::string results_csv(const StudyRun& run) {
   std::ostringstream o;
-  o << "# ovoid bench: one row per method x set; ns per pair = median, min, max of "
+  o << "# ovoid bench: one row per method x set; ns per pair (thread CPU time) = median, min, max "
+       "of "
     << run.repetitions << " repetitions over every pair of the set\n"
     << "# machine: " << run.machine.cpu << ", " << run.machine.cores << " cores, " << run.machine.os
     << '\n'
@@ -225,7 +226,7 @@ std::string summary_markdown(const StudyRun& run) {
     o << ' ' << g.name << " " << g.pairs << " pairs (seed " << g.seed << ", labelled in "
       << fixed(g.label_seconds, 1) << " s);";
   }
-  o << "\n- Timing: ns per pair, median (min–max) of " << run.repetitions
+  o << "\n- Timing: ns per pair in thread CPU time, median (min–max) of " << run.repetitions
     << " repetitions; each repetition runs the method over every pair of the set (at least "
     << fixed(kMinRepetitionSeconds * 1e3, 0)
     << " ms), repetitions of all methods interleaved. Ellipsoids, FCL objects and polyhedra are "
