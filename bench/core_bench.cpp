@@ -10,7 +10,9 @@
 #include <algorithm>
 
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -233,6 +235,86 @@ void register_all() {
   common(benchmark::RegisterBenchmark("construct/fcl_object", BM_construct_fcl));
 }
 
+// The console reporter, keeping every benchmark's median and mean (CPU time, ns per pair) and
+// counters so that the ratios the issue asks for are computed from this run and printed after it.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  struct Entry {
+    double median_cpu_ns = 0, mean_cpu_ns = 0, median_real_ns = 0;
+    benchmark::UserCounters counters;
+  };
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const Run& r : runs) {
+      if (r.run_type != Run::RT_Aggregate) continue;
+      Entry& e = entries_[r.run_name.function_name];
+      if (r.aggregate_name == "median") {
+        e.median_cpu_ns = r.GetAdjustedCPUTime();
+        e.median_real_ns = r.GetAdjustedRealTime();
+        e.counters = r.counters;
+      } else if (r.aggregate_name == "mean") {
+        e.mean_cpu_ns = r.GetAdjustedCPUTime();
+      }
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  const Entry* find(const std::string& name) const {
+    const auto it = entries_.find(name);
+    return it == entries_.end() ? nullptr : &it->second;
+  }
+
+ private:
+  std::map<std::string, Entry> entries_;
+};
+
+double counter(const RatioReporter::Entry& e, const std::string& name) {
+  const auto it = e.counters.find(name);
+  return it == e.counters.end() ? 0 : it->second.value;
+}
+
+// The table of issue 2's targets: classify, the fastest thesis variant and FCL on each set, with
+// the ratios between their medians (CPU time) measured above.
+void print_ratios(const RatioReporter& rep) {
+  std::printf(
+      "\n| set | classify ns (median) | classify mean | escalated: extended / exact / "
+      "exact-spheres | "
+      "fastest thesis variant | its ns | classify / it | FCL libccd ns | FCL errors | FCL / "
+      "classify | "
+      "FCL indep ns | indep errors | indep / classify "
+      "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  for (const char* set : {"generic", "near-tangent", "touching"}) {
+    const RatioReporter::Entry* c = rep.find(std::string("classify/") + set);
+    const RatioReporter::Entry* f = rep.find(std::string("fcl_collide/libccd/") + set);
+    const RatioReporter::Entry* g = rep.find(std::string("fcl_collide/indep/") + set);
+    if (!c || !f || !g) continue;
+    std::string fastest = "-";
+    double fastest_ns = 0;
+    for (ovoid::Method m : {ovoid::Method::CofactorSturm, ovoid::Method::CofactorDescartes,
+                            ovoid::Method::RearrangedSturm, ovoid::Method::RearrangedDescartes}) {
+      const RatioReporter::Entry* t =
+          rep.find(std::string("thesis/") + ovoid::to_string(m) + "/" + set);
+      if (t && (fastest_ns == 0 || t->median_cpu_ns < fastest_ns)) {
+        fastest = ovoid::to_string(m);
+        fastest_ns = t->median_cpu_ns;
+      }
+    }
+    std::printf(
+        "| %s | %.1f | %.1f | %.2f%% / %.2f%% / %.2f%% | %s | %.1f | %.2f | %.1f | %.0f | %.3f | "
+        "%.1f | %.0f | %.3f |\n",
+        set, c->median_cpu_ns, c->mean_cpu_ns, 100 * counter(*c, "share_extended-filter"),
+        100 * counter(*c, "share_exact"), 100 * counter(*c, "share_exact-spheres"), fastest.c_str(),
+        fastest_ns, fastest_ns > 0 ? c->median_cpu_ns / fastest_ns : 0, f->median_cpu_ns,
+        counter(*f, "false_collide") + counter(*f, "false_separate"),
+        f->median_cpu_ns / c->median_cpu_ns, g->median_cpu_ns,
+        counter(*g, "false_collide") + counter(*g, "false_separate"),
+        g->median_cpu_ns / c->median_cpu_ns);
+  }
+  std::printf(
+      "\nns per pair are CPU-time medians of %d repetitions (the machine is shared: wall time is "
+      "in the "
+      "table above); errors against the exact oracle.\n",
+      kRepetitions);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -252,7 +334,9 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   register_all();
-  benchmark::RunSpecifiedBenchmarks();
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  print_ratios(reporter);
   benchmark::Shutdown();
   return 0;
 }
