@@ -202,7 +202,7 @@ void register_all() {
   };
   for (Method m : {Method::CofactorSturm, Method::CofactorDescartes, Method::RearrangedSturm,
                    Method::RearrangedDescartes}) {
-    for (const char* set : {"generic", "near-tangent"}) {
+    for (const char* set : {"generic", "near-tangent", "touching"}) {
       common(benchmark::RegisterBenchmark(
           (std::string("thesis/") + ovoid::to_string(m) + "/" + set).c_str(), BM_thesis_variant, m,
           std::string(set)));
