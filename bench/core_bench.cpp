@@ -297,12 +297,19 @@ void print_ratios(const RatioReporter& rep) {
         fastest_ns = t->median_cpu_ns;
       }
     }
+    std::string escalated;
+    for (int k = static_cast<int>(ovoid::Decider::DoubleFilter) + 1; k < ovoid::kDeciderCount;
+         ++k) {
+      const std::string level = ovoid::to_string(static_cast<ovoid::Decider>(k));
+      char share[96];
+      std::snprintf(share, sizeof share, "%s%s %.2f%%", escalated.empty() ? "" : ", ",
+                    level.c_str(), 100 * counter(*c, "share_" + level));
+      escalated += share;
+    }
     std::printf(
-        "| %s | %.1f | %.1f | %.2f%% / %.2f%% / %.2f%% | %s | %.1f | %.2f | %.1f | %.0f | %.3f | "
-        "%.1f | %.0f | %.3f |\n",
-        set, c->median_cpu_ns, c->mean_cpu_ns, 100 * counter(*c, "share_extended-filter"),
-        100 * counter(*c, "share_exact"), 100 * counter(*c, "share_exact-spheres"), fastest.c_str(),
-        fastest_ns, fastest_ns > 0 ? c->median_cpu_ns / fastest_ns : 0, f->median_cpu_ns,
+        "| %s | %.1f | %.1f | %s | %s | %.1f | %.2f | %.1f | %.0f | %.3f | %.1f | %.0f | %.3f |\n",
+        set, c->median_cpu_ns, c->mean_cpu_ns, escalated.c_str(), fastest.c_str(), fastest_ns,
+        fastest_ns > 0 ? c->median_cpu_ns / fastest_ns : 0, f->median_cpu_ns,
         counter(*f, "false_collide") + counter(*f, "false_separate"),
         f->median_cpu_ns / c->median_cpu_ns, g->median_cpu_ns,
         counter(*g, "false_collide") + counter(*g, "false_separate"),
