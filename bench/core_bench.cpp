@@ -6,6 +6,7 @@
 // Counters: pairs (set size), false_collide / false_separate (against the oracle, from an untimed
 // pass), and for classify the share of pairs each level decided (share_<level>).
 #include <benchmark/benchmark.h>
+#include <unistd.h>
 
 #include <algorithm>
 
@@ -239,6 +240,9 @@ void register_all() {
 // counters so that the ratios the issue asks for are computed from this run and printed after it.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
+  // Colour only on a terminal, counters as name=value (the defaults of the console reporter that
+  // Google Benchmark would have made itself).
+  RatioReporter() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Color : OO_None) {}
   struct Entry {
     double median_cpu_ns = 0, mean_cpu_ns = 0, median_real_ns = 0;
     benchmark::UserCounters counters;

@@ -437,9 +437,9 @@ std::vector<std::string> write_plots(const StudyRun& run, const std::string& dir
     std::ostringstream d;
     d << "# method ns_per_pair_median error_rate errors label_side (set 'all', "
       << all->indices.size() << " pairs); one block per family\n";
+    int k = 0;  // label side alternates along the methods
     for (int f = 0; f < 6; ++f) {
       d << '"' << kFamilies[f] << "\" x y e s\n";
-      int k = 0;
       for (const MethodResult& r : run.results) {
         if (r.set != "all" || family(r.method) != f) continue;
         d << '"' << to_string(r.method) << "\" " << r.ns_median << ' ' << std::max(rate(r), floor)
