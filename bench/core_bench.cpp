@@ -279,8 +279,7 @@ double counter(const RatioReporter::Entry& e, const std::string& name) {
 // the ratios between their medians (CPU time) measured above.
 void print_ratios(const RatioReporter& rep) {
   std::printf(
-      "\n| set | classify ns (median) | classify mean | escalated: extended / exact / "
-      "exact-spheres | "
+      "\n| set | classify ns (median) | classify mean | escalated past the double filter | "
       "fastest thesis variant | its ns | classify / it | FCL libccd ns | FCL errors | FCL / "
       "classify | "
       "FCL indep ns | indep errors | indep / classify "
