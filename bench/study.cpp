@@ -6,6 +6,7 @@
 // the ellipsoids' FCL objects and polyhedra (construction timed separately); score every method on
 // every set in an untimed pass; time the methods (study_methods.h); write DIR/results.csv,
 // DIR/summary.md, DIR/*.png and, with --json, the JSON document.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -49,7 +50,8 @@ int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
   run.mode = options.quick ? "quick" : "full";
   if (options.pairs > 0) {
     sizes.generic_per_class = std::max(1, options.pairs / 2);
-    sizes.near_tangent_per_eps = std::max(1, options.pairs / (2 * 14));
+    const int sides = 2 * static_cast<int>(ovoid::testkit::near_tangent_epsilons().size());
+    sizes.near_tangent_per_eps = std::max(1, options.pairs / sides);
     sizes.touching = sizes.extreme = options.pairs;
     run.mode += " (--pairs " + std::to_string(options.pairs) + ")";
   }
