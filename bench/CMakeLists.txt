@@ -25,6 +25,5 @@ target_link_libraries(ovoid_core_bench PRIVATE ovoid_bench_support ovoid_testkit
 add_executable(ovoid_bench_study study.cpp study_methods.cpp study_report.cpp)
 target_link_libraries(ovoid_bench_study PRIVATE ovoid_bench_support ovoid_cli ovoid_testkit ovoid_core
                                                 nlohmann_json::nlohmann_json ovoid_warnings)
-include(GNUInstallDirs)
 install(TARGETS ovoid_bench_study RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/ovoid)
 # --- end study ---

@@ -2,6 +2,7 @@
 // writes, the JSON schema, error counts consistent with the exact oracle's labels, and exit code 2
 // with nothing on stdout for bad options.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -27,8 +28,9 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// One folder per test process: CTest runs the test cases in parallel processes.
 fs::path temp_dir() {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / "bench_cli";
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("bench-cli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }
