@@ -425,6 +425,9 @@ std::vector<std::string> write_plots(const StudyRun& run, const std::string& dir
       return 4;
     return 5;
   };
+  std::string source_sets;
+  for (const GeneratedSet& g : run.generated)
+    source_sets += (source_sets.empty() ? "" : ", ") + g.name;
   if (all && !all->indices.empty()) {
     const double floor = 0.5 / static_cast<double>(all->indices.size());
     double ns_lo = 1e300, ns_hi = 0;
@@ -455,7 +458,7 @@ std::vector<std::string> write_plots(const StudyRun& run, const std::string& dir
          "noenhanced\n"
       << "set title "
       << gnuplot_string("Run time against error, all " + std::to_string(all->indices.size()) +
-                        " pairs (generic, near-tangent, touching, extreme) - " + machine)
+                        " pairs (" + source_sets + ") - " + machine)
       << " noenhanced\nset xlabel 'ns per pair (median of " << run.repetitions << " repetitions)'\n"
       << "set ylabel 'error rate (false collide + false separate) / pairs'\n"
       << "set yrange [" << floor / 4 << ":1.5]\nset xrange [" << ns_lo / 2 << ':' << ns_hi * 8
