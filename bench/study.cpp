@@ -27,7 +27,6 @@ constexpr std::uint32_t kGenericSeed = 52001;
 constexpr std::uint32_t kNearTangentSeed = 52002;
 constexpr std::uint32_t kTouchingSeed = 52003;
 constexpr std::uint32_t kExtremeSeed = 52004;
-constexpr std::uint32_t kStressSeed = 52005;
 
 struct Sizes {
   int generic_per_class;     // thesis §5.1.1: 5,000 colliding and 5,000 separated
@@ -93,7 +92,6 @@ int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
       "near-tangent");
   generate([&] { return ovoid::testkit::touching_set(kTouchingSeed, sizes.touching); }, "touching");
   generate([&] { return ovoid::testkit::extreme_set(kExtremeSeed, sizes.extreme); }, "extreme");
-  generate([&] { return ovoid::testkit::stress_set(kStressSeed, sizes.extreme); }, "stress");
 
   // One storage for all pairs; the study's sets are index lists into it.
   std::vector<ovoid::testkit::LabelledPair> all;

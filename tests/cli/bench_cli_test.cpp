@@ -56,7 +56,7 @@ const std::set<std::string> kMethods = {"cofactor-sturm",    "cofactor-descartes
                                         "core-spheres",      "aabb"};
 const std::set<std::string> kSets = {
     "generic-separated", "generic-colliding", "generic", "near-tangent",
-    "touching",          "extreme",           "stress",  "all"};
+    "touching",          "extreme",           "all"};
 
 }  // namespace
 
@@ -124,13 +124,11 @@ TEST_CASE("bench writes results, summary, plots and JSON whose counts agree with
     // absolute tolerances, and on the pairs scaled to 1e-6 file units it reports an intersection
     // after one iteration for separated pairs (seen with seed 52004), a peer failure the study
     // shows.
-    if (method.rfind("gjk-polyhedra-", 0) == 0 && set != "extreme" && set != "stress" &&
-        set != "all")
-      CHECK(fc == 0);
+    if (method.rfind("gjk-polyhedra-", 0) == 0 && set != "extreme" && set != "all") CHECK(fc == 0);
   }
   CHECK(pairs["generic"] == pairs["generic-separated"] + pairs["generic-colliding"]);
-  CHECK(pairs["all"] == pairs["generic"] + pairs["near-tangent"] + pairs["touching"] +
-                            pairs["extreme"] + pairs["stress"]);
+  CHECK(pairs["all"] ==
+        pairs["generic"] + pairs["near-tangent"] + pairs["touching"] + pairs["extreme"]);
 
   // The near-tangent breakdown adds up to the near-tangent rows.
   std::map<std::string, int> near_errors, near_pairs;
