@@ -60,7 +60,7 @@ template void rotation_from_quaternion<double>(const Eigen::Quaterniond&, double
 
 Ellipsoid::Ellipsoid(const Eigen::Vector3d& center, const Eigen::Quaterniond& orientation,
                      const Eigen::Vector3d& radii)
-    : center_(center), orientation_(orientation), radii_(radii) {
+    : center_(center), radii_(radii), orientation_(orientation) {
   if (!center.allFinite()) {
     throw InputError("ellipsoid: centre must be finite (got " + format_vector(center.data(), 3) +
                      ")");

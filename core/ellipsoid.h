@@ -80,16 +80,17 @@ class Ellipsoid {
   double level(const Eigen::Vector3d& x) const;
 
  private:
+  // Hot data first, in the order the pre-tests and the double filter read it (cache lines).
   Eigen::Vector3d center_;
-  Eigen::Quaterniond orientation_;
   Eigen::Vector3d radii_;
-  Eigen::Matrix3d rotation_;
+  double max_radius_;
+  double min_radius_;
+  Eigen::Vector3d box_half_;
   Eigen::Matrix3d scaled_axes_;
   Eigen::Matrix3d inverse_scaled_axes_;
   Eigen::Vector3d inverse_radii_;
-  Eigen::Vector3d box_half_;
-  double max_radius_;
-  double min_radius_;
+  Eigen::Matrix3d rotation_;
+  Eigen::Quaterniond orientation_;
 };
 
 /// Error bounds of the stored rounded quantities, in units of the unit roundoff u = 2^-53.
