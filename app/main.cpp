@@ -17,6 +17,7 @@ struct Command {
 };
 
 const Command kCommands[] = {
+    {"bench", ovoid::cli::run_bench, "the benchmark study: run time against error (writes DIR)"},
     {"classify", ovoid::cli::run_classify, "classify ellipsoid pairs from a CSV file"},
     {"check", ovoid::cli::run_check, "check a clip or scene for interpenetrating body ellipsoids"},
     {"rig", ovoid::cli::run_rig, "write a clip's or scene's ellipsoid rig as an editable scene"},

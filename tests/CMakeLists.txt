@@ -57,3 +57,16 @@ ovoid_test(anim_tests
 )
 target_link_libraries(anim_tests PRIVATE ovoid_anim)
 target_compile_definitions(anim_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+
+# --- bench cli tests ---
+# `ovoid bench` runs the study program built from bench/, so this test exists only with the bench.
+if(OVOID_BUILD_BENCH)
+  ovoid_test(bench_cli_tests cli/bench_cli_test.cpp)
+  target_link_libraries(bench_cli_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(bench_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
+                                                     OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(bench_cli_tests ovoid ovoid_bench_study)
+  ovoid_test(bench_tests bench/polyhedron_test.cpp)
+  target_link_libraries(bench_tests PRIVATE ovoid_bench_support)
+endif()
+# --- end bench cli tests ---
