@@ -29,6 +29,7 @@ pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
 find_package(nlohmann_json 3 REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(render)
 add_subdirectory(app)
 
 if(OVOID_BUILD_TESTS OR OVOID_BUILD_BENCH)

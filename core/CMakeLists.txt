@@ -6,6 +6,7 @@ add_library(ovoid_core STATIC
   prefilter.cpp
   classify.cpp
   contact.cpp
+  polyhedron.cpp
 )
 add_library(ovoid::core ALIAS ovoid_core)
 set_target_properties(ovoid_core PROPERTIES OUTPUT_NAME ovoid_core EXPORT_NAME core)

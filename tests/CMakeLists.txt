@@ -18,6 +18,7 @@ ovoid_test(core_tests
   core/classify_test.cpp
   core/contact_test.cpp
   core/prefilter_test.cpp
+  core/polyhedron_test.cpp
 )
 
 ovoid_test(cli_tests cli/classify_cli_test.cpp)
@@ -30,3 +31,9 @@ add_dependencies(cli_tests ovoid)
 add_test(NAME "install: outside consumer builds against the installed package"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSANITIZE=${OVOID_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
+# The renderer: golden images (tests/golden/, regenerate with OVOID_UPDATE_GOLDEN=1, see
+# tests/render/golden.h) and properties of what is drawn, on both context providers.
+ovoid_test(render_tests render/renderer_test.cpp render/image_test.cpp)
+target_link_libraries(render_tests PRIVATE ovoid_render)
+target_compile_definitions(render_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

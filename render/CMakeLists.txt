@@ -1,0 +1,40 @@
+# ovoid_render: the headless renderer. Context providers are built when their libraries are found
+# (OSMesa: libosmesa6-dev; EGL: libegl-dev + libgl1-mesa-dri), at least one is required; the
+# provider is chosen at run time ($OVOID_GL_CONTEXT or RenderOptions::provider). GL entry points
+# are resolved through the context (render/gl_functions.h): no libGL is linked.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL IMPORTED_TARGET egl)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_path(OVOID_GLCOREARB_DIR GL/glcorearb.h)
+if(NOT OVOID_GLCOREARB_DIR)
+  message(FATAL_ERROR "render: <GL/glcorearb.h> not found (Debian: libgl-dev)")
+endif()
+if(NOT OSMESA_FOUND AND NOT EGL_FOUND)
+  message(FATAL_ERROR "render: neither OSMesa (libosmesa6-dev) nor EGL (libegl-dev) was found")
+endif()
+
+add_library(ovoid_render STATIC
+  context.cpp
+  gl_functions.cpp
+  scene.cpp
+  camera.cpp
+  tessellation.cpp
+  renderer.cpp
+  image.cpp
+  stock_scenes.cpp
+)
+add_library(ovoid::render ALIAS ovoid_render)
+target_include_directories(ovoid_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+                           PRIVATE ${OVOID_GLCOREARB_DIR})
+target_link_libraries(ovoid_render PUBLIC ovoid_core PRIVATE PkgConfig::STB ovoid_warnings)
+if(OSMESA_FOUND)
+  target_sources(ovoid_render PRIVATE context_osmesa.cpp)
+  target_compile_definitions(ovoid_render PRIVATE OVOID_RENDER_HAVE_OSMESA)
+  target_link_libraries(ovoid_render PRIVATE PkgConfig::OSMESA)
+endif()
+if(EGL_FOUND)
+  target_sources(ovoid_render PRIVATE context_egl.cpp)
+  target_compile_definitions(ovoid_render PRIVATE OVOID_RENDER_HAVE_EGL)
+  target_link_libraries(ovoid_render PRIVATE PkgConfig::EGL)
+endif()
+message(STATUS "render: OSMesa ${OSMESA_FOUND}, EGL ${EGL_FOUND}")

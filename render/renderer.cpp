@@ -1,0 +1,665 @@
+#include "render/renderer.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "render/camera.h"
+#include "render/gl_functions.h"
+#include "render/tessellation.h"
+
+namespace ovoid::render {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kMaxImageSide = 8192;
+// Above this many ellipsoids the coarse sphere keeps frames of very large scenes (figure 24's ten
+// thousand) to seconds; below it the fine sphere's silhouette is smooth at 1280 × 720.
+constexpr std::size_t kCoarseSphereAbove = 2000;
+
+const char* const kShadedVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in mat4 model;
+layout(location = 6) in mat3 normal_matrix;
+layout(location = 9) in vec4 color;
+uniform mat4 view_projection;
+out vec3 world_position;
+out vec3 world_normal;
+out vec4 base_color;
+void main() {
+  vec4 p = model * vec4(position, 1.0);
+  world_position = p.xyz;
+  world_normal = normal_matrix * normal;
+  base_color = color;
+  gl_Position = view_projection * p;
+}
+)";
+
+const char* const kShadedFragment = R"(#version 330 core
+in vec3 world_position;
+in vec3 world_normal;
+in vec4 base_color;
+uniform vec3 eye;
+uniform vec3 light_direction;
+out vec4 frag_color;
+void main() {
+  vec3 n = normalize(world_normal);
+  if (!gl_FrontFacing) n = -n;
+  vec3 v = normalize(eye - world_position);
+  float diffuse = max(dot(n, light_direction), 0.0);
+  vec3 r = reflect(-light_direction, n);
+  float specular = diffuse > 0.0 ? pow(max(dot(r, v), 0.0), 32.0) : 0.0;
+  vec3 rgb = base_color.rgb * (0.28 + 0.72 * diffuse) + vec3(0.3 * specular);
+  frag_color = vec4(min(rgb, vec3(1.0)), base_color.a);
+}
+)";
+
+const char* const kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 color;
+uniform mat4 view_projection;
+out vec3 line_color;
+void main() {
+  line_color = color;
+  gl_Position = view_projection * vec4(position, 1.0);
+}
+)";
+
+const char* const kLineFragment = R"(#version 330 core
+in vec3 line_color;
+out vec4 frag_color;
+void main() { frag_color = vec4(line_color, 1.0); }
+)";
+
+// Per-instance data, as the vertex shader reads it: model (column-major 4×4), normal matrix
+// (column-major 3×3), colour with opacity.
+struct Instance {
+  std::array<float, 16> model;
+  std::array<float, 9> normal;
+  std::array<float, 4> color;
+};
+static_assert(sizeof(Instance) == 29 * sizeof(float), "instance data must be tightly packed");
+
+struct ShadedVertex {
+  std::array<float, 3> position, normal;
+};
+struct LineVertex {
+  std::array<float, 3> position, color;
+};
+
+Instance make_instance(const Eigen::Matrix3d& linear, const Eigen::Vector3d& translation,
+                       const Eigen::Matrix3d& normal_matrix, Color color, float opacity) {
+  Instance in{};
+  for (int c = 0; c < 3; ++c) {
+    for (int r = 0; r < 3; ++r) {
+      in.model[4 * c + r] = static_cast<float>(linear(r, c));
+      in.normal[3 * c + r] = static_cast<float>(normal_matrix(r, c));
+    }
+  }
+  for (int r = 0; r < 3; ++r) in.model[12 + r] = static_cast<float>(translation(r));
+  in.model[15] = 1.0f;
+  in.color = {color.r, color.g, color.b, opacity};
+  return in;
+}
+
+Instance ellipsoid_instance(const EllipsoidShape& e) {
+  const Eigen::Matrix3d linear = e.rotation * e.radii.asDiagonal();
+  const Eigen::Matrix3d normal = e.rotation * e.radii.cwiseInverse().asDiagonal();
+  return make_instance(linear, e.center, normal, e.color, e.opacity);
+}
+
+// An orthonormal frame whose third column is the unit vector n (Frisvad's construction, revised
+// by Duff et al., JCGT 6(1) 2017), so arrows and squares can be placed along any normal.
+Eigen::Matrix3d frame_along(const Eigen::Vector3d& n) {
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z()), b = n.x() * n.y() * a;
+  Eigen::Matrix3d f;
+  f.col(0) = Eigen::Vector3d(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+  f.col(1) = Eigen::Vector3d(b, sign + n.y() * n.y() * a, -n.y());
+  f.col(2) = n;
+  return f;
+}
+
+Eigen::Vector3d unit_or_z(const Eigen::Vector3d& v) {
+  const double norm = v.norm();
+  return norm > 0 && std::isfinite(norm) ? Eigen::Vector3d(v / norm) : Eigen::Vector3d::UnitZ();
+}
+
+void require_finite(const Eigen::Vector3d& v, const char* what) {
+  if (!v.allFinite())
+    throw InputError(std::string("render scene: field '") + what + "' is not finite");
+}
+
+// Column-major float copy of a 4×4 double matrix.
+std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
+  std::array<float, 16> out{};
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r) out[4 * c + r] = static_cast<float>(m(r, c));
+  }
+  return out;
+}
+
+struct ViewSetup {
+  Eigen::Matrix4d view_projection;
+  Eigen::Matrix4d view;
+  Eigen::Vector3d eye;
+  Eigen::Vector3d light_direction;  // towards the light, world, unit
+};
+
+ViewSetup setup_view(const Camera& camera, const Aabb& bounds, double aspect) {
+  const Eigen::Vector3d forward = unit_or_z(camera.target - camera.eye);
+  Eigen::Vector3d right = forward.cross(camera.up);
+  if (right.norm() < 1e-12) right = forward.cross(Eigen::Vector3d::UnitX());
+  right.normalize();
+  const Eigen::Vector3d up = right.cross(forward);
+  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
+  view.block<1, 3>(0, 0) = right.transpose();
+  view.block<1, 3>(1, 0) = up.transpose();
+  view.block<1, 3>(2, 0) = -forward.transpose();
+  view(0, 3) = -right.dot(camera.eye);
+  view(1, 3) = -up.dot(camera.eye);
+  view(2, 3) = forward.dot(camera.eye);
+
+  // Near and far planes bracket the scene's bounding sphere along the view direction.
+  const Eigen::Vector3d center = (bounds.min + bounds.max) / 2;
+  const double radius = std::max((bounds.max - bounds.min).norm() / 2, 1e-9);
+  const double depth = forward.dot(center - camera.eye);
+  const double far_plane = std::max(depth + 1.5 * radius, 1e-6);
+  const double near_plane = std::max(depth - 1.5 * radius, far_plane * 1e-4);
+  const double f = 1.0 / std::tan(camera.fov_y_degrees * kPi / 360);
+  Eigen::Matrix4d projection = Eigen::Matrix4d::Zero();
+  projection(0, 0) = f / aspect;
+  projection(1, 1) = f;
+  projection(2, 2) = (far_plane + near_plane) / (near_plane - far_plane);
+  projection(2, 3) = 2 * far_plane * near_plane / (near_plane - far_plane);
+  projection(3, 2) = -1;
+
+  const Eigen::Vector3d light = (-forward + 0.6 * up - 0.4 * right).normalized();
+  return {projection * view, view, camera.eye, light};
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  std::unique_ptr<GlContext> context;
+  GlFunctions gl;
+  std::string description;
+  int supersample = 2;
+  float max_line_width = 1.0f;
+
+  GLuint shaded_program = 0, line_program = 0;
+  GLint shaded_view_projection = -1, shaded_eye = -1, shaded_light = -1, line_view_projection = -1;
+
+  // A static shape: its vertex and index buffers and a VAO that also reads the instance buffer.
+  struct Shape {
+    GLuint vao = 0, vertices = 0, indices = 0;
+    GLsizei index_count = 0;
+  };
+  Shape fine_sphere, coarse_sphere, arrow, square, mesh;  // mesh: buffers refilled per draw
+  GLuint instance_buffer = 0;
+  GLuint line_vao = 0, line_buffer = 0;
+  std::vector<Eigen::Vector3f> sphere_wire;
+
+  GLuint framebuffer = 0, color_buffer = 0, depth_buffer = 0;
+  int fb_width = 0, fb_height = 0;
+
+  explicit Impl(const RenderOptions& options) {
+    if (options.supersample < 1 || options.supersample > 4) {
+      throw InputError("render options: field 'supersample' must be 1..4 (got " +
+                       std::to_string(options.supersample) + ")");
+    }
+    supersample = options.supersample;
+    context = create_context(options.provider.value_or(default_provider()));
+    gl = load_gl_functions(*context);
+    description = std::string(reinterpret_cast<const char*>(gl.GetString(GL_RENDERER))) +
+                  ", OpenGL " + reinterpret_cast<const char*>(gl.GetString(GL_VERSION)) + ", " +
+                  to_string(context->provider());
+    GLfloat widths[2] = {1.0f, 1.0f};
+    gl.GetFloatv(GL_ALIASED_LINE_WIDTH_RANGE, widths);
+    max_line_width = widths[1];
+
+    shaded_program = link_program(kShadedVertex, kShadedFragment);
+    shaded_view_projection = gl.GetUniformLocation(shaded_program, "view_projection");
+    shaded_eye = gl.GetUniformLocation(shaded_program, "eye");
+    shaded_light = gl.GetUniformLocation(shaded_program, "light_direction");
+    line_program = link_program(kLineVertex, kLineFragment);
+    line_view_projection = gl.GetUniformLocation(line_program, "view_projection");
+
+    gl.GenBuffers(1, &instance_buffer);
+    fine_sphere = make_shape(unit_sphere(48, 24));
+    coarse_sphere = make_shape(unit_sphere(16, 8));
+    arrow = make_shape(unit_arrow(16));
+    square = make_shape(unit_square());
+    mesh = make_shape(ShapeMesh{});
+    sphere_wire = unit_sphere_wire(7, 12, 48);
+
+    gl.GenVertexArrays(1, &line_vao);
+    gl.GenBuffers(1, &line_buffer);
+    gl.BindVertexArray(line_vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, line_buffer);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(LineVertex),
+                           reinterpret_cast<void*>(offsetof(LineVertex, color)));
+    gl.BindVertexArray(0);
+    gl.GenFramebuffers(1, &framebuffer);
+    gl.GenRenderbuffers(1, &color_buffer);
+    gl.GenRenderbuffers(1, &depth_buffer);
+    check_error("setting up the renderer");
+  }
+
+  ~Impl() {
+    context->make_current();
+    for (Shape* s : {&fine_sphere, &coarse_sphere, &arrow, &square, &mesh}) {
+      gl.DeleteVertexArrays(1, &s->vao);
+      gl.DeleteBuffers(1, &s->vertices);
+      gl.DeleteBuffers(1, &s->indices);
+    }
+    gl.DeleteBuffers(1, &instance_buffer);
+    gl.DeleteVertexArrays(1, &line_vao);
+    gl.DeleteBuffers(1, &line_buffer);
+    gl.DeleteFramebuffers(1, &framebuffer);
+    gl.DeleteRenderbuffers(1, &color_buffer);
+    gl.DeleteRenderbuffers(1, &depth_buffer);
+    gl.DeleteProgram(shaded_program);
+    gl.DeleteProgram(line_program);
+  }
+
+  void check_error(const char* what) {
+    const GLenum error = gl.GetError();
+    if (error != GL_NO_ERROR) {
+      throw RenderError(std::string("OpenGL error ") + std::to_string(error) + " while " + what);
+    }
+  }
+
+  GLuint compile(GLenum type, const char* source) {
+    const GLuint shader = gl.CreateShader(type);
+    gl.ShaderSource(shader, 1, &source, nullptr);
+    gl.CompileShader(shader);
+    GLint ok = 0;
+    gl.GetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {};
+      gl.GetShaderInfoLog(shader, sizeof log, nullptr, log);
+      throw RenderError(std::string("shader compilation failed: ") + log);
+    }
+    return shader;
+  }
+
+  GLuint link_program(const char* vertex_source, const char* fragment_source) {
+    const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_source);
+    const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragment_source);
+    const GLuint program = gl.CreateProgram();
+    gl.AttachShader(program, vertex);
+    gl.AttachShader(program, fragment);
+    gl.LinkProgram(program);
+    gl.DeleteShader(vertex);
+    gl.DeleteShader(fragment);
+    GLint ok = 0;
+    gl.GetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+      char log[2048] = {};
+      gl.GetProgramInfoLog(program, sizeof log, nullptr, log);
+      throw RenderError(std::string("shader linking failed: ") + log);
+    }
+    return program;
+  }
+
+  // Vertex attributes 0–1 from the shape's buffer, 2–9 per instance from instance_buffer.
+  Shape make_shape(const ShapeMesh& m) {
+    Shape s;
+    gl.GenVertexArrays(1, &s.vao);
+    gl.GenBuffers(1, &s.vertices);
+    gl.GenBuffers(1, &s.indices);
+    gl.BindVertexArray(s.vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, s.vertices);
+    gl.EnableVertexAttribArray(0);
+    gl.VertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(ShadedVertex), nullptr);
+    gl.EnableVertexAttribArray(1);
+    gl.VertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, sizeof(ShadedVertex),
+                           reinterpret_cast<void*>(offsetof(ShadedVertex, normal)));
+    gl.BindBuffer(GL_ARRAY_BUFFER, instance_buffer);
+    const auto attribute = [this](GLuint location, GLint size, std::size_t offset) {
+      gl.EnableVertexAttribArray(location);
+      gl.VertexAttribPointer(location, size, GL_FLOAT, GL_FALSE, sizeof(Instance),
+                             reinterpret_cast<void*>(offset));
+      gl.VertexAttribDivisor(location, 1);
+    };
+    for (GLuint c = 0; c < 4; ++c) attribute(2 + c, 4, offsetof(Instance, model) + 16 * c);
+    for (GLuint c = 0; c < 3; ++c) attribute(6 + c, 3, offsetof(Instance, normal) + 12 * c);
+    attribute(9, 4, offsetof(Instance, color));
+    gl.BindBuffer(GL_ELEMENT_ARRAY_BUFFER, s.indices);
+    gl.BindVertexArray(0);
+    upload_shape(s, m);
+    return s;
+  }
+
+  void upload_shape(Shape& s, const ShapeMesh& m) {
+    std::vector<ShadedVertex> vertices(m.positions.size());
+    for (std::size_t i = 0; i < vertices.size(); ++i) {
+      vertices[i].position = {m.positions[i].x(), m.positions[i].y(), m.positions[i].z()};
+      vertices[i].normal = {m.normals[i].x(), m.normals[i].y(), m.normals[i].z()};
+    }
+    gl.BindVertexArray(s.vao);
+    gl.BindBuffer(GL_ARRAY_BUFFER, s.vertices);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(ShadedVertex)),
+                  vertices.data(), GL_STATIC_DRAW);
+    gl.BufferData(GL_ELEMENT_ARRAY_BUFFER,
+                  static_cast<GLsizeiptr>(m.indices.size() * sizeof(unsigned)), m.indices.data(),
+                  GL_STATIC_DRAW);
+    gl.BindVertexArray(0);
+    s.index_count = static_cast<GLsizei>(m.indices.size());
+  }
+
+  void draw(const Shape& s, const std::vector<Instance>& instances) {
+    if (instances.empty() || s.index_count == 0) return;
+    gl.BindBuffer(GL_ARRAY_BUFFER, instance_buffer);
+    gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(instances.size() * sizeof(Instance)),
+                  instances.data(), GL_STREAM_DRAW);
+    gl.BindVertexArray(s.vao);
+    gl.DrawElementsInstanced(GL_TRIANGLES, s.index_count, GL_UNSIGNED_INT, nullptr,
+                             static_cast<GLsizei>(instances.size()));
+    gl.BindVertexArray(0);
+  }
+
+  // Draws a closed or open surface translucently: back faces first, then front faces, so a
+  // convex shape blends correctly with itself.
+  void draw_translucent(const Shape& s, const std::vector<Instance>& instances) {
+    gl.Enable(GL_CULL_FACE);
+    gl.CullFace(GL_FRONT);
+    draw(s, instances);
+    gl.CullFace(GL_BACK);
+    draw(s, instances);
+    gl.Disable(GL_CULL_FACE);
+  }
+
+  void upload_mesh(const TriangleMesh& m) {
+    ShapeMesh shape;
+    if (m.flat) {
+      for (const Eigen::Vector3i& t : m.triangles) {
+        const Eigen::Vector3d& a = m.vertices[t(0)];
+        const Eigen::Vector3d n = unit_or_z((m.vertices[t(1)] - a).cross(m.vertices[t(2)] - a));
+        for (int k = 0; k < 3; ++k) {
+          shape.positions.push_back(m.vertices[t(k)].cast<float>());
+          shape.normals.push_back(n.cast<float>());
+          shape.indices.push_back(static_cast<unsigned>(shape.indices.size()));
+        }
+      }
+    } else {
+      // Smooth normals: the area-weighted sum of the incident faces' normals.
+      std::vector<Eigen::Vector3d> normals(m.vertices.size(), Eigen::Vector3d::Zero());
+      for (const Eigen::Vector3i& t : m.triangles) {
+        const Eigen::Vector3d& a = m.vertices[t(0)];
+        const Eigen::Vector3d n = (m.vertices[t(1)] - a).cross(m.vertices[t(2)] - a);
+        for (int k = 0; k < 3; ++k) normals[t(k)] += n;
+      }
+      for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+        shape.positions.push_back(m.vertices[i].cast<float>());
+        shape.normals.push_back(unit_or_z(normals[i]).cast<float>());
+      }
+      for (const Eigen::Vector3i& t : m.triangles) {
+        for (int k = 0; k < 3; ++k) shape.indices.push_back(static_cast<unsigned>(t(k)));
+      }
+    }
+    upload_shape(mesh, shape);
+  }
+
+  void validate(const Scene& scene) {
+    for (const EllipsoidShape& e : scene.ellipsoids) {
+      require_finite(e.center, "ellipsoids.center");
+      require_finite(e.radii, "ellipsoids.radii");
+      if (!(e.radii.minCoeff() > 0))
+        throw InputError("render scene: field 'ellipsoids.radii' must be > 0");
+    }
+    for (const TriangleMesh& m : scene.meshes) {
+      for (const Eigen::Vector3d& v : m.vertices) require_finite(v, "meshes.vertices");
+      const int n = static_cast<int>(m.vertices.size());
+      for (const Eigen::Vector3i& t : m.triangles) {
+        if (t.minCoeff() < 0 || t.maxCoeff() >= n) {
+          throw InputError("render scene: field 'meshes.triangles' indexes a vertex out of range");
+        }
+      }
+    }
+    for (const ContactMarker& k : scene.markers) {
+      require_finite(k.point, "markers.point");
+      require_finite(k.normal, "markers.normal");
+    }
+    for (const PlaneShape& p : scene.planes) {
+      require_finite(p.normal, "planes.normal");
+      require_finite(p.near, "planes.near");
+      if (!(p.normal.norm() > 0))
+        throw InputError("render scene: field 'planes.normal' must be non-zero");
+    }
+    for (const LineSegment& l : scene.lines) {
+      require_finite(l.a, "lines.a");
+      require_finite(l.b, "lines.b");
+    }
+  }
+
+  void resize(int width, int height) {
+    if (width == fb_width && height == fb_height) return;
+    gl.BindRenderbuffer(GL_RENDERBUFFER, color_buffer);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    gl.BindRenderbuffer(GL_RENDERBUFFER, depth_buffer);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_buffer);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
+    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw RenderError("the framebuffer object is incomplete at " + std::to_string(width) + "x" +
+                        std::to_string(height));
+    }
+    fb_width = width;
+    fb_height = height;
+  }
+
+  Image render(const Scene& scene, int width, int height) {
+    if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide) {
+      throw InputError("render size: " + std::to_string(width) + "x" + std::to_string(height) +
+                       " is outside 1x1..8192x8192 pixels");
+    }
+    validate(scene);
+    context->make_current();
+    const int s = supersample;
+    resize(width * s, height * s);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
+    gl.Viewport(0, 0, width * s, height * s);
+    gl.ClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
+    gl.Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl.Enable(GL_DEPTH_TEST);
+    gl.DepthFunc(GL_LESS);
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+    gl.Disable(GL_CULL_FACE);
+
+    const double aspect = static_cast<double>(width) / height;
+    const Camera camera =
+        scene.camera ? *scene.camera : frame_scene(scene, CameraPreset::Iso, aspect);
+    const ViewSetup view = setup_view(camera, scene_bounds(scene), aspect);
+    const std::array<float, 16> view_projection = to_gl(view.view_projection);
+    gl.UseProgram(shaded_program);
+    gl.UniformMatrix4fv(shaded_view_projection, 1, GL_FALSE, view_projection.data());
+    gl.Uniform3f(shaded_eye, float(view.eye.x()), float(view.eye.y()), float(view.eye.z()));
+    gl.Uniform3f(shaded_light, float(view.light_direction.x()), float(view.light_direction.y()),
+                 float(view.light_direction.z()));
+    const Shape& sphere =
+        scene.ellipsoids.size() > kCoarseSphereAbove ? coarse_sphere : fine_sphere;
+    const Instance identity = make_instance(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(),
+                                            Eigen::Matrix3d::Identity(), kMeshColor, 1.0f);
+
+    // Opaque meshes and solid ellipsoids.
+    for (const TriangleMesh& m : scene.meshes) {
+      if (m.opacity < 1.0f || m.triangles.empty()) continue;
+      upload_mesh(m);
+      Instance in = identity;
+      in.color = {m.color.r, m.color.g, m.color.b, 1.0f};
+      draw(mesh, {in});
+    }
+    std::vector<Instance> opaque;
+    for (const EllipsoidShape& e : scene.ellipsoids) {
+      if (!e.wireframe && e.opacity >= 1.0f) opaque.push_back(ellipsoid_instance(e));
+    }
+    draw(sphere, opaque);
+    if (!scene.markers_on_top) draw_markers(scene);
+
+    // Wireframes and lines.
+    std::vector<LineVertex> lines;
+    for (const EllipsoidShape& e : scene.ellipsoids) {
+      if (!e.wireframe) continue;
+      const Eigen::Matrix3d linear = e.rotation * e.radii.asDiagonal();
+      for (const Eigen::Vector3f& p : sphere_wire) {
+        const Eigen::Vector3d w = e.center + linear * p.cast<double>();
+        lines.push_back(
+            {{float(w.x()), float(w.y()), float(w.z())}, {e.color.r, e.color.g, e.color.b}});
+      }
+    }
+    for (const LineSegment& l : scene.lines) {
+      lines.push_back(
+          {{float(l.a.x()), float(l.a.y()), float(l.a.z())}, {l.color.r, l.color.g, l.color.b}});
+      lines.push_back(
+          {{float(l.b.x()), float(l.b.y()), float(l.b.z())}, {l.color.r, l.color.g, l.color.b}});
+    }
+    if (!lines.empty()) {
+      gl.UseProgram(line_program);
+      gl.UniformMatrix4fv(line_view_projection, 1, GL_FALSE, view_projection.data());
+      gl.LineWidth(std::min(static_cast<float>(s), max_line_width));
+      gl.BindVertexArray(line_vao);
+      gl.BindBuffer(GL_ARRAY_BUFFER, line_buffer);
+      gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)),
+                    lines.data(), GL_STREAM_DRAW);
+      gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
+      gl.BindVertexArray(0);
+      gl.UseProgram(shaded_program);
+    }
+
+    draw_translucent_items(scene, view, sphere);
+
+    if (scene.markers_on_top && !scene.markers.empty()) {
+      gl.Clear(GL_DEPTH_BUFFER_BIT);
+      draw_markers(scene);
+    }
+    check_error("rendering");
+    return read_back(width, height);
+  }
+
+  void draw_markers(const Scene& scene) {
+    std::vector<Instance> balls, arrows;
+    for (const ContactMarker& k : scene.markers) {
+      const Eigen::Matrix3d frame = frame_along(unit_or_z(k.normal));
+      const double ball = k.length / 8;
+      balls.push_back(make_instance(ball * Eigen::Matrix3d::Identity(), k.point,
+                                    Eigen::Matrix3d::Identity(), k.color, 1.0f));
+      arrows.push_back(make_instance(k.length * frame, k.point, frame, k.color, 1.0f));
+    }
+    draw(fine_sphere, balls);
+    draw(arrow, arrows);
+  }
+
+  void draw_translucent_items(const Scene& scene, const ViewSetup& view, const Shape& sphere) {
+    enum class Kind { Ellipsoid, Mesh, Plane };
+    struct Item {
+      double depth;  // distance in front of the eye; drawn largest first
+      Kind kind;
+      std::size_t index;
+    };
+    std::vector<Item> items;
+    const auto view_depth = [&view](const Eigen::Vector3d& p) {
+      return -(view.view.block<1, 3>(2, 0).dot(p) + view.view(2, 3));
+    };
+    for (std::size_t i = 0; i < scene.ellipsoids.size(); ++i) {
+      const EllipsoidShape& e = scene.ellipsoids[i];
+      if (!e.wireframe && e.opacity < 1.0f)
+        items.push_back({view_depth(e.center), Kind::Ellipsoid, i});
+    }
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
+      const TriangleMesh& m = scene.meshes[i];
+      if (m.opacity >= 1.0f || m.vertices.empty()) continue;
+      Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+      for (const Eigen::Vector3d& v : m.vertices) mean += v;
+      items.push_back({view_depth(mean / double(m.vertices.size())), Kind::Mesh, i});
+    }
+    for (std::size_t i = 0; i < scene.planes.size(); ++i) {
+      items.push_back({view_depth(scene.planes[i].near), Kind::Plane, i});
+    }
+    if (items.empty()) return;
+    std::stable_sort(items.begin(), items.end(),
+                     [](const Item& a, const Item& b) { return a.depth > b.depth; });
+
+    gl.Enable(GL_BLEND);
+    gl.BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl.DepthMask(GL_FALSE);
+    for (const Item& item : items) {
+      if (item.kind == Kind::Ellipsoid) {
+        draw_translucent(sphere, {ellipsoid_instance(scene.ellipsoids[item.index])});
+      } else if (item.kind == Kind::Mesh) {
+        const TriangleMesh& m = scene.meshes[item.index];
+        upload_mesh(m);
+        draw_translucent(mesh, {make_instance(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(),
+                                              Eigen::Matrix3d::Identity(), m.color, m.opacity)});
+      } else {
+        const PlaneShape& p = scene.planes[item.index];
+        const double norm = p.normal.norm();
+        const Eigen::Vector3d n = p.normal / norm;
+        const Eigen::Vector3d center = p.near - (n.dot(p.near) - p.offset / norm) * n;
+        const Eigen::Matrix3d frame = frame_along(n);
+        Eigen::Matrix3d linear = frame;
+        linear.col(0) *= p.half_size;
+        linear.col(1) *= p.half_size;
+        draw(square, {make_instance(linear, center, frame, p.color, p.opacity)});
+      }
+    }
+    gl.DepthMask(GL_TRUE);
+    gl.Disable(GL_BLEND);
+  }
+
+  // Reads the framebuffer (bottom row first in GL) and averages each s × s block, rounding to
+  // nearest, into the top-row-first RGB image.
+  Image read_back(int width, int height) {
+    const int s = supersample, w = width * s, h = height * s;
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
+    gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    check_error("reading the framebuffer");
+    Image image{width, height,
+                std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
+    const int samples = s * s;
+    for (int y = 0; y < height; ++y) {
+      const int gl_row0 = (height - 1 - y) * s;
+      for (int x = 0; x < width; ++x) {
+        for (int k = 0; k < 3; ++k) {
+          int sum = 0;
+          for (int dy = 0; dy < s; ++dy) {
+            const std::uint8_t* row =
+                rgba.data() + (static_cast<std::size_t>(gl_row0 + dy) * w + x * s) * 4;
+            for (int dx = 0; dx < s; ++dx) sum += row[dx * 4 + k];
+          }
+          image.rgb[(static_cast<std::size_t>(y) * width + x) * 3 + k] =
+              static_cast<std::uint8_t>((sum + samples / 2) / samples);
+        }
+      }
+    }
+    return image;
+  }
+};
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+Image Renderer::render(const Scene& scene, int width, int height) {
+  return impl_->render(scene, width, height);
+}
+const std::string& Renderer::description() const {
+  return impl_->description;
+}
+ContextProvider Renderer::provider() const {
+  return impl_->context->provider();
+}
+
+}  // namespace ovoid::render

@@ -1,0 +1,21 @@
+#include "render/scene.h"
+
+namespace ovoid::render {
+
+Color state_color(ContactState state) {
+  switch (state) {
+    case ContactState::Free:
+      return {0.45f, 0.6f, 0.8f};
+    case ContactState::Touching:
+      return {0.95f, 0.65f, 0.1f};
+    case ContactState::Colliding:
+      return {0.9f, 0.1f, 0.1f};
+  }
+  return {0.5f, 0.5f, 0.5f};
+}
+
+EllipsoidShape shape_of(const Ellipsoid& e, Color color, float opacity, bool wireframe) {
+  return EllipsoidShape{e.center(), e.rotation(), e.radii(), color, opacity, wireframe};
+}
+
+}  // namespace ovoid::render

@@ -1,0 +1,98 @@
+// ovoid::render::Scene — what the renderer draws, as plain data in world coordinates.
+//
+// World units are whatever the caller's are (file units); +y is up for the camera presets. Colours
+// are linear RGB in [0, 1] written to the image as they are (no gamma). Nothing here knows clips,
+// rigs or files: app/ builds scenes from those.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "core/ellipsoid.h"
+
+namespace ovoid::render {
+
+struct Color {
+  float r, g, b;
+};
+
+/// The state of an ellipsoid in a check: free (no contact), touching, colliding (overlapping).
+enum class ContactState { Free, Touching, Colliding };
+
+/// Blue-grey, amber, red: the colours every command uses for the three states.
+Color state_color(ContactState state);
+inline constexpr Color kBackground{1.0f, 1.0f, 1.0f};
+inline constexpr Color kMarkerColor{0.1f, 0.1f, 0.1f};
+inline constexpr Color kPlaneColor{0.3f, 0.75f, 0.35f};
+inline constexpr Color kMeshColor{0.78f, 0.76f, 0.72f};
+
+/// The image of the unit sphere under x -> center + rotation · diag(radii) · x.
+struct EllipsoidShape {
+  Eigen::Vector3d center;
+  Eigen::Matrix3d rotation;  ///< orthonormal, columns = the ellipsoid's axes in world coordinates
+  Eigen::Vector3d radii;     ///< > 0, world units
+  Color color;
+  float opacity = 1.0f;    ///< 1 opaque; below 1 drawn translucent after all opaque geometry
+  bool wireframe = false;  ///< latitude and longitude lines instead of a shaded surface
+};
+
+/// The shape of a core ellipsoid (its rotation normalised).
+EllipsoidShape shape_of(const Ellipsoid& e, Color color, float opacity = 1.0f,
+                        bool wireframe = false);
+
+/// Triangles wound counter-clockwise seen from outside (both sides are lit).
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+  Color color = kMeshColor;
+  float opacity = 1.0f;
+  bool flat = false;  ///< one normal per face (polyhedra) instead of smoothed vertex normals
+};
+
+/// A contact point drawn as a small ball with an arrow along its normal.
+struct ContactMarker {
+  Eigen::Vector3d point;
+  Eigen::Vector3d normal;  ///< need not be unit; the arrow points along it
+  double length;           ///< arrow length in world units (the ball's radius is length / 8)
+  Color color = kMarkerColor;
+};
+
+/// The plane normal · x = offset drawn as a translucent square of half side half_size centred at
+/// the projection of `near` onto the plane.
+struct PlaneShape {
+  Eigen::Vector3d normal;  ///< need not be unit (offset is for the unit normal)
+  double offset;
+  Eigen::Vector3d near;
+  double half_size;
+  Color color = kPlaneColor;
+  float opacity = 0.35f;
+};
+
+/// A one-pixel line segment (scaled with the supersampling), unlit.
+struct LineSegment {
+  Eigen::Vector3d a, b;
+  Color color;
+};
+
+/// A perspective camera; up need not be orthogonal to the view direction.
+struct Camera {
+  Eigen::Vector3d eye, target, up;
+  double fov_y_degrees = 30.0;
+};
+
+struct Scene {
+  Color background = kBackground;
+  std::vector<EllipsoidShape> ellipsoids;
+  std::vector<TriangleMesh> meshes;
+  std::vector<ContactMarker> markers;
+  std::vector<PlaneShape> planes;
+  std::vector<LineSegment> lines;
+  /// Markers are drawn last over a cleared depth buffer, so contact points inside overlapping
+  /// ellipsoids stay visible.
+  bool markers_on_top = true;
+  /// Absent: the renderer frames the scene with the default preset (render/camera.h).
+  std::optional<Camera> camera;
+};
+
+}  // namespace ovoid::render

@@ -1,0 +1,90 @@
+#include "render/stock_scenes.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <random>
+
+#include "core/classify.h"
+#include "core/error.h"
+
+namespace ovoid::render {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+}  // namespace
+
+ContactState state_of(Relation relation) {
+  switch (relation) {
+    case Relation::Separated:
+      return ContactState::Free;
+    case Relation::Touching:
+      return ContactState::Touching;
+    case Relation::Overlapping:
+      return ContactState::Colliding;
+  }
+  return ContactState::Free;
+}
+
+PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity) {
+  PairScene p{{}, classify(a, b).relation, contact(a, b)};
+  const Color color = state_color(state_of(p.relation));
+  p.scene.ellipsoids.push_back(shape_of(a, color, opacity));
+  p.scene.ellipsoids.push_back(shape_of(b, color, opacity));
+  const double size = std::min(a.max_radius(), b.max_radius());
+  p.scene.markers.push_back(ContactMarker{p.contact.point, p.contact.normal, 0.4 * size});
+  if (p.relation == Relation::Separated) {
+    p.scene.planes.push_back(
+        PlaneShape{p.contact.plane.normal, p.contact.plane.offset, p.contact.point, 0.8 * size});
+  }
+  return p;
+}
+
+Scene ellipsoid_field(int count, std::uint32_t seed, double extent, double radius) {
+  if (count < 0) throw InputError("ellipsoid field: field 'count' must be >= 0");
+  static constexpr std::array<Color, 6> kPalette = {{{0.45f, 0.6f, 0.8f},
+                                                     {0.85f, 0.55f, 0.35f},
+                                                     {0.5f, 0.75f, 0.45f},
+                                                     {0.75f, 0.5f, 0.75f},
+                                                     {0.9f, 0.8f, 0.35f},
+                                                     {0.4f, 0.75f, 0.75f}}};
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> position(-extent / 2, extent / 2),
+      size(0.25 * radius, radius);
+  std::normal_distribution<double> gaussian(0.0, 1.0);
+  Scene scene;
+  scene.ellipsoids.reserve(count);
+  for (int i = 0; i < count; ++i) {
+    const Eigen::Vector3d center(position(rng), position(rng), position(rng));
+    const Eigen::Vector3d radii(size(rng), size(rng), size(rng));
+    // A normalised 4-D Gaussian is a uniformly random rotation.
+    Eigen::Quaterniond q(gaussian(rng), gaussian(rng), gaussian(rng), gaussian(rng));
+    if (q.norm() == 0) q = Eigen::Quaterniond::Identity();
+    scene.ellipsoids.push_back(
+        shape_of(Ellipsoid(center, q, radii), kPalette[i % kPalette.size()]));
+  }
+  return scene;
+}
+
+TriangleMesh torus_mesh(double major, double minor, int rings, int sides) {
+  TriangleMesh m;
+  for (int i = 0; i < rings; ++i) {
+    const double u = 2 * kPi * i / rings;
+    for (int j = 0; j < sides; ++j) {
+      const double v = 2 * kPi * j / sides;
+      const double r = major + minor * std::cos(v);
+      m.vertices.emplace_back(r * std::cos(u), minor * std::sin(v), -r * std::sin(u));
+    }
+  }
+  const auto at = [rings, sides](int i, int j) { return (i % rings) * sides + (j % sides); };
+  for (int i = 0; i < rings; ++i) {
+    for (int j = 0; j < sides; ++j) {
+      m.triangles.emplace_back(at(i, j), at(i + 1, j), at(i + 1, j + 1));
+      m.triangles.emplace_back(at(i, j), at(i + 1, j + 1), at(i, j + 1));
+    }
+  }
+  return m;
+}
+
+}  // namespace ovoid::render

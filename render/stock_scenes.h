@@ -1,0 +1,37 @@
+// Scenes shared by the commands, the figures, the tests and the benchmarks (defined once here).
+#pragma once
+
+#include <cstdint>
+
+#include "core/contact.h"
+#include "core/ellipsoid.h"
+#include "core/relation.h"
+#include "render/scene.h"
+
+namespace ovoid::render {
+
+/// The state a certified relation is drawn in: separated → free, touching, overlapping → colliding.
+ContactState state_of(Relation relation);
+
+struct PairScene {
+  Scene scene;
+  Relation relation;  ///< classify(a, b), certified
+  Contact contact;    ///< contact(a, b)
+};
+
+/// Two ellipsoids coloured by their certified relation, the Perram–Wertheim contact point with
+/// the normal from a towards b (arrow length 0.4 × the smaller of the two longest semi-axes), and,
+/// for separated pairs, the separating plane of core/contact.h as a translucent square.
+/// opacity < 1 draws the ellipsoids translucent.
+PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity = 1.0f);
+
+/// `count` ellipsoids with centres uniform in the cube [-extent/2, extent/2]³, semi-axes uniform in
+/// [0.25, 1] × radius, uniformly random orientations; std::mt19937 with the given seed, so the same
+/// arguments give the same ellipsoids. Colours cycle through a fixed palette of six.
+Scene ellipsoid_field(int count, std::uint32_t seed, double extent, double radius);
+
+/// A torus about the y axis (ring radius `major`, tube radius `minor`, world units) with
+/// 2 · rings · sides triangles.
+TriangleMesh torus_mesh(double major, double minor, int rings, int sides);
+
+}  // namespace ovoid::render
