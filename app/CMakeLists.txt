@@ -5,8 +5,11 @@ add_library(ovoid_cli STATIC
   pairs_csv.cpp
   classify_cmd.cpp
   demo_cmd.cpp
+  render_options.cpp
+  render_cmd.cpp
+  figures_cmd.cpp
 )
-target_link_libraries(ovoid_cli PUBLIC ovoid_core PRIVATE ovoid_warnings)
+target_link_libraries(ovoid_cli PUBLIC ovoid_core ovoid_render PRIVATE ovoid_warnings)
 target_compile_definitions(ovoid_cli PRIVATE OVOID_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets"
                                              OVOID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ovoid_cli PRIVATE nlohmann_json::nlohmann_json)

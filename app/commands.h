@@ -10,5 +10,7 @@ using Args = std::vector<std::string>;
 
 int run_classify(const Args& args);  // classify_cmd.cpp
 int run_demo(const Args& args);      // demo_cmd.cpp
+int run_render(const Args& args);    // render_cmd.cpp
+int run_figures(const Args& args);   // figures_cmd.cpp
 
 }  // namespace ovoid::cli

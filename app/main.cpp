@@ -7,6 +7,7 @@
 #include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "render/context.h"
 
 namespace {
 
@@ -19,6 +20,8 @@ struct Command {
 const Command kCommands[] = {
     {"classify", ovoid::cli::run_classify, "classify ellipsoid pairs from a CSV file"},
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
+    {"render", ovoid::cli::run_render, "draw ellipsoid pairs (and later clips) as PNG images"},
+    {"figures", ovoid::cli::run_figures, "draw the thesis's figures as PNG images"},
 };
 
 void print_usage(std::ostream& out) {
@@ -55,6 +58,8 @@ int main(int argc, char** argv) {
       std::cerr << "ovoid " << name << ": " << e.what() << '\n';
     } catch (const ovoid::InputError& e) {
       std::cerr << "ovoid " << name << ": error: " << e.what() << '\n';
+    } catch (const ovoid::render::RenderError& e) {
+      std::cerr << "ovoid " << name << ": rendering failed: " << e.what() << '\n';
     } catch (const std::exception& e) {
       std::cerr << "ovoid " << name << ": internal error: " << e.what() << '\n';
     }

@@ -74,23 +74,24 @@ Aabb scene_bounds(const Scene& scene) {
 }
 
 Camera frame_scene(const Scene& scene, CameraPreset preset, double aspect) {
-  const Aabb box = scene_bounds(scene);
-  const Eigen::Vector3d center = (box.min + box.max) / 2;
-  Eigen::Vector3d direction(0, 0, 1), up(0, 1, 0);
   switch (preset) {
     case CameraPreset::Front:
-      break;
+      return frame_scene_along(scene, {0, 0, 1}, {0, 1, 0}, aspect);
     case CameraPreset::Side:
-      direction = {1, 0, 0};
-      break;
+      return frame_scene_along(scene, {1, 0, 0}, {0, 1, 0}, aspect);
     case CameraPreset::Top:
-      direction = {0, 1, 0};
-      up = {0, 0, -1};
-      break;
+      return frame_scene_along(scene, {0, 1, 0}, {0, 0, -1}, aspect);
     case CameraPreset::Iso:
-      direction = Eigen::Vector3d(1.0, 0.9, 1.3).normalized();
       break;
   }
+  return frame_scene_along(scene, {1.0, 0.9, 1.3}, {0, 1, 0}, aspect);
+}
+
+Camera frame_scene_along(const Scene& scene, const Eigen::Vector3d& toward_eye,
+                         const Eigen::Vector3d& up, double aspect) {
+  const Aabb box = scene_bounds(scene);
+  const Eigen::Vector3d center = (box.min + box.max) / 2;
+  const Eigen::Vector3d direction = toward_eye.normalized();
   Camera camera{center, center, up, 30.0};
   // The distance along `direction` at which each corner of the box projects inside the view:
   // with the corner at offset (x, y, z) in the camera's (right, up, back) frame, |x| <= (d - z)

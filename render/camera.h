@@ -28,4 +28,9 @@ Aabb scene_bounds(const Scene& scene);
 /// (aspect = width / height), then 8 % farther as a margin.
 Camera frame_scene(const Scene& scene, CameraPreset preset, double aspect);
 
+/// The same framing from any direction (from the scene's centre towards the eye, need not be
+/// unit) with the given up vector (not parallel to it).
+Camera frame_scene_along(const Scene& scene, const Eigen::Vector3d& direction,
+                         const Eigen::Vector3d& up, double aspect);
+
 }  // namespace ovoid::render

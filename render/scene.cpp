@@ -18,4 +18,13 @@ EllipsoidShape shape_of(const Ellipsoid& e, Color color, float opacity, bool wir
   return EllipsoidShape{e.center(), e.rotation(), e.radii(), color, opacity, wireframe};
 }
 
+Scene merged(Scene into, const Scene& from) {
+  into.ellipsoids.insert(into.ellipsoids.end(), from.ellipsoids.begin(), from.ellipsoids.end());
+  into.meshes.insert(into.meshes.end(), from.meshes.begin(), from.meshes.end());
+  into.markers.insert(into.markers.end(), from.markers.begin(), from.markers.end());
+  into.planes.insert(into.planes.end(), from.planes.begin(), from.planes.end());
+  into.lines.insert(into.lines.end(), from.lines.begin(), from.lines.end());
+  return into;
+}
+
 }  // namespace ovoid::render

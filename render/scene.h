@@ -95,4 +95,7 @@ struct Scene {
   std::optional<Camera> camera;
 };
 
+/// Everything of `from` added to `into` (background, camera and marker order kept from `into`).
+Scene merged(Scene into, const Scene& from);
+
 }  // namespace ovoid::render

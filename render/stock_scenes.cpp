@@ -33,7 +33,7 @@ PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity) {
   p.scene.ellipsoids.push_back(shape_of(a, color, opacity));
   p.scene.ellipsoids.push_back(shape_of(b, color, opacity));
   const double size = std::min(a.max_radius(), b.max_radius());
-  p.scene.markers.push_back(ContactMarker{p.contact.point, p.contact.normal, 0.4 * size});
+  p.scene.markers.push_back(ContactMarker{p.contact.point, p.contact.normal, 0.6 * size});
   if (p.relation == Relation::Separated) {
     p.scene.planes.push_back(
         PlaneShape{p.contact.plane.normal, p.contact.plane.offset, p.contact.point, 0.8 * size});

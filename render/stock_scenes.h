@@ -20,7 +20,7 @@ struct PairScene {
 };
 
 /// Two ellipsoids coloured by their certified relation, the Perram–Wertheim contact point with
-/// the normal from a towards b (arrow length 0.4 × the smaller of the two longest semi-axes), and,
+/// the normal from a towards b (arrow length 0.6 × the smaller of the two longest semi-axes), and,
 /// for separated pairs, the separating plane of core/contact.h as a translucent square.
 /// opacity < 1 draws the ellipsoids translucent.
 PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity = 1.0f);

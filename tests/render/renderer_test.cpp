@@ -178,6 +178,20 @@ TEST_CASE("bad sizes and non-finite scenes are input errors", "[render]") {
                   ovoid::InputError);
 }
 
+TEST_CASE("OSMesa and EGL give the same images within the golden tolerance", "[render]") {
+  const std::string name =
+      GENERATE(as<std::string>{}, "pair-overlapping", "pair-separated", "mesh-translucent");
+  CAPTURE(name);
+  const Scene scene = golden_scene(name);
+  const Image osmesa = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
+  const Image egl = renderer(ContextProvider::Egl).render(scene, kWidth, kHeight);
+  const ovoid::render::ImageComparison c =
+      ovoid::render::compare_images(egl, osmesa, ovoid::test::kGoldenChannelTolerance);
+  CAPTURE(c.max_channel_difference, c.differing_pixels);
+  CHECK(c.same_size);
+  CHECK(c.differing_fraction <= ovoid::test::kGoldenMaxDifferingFraction);
+}
+
 TEST_CASE("golden images, both context providers", "[render][golden]") {
   const std::string name =
       GENERATE(as<std::string>{}, "pair-overlapping", "pair-separated", "mesh-translucent");

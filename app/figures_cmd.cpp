@@ -1,0 +1,251 @@
+// ovoid figures --out DIR [--only IDS] [--size WxH] [--camera NAME] — the thesis's figures.
+//
+// Each figure is one function from a FigureContext to an image and one row of kFigures; the
+// file is named after the figure (fig24-ellipsoids.png ...). So far the figures that need only
+// core/: 24 (ten thousand ellipsoids), 25 (polyhedra of 6, 50 and 170 vertices), 26 (enclosing and
+// core spheres) and a contact figure (certified relation, contact point, normal, separating
+// plane). TODO(#6): figures 3 and 16–23 need meshes, fits and clips (anim/, core/fit.h): add
+// one function and one kFigures row each.
+#include <algorithm>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "app/render_options.h"
+#include "core/classify.h"
+#include "core/ellipsoid.h"
+#include "core/polyhedron.h"
+#include "render/camera.h"
+#include "render/image.h"
+#include "render/stock_scenes.h"
+
+namespace ovoid::cli {
+namespace {
+
+struct FigureContext {
+  render::Renderer& renderer;
+  int width, height;
+  std::optional<render::CameraPreset> camera;  ///< --camera, overriding each figure's own view
+  std::ostream& notes;                         ///< stderr: what a figure found or substituted
+
+  double aspect() const { return static_cast<double>(width) / height; }
+  /// Draws the scene seen along `toward_eye` unless --camera names a preset.
+  render::Image draw(render::Scene scene, const Eigen::Vector3d& toward_eye) const {
+    scene.camera = camera ? render::frame_scene(scene, *camera, aspect())
+                          : render::frame_scene_along(scene, toward_eye, {0, 1, 0}, aspect());
+    return renderer.render(scene, width, height);
+  }
+};
+
+struct Figure {
+  const char* id;
+  const char* file;
+  const char* caption;
+  render::Image (*make)(const FigureContext&);
+};
+
+const render::Color kFree = render::state_color(render::ContactState::Free);
+const render::Color kTouching = render::state_color(render::ContactState::Touching);
+const render::Color kColliding = render::state_color(render::ContactState::Colliding);
+
+// Figure 24: "ten thousand ellipsoids in 3-D space". The shared random field, each ellipsoid
+// coloured by whether it collides with another (certified classify on the pairs whose boxes
+// overlap, found by sweeping the boxes along x).
+render::Image fig24_ellipsoids(const FigureContext& ctx) {
+  constexpr int kCount = 10000;
+  render::Scene scene = render::ellipsoid_field(kCount, 24, 120.0, 2.0);
+  std::vector<Ellipsoid> ellipsoids;
+  for (const render::EllipsoidShape& e : scene.ellipsoids) {
+    ellipsoids.emplace_back(e.center, Eigen::Quaterniond(e.rotation), e.radii);
+  }
+  std::vector<int> order(kCount);
+  for (int i = 0; i < kCount; ++i) order[i] = i;
+  std::vector<Aabb> boxes;
+  for (const Ellipsoid& e : ellipsoids) boxes.push_back(e.aabb());
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return boxes[a].min.x() < boxes[b].min.x() || (boxes[a].min.x() == boxes[b].min.x() && a < b);
+  });
+  std::vector<int> state(kCount, 0);  // 0 free, 1 touching, 2 colliding
+  long candidates = 0, colliding_pairs = 0;
+  for (int i = 0; i < kCount; ++i) {
+    const int a = order[i];
+    for (int j = i + 1; j < kCount && boxes[order[j]].min.x() <= boxes[a].max.x(); ++j) {
+      const int b = order[j];
+      if ((boxes[a].min.array() > boxes[b].max.array()).any() ||
+          (boxes[b].min.array() > boxes[a].max.array()).any()) {
+        continue;
+      }
+      ++candidates;
+      const Relation r = classify(ellipsoids[a], ellipsoids[b]).relation;
+      if (r == Relation::Separated) continue;
+      ++colliding_pairs;
+      const int s = r == Relation::Overlapping ? 2 : 1;
+      state[a] = std::max(state[a], s);
+      state[b] = std::max(state[b], s);
+    }
+  }
+  const long colliding = std::count_if(state.begin(), state.end(), [](int s) { return s > 0; });
+  for (int i = 0; i < kCount; ++i) {
+    scene.ellipsoids[i].color = state[i] == 2 ? kColliding : state[i] == 1 ? kTouching : kFree;
+  }
+  ctx.notes << "  fig24: " << kCount << " ellipsoids, " << candidates << " box-overlapping pairs, "
+            << colliding_pairs << " colliding pairs, " << colliding
+            << " ellipsoids in contact (red)\n";
+  return ctx.draw(scene, {1.0, 0.8, 1.2});
+}
+
+// The ellipsoid of figures 25 and 26.
+const Ellipsoid kFigureEllipsoid({0, 0, 0},
+                                 Eigen::Quaterniond(Eigen::AngleAxisd(0.35,
+                                                                      Eigen::Vector3d::UnitZ())),
+                                 {2.0, 1.2, 1.0});
+
+// Figure 25: polyhedra with 6, 50 and 170 vertices approximating the same ellipsoid (thesis
+// §5.2.1, core/polyhedron.h), left to right, flat shaded with their edges drawn.
+render::Image fig25_polyhedra(const FigureContext& ctx) {
+  render::Scene scene;
+  const int counts[] = {6, 50, 170};
+  for (int k = 0; k < 3; ++k) {
+    const Ellipsoid placed(kFigureEllipsoid.center() + Eigen::Vector3d(5.0 * (k - 1), 0, 0),
+                           kFigureEllipsoid.orientation(), kFigureEllipsoid.radii());
+    // Polyhedra put their poles on the ellipsoid's third axis; turn it towards +y (up in the
+    // image).
+    const Ellipsoid upright(
+        placed.center(),
+        kFigureEllipsoid.orientation() *
+            Eigen::Quaterniond(Eigen::AngleAxisd(-1.5707963267948966, Eigen::Vector3d::UnitX())),
+        Eigen::Vector3d(2.0, 1.0, 1.2));
+    const Polyhedron p = ellipsoid_polyhedron(upright, polyhedron_grid(counts[k]));
+    render::TriangleMesh mesh{p.vertices, p.triangles, kFree, 1.0f, true};
+    for (const Eigen::Vector3i& t : p.triangles) {
+      for (int e = 0; e < 3; ++e) {
+        const int a = t(e), b = t((e + 1) % 3);
+        if (a < b) scene.lines.push_back({p.vertices[a], p.vertices[b], {0.15f, 0.2f, 0.3f}});
+      }
+    }
+    scene.meshes.push_back(std::move(mesh));
+    ctx.notes << "  fig25: " << p.vertices.size() << " vertices, " << p.triangles.size()
+              << " triangles\n";
+  }
+  return ctx.draw(scene, {0.15, 0.45, 1.0});
+}
+
+// Figure 26: an ellipsoid (translucent) with its enclosing sphere (radius = longest semi-axis,
+// wireframe) and its core sphere (radius = shortest semi-axis, solid inside).
+render::Image fig26_spheres(const FigureContext& ctx) {
+  const Ellipsoid e(
+      {0, 0, 0},
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(0.2, 0.3, 1).normalized())),
+      {3.0, 1.6, 1.0});
+  const Sphere enclosing = e.enclosing_sphere(), core = e.core_sphere();
+  render::Scene scene;
+  scene.ellipsoids.push_back(render::shape_of(e, kFree, 0.45f));
+  scene.ellipsoids.push_back(
+      render::shape_of(Ellipsoid(enclosing.center, Eigen::Quaterniond::Identity(),
+                                 Eigen::Vector3d::Constant(enclosing.radius)),
+                       {0.35f, 0.4f, 0.5f}, 1.0f, true));
+  scene.ellipsoids.push_back(render::shape_of(Ellipsoid(core.center, Eigen::Quaterniond::Identity(),
+                                                        Eigen::Vector3d::Constant(core.radius)),
+                                              kTouching));
+  return ctx.draw(scene, {0.3, 0.5, 1.0});
+}
+
+// The contact figure: a separated pair with its separating plane (left) and an overlapping pair,
+// translucent (right), each with the Perram–Wertheim contact point and normal (core/contact.h).
+render::Image contact_pair(const FigureContext& ctx) {
+  const Eigen::Quaterniond qa(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
+  const Eigen::Quaterniond qb(Eigen::AngleAxisd(-0.7, Eigen::Vector3d(0.3, 1, 0.2).normalized()));
+  const render::PairScene separated =
+      render::pair_scene(Ellipsoid({-4.5, 0, 0}, qa, {2.0, 1.0, 0.9}),
+                         Ellipsoid({-0.6, 1.2, 0.3}, qb, {1.4, 0.9, 0.7}));
+  const render::PairScene overlapping =
+      render::pair_scene(Ellipsoid({4.0, 0, 0}, qa, {2.0, 1.0, 0.9}),
+                         Ellipsoid({6.6, 1.0, 0.3}, qb, {1.4, 0.9, 0.7}), 0.5f);
+  ctx.notes << "  contact: left " << to_string(separated.relation) << " (scale "
+            << separated.contact.scale << "), right " << to_string(overlapping.relation)
+            << " (scale " << overlapping.contact.scale << ", depth " << overlapping.contact.depth
+            << " units)\n";
+  return ctx.draw(render::merged(separated.scene, overlapping.scene), {0.55, 0.45, 1.0});
+}
+
+const Figure kFigures[] = {
+    {"fig24", "fig24-ellipsoids.png", "ten thousand ellipsoids in 3-D space, those in contact red",
+     fig24_ellipsoids},
+    {"fig25", "fig25-polyhedra.png",
+     "polyhedra with 6, 50 and 170 vertices approximating one ellipsoid", fig25_polyhedra},
+    {"fig26", "fig26-spheres.png", "an ellipsoid with its enclosing and core spheres",
+     fig26_spheres},
+    {"contact", "contact-pair.png", "separating plane, contact points and normals of two pairs",
+     contact_pair},
+};
+
+std::string figure_ids() {
+  std::string ids;
+  for (const Figure& f : kFigures) ids += (ids.empty() ? "" : ", ") + std::string(f.id);
+  return ids;
+}
+
+}  // namespace
+
+int run_figures(const Args& args) {
+  ArgParser parser("figures", "--out DIR [--only IDS] [--size WxH] [--camera NAME] [--json PATH]",
+                   "Draws the thesis's figures into DIR, one PNG each named after its figure:\n"
+                   "  " +
+                       figure_ids() +
+                       ".\n"
+                       "Prints 'FILE caption' per figure on stdout; notes on stderr.");
+  parser.option("--out", "DIR", "output folder (created; required)");
+  parser.option("--only", "IDS", "comma-separated figure ids (default all)");
+  parser.option("--json", "PATH", "also write the list of figures as JSON ('-' for stdout)");
+  declare_draw_options(parser, 800, 600);
+  if (!parser.parse(args, std::cout)) return 0;
+  if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid figures --help')");
+  const DrawOptions draw = read_draw_options(parser, 800, 600);
+
+  std::vector<const Figure*> chosen;
+  if (parser.has("--only")) {
+    std::stringstream list(parser.value("--only"));
+    std::string id;
+    while (std::getline(list, id, ',')) {
+      const Figure* found = nullptr;
+      for (const Figure& f : kFigures) found = id == f.id ? &f : found;
+      if (found == nullptr)
+        throw UsageError("option '--only': unknown figure '" + id + "' (" + figure_ids() + ")");
+      if (std::find(chosen.begin(), chosen.end(), found) == chosen.end()) chosen.push_back(found);
+    }
+  } else {
+    for (const Figure& f : kFigures) chosen.push_back(&f);
+  }
+
+  const std::string out_dir = parser.value("--out");
+  make_output_dir(out_dir);
+  render::Renderer renderer(draw.render);
+  const FigureContext ctx{renderer, draw.width, draw.height, draw.camera, std::cerr};
+  std::cerr << "ovoid figures: " << chosen.size() << " figures of " << draw.width << "x"
+            << draw.height << " pixels (" << renderer.description() << ")\n";
+  nlohmann::json figures = nlohmann::json::array();
+  std::ostringstream lines;
+  for (const Figure* f : chosen) {
+    const std::string path = out_dir + "/" + f->file;
+    render::write_png(path, f->make(ctx));
+    lines << path << ' ' << f->caption << '\n';
+    figures.push_back({{"id", f->id}, {"file", path}, {"caption", f->caption}});
+  }
+  if (parser.value("--json") != "-") std::cout << lines.str() << std::flush;
+  if (parser.has("--json")) {
+    const nlohmann::json doc = {{"version", 1},
+                                {"command", "figures"},
+                                {"width", draw.width},
+                                {"height", draw.height},
+                                {"renderer", renderer.description()},
+                                {"figures", figures}};
+    write_text(parser.value("--json"), doc.dump(2) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace ovoid::cli

@@ -1,0 +1,77 @@
+#include "app/render_options.h"
+
+#include <cerrno>
+#include <cstdlib>
+#include <filesystem>
+#include <system_error>
+
+#include "core/error.h"
+
+namespace ovoid::cli {
+namespace {
+
+int parse_positive(const std::string& text, const std::string& option, const std::string& value) {
+  errno = 0;
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || errno != 0 || v < 1 || v > 8192) {
+    throw UsageError("option '" + option + "': '" + value +
+                     "' is not a whole number of pixels in 1..8192");
+  }
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+void declare_draw_options(ArgParser& parser, int default_width, int default_height) {
+  parser.option("--size", "WxH",
+                "image size in pixels (default " + std::to_string(default_width) + "x" +
+                    std::to_string(default_height) + ")");
+  parser.option("--camera", "NAME", std::string("camera preset: ") + render::camera_preset_names());
+  parser.option("--supersample", "S", "S x S samples per pixel, 1..4 (default 2)");
+  parser.option("--context", "NAME",
+                "OpenGL context: osmesa or egl (default $OVOID_GL_CONTEXT, else osmesa)");
+}
+
+DrawOptions read_draw_options(const ArgParser& parser, int default_width, int default_height) {
+  DrawOptions o{default_width, default_height, std::nullopt, {}};
+  if (parser.has("--size")) {
+    const std::string size = parser.value("--size");
+    const std::size_t x = size.find('x');
+    if (x == std::string::npos)
+      throw UsageError("option '--size': '" + size + "' is not WxH (e.g. 800x600)");
+    o.width = parse_positive(size.substr(0, x), "--size", size);
+    o.height = parse_positive(size.substr(x + 1), "--size", size);
+  }
+  if (parser.has("--camera")) {
+    o.camera = render::parse_camera_preset(parser.value("--camera"));
+    if (!o.camera) {
+      throw UsageError("option '--camera': unknown preset '" + parser.value("--camera") + "' (" +
+                       render::camera_preset_names() + ")");
+    }
+  }
+  if (parser.has("--supersample")) {
+    const std::string s = parser.value("--supersample");
+    if (s.size() != 1 || s[0] < '1' || s[0] > '4')
+      throw UsageError("option '--supersample': '" + s + "' is not 1..4");
+    o.render.supersample = s[0] - '0';
+  }
+  if (parser.has("--context")) {
+    o.render.provider = render::parse_context_provider(parser.value("--context"));
+    if (!o.render.provider) {
+      throw UsageError("option '--context': unknown provider '" + parser.value("--context") +
+                       "' (osmesa, egl)");
+    }
+  }
+  return o;
+}
+
+void make_output_dir(const std::string& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) {
+    throw InputError(dir + ": cannot create the output folder (" + error.message() + ")");
+  }
+}
+
+}  // namespace ovoid::cli
