@@ -21,8 +21,8 @@ ovoid_test(core_tests
   core/polyhedron_test.cpp
 )
 
-ovoid_test(cli_tests cli/classify_cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE ovoid_cli nlohmann_json::nlohmann_json)
+ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE ovoid_cli ovoid_render nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                              OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(cli_tests ovoid)

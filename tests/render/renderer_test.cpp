@@ -37,7 +37,8 @@ Scene framed(Scene scene, ovoid::render::CameraPreset preset = ovoid::render::Ca
 }
 
 bool reddish(const std::array<std::uint8_t, 3>& p) {
-  return p[0] > p[1] + 60 && p[0] > p[2] + 60;
+  // Red, not amber: green and blue stay together (shading and white highlights keep them equal).
+  return p[0] > p[1] + 60 && p[0] > p[2] + 60 && std::abs(int(p[1]) - int(p[2])) < 30;
 }
 bool bluish(const std::array<std::uint8_t, 3>& p) {
   return p[2] > p[0] + 30 && p[2] > p[1];
