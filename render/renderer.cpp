@@ -78,6 +78,30 @@ out vec4 frag_color;
 void main() { frag_color = vec4(line_color, 1.0); }
 )";
 
+// The supersampling resolve: one triangle covering the viewport, each output pixel the mean of
+// its s × s block of the multi-sample-sized texture (texelFetch: exact texels, no filtering).
+const char* const kResolveVertex = R"(#version 330 core
+void main() {
+  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
+  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}
+)";
+
+// FACTOR is defined ahead of this source (a compile-time constant lets the loops unroll).
+const char* const kResolveFragment = R"(
+uniform sampler2D source;
+out vec4 frag_color;
+const int factor = FACTOR;
+void main() {
+  ivec2 base = ivec2(gl_FragCoord.xy) * factor;
+  vec4 sum = vec4(0.0);
+  for (int dy = 0; dy < factor; ++dy) {
+    for (int dx = 0; dx < factor; ++dx) sum += texelFetch(source, base + ivec2(dx, dy), 0);
+  }
+  frag_color = sum / float(factor * factor);
+}
+)";
+
 // Per-instance data, as the vertex shader reads it: model (column-major 4×4), normal matrix
 // (column-major 3×3), colour with opacity.
 struct Instance {
@@ -194,8 +218,9 @@ struct Renderer::Impl {
   int supersample = 2;
   float max_line_width = 1.0f;
 
-  GLuint shaded_program = 0, line_program = 0;
+  GLuint shaded_program = 0, line_program = 0, resolve_program = 0;
   GLint shaded_view_projection = -1, shaded_eye = -1, shaded_light = -1, line_view_projection = -1;
+  GLint resolve_source = -1;
 
   // A static shape: its vertex and index buffers and a VAO that also reads the instance buffer.
   struct Shape {
@@ -207,7 +232,10 @@ struct Renderer::Impl {
   GLuint line_vao = 0, line_buffer = 0;
   std::vector<Eigen::Vector3f> sphere_wire;
 
-  GLuint framebuffer = 0, color_buffer = 0, depth_buffer = 0;
+  // Drawing target: colour texture and depth renderbuffer at (width s) × (height s); resolve
+  // target: a colour renderbuffer at width × height (used when s > 1).
+  GLuint framebuffer = 0, color_texture = 0, depth_buffer = 0;
+  GLuint resolve_framebuffer = 0, resolve_buffer = 0, resolve_vao = 0;
   int fb_width = 0, fb_height = 0;
 
   explicit Impl(const RenderOptions& options) {
@@ -231,9 +259,13 @@ struct Renderer::Impl {
     shaded_light = gl.GetUniformLocation(shaded_program, "light_direction");
     line_program = link_program(kLineVertex, kLineFragment);
     line_view_projection = gl.GetUniformLocation(line_program, "view_projection");
+    const std::string resolve_source_text =
+        "#version 330 core\n#define FACTOR " + std::to_string(supersample) + kResolveFragment;
+    resolve_program = link_program(kResolveVertex, resolve_source_text.c_str());
+    resolve_source = gl.GetUniformLocation(resolve_program, "source");
 
     gl.GenBuffers(1, &instance_buffer);
-    fine_sphere = make_shape(unit_sphere(48, 24));
+    fine_sphere = make_shape(unit_sphere(40, 20));
     coarse_sphere = make_shape(unit_sphere(16, 8));
     arrow = make_shape(unit_arrow(16));
     square = make_shape(unit_square());
@@ -251,8 +283,11 @@ struct Renderer::Impl {
                            reinterpret_cast<void*>(offsetof(LineVertex, color)));
     gl.BindVertexArray(0);
     gl.GenFramebuffers(1, &framebuffer);
-    gl.GenRenderbuffers(1, &color_buffer);
+    gl.GenTextures(1, &color_texture);
     gl.GenRenderbuffers(1, &depth_buffer);
+    gl.GenFramebuffers(1, &resolve_framebuffer);
+    gl.GenRenderbuffers(1, &resolve_buffer);
+    gl.GenVertexArrays(1, &resolve_vao);
     check_error("setting up the renderer");
   }
 
@@ -267,10 +302,14 @@ struct Renderer::Impl {
     gl.DeleteVertexArrays(1, &line_vao);
     gl.DeleteBuffers(1, &line_buffer);
     gl.DeleteFramebuffers(1, &framebuffer);
-    gl.DeleteRenderbuffers(1, &color_buffer);
+    gl.DeleteTextures(1, &color_texture);
     gl.DeleteRenderbuffers(1, &depth_buffer);
+    gl.DeleteFramebuffers(1, &resolve_framebuffer);
+    gl.DeleteRenderbuffers(1, &resolve_buffer);
+    gl.DeleteVertexArrays(1, &resolve_vao);
     gl.DeleteProgram(shaded_program);
     gl.DeleteProgram(line_program);
+    gl.DeleteProgram(resolve_program);
   }
 
   void check_error(const char* what) {
@@ -446,16 +485,27 @@ struct Renderer::Impl {
 
   void resize(int width, int height) {
     if (width == fb_width && height == fb_height) return;
-    gl.BindRenderbuffer(GL_RENDERBUFFER, color_buffer);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    const int s = supersample;
+    gl.BindTexture(GL_TEXTURE_2D, color_texture);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, width * s, height * s, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                  nullptr);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl.BindTexture(GL_TEXTURE_2D, 0);
     gl.BindRenderbuffer(GL_RENDERBUFFER, depth_buffer);
-    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width * s, height * s);
     gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_buffer);
+    gl.FramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_texture, 0);
     gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
-    if (gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
-      throw RenderError("the framebuffer object is incomplete at " + std::to_string(width) + "x" +
-                        std::to_string(height));
+    const bool complete = gl.CheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+    gl.BindRenderbuffer(GL_RENDERBUFFER, resolve_buffer);
+    gl.RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_framebuffer);
+    gl.FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                               resolve_buffer);
+    if (!complete || gl.CheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE) {
+      throw RenderError("the framebuffer objects are incomplete at " + std::to_string(width) + "x" +
+                        std::to_string(height) + " x " + std::to_string(s));
     }
     fb_width = width;
     fb_height = height;
@@ -469,7 +519,7 @@ struct Renderer::Impl {
     validate(scene);
     context->make_current();
     const int s = supersample;
-    resize(width * s, height * s);
+    resize(width, height);
     gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
     gl.Viewport(0, 0, width * s, height * s);
     gl.ClearColor(scene.background.r, scene.background.g, scene.background.b, 1.0f);
@@ -507,8 +557,12 @@ struct Renderer::Impl {
     for (const EllipsoidShape& e : scene.ellipsoids) {
       if (!e.wireframe && e.opacity >= 1.0f) opaque.push_back(ellipsoid_instance(e));
     }
+    // Closed convex shapes: their back faces are hidden, so they are culled (half the triangles).
+    gl.Enable(GL_CULL_FACE);
+    gl.CullFace(GL_BACK);
     draw(sphere, opaque);
     if (!scene.markers_on_top) draw_markers(scene);
+    gl.Disable(GL_CULL_FACE);
 
     // Wireframes and lines.
     std::vector<LineVertex> lines;
@@ -544,7 +598,10 @@ struct Renderer::Impl {
 
     if (scene.markers_on_top && !scene.markers.empty()) {
       gl.Clear(GL_DEPTH_BUFFER_BIT);
+      gl.Enable(GL_CULL_FACE);
+      gl.CullFace(GL_BACK);
       draw_markers(scene);
+      gl.Disable(GL_CULL_FACE);
     }
     check_error("rendering");
     return read_back(width, height);
@@ -620,30 +677,36 @@ struct Renderer::Impl {
     gl.Disable(GL_BLEND);
   }
 
-  // Reads the framebuffer (bottom row first in GL) and averages each s × s block, rounding to
-  // nearest, into the top-row-first RGB image.
+  // Averages each s × s block on the GPU (when s > 1) and reads the width × height result back,
+  // bottom row first in GL, into the top-row-first RGB image.
   Image read_back(int width, int height) {
-    const int s = supersample, w = width * s, h = height * s;
-    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
+    if (supersample > 1) {
+      gl.BindFramebuffer(GL_FRAMEBUFFER, resolve_framebuffer);
+      gl.Viewport(0, 0, width, height);
+      gl.Disable(GL_DEPTH_TEST);
+      gl.Disable(GL_BLEND);
+      gl.UseProgram(resolve_program);
+      gl.ActiveTexture(GL_TEXTURE0);
+      gl.BindTexture(GL_TEXTURE_2D, color_texture);
+      gl.Uniform1i(resolve_source, 0);
+      gl.BindVertexArray(resolve_vao);
+      gl.DrawArrays(GL_TRIANGLES, 0, 3);
+      gl.BindVertexArray(0);
+      gl.BindTexture(GL_TEXTURE_2D, 0);
+    }
+    std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * height * 4);
     gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-    gl.ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+    gl.ReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
     check_error("reading the framebuffer");
     Image image{width, height,
                 std::vector<std::uint8_t>(static_cast<std::size_t>(width) * height * 3)};
-    const int samples = s * s;
     for (int y = 0; y < height; ++y) {
-      const int gl_row0 = (height - 1 - y) * s;
+      const std::uint8_t* in = rgba.data() + static_cast<std::size_t>(height - 1 - y) * width * 4;
+      std::uint8_t* out = image.rgb.data() + static_cast<std::size_t>(y) * width * 3;
       for (int x = 0; x < width; ++x) {
-        for (int k = 0; k < 3; ++k) {
-          int sum = 0;
-          for (int dy = 0; dy < s; ++dy) {
-            const std::uint8_t* row =
-                rgba.data() + (static_cast<std::size_t>(gl_row0 + dy) * w + x * s) * 4;
-            for (int dx = 0; dx < s; ++dx) sum += row[dx * 4 + k];
-          }
-          image.rgb[(static_cast<std::size_t>(y) * width + x) * 3 + k] =
-              static_cast<std::uint8_t>((sum + samples / 2) / samples);
-        }
+        out[3 * x] = in[4 * x];
+        out[3 * x + 1] = in[4 * x + 1];
+        out[3 * x + 2] = in[4 * x + 2];
       }
     }
     return image;

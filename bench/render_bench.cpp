@@ -1,0 +1,119 @@
+// Frame times of the headless renderer (llvmpipe on this machine), issue 6's targets:
+// <= 40 ms per 1280×720 frame without supersampling, <= 100 ms with 2×2, PNG encoding apart.
+//
+// Scenes (render/stock_scenes.h, shared with the tests and figures): 60 random ellipsoids, and a
+// torus mesh of 20,000 triangles under 4 translucent ellipsoids. Wall-clock time (UseRealTime):
+// llvmpipe rasterises on its own threads, so the calling thread's CPU time would undercount.
+// Run:  build/bench/render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <map>
+#include <memory>
+
+#include "core/ellipsoid.h"
+#include "render/camera.h"
+#include "render/renderer.h"
+#include "render/stock_scenes.h"
+
+namespace {
+
+using ovoid::render::Renderer;
+using ovoid::render::Scene;
+
+constexpr int kWidth = 1280, kHeight = 720;
+
+Renderer& renderer(int supersample) {
+  static std::map<int, std::unique_ptr<Renderer>> renderers;
+  std::unique_ptr<Renderer>& r = renderers[supersample];
+  if (!r) {
+    r = std::make_unique<Renderer>(ovoid::render::RenderOptions{supersample, std::nullopt});
+    benchmark::AddCustomContext("renderer", r->description());
+  }
+  return *r;
+}
+
+Scene framed(Scene scene) {
+  scene.camera =
+      ovoid::render::frame_scene(scene, ovoid::render::CameraPreset::Iso, double(kWidth) / kHeight);
+  return scene;
+}
+
+Scene ellipsoids_scene() {
+  return framed(ovoid::render::ellipsoid_field(60, 60, 12.0, 1.5));
+}
+
+Scene mesh_scene() {
+  Scene scene;
+  scene.meshes.push_back(ovoid::render::torus_mesh(3.0, 1.0, 100, 100));  // 20,000 triangles
+  for (int k = 0; k < 4; ++k) {
+    const double angle = k * 1.5707963267948966;
+    const ovoid::Ellipsoid e({3.0 * std::cos(angle), 0, -3.0 * std::sin(angle)},
+                             Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY())),
+                             {1.6, 1.3, 1.3});
+    scene.ellipsoids.push_back(ovoid::render::shape_of(
+        e, ovoid::render::state_color(ovoid::render::ContactState::Free), 0.4f));
+  }
+  return framed(scene);
+}
+
+void frame(benchmark::State& state, const Scene& scene) {
+  Renderer& r = renderer(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    ovoid::render::Image image = r.render(scene, kWidth, kHeight);
+    benchmark::DoNotOptimize(image.rgb.data());
+  }
+  state.SetLabel(std::to_string(state.range(0)) + "x" + std::to_string(state.range(0)) +
+                 " samples");
+}
+
+void BM_Frame_60Ellipsoids(benchmark::State& state) {
+  frame(state, ellipsoids_scene());
+}
+void BM_Frame_Mesh20kTriangles(benchmark::State& state) {
+  frame(state, mesh_scene());
+}
+
+void BM_PngEncode_1280x720(benchmark::State& state) {
+  const ovoid::render::Image image = renderer(2).render(ellipsoids_scene(), kWidth, kHeight);
+  std::size_t bytes = 0;
+  for (auto _ : state) {
+    const std::vector<std::uint8_t> png = ovoid::render::encode_png(image);
+    bytes = png.size();
+    benchmark::DoNotOptimize(png.data());
+  }
+  state.counters["png_bytes"] = static_cast<double>(bytes);
+}
+
+// A 300-frame clip: the 60 ellipsoids turning about the scene's centre, each frame rendered with
+// 2×2 supersampling and encoded to PNG (in memory). One iteration; the counter is per frame.
+void BM_Clip300FramesToPng(benchmark::State& state) {
+  const Scene base = ellipsoids_scene();
+  Renderer& r = renderer(2);
+  for (auto _ : state) {
+    for (int f = 0; f < 300; ++f) {
+      Scene scene = base;
+      const Eigen::Matrix3d turn =
+          Eigen::AngleAxisd(0.01 * f, Eigen::Vector3d::UnitY()).toRotationMatrix();
+      for (ovoid::render::EllipsoidShape& e : scene.ellipsoids) {
+        e.center = turn * e.center;
+        e.rotation = turn * e.rotation;
+      }
+      const std::vector<std::uint8_t> png =
+          ovoid::render::encode_png(r.render(scene, kWidth, kHeight));
+      benchmark::DoNotOptimize(png.data());
+    }
+  }
+  state.counters["ms_per_frame"] = benchmark::Counter(
+      300.0 * 1e-3, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Frame_60Ellipsoids)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Frame_Mesh20kTriangles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PngEncode_1280x720)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Clip300FramesToPng)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+BENCHMARK_MAIN();
