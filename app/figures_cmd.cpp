@@ -92,6 +92,7 @@ render::Image fig24_ellipsoids(const FigureContext& ctx) {
   for (int i = 0; i < kCount; ++i) {
     scene.ellipsoids[i].color = state[i] == 2 ? kColliding : state[i] == 1 ? kTouching : kFree;
   }
+  scene.legend = {kFree, kColliding};
   ctx.notes << "  fig24: " << kCount << " ellipsoids, " << candidates << " box-overlapping pairs, "
             << colliding_pairs << " colliding pairs, " << colliding
             << " ellipsoids in contact (red)\n";

@@ -604,7 +604,31 @@ struct Renderer::Impl {
       gl.Disable(GL_CULL_FACE);
     }
     check_error("rendering");
-    return read_back(width, height);
+    Image image = read_back(width, height);
+    paint_legend(image, scene.legend);
+    return image;
+  }
+
+  // Swatches of side h/16 (at least 4 px) with a one-pixel dark outline, spaced by a third of
+  // their side, from the top left corner; those that do not fit are left out.
+  static void paint_legend(Image& image, const std::vector<Color>& legend) {
+    const int side = std::max(4, image.height / 16), gap = std::max(1, side / 3);
+    const auto level = [](float c) {
+      return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f));
+    };
+    for (std::size_t k = 0; k < legend.size(); ++k) {
+      const int x0 = gap, y0 = gap + static_cast<int>(k) * (side + gap);
+      if (x0 + side > image.width || y0 + side > image.height) break;
+      const std::array<std::uint8_t, 3> fill = {level(legend[k].r), level(legend[k].g),
+                                                level(legend[k].b)};
+      for (int y = y0; y < y0 + side; ++y) {
+        for (int x = x0; x < x0 + side; ++x) {
+          const bool edge = x == x0 || y == y0 || x == x0 + side - 1 || y == y0 + side - 1;
+          std::uint8_t* p = image.rgb.data() + (static_cast<std::size_t>(y) * image.width + x) * 3;
+          for (int c = 0; c < 3; ++c) p[c] = edge ? 40 : fill[c];
+        }
+      }
+    }
   }
 
   void draw_markers(const Scene& scene) {

@@ -24,6 +24,12 @@ Scene merged(Scene into, const Scene& from) {
   into.markers.insert(into.markers.end(), from.markers.begin(), from.markers.end());
   into.planes.insert(into.planes.end(), from.planes.begin(), from.planes.end());
   into.lines.insert(into.lines.end(), from.lines.begin(), from.lines.end());
+  for (const Color& c : from.legend) {
+    bool present = false;
+    for (const Color& d : into.legend)
+      present = present || (c.r == d.r && c.g == d.g && c.b == d.b);
+    if (!present) into.legend.push_back(c);
+  }
   return into;
 }
 

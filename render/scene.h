@@ -91,11 +91,15 @@ struct Scene {
   /// Markers are drawn last over a cleared depth buffer, so contact points inside overlapping
   /// ellipsoids stay visible.
   bool markers_on_top = true;
+  /// A text-free legend: one square swatch per colour, in a column at the top left of the image
+  /// (side 1/16 of the image height, dark outline), painted over the rendered pixels.
+  std::vector<Color> legend;
   /// Absent: the renderer frames the scene with the default preset (render/camera.h).
   std::optional<Camera> camera;
 };
 
-/// Everything of `from` added to `into` (background, camera and marker order kept from `into`).
+/// Everything of `from` added to `into` (background and camera kept from `into`; legend colours
+/// already in `into` not repeated).
 Scene merged(Scene into, const Scene& from);
 
 }  // namespace ovoid::render

@@ -32,6 +32,7 @@ PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity) {
   const Color color = state_color(state_of(p.relation));
   p.scene.ellipsoids.push_back(shape_of(a, color, opacity));
   p.scene.ellipsoids.push_back(shape_of(b, color, opacity));
+  p.scene.legend.push_back(color);
   const double size = std::min(a.max_radius(), b.max_radius());
   p.scene.markers.push_back(ContactMarker{p.contact.point, p.contact.normal, 0.6 * size});
   if (p.relation == Relation::Separated) {

@@ -22,7 +22,7 @@ struct PairScene {
 /// Two ellipsoids coloured by their certified relation, the Perram–Wertheim contact point with
 /// the normal from a towards b (arrow length 0.6 × the smaller of the two longest semi-axes), and,
 /// for separated pairs, the separating plane of core/contact.h as a translucent square.
-/// opacity < 1 draws the ellipsoids translucent.
+/// opacity < 1 draws the ellipsoids translucent. The legend holds the state's colour.
 PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity = 1.0f);
 
 /// `count` ellipsoids with centres uniform in the cube [-extent/2, extent/2]³, semi-axes uniform in

@@ -206,3 +206,15 @@ TEST_CASE("golden images, both context providers", "[render][golden]") {
     ovoid::test::check_golden(renderer(ContextProvider::Egl).render(scene, kWidth, kHeight), name);
   }
 }
+
+TEST_CASE("legend swatches are painted in their colours at the top left", "[render]") {
+  Scene scene;
+  scene.legend = {{1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
+  const Image image = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
+  // Side 120/16 = 7 px, gap 2 px: swatch k spans rows 2 + 9k .. 8 + 9k, columns 2..8.
+  CHECK(image.at(5, 5) == std::array<std::uint8_t, 3>{255, 0, 0});
+  CHECK(image.at(5, 14) == std::array<std::uint8_t, 3>{0, 0, 255});
+  CHECK(image.at(2, 2) == std::array<std::uint8_t, 3>{40, 40, 40});
+  CHECK(image.at(5, 22) == std::array<std::uint8_t, 3>{255, 255, 255});
+  CHECK(image.at(20, 5) == std::array<std::uint8_t, 3>{255, 255, 255});
+}
