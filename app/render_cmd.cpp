@@ -3,9 +3,9 @@
 // Draws each item of INPUT into DIR as PNG. Inputs, each read by its own function into a list of
 // named scenes (the drawing and writing below know nothing of where scenes came from):
 // - FILE.csv, the pair CSV of `ovoid classify`: one image per pair, pair-NNN.png (NNN the
-//   1-based pair number), both ellipsoids coloured by the certified relation (free / touching /
-//   colliding), the Perram–Wertheim contact point and normal, and the separating plane of
-//   separated pairs.
+//   1-based pair number), both ellipsoids translucent in the colour of the certified relation
+//   (free / touching / colliding), the Perram–Wertheim contact point and normal, and the
+//   separating plane of separated pairs (render::pair_scene).
 // TODO(#6): CLIP|SCENE inputs with --frame N | --all | --frames A:B and the contact sheet come with
 // the animation work (anim/): add a reader returning std::vector<NamedScene>.
 #include <iostream>
@@ -33,6 +33,9 @@ struct NamedScene {
   nlohmann::json json;  ///< the image's entry in the --json report (file added by the writer)
 };
 
+// Translucent, so that a contained ellipsoid and the contact point inside an overlap show.
+constexpr float kPairOpacity = 0.6f;
+
 std::string zero_padded(std::size_t value, std::size_t count) {
   const std::size_t width = std::max<std::size_t>(3, std::to_string(count).size());
   std::string s = std::to_string(value);
@@ -43,7 +46,7 @@ std::vector<NamedScene> scenes_from_pairs_csv(const std::string& path) {
   const std::vector<PairRow> rows = read_pairs_csv(path);
   std::vector<NamedScene> scenes;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    render::PairScene p = render::pair_scene(rows[i].a, rows[i].b);
+    render::PairScene p = render::pair_scene(rows[i].a, rows[i].b, kPairOpacity);
     const std::string relation = to_string(p.relation);
     nlohmann::json entry = {
         {"pair", i + 1},
