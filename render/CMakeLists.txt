@@ -19,6 +19,7 @@ add_library(ovoid_render STATIC
   scene.cpp
   camera.cpp
   tessellation.cpp
+  view.cpp
   renderer.cpp
   image.cpp
   stock_scenes.cpp

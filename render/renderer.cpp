@@ -12,95 +12,17 @@
 #include "core/error.h"
 #include "render/camera.h"
 #include "render/gl_functions.h"
+#include "render/shaders.h"
 #include "render/tessellation.h"
+#include "render/view.h"
 
 namespace ovoid::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxImageSide = 8192;
 // Above this many ellipsoids the coarse sphere keeps frames of very large scenes (figure 24's ten
 // thousand) to seconds; below it the fine sphere's silhouette is smooth at 1280 × 720.
 constexpr std::size_t kCoarseSphereAbove = 2000;
-
-const char* const kShadedVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 normal;
-layout(location = 2) in mat4 model;
-layout(location = 6) in mat3 normal_matrix;
-layout(location = 9) in vec4 color;
-uniform mat4 view_projection;
-out vec3 world_position;
-out vec3 world_normal;
-out vec4 base_color;
-void main() {
-  vec4 p = model * vec4(position, 1.0);
-  world_position = p.xyz;
-  world_normal = normal_matrix * normal;
-  base_color = color;
-  gl_Position = view_projection * p;
-}
-)";
-
-const char* const kShadedFragment = R"(#version 330 core
-in vec3 world_position;
-in vec3 world_normal;
-in vec4 base_color;
-uniform vec3 eye;
-uniform vec3 light_direction;
-out vec4 frag_color;
-void main() {
-  vec3 n = normalize(world_normal);
-  if (!gl_FrontFacing) n = -n;
-  vec3 v = normalize(eye - world_position);
-  float diffuse = max(dot(n, light_direction), 0.0);
-  vec3 r = reflect(-light_direction, n);
-  float specular = diffuse > 0.0 ? pow(max(dot(r, v), 0.0), 32.0) : 0.0;
-  vec3 rgb = base_color.rgb * (0.28 + 0.72 * diffuse) + vec3(0.3 * specular);
-  frag_color = vec4(min(rgb, vec3(1.0)), base_color.a);
-}
-)";
-
-const char* const kLineVertex = R"(#version 330 core
-layout(location = 0) in vec3 position;
-layout(location = 1) in vec3 color;
-uniform mat4 view_projection;
-out vec3 line_color;
-void main() {
-  line_color = color;
-  gl_Position = view_projection * vec4(position, 1.0);
-}
-)";
-
-const char* const kLineFragment = R"(#version 330 core
-in vec3 line_color;
-out vec4 frag_color;
-void main() { frag_color = vec4(line_color, 1.0); }
-)";
-
-// The supersampling resolve: one triangle covering the viewport, each output pixel the mean of
-// its s × s block of the multi-sample-sized texture (texelFetch: exact texels, no filtering).
-const char* const kResolveVertex = R"(#version 330 core
-void main() {
-  vec2 corner = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
-}
-)";
-
-// FACTOR is defined ahead of this source (a compile-time constant lets the loops unroll).
-const char* const kResolveFragment = R"(
-uniform sampler2D source;
-out vec4 frag_color;
-const int factor = FACTOR;
-void main() {
-  ivec2 base = ivec2(gl_FragCoord.xy) * factor;
-  vec4 sum = vec4(0.0);
-  for (int dy = 0; dy < factor; ++dy) {
-    for (int dx = 0; dx < factor; ++dx) sum += texelFetch(source, base + ivec2(dx, dy), 0);
-  }
-  frag_color = sum / float(factor * factor);
-}
-)";
 
 // Per-instance data, as the vertex shader reads it: model (column-major 4×4), normal matrix
 // (column-major 3×3), colour with opacity.
@@ -139,74 +61,9 @@ Instance ellipsoid_instance(const EllipsoidShape& e) {
   return make_instance(linear, e.center, normal, e.color, e.opacity);
 }
 
-// An orthonormal frame whose third column is the unit vector n (Frisvad's construction, revised
-// by Duff et al., JCGT 6(1) 2017), so arrows and squares can be placed along any normal.
-Eigen::Matrix3d frame_along(const Eigen::Vector3d& n) {
-  const double sign = std::copysign(1.0, n.z());
-  const double a = -1.0 / (sign + n.z()), b = n.x() * n.y() * a;
-  Eigen::Matrix3d f;
-  f.col(0) = Eigen::Vector3d(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
-  f.col(1) = Eigen::Vector3d(b, sign + n.y() * n.y() * a, -n.y());
-  f.col(2) = n;
-  return f;
-}
-
-Eigen::Vector3d unit_or_z(const Eigen::Vector3d& v) {
-  const double norm = v.norm();
-  return norm > 0 && std::isfinite(norm) ? Eigen::Vector3d(v / norm) : Eigen::Vector3d::UnitZ();
-}
-
 void require_finite(const Eigen::Vector3d& v, const char* what) {
   if (!v.allFinite())
     throw InputError(std::string("render scene: field '") + what + "' is not finite");
-}
-
-// Column-major float copy of a 4×4 double matrix.
-std::array<float, 16> to_gl(const Eigen::Matrix4d& m) {
-  std::array<float, 16> out{};
-  for (int c = 0; c < 4; ++c) {
-    for (int r = 0; r < 4; ++r) out[4 * c + r] = static_cast<float>(m(r, c));
-  }
-  return out;
-}
-
-struct ViewSetup {
-  Eigen::Matrix4d view_projection;
-  Eigen::Matrix4d view;
-  Eigen::Vector3d eye;
-  Eigen::Vector3d light_direction;  // towards the light, world, unit
-};
-
-ViewSetup setup_view(const Camera& camera, const Aabb& bounds, double aspect) {
-  const Eigen::Vector3d forward = unit_or_z(camera.target - camera.eye);
-  Eigen::Vector3d right = forward.cross(camera.up);
-  if (right.norm() < 1e-12) right = forward.cross(Eigen::Vector3d::UnitX());
-  right.normalize();
-  const Eigen::Vector3d up = right.cross(forward);
-  Eigen::Matrix4d view = Eigen::Matrix4d::Identity();
-  view.block<1, 3>(0, 0) = right.transpose();
-  view.block<1, 3>(1, 0) = up.transpose();
-  view.block<1, 3>(2, 0) = -forward.transpose();
-  view(0, 3) = -right.dot(camera.eye);
-  view(1, 3) = -up.dot(camera.eye);
-  view(2, 3) = forward.dot(camera.eye);
-
-  // Near and far planes bracket the scene's bounding sphere along the view direction.
-  const Eigen::Vector3d center = (bounds.min + bounds.max) / 2;
-  const double radius = std::max((bounds.max - bounds.min).norm() / 2, 1e-9);
-  const double depth = forward.dot(center - camera.eye);
-  const double far_plane = std::max(depth + 1.5 * radius, 1e-6);
-  const double near_plane = std::max(depth - 1.5 * radius, far_plane * 1e-4);
-  const double f = 1.0 / std::tan(camera.fov_y_degrees * kPi / 360);
-  Eigen::Matrix4d projection = Eigen::Matrix4d::Zero();
-  projection(0, 0) = f / aspect;
-  projection(1, 1) = f;
-  projection(2, 2) = (far_plane + near_plane) / (near_plane - far_plane);
-  projection(2, 3) = 2 * far_plane * near_plane / (near_plane - far_plane);
-  projection(3, 2) = -1;
-
-  const Eigen::Vector3d light = (-forward + 0.6 * up - 0.4 * right).normalized();
-  return {projection * view, view, camera.eye, light};
 }
 
 }  // namespace
