@@ -79,7 +79,7 @@ Scene golden_scene(const std::string& name) {
 }  // namespace
 
 TEST_CASE("an empty scene is background only", "[render]") {
-  const ContextProvider provider = GENERATE(ContextProvider::OSMesa, ContextProvider::Egl);
+  const ContextProvider provider = GENERATE(from_range(ovoid::render::built_providers()));
   CAPTURE(ovoid::render::to_string(provider));
   Scene empty;
   empty.background = {0.2f, 0.4f, 0.6f};
@@ -91,7 +91,7 @@ TEST_CASE("an empty scene is background only", "[render]") {
 }
 
 TEST_CASE("a colliding pair is drawn red and a separated pair is not", "[render]") {
-  const ContextProvider provider = GENERATE(ContextProvider::OSMesa, ContextProvider::Egl);
+  const ContextProvider provider = GENERATE(from_range(ovoid::render::built_providers()));
   CAPTURE(ovoid::render::to_string(provider));
   const ovoid::render::PairScene colliding = ovoid::render::pair_scene(kA, kOverlapping);
   const ovoid::render::PairScene separated = ovoid::render::pair_scene(kA, kSeparated);
@@ -116,7 +116,7 @@ TEST_CASE("every camera preset frames the whole scene", "[render]") {
                ovoid::render::CameraPreset::Top, ovoid::render::CameraPreset::Iso);
   CAPTURE(ovoid::render::to_string(preset));
   const Scene scene = framed(ovoid::render::ellipsoid_field(40, 7, 10.0, 1.5), preset);
-  const Image image = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
+  const Image image = renderer(ovoid::render::default_provider()).render(scene, kWidth, kHeight);
   // Nothing touches the border (the bounding sphere is inside the view) ...
   bool border_clear = true;
   for (int x = 0; x < kWidth; ++x) {
@@ -136,9 +136,9 @@ TEST_CASE("every camera preset frames the whole scene", "[render]") {
 
 TEST_CASE("the same scene renders to the same bytes", "[render]") {
   const Scene scene = golden_scene("mesh-translucent");
-  const Image first = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
-  const Image again = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
-  Renderer fresh(ovoid::render::RenderOptions{2, ContextProvider::OSMesa});
+  const Image first = renderer(ovoid::render::default_provider()).render(scene, kWidth, kHeight);
+  const Image again = renderer(ovoid::render::default_provider()).render(scene, kWidth, kHeight);
+  Renderer fresh(ovoid::render::RenderOptions{2, ovoid::render::default_provider()});
   const Image other = fresh.render(scene, kWidth, kHeight);
   CHECK(first.rgb == again.rgb);
   CHECK(first.rgb == other.rgb);
@@ -157,9 +157,9 @@ TEST_CASE("a translucent ellipsoid shows the mesh behind it", "[render]") {
   const Ellipsoid ball({0, 0, 0}, Eigen::Quaterniond(1, 0, 0, 0), {1, 1, 1});
   scene.ellipsoids.push_back(ovoid::render::shape_of(ball, {0.9f, 0.1f, 0.1f}, 0.5f));
   scene.camera = ovoid::render::Camera{{0, 0, 10}, {0, 0, 0}, {0, 1, 0}, 30.0};
-  const Image blended = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
+  const Image blended = renderer(ovoid::render::default_provider()).render(scene, kWidth, kHeight);
   scene.ellipsoids[0].opacity = 1.0f;
-  const Image opaque = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
+  const Image opaque = renderer(ovoid::render::default_provider()).render(scene, kWidth, kHeight);
   const auto centre = blended.at(kWidth / 2, kHeight / 2),
              solid = opaque.at(kWidth / 2, kHeight / 2);
   const auto wall_only = opaque.at(30, kHeight / 2);
@@ -169,17 +169,26 @@ TEST_CASE("a translucent ellipsoid shows the mesh behind it", "[render]") {
 }
 
 TEST_CASE("bad sizes and non-finite scenes are input errors", "[render]") {
-  Renderer& r = renderer(ContextProvider::OSMesa);
+  Renderer& r = renderer(ovoid::render::default_provider());
   CHECK_THROWS_AS(r.render(Scene{}, 0, 10), ovoid::InputError);
   CHECK_THROWS_AS(r.render(Scene{}, 10, 9000), ovoid::InputError);
   Scene bad;
   bad.lines.push_back({{0, 0, 0}, {std::nan(""), 0, 0}, {0, 0, 0}});
   CHECK_THROWS_AS(r.render(bad, 10, 10), ovoid::InputError);
-  CHECK_THROWS_AS(Renderer(ovoid::render::RenderOptions{5, ContextProvider::OSMesa}),
+  CHECK_THROWS_AS(Renderer(ovoid::render::RenderOptions{5, ovoid::render::default_provider()}),
                   ovoid::InputError);
 }
 
+// Both providers are built wherever their Debian packages are installed (scripts/setup.sh); a
+// build with only one compares nothing here and says so.
+bool both_providers_built() {
+  if (ovoid::render::built_providers().size() == 2) return true;
+  WARN("only one GL context provider is built: provider agreement not tested");
+  return false;
+}
+
 TEST_CASE("OSMesa and EGL give the same images within the golden tolerance", "[render]") {
+  if (!both_providers_built()) return;
   const std::string name =
       GENERATE(as<std::string>{}, "pair-overlapping", "pair-separated", "mesh-translucent");
   CAPTURE(name);
@@ -198,11 +207,12 @@ TEST_CASE("golden images, both context providers", "[render][golden]") {
       GENERATE(as<std::string>{}, "pair-overlapping", "pair-separated", "mesh-translucent");
   CAPTURE(name);
   const Scene scene = golden_scene(name);
-  const Image osmesa = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
-  ovoid::test::check_golden(osmesa, name);
+  const Image first =
+      renderer(ovoid::render::built_providers().front()).render(scene, kWidth, kHeight);
+  ovoid::test::check_golden(first, name);
   // EGL is compared with the same golden; when goldens are being rewritten it is skipped.
   const char* update = std::getenv("OVOID_UPDATE_GOLDEN");
-  if (update == nullptr || std::string(update) != "1") {
+  if ((update == nullptr || std::string(update) != "1") && both_providers_built()) {
     ovoid::test::check_golden(renderer(ContextProvider::Egl).render(scene, kWidth, kHeight), name);
   }
 }
@@ -210,7 +220,7 @@ TEST_CASE("golden images, both context providers", "[render][golden]") {
 TEST_CASE("legend swatches are painted in their colours at the top left", "[render]") {
   Scene scene;
   scene.legend = {{1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}};
-  const Image image = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
+  const Image image = renderer(ovoid::render::default_provider()).render(scene, kWidth, kHeight);
   // Side 120/16 = 7 px, gap 2 px: swatch k spans rows 2 + 9k .. 8 + 9k, columns 2..8.
   CHECK(image.at(5, 5) == std::array<std::uint8_t, 3>{255, 0, 0});
   CHECK(image.at(5, 14) == std::array<std::uint8_t, 3>{0, 0, 255});
