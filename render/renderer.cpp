@@ -148,26 +148,10 @@ struct Renderer::Impl {
     check_error("setting up the renderer");
   }
 
-  ~Impl() {
-    context->make_current();
-    for (Shape* s : {&fine_sphere, &coarse_sphere, &arrow, &square, &mesh}) {
-      gl.DeleteVertexArrays(1, &s->vao);
-      gl.DeleteBuffers(1, &s->vertices);
-      gl.DeleteBuffers(1, &s->indices);
-    }
-    gl.DeleteBuffers(1, &instance_buffer);
-    gl.DeleteVertexArrays(1, &line_vao);
-    gl.DeleteBuffers(1, &line_buffer);
-    gl.DeleteFramebuffers(1, &framebuffer);
-    gl.DeleteTextures(1, &color_texture);
-    gl.DeleteRenderbuffers(1, &depth_buffer);
-    gl.DeleteFramebuffers(1, &resolve_framebuffer);
-    gl.DeleteRenderbuffers(1, &resolve_buffer);
-    gl.DeleteVertexArrays(1, &resolve_vao);
-    gl.DeleteProgram(shaded_program);
-    gl.DeleteProgram(line_program);
-    gl.DeleteProgram(resolve_program);
-  }
+  // Destroying the context frees every object made in it (no context shares objects with it), so
+  // nothing is deleted one by one and nothing has to be made current here, which also keeps
+  // destruction safe at process exit after a GL library's own exit handlers have run.
+  ~Impl() = default;
 
   void check_error(const char* what) {
     const GLenum error = gl.GetError();
