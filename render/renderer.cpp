@@ -19,10 +19,18 @@
 namespace ovoid::render {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxImageSide = 8192;
-// Above this many ellipsoids the coarse sphere keeps frames of very large scenes (figure 24's ten
-// thousand) to seconds; below it the fine sphere's silhouette is smooth at 1280 × 720.
-constexpr std::size_t kCoarseSphereAbove = 2000;
+// Levels of detail of the instanced unit sphere: (slices, stacks) and the largest on-screen radius
+// (framebuffer pixels, i.e. after supersampling) each is used up to. An n-gon silhouette of radius
+// r pixels strays from the true outline by r (1 - cos(π/n)); the limits keep that under one pixel:
+// 16 slices to 50 px, 24 to 115 px, 40 beyond (1 px at 325 px, 2 px at 650 px).
+struct SphereLevel {
+  int slices, stacks;
+  double max_pixel_radius;
+};
+constexpr SphereLevel kSphereLevels[] = {{16, 8, 50.0}, {24, 12, 115.0}, {40, 20, 1e300}};
+constexpr int kSphereLevelCount = 3;
 
 // Per-instance data, as the vertex shader reads it: model (column-major 4×4), normal matrix
 // (column-major 3×3), colour with opacity.
@@ -84,7 +92,8 @@ struct Renderer::Impl {
     GLuint vao = 0, vertices = 0, indices = 0;
     GLsizei index_count = 0;
   };
-  Shape fine_sphere, coarse_sphere, arrow, square, mesh;  // mesh: buffers refilled per draw
+  std::array<Shape, kSphereLevelCount> spheres;  // by level of detail, coarse to fine
+  Shape arrow, square, mesh;                     // mesh: buffers refilled per draw
   GLuint instance_buffer = 0;
   GLuint line_vao = 0, line_buffer = 0;
   std::vector<Eigen::Vector3f> sphere_wire;
@@ -94,6 +103,7 @@ struct Renderer::Impl {
   GLuint framebuffer = 0, color_texture = 0, depth_buffer = 0;
   GLuint resolve_framebuffer = 0, resolve_buffer = 0, resolve_vao = 0;
   int fb_width = 0, fb_height = 0;
+  FrameStats stats;
 
   explicit Impl(const RenderOptions& options) {
     if (options.supersample < 1 || options.supersample > 4) {
@@ -122,8 +132,9 @@ struct Renderer::Impl {
     resolve_source = gl.GetUniformLocation(resolve_program, "source");
 
     gl.GenBuffers(1, &instance_buffer);
-    fine_sphere = make_shape(unit_sphere(40, 20));
-    coarse_sphere = make_shape(unit_sphere(16, 8));
+    for (int k = 0; k < kSphereLevelCount; ++k) {
+      spheres[k] = make_shape(unit_sphere(kSphereLevels[k].slices, kSphereLevels[k].stacks));
+    }
     arrow = make_shape(unit_arrow(16));
     square = make_shape(unit_square());
     mesh = make_shape(ShapeMesh{});
@@ -247,6 +258,8 @@ struct Renderer::Impl {
     gl.BindVertexArray(s.vao);
     gl.DrawElementsInstanced(GL_TRIANGLES, s.index_count, GL_UNSIGNED_INT, nullptr,
                              static_cast<GLsizei>(instances.size()));
+    stats.triangles += static_cast<long>(s.index_count / 3) * static_cast<long>(instances.size());
+    ++stats.draw_calls;
     gl.BindVertexArray(0);
   }
 
@@ -359,6 +372,7 @@ struct Renderer::Impl {
     }
     validate(scene);
     context->make_current();
+    stats = FrameStats{0, 0, 0, supersample};
     const int s = supersample;
     resize(width, height);
     gl.BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
@@ -381,8 +395,16 @@ struct Renderer::Impl {
     gl.Uniform3f(shaded_eye, float(view.eye.x()), float(view.eye.y()), float(view.eye.z()));
     gl.Uniform3f(shaded_light, float(view.light_direction.x()), float(view.light_direction.y()),
                  float(view.light_direction.z()));
-    const Shape& sphere =
-        scene.ellipsoids.size() > kCoarseSphereAbove ? coarse_sphere : fine_sphere;
+    // Pixels per world unit at unit depth, in the framebuffer.
+    const double pixel_scale = 0.5 * height * s / std::tan(camera.fov_y_degrees * kPi / 360);
+    const auto level_of = [&](const EllipsoidShape& e) {
+      const double radius = e.radii.maxCoeff();
+      const double depth = -(view.view.block<1, 3>(2, 0).dot(e.center) + view.view(2, 3)) - radius;
+      const double pixels = depth > 0 ? pixel_scale * radius / depth : 1e300;
+      int k = 0;
+      while (pixels > kSphereLevels[k].max_pixel_radius) ++k;
+      return k;
+    };
     const Instance identity = make_instance(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(),
                                             Eigen::Matrix3d::Identity(), kMeshColor, 1.0f);
 
@@ -394,14 +416,14 @@ struct Renderer::Impl {
       in.color = {m.color.r, m.color.g, m.color.b, 1.0f};
       draw(mesh, {in});
     }
-    std::vector<Instance> opaque;
+    std::array<std::vector<Instance>, kSphereLevelCount> opaque;
     for (const EllipsoidShape& e : scene.ellipsoids) {
-      if (!e.wireframe && e.opacity >= 1.0f) opaque.push_back(ellipsoid_instance(e));
+      if (!e.wireframe && e.opacity >= 1.0f) opaque[level_of(e)].push_back(ellipsoid_instance(e));
     }
     // Closed convex shapes: their back faces are hidden, so they are culled (half the triangles).
     gl.Enable(GL_CULL_FACE);
     gl.CullFace(GL_BACK);
-    draw(sphere, opaque);
+    for (int k = 0; k < kSphereLevelCount; ++k) draw(spheres[k], opaque[k]);
     if (!scene.markers_on_top) draw_markers(scene);
     gl.Disable(GL_CULL_FACE);
 
@@ -431,11 +453,13 @@ struct Renderer::Impl {
       gl.BufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)),
                     lines.data(), GL_STREAM_DRAW);
       gl.DrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
+      stats.lines += static_cast<long>(lines.size() / 2);
+      ++stats.draw_calls;
       gl.BindVertexArray(0);
       gl.UseProgram(shaded_program);
     }
 
-    draw_translucent_items(scene, view, sphere);
+    draw_translucent_items(scene, view, level_of);
 
     if (scene.markers_on_top && !scene.markers.empty()) {
       gl.Clear(GL_DEPTH_BUFFER_BIT);
@@ -481,11 +505,12 @@ struct Renderer::Impl {
                                     Eigen::Matrix3d::Identity(), k.color, 1.0f));
       arrows.push_back(make_instance(k.length * frame, k.point, frame, k.color, 1.0f));
     }
-    draw(fine_sphere, balls);
+    draw(spheres[kSphereLevelCount - 1], balls);
     draw(arrow, arrows);
   }
 
-  void draw_translucent_items(const Scene& scene, const ViewSetup& view, const Shape& sphere) {
+  template <class LevelOf>
+  void draw_translucent_items(const Scene& scene, const ViewSetup& view, const LevelOf& level_of) {
     enum class Kind { Ellipsoid, Mesh, Plane };
     struct Item {
       double depth;  // distance in front of the eye; drawn largest first
@@ -520,7 +545,8 @@ struct Renderer::Impl {
     gl.DepthMask(GL_FALSE);
     for (const Item& item : items) {
       if (item.kind == Kind::Ellipsoid) {
-        draw_translucent(sphere, {ellipsoid_instance(scene.ellipsoids[item.index])});
+        const EllipsoidShape& e = scene.ellipsoids[item.index];
+        draw_translucent(spheres[level_of(e)], {ellipsoid_instance(e)});
       } else if (item.kind == Kind::Mesh) {
         const TriangleMesh& m = scene.meshes[item.index];
         upload_mesh(m);

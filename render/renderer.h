@@ -29,6 +29,14 @@ struct RenderOptions {
   std::optional<ContextProvider> provider;
 };
 
+/// What the last render() submitted (diagnostics for benchmarks and tests).
+struct FrameStats {
+  long triangles = 0;  ///< triangles submitted (all instances and passes; culled ones included)
+  long lines = 0;      ///< line segments
+  int draw_calls = 0;
+  int supersample = 1;  ///< s: the framebuffer was (width s) × (height s)
+};
+
 class Renderer {
  public:
   /// Creates the context and the GL objects; throws RenderError, or InputError for options out of
@@ -46,6 +54,8 @@ class Renderer {
   /// (Core Profile) Mesa 22.3.6, osmesa".
   const std::string& description() const;
   ContextProvider provider() const;
+  /// Counts of the last render() call.
+  const FrameStats& last_frame() const;
 
  private:
   struct Impl;

@@ -228,3 +228,25 @@ TEST_CASE("legend swatches are painted in their colours at the top left", "[rend
   CHECK(image.at(5, 22) == std::array<std::uint8_t, 3>{255, 255, 255});
   CHECK(image.at(20, 5) == std::array<std::uint8_t, 3>{255, 255, 255});
 }
+
+TEST_CASE("ellipsoids large on screen get finer spheres; meshes are drawn whole", "[render]") {
+  // The same unit sphere seen from far and from near: its silhouette radius in pixels grows, and so
+  // does its tessellation (render/renderer.cpp, kSphereLevels); the mesh's triangles are all sent.
+  Renderer& r = renderer(ovoid::render::default_provider());
+  Scene scene;
+  scene.ellipsoids.push_back(ovoid::render::shape_of(
+      Ellipsoid({0, 0, 0}, Eigen::Quaterniond(1, 0, 0, 0), {1, 1, 1}), {0.5f, 0.5f, 0.5f}));
+  long previous = 0;
+  for (double distance : {60.0, 20.0, 4.0}) {
+    CAPTURE(distance);
+    scene.camera = ovoid::render::Camera{{0, 0, distance}, {0, 0, 0}, {0, 1, 0}, 30.0};
+    r.render(scene, 640, 480);
+    CHECK(r.last_frame().triangles > previous);
+    previous = r.last_frame().triangles;
+  }
+  Scene mesh;
+  mesh.meshes.push_back(ovoid::render::torus_mesh(2.0, 0.5, 20, 10));
+  r.render(framed(mesh), kWidth, kHeight);
+  CHECK(r.last_frame().triangles == 400);
+  CHECK(r.last_frame().supersample == 2);
+}
