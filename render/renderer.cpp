@@ -615,5 +615,8 @@ const std::string& Renderer::description() const {
 ContextProvider Renderer::provider() const {
   return impl_->context->provider();
 }
+const FrameStats& Renderer::last_frame() const {
+  return impl_->stats;
+}
 
 }  // namespace ovoid::render
