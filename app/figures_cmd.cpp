@@ -202,7 +202,7 @@ int run_figures(const Args& args) {
   parser.option("--out", "DIR", "output folder (created; required)");
   parser.option("--only", "IDS", "comma-separated figure ids (default all)");
   parser.option("--json", "PATH", "also write the list of figures as JSON ('-' for stdout)");
-  declare_draw_options(parser, 800, 600);
+  declare_draw_options(parser, 800, 600, "each figure's own view");
   if (!parser.parse(args, std::cout)) return 0;
   if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid figures --help')");
   const DrawOptions draw = read_draw_options(parser, 800, 600);

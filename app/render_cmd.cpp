@@ -81,7 +81,7 @@ int run_render(const Args& args) {
           "stdout. The whole input is validated before anything is drawn.");
   parser.option("--out", "DIR", "output folder (created; required)");
   parser.option("--json", "PATH", "also write the list of images as JSON ('-' for stdout)");
-  declare_draw_options(parser, 800, 600);
+  declare_draw_options(parser, 800, 600, "iso");
   parser.positional("INPUT", 1, 1);
   if (!parser.parse(args, std::cout)) return 0;
   if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid render --help')");

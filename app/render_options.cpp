@@ -23,11 +23,14 @@ int parse_positive(const std::string& text, const std::string& option, const std
 
 }  // namespace
 
-void declare_draw_options(ArgParser& parser, int default_width, int default_height) {
+void declare_draw_options(ArgParser& parser, int default_width, int default_height,
+                          const std::string& camera_default) {
   parser.option("--size", "WxH",
                 "image size in pixels (default " + std::to_string(default_width) + "x" +
                     std::to_string(default_height) + ")");
-  parser.option("--camera", "NAME", std::string("camera preset: ") + render::camera_preset_names());
+  parser.option("--camera", "NAME",
+                std::string("camera preset: ") + render::camera_preset_names() + " (default " +
+                    camera_default + ")");
   parser.option("--supersample", "S", "S x S samples per pixel, 1..4 (default 2)");
   parser.option("--context", "NAME",
                 "OpenGL context: osmesa or egl (default $OVOID_GL_CONTEXT, else osmesa)");

@@ -19,7 +19,9 @@ struct DrawOptions {
 };
 
 /// Declares --size WxH, --camera NAME, --supersample S and --context osmesa|egl.
-void declare_draw_options(ArgParser& parser, int default_width, int default_height);
+/// camera_default says what happens without --camera (for the help text).
+void declare_draw_options(ArgParser& parser, int default_width, int default_height,
+                          const std::string& camera_default);
 
 /// Reads them back; a malformed value is a UsageError naming the option.
 DrawOptions read_draw_options(const ArgParser& parser, int default_width, int default_height);
