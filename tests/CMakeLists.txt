@@ -7,7 +7,9 @@ function(ovoid_test name)
   target_link_libraries(${name} PRIVATE ovoid_testkit ovoid_core ovoid_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
+  # Sanitizer builds: Mesa's never-freed process state is not ovoid's leak (tests/lsan.supp).
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endfunction()
 
 ovoid_test(core_tests
