@@ -29,7 +29,7 @@ Renderer& renderer(int supersample) {
   std::unique_ptr<Renderer>& r = renderers[supersample];
   if (!r) {
     r = std::make_unique<Renderer>(ovoid::render::RenderOptions{supersample, std::nullopt});
-    benchmark::AddCustomContext("renderer", r->description());
+    if (renderers.size() == 1) benchmark::AddCustomContext("renderer", r->description());
   }
   return *r;
 }
@@ -66,6 +66,7 @@ void frame(benchmark::State& state, const Scene& scene) {
   }
   state.SetLabel(std::to_string(state.range(0)) + "x" + std::to_string(state.range(0)) +
                  " samples");
+  state.counters["triangles"] = static_cast<double>(r.last_frame().triangles);
 }
 
 void BM_Frame_60Ellipsoids(benchmark::State& state) {
