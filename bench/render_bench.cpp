@@ -4,7 +4,9 @@
 // Scenes (render/stock_scenes.h, shared with the tests and figures): 60 random ellipsoids, and a
 // torus mesh of 20,000 triangles under 4 translucent ellipsoids. Wall-clock time (UseRealTime):
 // llvmpipe rasterises on its own threads, so the calling thread's CPU time would undercount.
-// Run:  build/bench/render_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// Run:  build/bench/render_bench --benchmark_filter='BM_Frame|BM_PngEncode' \
+//          --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//       build/bench/render_bench --benchmark_filter=BM_Clip   (one 300-frame pass, about 30 s)
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
@@ -29,7 +31,6 @@ Renderer& renderer(int supersample) {
   std::unique_ptr<Renderer>& r = renderers[supersample];
   if (!r) {
     r = std::make_unique<Renderer>(ovoid::render::RenderOptions{supersample, std::nullopt});
-    if (renderers.size() == 1) benchmark::AddCustomContext("renderer", r->description());
   }
   return *r;
 }
@@ -117,4 +118,11 @@ BENCHMARK(BM_Frame_Mesh20kTriangles)->Arg(1)->Arg(2)->Unit(benchmark::kMilliseco
 BENCHMARK(BM_PngEncode_1280x720)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Clip300FramesToPng)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::AddCustomContext("renderer", renderer(1).description());
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
