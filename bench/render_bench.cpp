@@ -4,7 +4,7 @@
 // Scenes (render/stock_scenes.h, shared with the tests and figures): 60 random ellipsoids, and a
 // torus mesh of 20,000 triangles under 4 translucent ellipsoids. Wall-clock time (UseRealTime):
 // llvmpipe rasterises on its own threads, so the calling thread's CPU time would undercount.
-// Run:  build/bench/render_bench --benchmark_filter='BM_Frame|BM_PngEncode' \
+// Run:  build/bench/render_bench --benchmark_filter='BM_Frame|BM_PngEncode'
 //          --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //       build/bench/render_bench --benchmark_filter=BM_Clip   (one 300-frame pass, about 30 s)
 #include <benchmark/benchmark.h>
