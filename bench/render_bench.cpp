@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -93,6 +94,7 @@ void BM_PngEncode_1280x720(benchmark::State& state) {
 void BM_Clip300FramesToPng(benchmark::State& state) {
   const Scene base = ellipsoids_scene();
   Renderer& r = renderer(2);
+  const auto start = std::chrono::steady_clock::now();
   for (auto _ : state) {
     for (int f = 0; f < 300; ++f) {
       Scene scene = base;
@@ -107,8 +109,10 @@ void BM_Clip300FramesToPng(benchmark::State& state) {
       benchmark::DoNotOptimize(png.data());
     }
   }
-  state.counters["ms_per_frame"] = benchmark::Counter(
-      300.0 * 1e-3, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  // Wall-clock milliseconds per frame (render + encode), averaged over the iterations.
+  state.counters["ms_per_frame"] = ms / (300.0 * static_cast<double>(state.iterations()));
 }
 
 }  // namespace
