@@ -4,6 +4,7 @@ project(ovoid VERSION 0.1.0 LANGUAGES CXX)
 option(OVOID_BUILD_TESTS "Build the Catch2 tests" ON)
 option(OVOID_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, FCL, libccd)" ON)
 option(OVOID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(OVOID_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,11 +29,12 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
 find_package(nlohmann_json 3 REQUIRED)
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(render)
 add_subdirectory(app)
 
-if(OVOID_BUILD_TESTS OR OVOID_BUILD_BENCH)
+if(OVOID_BUILD_TESTS OR OVOID_BUILD_BENCH OR OVOID_BUILD_FUZZ)
   add_subdirectory(testkit)
   add_subdirectory(assets)
 endif()
@@ -43,9 +45,11 @@ endif()
 if(OVOID_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+if(OVOID_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 # Installation: headers under <prefix>/include/ovoid/{core,...}, the library, and a package config.
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS ovoid_core EXPORT ovoidTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -6,7 +6,8 @@ function(ovoid_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ovoid_testkit ovoid_core ovoid_warnings Catch2::Catch2WithMain)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(${name} PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             OVOID_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache")
   # Sanitizer builds: Mesa's never-freed process state is not ovoid's leak (tests/lsan.supp).
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77
                        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
@@ -20,6 +21,7 @@ ovoid_test(core_tests
   core/classify_test.cpp
   core/contact_test.cpp
   core/prefilter_test.cpp
+  core/stress_test.cpp
   core/polyhedron_test.cpp
 )
 

@@ -2,6 +2,7 @@
 // of the relation `ovoid classify` reports, the figures named after their figures, and bad input
 // rejected with exit code 2 before anything is written.
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cstdlib>
@@ -29,9 +30,9 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-// Its own folder: ctest may run these beside the classify CLI tests.
+// One folder per test process: CTest runs the test cases in parallel processes.
 fs::path temp_dir() {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / "render_cli";
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("render-cli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return dir;
 }

@@ -2,8 +2,6 @@
 // error bounds contain the exact coefficients.
 #include "core/characteristic.h"
 
-#include <gmpxx.h>
-
 #include <catch2/catch.hpp>
 
 #include "core/bounded.h"
@@ -11,23 +9,12 @@
 #include "tests/core/sets.h"
 
 namespace ovoid {
-namespace {
 
-mpq_class to_rational(const Dyadic& x) {
-  mpq_class r(x.mantissa());
-  if (x.exponent() >= 0) {
-    mpq_mul_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(x.exponent()));
-  } else {
-    mpq_div_2exp(r.get_mpq_t(), r.get_mpq_t(), static_cast<mp_bitcnt_t>(-x.exponent()));
-  }
-  return r;
-}
-
-}  // namespace
-
-TEST_CASE("det(λA + B) of diagonal matrices is the product of the diagonal pencils", "[characteristic]") {
+TEST_CASE("det(λA + B) of diagonal matrices is the product of the diagonal pencils",
+          "[characteristic]") {
   const Eigen::Vector4d a(1, 2, -3, 0.5), b(4, -1, 2, 3);
-  const Quartic<double> f = pencil_determinant(a.asDiagonal().toDenseMatrix(), b.asDiagonal().toDenseMatrix());
+  const Quartic<double> f =
+      pencil_determinant(a.asDiagonal().toDenseMatrix(), b.asDiagonal().toDenseMatrix());
   for (double lambda : {-2.0, -0.5, 0.0, 0.7, 3.0}) {
     double expected = 1, got = 0;
     for (int i = 0; i < 4; ++i) expected *= lambda * a(i) + b(i);
@@ -56,31 +43,37 @@ TEST_CASE("the cofactor and rearranged quartics are the same polynomial up to -(
 // Premise: the exact frame is the double frame scaled by κ, so the exact monic coefficients are
 // p_k = p̃_k / κ^(2(4-k)); every filtered coefficient must lie within its bound of that value, and
 // every double-double coefficient of the division-free frame within its bound of p̃_k itself.
-TEST_CASE("filtered and double-double coefficients lie within their certified bounds of the exact ones",
-          "[characteristic]") {
+TEST_CASE(
+    "filtered and double-double coefficients lie within their certified bounds of the exact ones",
+    "[characteristic]") {
   using DD = Bounded<DoubleDouble>;
-  const testkit::PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(), &test::extreme_pairs()};
+  const testkit::PairSet* sets[] = {&test::generic_pairs(), &test::near_tangent_pairs(),
+                                    &test::extreme_pairs()};
   int checked = 0;
   for (const testkit::PairSet* set : sets) {
     for (size_t i = 0; i < set->pairs.size(); i += 11) {
       const testkit::LabelledPair& p = set->pairs[i];
       const FrameInputs in = frame_inputs(p.a, p.b);
-      const PairFrame<Dyadic> exact_frame = division_free_frame<Dyadic>(in, [](double x) { return Dyadic(x); });
+      const PairFrame<Dyadic> exact_frame =
+          division_free_frame<Dyadic>(in, [](double x) { return Dyadic(x); });
       const Quartic<Dyadic> exact = rearranged_from_frame(exact_frame);
-      const mpq_class kappa2 = to_rational(exact_frame.kappa2);
       const Quartic<Filtered<double>> fd = filtered_quartic(p.a, p.b);
-      const Quartic<DD> dd = rearranged_from_frame(division_free_frame<DD>(in, [](double x) { return DD::exact(x); }));
-      mpq_class scale = 1;
+      const Quartic<DD> dd =
+          rearranged_from_frame(division_free_frame<DD>(in, [](double x) { return DD::exact(x); }));
+      // |x - y| <= bound, in exact dyadic arithmetic.
+      auto within = [](const Dyadic& x, const Dyadic& y, const Dyadic& bound) {
+        return (bound - (x - y)).sign() >= 0 && (bound + (x - y)).sign() >= 0;
+      };
+      Dyadic scale(1);
       for (int k = 4; k >= 0; --k) {
-        const mpq_class exact_k = to_rational(exact.c[k]);
         if (std::isfinite(fd.c[k].bound())) {
-          REQUIRE(abs(mpq_class(fd.c[k].v) - exact_k / scale) <= mpq_class(fd.c[k].bound()));
+          REQUIRE(within(Dyadic(fd.c[k].v) * scale, exact.c[k], Dyadic(fd.c[k].bound()) * scale));
         }
         if (std::isfinite(dd.c[k].e)) {
-          const mpq_class v = mpq_class(dd.c[k].v.hi) + mpq_class(dd.c[k].v.lo);
-          REQUIRE(abs(v - exact_k) <= mpq_class(dd.c[k].e));
+          REQUIRE(
+              within(Dyadic(dd.c[k].v.hi) + Dyadic(dd.c[k].v.lo), exact.c[k], Dyadic(dd.c[k].e)));
         }
-        scale *= kappa2;
+        scale = scale * exact_frame.kappa2;
         ++checked;
       }
     }
