@@ -229,7 +229,7 @@ TEST_CASE("legend swatches are painted in their colours at the top left", "[rend
   CHECK(image.at(20, 5) == std::array<std::uint8_t, 3>{255, 255, 255});
 }
 
-TEST_CASE("ellipsoids large on screen get finer spheres; meshes are drawn whole", "[render]") {
+TEST_CASE("ellipsoids large on screen get finer spheres, meshes are drawn whole", "[render]") {
   // The same unit sphere seen from far and from near: its silhouette radius in pixels grows, and so
   // does its tessellation (render/renderer.cpp, kSphereLevels); the mesh's triangles are all sent.
   Renderer& r = renderer(ovoid::render::default_provider());
