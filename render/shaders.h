@@ -42,7 +42,14 @@ void main() {
   vec3 v = normalize(eye - world_position);
   float diffuse = max(dot(n, light_direction), 0.0);
   vec3 r = reflect(-light_direction, n);
-  float specular = diffuse > 0.0 ? pow(max(dot(r, v), 0.0), 32.0) : 0.0;
+  // x^32 by five squarings: llvmpipe evaluates pow() as exp2(log2()), several times dearer.
+  float specular = max(dot(r, v), 0.0);
+  specular *= specular;
+  specular *= specular;
+  specular *= specular;
+  specular *= specular;
+  specular *= specular;
+  if (diffuse <= 0.0) specular = 0.0;
   vec3 rgb = base_color.rgb * (0.28 + 0.72 * diffuse) + vec3(0.3 * specular);
   frag_color = vec4(min(rgb, vec3(1.0)), base_color.a);
 }
