@@ -193,4 +193,15 @@ TEST_CASE("figures are written under their figures' names", "[cli][render]") {
           }) > 0.02);
   }
   CHECK(r.err.find("contact: left separated") != std::string::npos);
+  // Figure 24 shows both free (blue) and colliding (red) ellipsoids.
+  const ovoid::render::Image field =
+      ovoid::render::read_png((out / "fig24-ellipsoids.png").string());
+  CHECK(fraction(field, reddish) > 0.01);
+  CHECK(fraction(field, bluish) > 0.01);
+  // --only draws just the named figures.
+  const fs::path some = fresh_dir("some-figures");
+  REQUIRE(run_ovoid("figures --out " + some.string() + " --only fig26 --size 160x120").exit_code ==
+          0);
+  CHECK(fs::exists(some / "fig26-spheres.png"));
+  CHECK_FALSE(fs::exists(some / "fig24-ellipsoids.png"));
 }
