@@ -177,12 +177,12 @@ TEST_CASE("render and figures reject bad options and input with exit code 2", "[
 
 TEST_CASE("figures are written under their figures' names", "[cli][render]") {
   const fs::path out = fresh_dir("figures");
-  const Run r =
-      run_ovoid("figures --out " + out.string() + " --only fig25,fig26,contact --size 160x120");
+  const Run r = run_ovoid("figures --out " + out.string() + " --size 160x120");
   REQUIRE(r.exit_code == 0);
   const std::vector<std::string> lines = lines_of(r.out);
-  REQUIRE(lines.size() == 3);
-  for (const char* name : {"fig25-polyhedra.png", "fig26-spheres.png", "contact-pair.png"}) {
+  REQUIRE(lines.size() == 4);
+  for (const char* name :
+       {"fig24-ellipsoids.png", "fig25-polyhedra.png", "fig26-spheres.png", "contact-pair.png"}) {
     CAPTURE(name);
     const ovoid::render::Image image = ovoid::render::read_png((out / name).string());
     CHECK(image.width == 160);
