@@ -20,6 +20,7 @@ struct Command {
 const Command kCommands[] = {
     {"classify", ovoid::cli::run_classify, "classify ellipsoid pairs from a CSV file"},
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
+    {"fit", ovoid::cli::run_fit, "bounding ellipsoids of a mesh, compared with the minimum-volume one"},
     {"render", ovoid::cli::run_render, "draw ellipsoid pairs (and later clips) as PNG images"},
     {"figures", ovoid::cli::run_figures, "draw the thesis's figures as PNG images"},
 };
