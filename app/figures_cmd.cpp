@@ -57,11 +57,8 @@ const render::Color kColliding = render::state_color(render::ContactState::Colli
 // overlap, found by sweeping the boxes along x).
 render::Image fig24_ellipsoids(const FigureContext& ctx) {
   constexpr int kCount = 10000;
+  const std::vector<Ellipsoid> ellipsoids = render::random_ellipsoids(kCount, 24, 120.0, 2.0);
   render::Scene scene = render::ellipsoid_field(kCount, 24, 120.0, 2.0);
-  std::vector<Ellipsoid> ellipsoids;
-  for (const render::EllipsoidShape& e : scene.ellipsoids) {
-    ellipsoids.emplace_back(e.center, Eigen::Quaterniond(e.rotation), e.radii);
-  }
   std::vector<int> order(kCount);
   for (int i = 0; i < kCount; ++i) order[i] = i;
   std::vector<Aabb> boxes;

@@ -42,28 +42,37 @@ PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity) {
   return p;
 }
 
-Scene ellipsoid_field(int count, std::uint32_t seed, double extent, double radius) {
-  if (count < 0) throw InputError("ellipsoid field: field 'count' must be >= 0");
-  static constexpr std::array<Color, 6> kPalette = {{{0.45f, 0.6f, 0.8f},
-                                                     {0.85f, 0.55f, 0.35f},
-                                                     {0.5f, 0.75f, 0.45f},
-                                                     {0.75f, 0.5f, 0.75f},
-                                                     {0.9f, 0.8f, 0.35f},
-                                                     {0.4f, 0.75f, 0.75f}}};
+std::vector<Ellipsoid> random_ellipsoids(int count, std::uint32_t seed, double extent,
+                                         double radius) {
+  if (count < 0) throw InputError("random ellipsoids: field 'count' must be >= 0");
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> position(-extent / 2, extent / 2),
       size(0.25 * radius, radius);
   std::normal_distribution<double> gaussian(0.0, 1.0);
-  Scene scene;
-  scene.ellipsoids.reserve(count);
+  std::vector<Ellipsoid> ellipsoids;
+  ellipsoids.reserve(count);
   for (int i = 0; i < count; ++i) {
     const Eigen::Vector3d center(position(rng), position(rng), position(rng));
     const Eigen::Vector3d radii(size(rng), size(rng), size(rng));
     // A normalised 4-D Gaussian is a uniformly random rotation.
     Eigen::Quaterniond q(gaussian(rng), gaussian(rng), gaussian(rng), gaussian(rng));
     if (q.norm() == 0) q = Eigen::Quaterniond::Identity();
-    scene.ellipsoids.push_back(
-        shape_of(Ellipsoid(center, q, radii), kPalette[i % kPalette.size()]));
+    ellipsoids.emplace_back(center, q, radii);
+  }
+  return ellipsoids;
+}
+
+Scene ellipsoid_field(int count, std::uint32_t seed, double extent, double radius) {
+  static constexpr std::array<Color, 6> kPalette = {{{0.45f, 0.6f, 0.8f},
+                                                     {0.85f, 0.55f, 0.35f},
+                                                     {0.5f, 0.75f, 0.45f},
+                                                     {0.75f, 0.5f, 0.75f},
+                                                     {0.9f, 0.8f, 0.35f},
+                                                     {0.4f, 0.75f, 0.75f}}};
+  Scene scene;
+  const std::vector<Ellipsoid> ellipsoids = random_ellipsoids(count, seed, extent, radius);
+  for (std::size_t i = 0; i < ellipsoids.size(); ++i) {
+    scene.ellipsoids.push_back(shape_of(ellipsoids[i], kPalette[i % kPalette.size()]));
   }
   return scene;
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include "core/contact.h"
 #include "core/ellipsoid.h"
@@ -27,7 +28,12 @@ PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity = 1.0
 
 /// `count` ellipsoids with centres uniform in the cube [-extent/2, extent/2]³, semi-axes uniform in
 /// [0.25, 1] × radius, uniformly random orientations; std::mt19937 with the given seed, so the same
-/// arguments give the same ellipsoids. Colours cycle through a fixed palette of six.
+/// arguments give the same ellipsoids.
+std::vector<Ellipsoid> random_ellipsoids(int count, std::uint32_t seed, double extent,
+                                         double radius);
+
+/// The scene of random_ellipsoids(count, seed, extent, radius), in that order, colours cycling
+/// through a fixed palette of six.
 Scene ellipsoid_field(int count, std::uint32_t seed, double extent, double radius);
 
 /// A torus about the y axis (ring radius `major`, tube radius `minor`, world units) with
