@@ -8,7 +8,9 @@ function(ovoid_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              OVOID_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77)
+  # Sanitizer builds: Mesa's never-freed process state is not ovoid's leak (tests/lsan.supp).
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endfunction()
 
 ovoid_test(core_tests
@@ -20,6 +22,7 @@ ovoid_test(core_tests
   core/contact_test.cpp
   core/prefilter_test.cpp
   core/stress_test.cpp
+  core/polyhedron_test.cpp
 )
 
 # --- fit (issue 4): bounding ellipsoids, mesh import, the fit command ---
@@ -35,8 +38,8 @@ target_compile_definitions(fit_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>
 add_dependencies(fit_cli_tests ovoid)
 # --- end fit ---
 
-ovoid_test(cli_tests cli/classify_cli_test.cpp)
-target_link_libraries(cli_tests PRIVATE ovoid_cli nlohmann_json::nlohmann_json)
+ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp)
+target_link_libraries(cli_tests PRIVATE ovoid_cli ovoid_render nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                              OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(cli_tests ovoid)
@@ -58,3 +61,9 @@ if(OVOID_BUILD_BENCH)
   target_link_libraries(bench_tests PRIVATE ovoid_bench_support)
 endif()
 # --- end bench cli tests ---
+
+# The renderer: golden images (tests/golden/, regenerate with OVOID_UPDATE_GOLDEN=1, see
+# tests/render/golden.h) and properties of what is drawn, on both context providers.
+ovoid_test(render_tests render/renderer_test.cpp render/image_test.cpp)
+target_link_libraries(render_tests PRIVATE ovoid_render)
+target_compile_definitions(render_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
