@@ -6,7 +6,7 @@ find_package(fcl REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 
 # The peers and the machine description, shared by the core benchmarks and the study.
-add_library(ovoid_bench_support STATIC machine.cpp peers.cpp polyhedron.cpp)
+add_library(ovoid_bench_support STATIC machine.cpp peers.cpp)
 target_include_directories(ovoid_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ovoid_bench_support PUBLIC ovoid_core PRIVATE fcl PkgConfig::CCD ovoid_warnings)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" ovoid_bench_build_type)

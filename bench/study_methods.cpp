@@ -4,7 +4,7 @@
 #include <cmath>
 #include <ctime>
 
-#include "bench/polyhedron.h"
+#include "core/polyhedron.h"
 #include "core/contact.h"
 #include "core/prefilter.h"
 
@@ -214,10 +214,10 @@ PreparedPairs prepare(std::vector<testkit::LabelledPair> pairs, int repetitions,
     p.fcl_b.emplace_back(q.b);
   }
   for (size_t k = 0; k < kPolyhedronSizes.size(); ++k) {
-    const PolyhedronGrid grid = thesis_grid(kPolyhedronSizes[k]);
+    const PolyhedronGrid grid = polyhedron_grid(kPolyhedronSizes[k]);
     for (const testkit::LabelledPair& q : p.pairs) {
-      p.poly_a[k].push_back(approximating_polyhedron(q.a, grid));
-      p.poly_b[k].push_back(approximating_polyhedron(q.b, grid));
+      p.poly_a[k].push_back(ellipsoid_polyhedron(q.a, grid).vertices);
+      p.poly_b[k].push_back(ellipsoid_polyhedron(q.b, grid).vertices);
     }
   }
 
@@ -239,11 +239,11 @@ PreparedPairs prepare(std::vector<testkit::LabelledPair> pairs, int repetitions,
                                         }
                                       }));
   for (int size : kPolyhedronSizes) {
-    const PolyhedronGrid grid = thesis_grid(size);
+    const PolyhedronGrid grid = polyhedron_grid(size);
     timings.push_back(time_construction(
         "polyhedron, " + std::to_string(size) + " vertices", objects, repetitions, [&] {
           for (const testkit::LabelledPair& q : p.pairs) {
-            g_sink = g_sink + static_cast<unsigned>(approximating_polyhedron(q.a, grid).size());
+            g_sink = g_sink + static_cast<unsigned>(ellipsoid_polyhedron(q.a, grid).vertices.size());
           }
         }));
   }

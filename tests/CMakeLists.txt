@@ -57,7 +57,7 @@ if(OVOID_BUILD_BENCH)
   target_compile_definitions(bench_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                                      OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
   add_dependencies(bench_cli_tests ovoid ovoid_bench_study)
-  ovoid_test(bench_tests bench/polyhedron_test.cpp)
+  ovoid_test(bench_tests bench/peers_test.cpp)
   target_link_libraries(bench_tests PRIVATE ovoid_bench_support)
 endif()
 # --- end bench cli tests ---
