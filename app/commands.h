@@ -14,5 +14,7 @@ int run_demo(const Args& args);      // demo_cmd.cpp
 int run_check(const Args& args);     // check_cmd.cpp
 int run_rig(const Args& args);       // rig_cmd.cpp
 int run_fit(const Args& args);       // fit_cmd.cpp
+int run_render(const Args& args);    // render_cmd.cpp
+int run_figures(const Args& args);   // figures_cmd.cpp
 
 }  // namespace ovoid::cli

@@ -6,7 +6,7 @@ find_package(fcl REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
 
 # The peers and the machine description, shared by the core benchmarks and the study.
-add_library(ovoid_bench_support STATIC machine.cpp peers.cpp polyhedron.cpp)
+add_library(ovoid_bench_support STATIC machine.cpp peers.cpp)
 target_include_directories(ovoid_bench_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(ovoid_bench_support PUBLIC ovoid_core PRIVATE fcl PkgConfig::CCD ovoid_warnings)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" ovoid_bench_build_type)
@@ -46,3 +46,14 @@ if(benchmark_FOUND)
   target_compile_definitions(check_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 # --- end check benchmarks ---
+
+# --- render benchmarks ---
+# Frame times of the headless renderer (issue 6): build/bench/render_bench
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(render_bench render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE ovoid_render benchmark::benchmark ovoid_warnings)
+else()
+  message(STATUS "bench: Google Benchmark not found, render_bench not built")
+endif()
+# --- end render benchmarks ---

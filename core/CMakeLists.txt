@@ -12,6 +12,7 @@ add_library(ovoid_core STATIC
   enclose.cpp
   mvee.cpp
   fit.cpp
+  polyhedron.cpp
 )
 add_library(ovoid::core ALIAS ovoid_core)
 set_target_properties(ovoid_core PROPERTIES OUTPUT_NAME ovoid_core EXPORT_NAME core)
