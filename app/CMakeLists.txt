@@ -7,6 +7,8 @@ add_library(ovoid_cli STATIC
   bench_options.cpp
   classify_cmd.cpp
   demo_cmd.cpp
+  check_cmd.cpp
+  rig_cmd.cpp
   fit_cmd.cpp
   render_options.cpp
   render_cmd.cpp

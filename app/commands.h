@@ -11,6 +11,8 @@ using Args = std::vector<std::string>;
 int run_bench(const Args& args);     // bench_cmd.cpp
 int run_classify(const Args& args);  // classify_cmd.cpp
 int run_demo(const Args& args);      // demo_cmd.cpp
+int run_check(const Args& args);     // check_cmd.cpp
+int run_rig(const Args& args);       // rig_cmd.cpp
 int run_fit(const Args& args);       // fit_cmd.cpp
 int run_render(const Args& args);    // render_cmd.cpp
 int run_figures(const Args& args);   // figures_cmd.cpp

@@ -6,6 +6,7 @@ add_library(ovoid_core STATIC
   prefilter.cpp
   classify.cpp
   contact.cpp
+  broadphase.cpp
   fit_input.cpp
   hull.cpp
   enclose.cpp

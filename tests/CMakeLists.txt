@@ -23,6 +23,7 @@ ovoid_test(core_tests
   core/prefilter_test.cpp
   core/stress_test.cpp
   core/polyhedron_test.cpp
+  core/broadphase_test.cpp
 )
 
 # --- fit (issue 4): bounding ellipsoids, mesh import, the fit command ---
@@ -38,7 +39,7 @@ target_compile_definitions(fit_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>
 add_dependencies(fit_cli_tests ovoid)
 # --- end fit ---
 
-ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp)
+ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp cli/check_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE ovoid_cli ovoid_render nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                              OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -48,6 +49,17 @@ add_dependencies(cli_tests ovoid)
 add_test(NAME "install: outside consumer builds against the installed package"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSANITIZE=${OVOID_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
+
+ovoid_test(anim_tests
+  anim/skeleton_test.cpp
+  anim/import_test.cpp
+  anim/step_test.cpp
+  anim/scene_test.cpp
+  anim/data_test.cpp
+  anim/gltf_test.cpp
+)
+target_link_libraries(anim_tests PRIVATE ovoid_anim)
+target_compile_definitions(anim_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
 # --- bench cli tests ---
 # `ovoid bench` runs the study program built from bench/, so this test exists only with the bench.
