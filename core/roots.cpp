@@ -99,12 +99,14 @@ double quartic_discriminant(const Quartic<double>& f) {
 // Thesis §4.2.2: two roots are negative, so with Δ > 0 (all roots real and distinct) the number
 // of positive roots equals the number V of sign changes of the coefficients.
 Relation descartes_relation(const Quartic<double>& f) {
-  const double disc = quartic_discriminant(f);
   const int signs[5] = {sign_of(f.c[4]), sign_of(f.c[3]), sign_of(f.c[2]), sign_of(f.c[1]),
                         sign_of(f.c[0])};
-  const int v = sign_changes(signs, 5);
-  if (v == 2 && disc > 0) return Relation::Separated;
-  if (v == 2 && disc == 0) return Relation::Touching;
+  // Only two sign changes can mean two positive roots, so the discriminant (the costly part) is
+  // evaluated only then; the answer is the same as evaluating it first.
+  if (sign_changes(signs, 5) != 2) return Relation::Overlapping;
+  const double disc = quartic_discriminant(f);
+  if (disc > 0) return Relation::Separated;
+  if (disc == 0) return Relation::Touching;
   return Relation::Overlapping;
 }
 
