@@ -61,6 +61,12 @@ ovoid_test(anim_tests
 target_link_libraries(anim_tests PRIVATE ovoid_anim)
 target_compile_definitions(anim_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
+# FBX and glTF written by assimp's exporters from a shipped BVH, read back through ovoid.
+ovoid_test(format_tests anim/format_roundtrip_test.cpp)
+target_link_libraries(format_tests PRIVATE ovoid_anim assimp::assimp)
+target_compile_definitions(format_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                                                OVOID_ASSETS_DIR="${PROJECT_SOURCE_DIR}/assets")
+
 # --- bench cli tests ---
 # `ovoid bench` runs the study program built from bench/, so this test exists only with the bench.
 if(OVOID_BUILD_BENCH)
