@@ -34,9 +34,11 @@ using ovoid::testkit::PairSet;
 constexpr std::uint32_t kGenericSeed = 51001;
 constexpr std::uint32_t kNearTangentSeed = 51002;
 constexpr std::uint32_t kTouchingSeed = 51003;
+constexpr std::uint32_t kStressSeed = 51004;
 constexpr int kGenericPerClass = 5000;      // thesis §5.1.1: 5,000 colliding + 5,000 separated
 constexpr int kNearTangentPerEpsilon = 50;  // x 2 sides x 14 values of ε
 constexpr int kTouchingPairs = 1000;
+constexpr int kStressPairsPerKind = 100;  // x 6 kinds (testkit::stress_kind)
 constexpr int kRepetitions = 9;
 
 const PairSet& generic_pairs() {
@@ -54,9 +56,28 @@ const PairSet& touching_pairs() {
   return set;
 }
 
+// The numerical stress set (issue 7) split by kind: "stress-" + testkit::stress_kind(k).
+const PairSet& stress_pairs(const std::string& name) {
+  static const std::vector<PairSet> kinds = [] {
+    const PairSet all = ovoid::testkit::stress_set(kStressSeed, 6 * kStressPairsPerKind);
+    std::vector<PairSet> by_kind(6);
+    for (int k = 0; k < 6; ++k) {
+      by_kind[k].name = std::string("stress-") + ovoid::testkit::stress_kind(k);
+      by_kind[k].seed = all.seed;
+    }
+    for (size_t i = 0; i < all.pairs.size(); ++i) by_kind[i % 6].pairs.push_back(all.pairs[i]);
+    return by_kind;
+  }();
+  for (const PairSet& set : kinds) {
+    if (set.name == name) return set;
+  }
+  return kinds.front();
+}
+
 const PairSet& pairs_named(const std::string& name) {
   if (name == "generic") return generic_pairs();
   if (name == "near-tangent") return near_tangent_pairs();
+  if (name.rfind("stress-", 0) == 0) return stress_pairs(name);
   return touching_pairs();
 }
 
@@ -213,6 +234,13 @@ void register_all() {
     common(benchmark::RegisterBenchmark((std::string("classify/") + set).c_str(), BM_classify,
                                         std::string(set)));
   }
+  // What each escalation level costs on the stress set: classify per kind, with the share of
+  // pairs each level decided (counters share_*). No FCL here: its default solver did not return on
+  // an internally tangent pair of this kind of set (docs/bench.md).
+  for (int k = 0; k < 6; ++k) {
+    const std::string set = std::string("stress-") + ovoid::testkit::stress_kind(k);
+    common(benchmark::RegisterBenchmark(("classify/" + set).c_str(), BM_classify, set));
+  }
   for (const char* set : {"near-tangent", "touching"}) {
     common(benchmark::RegisterBenchmark((std::string("exact_level/") + set).c_str(), BM_exact_level,
                                         std::string(set)));
@@ -318,6 +346,32 @@ void print_ratios(const RatioReporter& rep) {
         counter(*g, "false_collide") + counter(*g, "false_separate"),
         g->median_cpu_ns / c->median_cpu_ns);
   }
+  // Issue 7: what each escalation level costs, on the stress set by kind.
+  bool header = false;
+  for (int k = 0; k < 6; ++k) {
+    const std::string set = std::string("stress-") + ovoid::testkit::stress_kind(k);
+    const RatioReporter::Entry* c = rep.find("classify/" + set);
+    if (!c) continue;
+    if (!header) {
+      std::printf(
+          "\n| stress kind | pairs | classify ns (median) | errors | decided by (share of pairs) "
+          "|\n|---|---|---|---|---|\n");
+      header = true;
+    }
+    std::string levels;
+    for (int d = 0; d < ovoid::kDeciderCount; ++d) {
+      const std::string level = ovoid::to_string(static_cast<ovoid::Decider>(d));
+      const double share = counter(*c, "share_" + level);
+      if (share <= 0) continue;
+      char text[96];
+      std::snprintf(text, sizeof text, "%s%s %.0f%%", levels.empty() ? "" : ", ", level.c_str(),
+                    100 * share);
+      levels += text;
+    }
+    std::printf("| %s | %.0f | %.1f | %.0f | %s |\n", ovoid::testkit::stress_kind(k),
+                counter(*c, "pairs"), c->median_cpu_ns,
+                counter(*c, "false_collide") + counter(*c, "false_separate"), levels.c_str());
+  }
   std::printf(
       "\nns per pair are CPU-time medians of %d repetitions (the machine is shared: wall time is "
       "in the "
@@ -335,12 +389,15 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("build", machine.build);
   benchmark::AddCustomContext("seeds", "generic " + std::to_string(kGenericSeed) +
                                            ", near-tangent " + std::to_string(kNearTangentSeed) +
-                                           ", touching " + std::to_string(kTouchingSeed));
+                                           ", touching " + std::to_string(kTouchingSeed) +
+                                           ", stress " + std::to_string(kStressSeed));
   benchmark::AddCustomContext("sets", std::to_string(2 * kGenericPerClass) + " generic, " +
                                           std::to_string(kNearTangentPerEpsilon) +
                                           " near-tangent per ε and side, " +
-                                          std::to_string(kTouchingPairs) +
-                                          " touching (labelled by the exact oracle before timing)");
+                                          std::to_string(kTouchingPairs) + " touching, " +
+                                          std::to_string(kStressPairsPerKind) +
+                                          " stress per kind (labelled by the exact oracle before "
+                                          "timing)");
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   register_all();
