@@ -244,7 +244,9 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     }
     roots[c] = Similarity{ch.rotation.normalized(), ch.translation, ch.scale};
   }
+  std::vector<FrameContact> frame_contacts;
   for (int k = result.first_frame; k <= result.last_frame; ++k) {
+    frame_contacts.clear();
     for (int c = 0; c < static_cast<int>(scene.characters.size()); ++c) {
       const SceneCharacter& ch = scene.characters[c];
       sample_into(ch.character.skeleton, ch.clip_data, ch.clip_data.start + k / fps, poses[c]);
@@ -322,6 +324,17 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
         list.back().summary.b = b;
       }
       list[slots[slot]].add(k, entry.contact);
+      if (colliding && options.observe_contacts) {
+        const auto [a, b] = ordered(pair.a, pair.b);
+        frame_contacts.push_back({a, b, entry.relation, entry.contact});
+      }
+    }
+    if (options.observe_contacts) {
+      std::sort(frame_contacts.begin(), frame_contacts.end(),
+                [&](const FrameContact& x, const FrameContact& y) {
+                  return std::tie(rank[x.a], rank[x.b]) < std::tie(rank[y.a], rank[y.b]);
+                });
+      options.observe_contacts(k, frame_contacts);
     }
     if (options.progress && (k - result.first_frame + 1) % options.progress_every == 0) {
       options.progress(k - result.first_frame + 1, result.frames);

@@ -32,9 +32,17 @@
 
 #include "anim/scene.h"
 #include "core/classify.h"
+#include "core/contact.h"
 #include "core/ellipsoid.h"
 
 namespace ovoid::anim {
+
+/// One colliding pair (overlapping or touching) of one frame, as check_scene classified it.
+struct FrameContact {
+  int a = -1, b = -1;  ///< indices into CheckResult::names, names[a] < names[b] (byte order)
+  Relation relation = Relation::Overlapping;  ///< certified: Overlapping or Touching
+  Contact contact{};                          ///< contact(world[a], world[b])
+};
 
 struct CheckOptions {
   int first_frame = 0;     ///< 0-based, inclusive
@@ -50,6 +58,10 @@ struct CheckOptions {
   std::function<void(int, const std::vector<std::vector<Eigen::Affine3d>>&,
                      const std::vector<Ellipsoid>&)>
       observe;
+  /// Called once per frame after classification with that frame's colliding pairs, sorted by
+  /// (names[a], names[b]): exactly the pairs whose intervals in CheckResult::collisions contain
+  /// the frame (for `ovoid render`, which draws what check reports). May be empty.
+  std::function<void(int, const std::vector<FrameContact>&)> observe_contacts;
 };
 
 /// What happened to one pair over the checked frames.

@@ -11,6 +11,7 @@ add_library(ovoid_cli STATIC
   rig_cmd.cpp
   fit_cmd.cpp
   render_options.cpp
+  render_clip.cpp
   render_cmd.cpp
   figures_cmd.cpp
 )

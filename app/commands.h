@@ -1,6 +1,7 @@
 // The subcommands of `ovoid`, each in its own file; main.cpp dispatches by name.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@ int run_check(const Args& args);     // check_cmd.cpp
 int run_rig(const Args& args);       // rig_cmd.cpp
 int run_fit(const Args& args);       // fit_cmd.cpp
 int run_render(const Args& args);    // render_cmd.cpp
-int run_figures(const Args& args);   // figures_cmd.cpp
+/// run_render with its stdout lines ('FILE STATE') written to `out` (the demo sends them to
+/// stderr).
+int run_render_to(const Args& args, std::ostream& out);  // render_cmd.cpp
+int run_figures(const Args& args);                       // figures_cmd.cpp
 
 }  // namespace ovoid::cli

@@ -10,7 +10,10 @@
 // closed form): an arm swing whose right forearm enters the torso, a clap, a clean walk. Prints
 // each summary on stderr, writes DIR/<clip>.txt and DIR/<clip>.json, and compares the colliding
 // pairs and their frame intervals with assets/clips/demo_expected.json.
+// Part 3, a picture: draws the colliding frames of the clap with `ovoid render` into DIR/clap/
+// (frame-NNNNN.png and contact-sheet.png, 640x360) and prints their paths on stderr.
 // Exit 0 when both parts give the expected results, 1 otherwise.
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <iostream>
@@ -71,6 +74,23 @@ int run_animation_demo(const std::string& out_dir) {
   return wrong;
 }
 
+/// Draws the colliding frames of the clap (part 3) with `ovoid render`; the paths go to stderr.
+void render_clap(const std::string& out_dir) {
+  const std::string clap = assets_dir() + "/clips/demo_clap.json";
+  const anim::CheckResult result = anim::check_scene(anim::load_scene(clap), {});
+  if (result.collisions.empty()) return;
+  int first = result.last_frame, last = result.first_frame;
+  for (const anim::PairSummary& p : result.collisions) {
+    first = std::min(first, p.intervals.front().first);
+    last = std::max(last, p.intervals.back().second);
+  }
+  std::cerr << "\novoid demo: the colliding frames of the clap, drawn by 'ovoid render " << clap
+            << " --frames " << first << ":" << last << "':\n";
+  run_render_to({clap, "--frames", std::to_string(first) + ":" + std::to_string(last), "--out",
+                 out_dir + "/clap", "--size", "640x360"},
+                std::cerr);
+}
+
 }  // namespace
 
 int run_demo(const Args& args) {
@@ -81,7 +101,9 @@ int run_demo(const Args& args) {
       "test and the thesis's four plain-double variants, and compares them with the exact\n"
       "answers; then checks the shipped humanoid clips (an arm swing into the torso, a\n"
       "clap, a clean walk) and compares their colliding frames with the ones computed in\n"
-      "closed form by assets/clips/make_demo_clips.cpp. Exit 0 when all are as expected.");
+      "closed form by assets/clips/make_demo_clips.cpp; then draws the colliding frames of\n"
+      "the clap (DIR/clap/frame-NNNNN.png, contact-sheet.png). Exit 0 when all are as\n"
+      "expected.");
   parser.option("--out", "DIR", "where to write the results (default output/demo)");
   if (!parser.parse(args, std::cout)) return 0;
   const std::string out_dir = parser.value("--out", "output/demo");
@@ -125,6 +147,7 @@ int run_demo(const Args& args) {
   std::cerr << "  results in " << out_dir << "/classify.txt and classify.json\n";
   const int clips_wrong = run_animation_demo(out_dir);
   std::cerr << "\n  clip reports in " << out_dir << "/demo_*.txt and demo_*.json\n";
+  render_clap(out_dir);
   if (wrong[0] != 0) {
     std::cerr << "ovoid demo: the certified answers differ from the expected ones\n";
     return 1;

@@ -1,4 +1,5 @@
-// ovoid render INPUT --out DIR [--size WxH] [--camera NAME] [--supersample S] [--context NAME]
+// ovoid render INPUT --out DIR [--frame N | --all | --frames A:B] [--size WxH] [--camera NAME]
+//                    [--supersample S] [--context NAME] [--bones] [--only NAMES] [--json PATH]
 //
 // Draws each item of INPUT into DIR as PNG. Inputs, each read by its own function into a list of
 // named scenes (the drawing and writing below know nothing of where scenes came from):
@@ -6,19 +7,33 @@
 //   1-based pair number), both ellipsoids translucent in the colour of the certified relation
 //   (free / touching / colliding), the Perram–Wertheim contact point and normal, and the
 //   separating plane of separated pairs (render::pair_scene).
-// TODO(#6): CLIP|SCENE inputs with --frame N | --all | --frames A:B and the contact sheet come with
-// the animation work (anim/): add a reader returning std::vector<NamedScene>.
+// - CLIP|SCENE, anything `ovoid check` reads: the clip is checked by anim::check_scene (the same
+//   call and the same certified per-frame answers as `ovoid check`) over all its frames, and each
+//   frame asked for becomes frame-NNNNN.png: every ellipsoid in the colour of its state in that
+//   frame (colliding if in an overlapping pair, touching if only in touching pairs, else free),
+//   the contact point and normal of each colliding pair, optionally the bones. One camera for the
+//   whole run, framing the box of every ellipsoid over the whole clip, so a sequence does not
+//   jitter. The colliding frames among those drawn are also tiled into contact-sheet.png.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <iostream>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "anim/scene.h"
+#include "anim/step.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/pairs_csv.h"
+#include "app/render_clip.h"
 #include "app/render_options.h"
 #include "core/error.h"
+#include "render/camera.h"
 #include "render/image.h"
 #include "render/stock_scenes.h"
 
@@ -66,37 +81,293 @@ bool ends_with(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// --- CLIP|SCENE inputs ---------------------------------------------------------------------------
+
+constexpr int kSheetMaxTiles = 24;
+constexpr int kSheetColumns = 6;
+constexpr int kThumbnailMaxWidth = 320;  ///< pixels; thumbnails are the frames shrunk to this
+
+/// A whole number >= 0 as the whole of `text`, else a UsageError naming the option.
+int parse_frame_number(const std::string& option, const std::string& text,
+                       const std::string& expected) {
+  std::size_t used = 0;
+  long value = -1;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || value < 0 || value > 100000000) {
+    throw UsageError("option '" + option + "': expected " + expected + " (got '" + text + "')");
+  }
+  return static_cast<int>(value);
+}
+
+/// The frames asked for: exactly one of --frame N, --all, --frames A:B (A:B inclusive, as in
+/// `ovoid check`). last = -1 for --all (the clip's last frame).
+struct FrameRange {
+  int first = 0, last = -1;
+  std::string option;  ///< which option gave it, for messages
+};
+
+FrameRange read_frame_range(const ArgParser& parser) {
+  const int given =
+      int(parser.has("--frame")) + int(parser.has("--all")) + int(parser.has("--frames"));
+  if (given != 1) {
+    throw UsageError(given == 0
+                         ? "a clip or scene needs one of --frame N, --all, --frames A:B"
+                         : "options '--frame', '--all', '--frames': give exactly one of them");
+  }
+  FrameRange range;
+  if (parser.has("--all")) {
+    range.option = "--all";
+  } else if (parser.has("--frame")) {
+    range.option = "--frame";
+    range.first = range.last =
+        parse_frame_number("--frame", parser.value("--frame"), "a frame number >= 0");
+  } else {
+    range.option = "--frames";
+    const std::string text = parser.value("--frames");
+    const std::size_t colon = text.find(':');
+    const std::string expected = "A:B, frame numbers >= 0, B >= A (inclusive)";
+    if (colon == std::string::npos)
+      throw UsageError("option '--frames': expected " + expected + " (got '" + text + "')");
+    range.first = parse_frame_number("--frames", text.substr(0, colon), expected);
+    range.last = parse_frame_number("--frames", text.substr(colon + 1), expected);
+    if (range.last < range.first)
+      throw UsageError("option '--frames': expected " + expected + " (got '" + text + "')");
+  }
+  return range;
+}
+
+/// Frames of the longest clip at the rate `ovoid check` uses (the scene's fps, else the first
+/// clip's), and that rate.
+std::pair<int, double> clip_frame_count(const anim::Scene& scene) {
+  if (scene.characters.empty()) throw InputError(scene.path + ": no characters");
+  const double fps = scene.fps > 0 ? scene.fps : scene.characters.front().clip_data.fps;
+  if (!(fps > 0) || !std::isfinite(fps)) throw InputError(scene.path + ": no frame rate");
+  int frames = 0;
+  for (const anim::SceneCharacter& c : scene.characters)
+    frames = std::max(frames, c.clip_data.frame_count(fps));
+  return {frames, fps};
+}
+
+std::string frame_state(const ClipFrame& f) {
+  if (f.contacts.empty()) return "free";
+  const bool overlapping =
+      std::any_of(f.contacts.begin(), f.contacts.end(),
+                  [](const anim::FrameContact& c) { return c.relation == Relation::Overlapping; });
+  return std::string(overlapping ? "colliding " : "touching ") + std::to_string(f.contacts.size()) +
+         (f.contacts.size() == 1 ? " pair" : " pairs");
+}
+
+/// Indices of at most `cap` of `count` items, evenly spaced, first and last included, ascending.
+std::vector<std::size_t> evenly_spaced(std::size_t count, std::size_t cap) {
+  std::vector<std::size_t> picked;
+  if (count <= cap) {
+    for (std::size_t i = 0; i < count; ++i) picked.push_back(i);
+    return picked;
+  }
+  for (std::size_t k = 0; k < cap; ++k)
+    picked.push_back((k * (count - 1) + (cap - 1) / 2) / (cap - 1));
+  return picked;
+}
+
+/// The pairs of a frame in the --json report.
+nlohmann::json contacts_json(const ClipFrame& f, const anim::CheckResult& result) {
+  nlohmann::json pairs = nlohmann::json::array();
+  for (const anim::FrameContact& c : f.contacts) {
+    pairs.push_back(
+        {{"a", result.names[c.a]},
+         {"b", result.names[c.b]},
+         {"relation", to_string(c.relation)},
+         {"scale", c.contact.scale},
+         {"depth", c.contact.depth},
+         {"contact_point", {c.contact.point.x(), c.contact.point.y(), c.contact.point.z()}},
+         {"normal", {c.contact.normal.x(), c.contact.normal.y(), c.contact.normal.z()}}});
+  }
+  return pairs;
+}
+
+int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::string& input,
+                std::ostream& out) {
+  const FrameRange range = read_frame_range(parser);
+  const bool bones = parser.has("--bones");
+  const std::string out_dir = parser.value("--out");
+  const anim::Scene scene = anim::load_scene_or_clip(input);
+  const auto [clip_frames, fps] = clip_frame_count(scene);
+  const int last = range.last < 0 ? clip_frames - 1 : range.last;
+  if (last >= clip_frames || clip_frames == 0) {
+    std::ostringstream fps_text;
+    fps_text << fps;
+    throw UsageError("option '" + range.option + "': frame " + std::to_string(last) +
+                     " is beyond the clip (frames 0:" + std::to_string(clip_frames - 1) + ", " +
+                     std::to_string(clip_frames) + " at " + fps_text.str() + " fps)");
+  }
+  ClipRun run = check_clip(scene, range.first, last, bones);
+  const anim::CheckResult& result = run.result;
+  std::vector<char> shown(result.names.size(), 1);
+  if (parser.has("--only")) {
+    std::fill(shown.begin(), shown.end(), 0);
+    std::stringstream list(parser.value("--only"));
+    std::string name;
+    while (std::getline(list, name, ',')) {
+      const auto it = std::find(result.names.begin(), result.names.end(), name);
+      if (it == result.names.end()) {
+        throw UsageError("option '--only': no ellipsoid named '" + name + "' in " + input +
+                         " (the names are those of 'ovoid check', e.g. '" + result.names.front() +
+                         "')");
+      }
+      shown[it - result.names.begin()] = 1;
+    }
+  }
+  const double aspect = static_cast<double>(draw.width) / draw.height;
+  const render::Camera camera = clip_camera(scene, draw.camera, run.bounds, aspect);
+
+  // The contact sheet's frames, known before drawing: the colliding ones among those drawn.
+  std::vector<std::size_t> colliding;
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    if (!run.frames[i].contacts.empty()) colliding.push_back(i);
+  }
+  std::vector<std::size_t> sheet_frames;
+  for (std::size_t k : evenly_spaced(colliding.size(), kSheetMaxTiles))
+    sheet_frames.push_back(colliding[k]);
+
+  render::Renderer renderer(draw.render);
+  make_output_dir(out_dir);
+  const std::size_t width = std::max<std::size_t>(5, std::to_string(clip_frames).size());
+  const int shrink_by = (draw.width + kThumbnailMaxWidth - 1) / kThumbnailMaxWidth;
+  std::vector<render::Image> thumbnails;
+  nlohmann::json images = nlohmann::json::array();
+  std::ostringstream lines;
+  double draw_seconds = 0, png_seconds = 0;
+  std::size_t next_tile = 0;
+  for (std::size_t i = 0; i < run.frames.size(); ++i) {
+    const ClipFrame& f = run.frames[i];
+    std::string number = std::to_string(f.frame);
+    number.insert(0, width - std::min(width, number.size()), '0');
+    const std::string path = out_dir + "/frame-" + number + ".png";
+    const auto t0 = std::chrono::steady_clock::now();
+    const render::Image image = renderer.render(
+        frame_scene_of(f, shown, bones, camera, run.marker_length), draw.width, draw.height);
+    const auto t1 = std::chrono::steady_clock::now();
+    render::write_png(path, image);
+    draw_seconds += std::chrono::duration<double>(t1 - t0).count();
+    png_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    if (next_tile < sheet_frames.size() && sheet_frames[next_tile] == i) {
+      thumbnails.push_back(render::shrink(image, shrink_by));
+      ++next_tile;
+    }
+    const std::string state = frame_state(f);
+    lines << path << ' ' << state << '\n';
+    images.push_back({{"file", path},
+                      {"frame", f.frame},
+                      {"time", result.time_of(f.frame)},
+                      {"state", state.substr(0, state.find(' '))},
+                      {"pairs", contacts_json(f, result)}});
+    if ((i + 1) % 100 == 0)
+      std::cerr << "ovoid render: frame " << i + 1 << " of " << run.frames.size() << "\n";
+  }
+
+  nlohmann::json sheet = nullptr;
+  std::string sheet_note;
+  if (thumbnails.empty()) {
+    sheet_note = "no frame drawn collides: no contact sheet";
+  } else {
+    render::TileLayout layout;
+    layout.columns = kSheetColumns;
+    const std::string path = out_dir + "/contact-sheet.png";
+    render::write_png(path, render::tile_images(thumbnails, layout));
+    const int columns = std::min<int>(kSheetColumns, static_cast<int>(thumbnails.size()));
+    nlohmann::json tiles = nlohmann::json::array();
+    std::ostringstream list;
+    for (std::size_t k = 0; k < sheet_frames.size(); ++k) {
+      const int frame = run.frames[sheet_frames[k]].frame;
+      tiles.push_back({{"frame", frame},
+                       {"row", static_cast<int>(k) / columns},
+                       {"column", static_cast<int>(k) % columns}});
+      list << (k == 0 ? "" : " ") << frame;
+    }
+    lines << path << " contact sheet of frames " << list.str() << '\n';
+    sheet = {{"file", path}, {"columns", columns}, {"tiles", tiles}};
+    if (colliding.size() > sheet_frames.size()) {
+      sheet_note = "contact sheet: " + std::to_string(sheet_frames.size()) + " of the " +
+                   std::to_string(colliding.size()) + " colliding frames, evenly spaced";
+    }
+  }
+
+  const bool json_to_stdout = parser.value("--json") == "-";
+  if (!json_to_stdout) out << lines.str() << std::flush;
+  const double n = static_cast<double>(std::max<std::size_t>(1, run.frames.size()));
+  std::cerr << "ovoid render: " << run.frames.size() << " frames of " << input << " ("
+            << colliding.size() << " colliding) at " << draw.width << "x" << draw.height
+            << " pixels in " << out_dir << "; draw " << 1000 * draw_seconds / n << " ms, PNG "
+            << 1000 * png_seconds / n << " ms a frame (" << renderer.description() << ")\n";
+  if (!sheet_note.empty()) std::cerr << "ovoid render: " << sheet_note << "\n";
+  if (parser.has("--json")) {
+    const nlohmann::json doc = {
+        {"version", 1},          {"command", "render"},        {"input", input},
+        {"width", draw.width},   {"height", draw.height},      {"renderer", renderer.description()},
+        {"fps", result.fps},     {"clip_frames", clip_frames}, {"first_frame", range.first},
+        {"last_frame", last},    {"ellipsoids", result.names}, {"images", images},
+        {"contact_sheet", sheet}};
+    write_text(parser.value("--json"), doc.dump(2) + "\n");
+  }
+  return 0;
+}
+
 }  // namespace
 
-int run_render(const Args& args) {
+int run_render_to(const Args& args, std::ostream& out) {
   ArgParser parser(
-      "render", "INPUT --out DIR [--size WxH] [--camera NAME] [--json PATH]",
-      "Draws INPUT as PNG images into DIR. INPUT is for now a pair CSV as read by\n"
-      "'ovoid classify' (header " +
+      "render",
+      "INPUT --out DIR [--frame N | --all | --frames A:B] [--size WxH] [--camera NAME] "
+      "[--bones] [--only NAMES] [--json PATH]",
+      "Draws INPUT as PNG images into DIR. INPUT is either\n"
+      "- a pair CSV as read by 'ovoid classify' (header " +
           pairs_csv_header() +
           "):\n"
-          "one image pair-NNN.png per pair, the ellipsoids coloured by the certified relation\n"
-          "(blue separated, amber touching, red overlapping), the contact point with its normal,\n"
-          "and the separating plane of separated pairs. Prints 'FILE RELATION' per image on\n"
-          "stdout. The whole input is validated before anything is drawn.");
+          "  one image pair-NNN.png per pair, the ellipsoids coloured by the certified relation\n"
+          "  (blue separated, amber touching, red overlapping), the contact point with its\n"
+          "  normal, and the separating plane of separated pairs; or\n"
+          "- a clip or scene as read by 'ovoid check' (.bvh .gltf .glb .fbx .dae .x .ase, or a\n"
+          "  scene .json) with one of --frame N, --all, --frames A:B (0-based, A:B inclusive as\n"
+          "  in check): frame-NNNNN.png per frame, every ellipsoid coloured by its state in\n"
+          "  that frame as 'ovoid check' reports it (red colliding, amber touching, blue free),\n"
+          "  the contact points and normals of the colliding pairs, one camera framing the\n"
+          "  whole clip; and contact-sheet.png, the colliding frames among those drawn as\n"
+          "  thumbnails (at most 24, evenly spaced), row by row in frame order.\n"
+          "Prints 'FILE STATE' per image on stdout. The whole input is validated before\n"
+          "anything is drawn.");
   parser.option("--out", "DIR", "output folder (created; required)");
+  parser.option("--frame", "N", "clip: draw frame N (0-based)");
+  parser.flag("--all", "clip: draw every frame");
+  parser.option("--frames", "A:B", "clip: draw frames A to B (0-based, inclusive)");
+  parser.flag("--bones", "clip: also draw the bones as lines (ellipsoids translucent)");
+  parser.option("--only", "NAMES",
+                "clip: draw only these ellipsoids (comma-separated, named as by 'ovoid check'),\n"
+                "the camera unchanged");
   parser.option("--json", "PATH", "also write the list of images as JSON ('-' for stdout)");
-  declare_draw_options(parser, 800, 600, "iso");
+  declare_draw_options(parser, 800, 600, "the scene's camera, else iso");
   parser.positional("INPUT", 1, 1);
-  if (!parser.parse(args, std::cout)) return 0;
+  if (!parser.parse(args, out)) return 0;
   if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid render --help')");
   const DrawOptions draw = read_draw_options(parser, 800, 600);
   const std::string input = parser.positionals().front(), out_dir = parser.value("--out");
 
   std::vector<NamedScene> scenes;
   if (ends_with(input, ".csv") || input == "-") {
+    for (const char* clip_only : {"--frame", "--all", "--frames", "--bones", "--only"}) {
+      if (parser.has(clip_only))
+        throw UsageError(std::string("option '") + clip_only + "': only for a clip or scene");
+    }
     scenes = scenes_from_pairs_csv(input);
   } else {
-    throw UsageError("input '" + input + "': only pair CSV files (.csv) can be rendered so far");
+    return render_clip(parser, draw, input, out);
   }
 
-  make_output_dir(out_dir);
   render::Renderer renderer(draw.render);
+  make_output_dir(out_dir);
   const render::CameraPreset preset = draw.camera.value_or(render::CameraPreset::Iso);
   const double aspect = static_cast<double>(draw.width) / draw.height;
   nlohmann::json images = nlohmann::json::array();
@@ -111,7 +382,7 @@ int run_render(const Args& args) {
     images.push_back(s.json);
   }
   const bool json_to_stdout = parser.value("--json") == "-";
-  if (!json_to_stdout) std::cout << lines.str() << std::flush;
+  if (!json_to_stdout) out << lines.str() << std::flush;
   std::cerr << "ovoid render: " << scenes.size() << " images of " << draw.width << "x"
             << draw.height << " pixels in " << out_dir << " (" << renderer.description() << ")\n";
   if (parser.has("--json")) {
@@ -122,6 +393,10 @@ int run_render(const Args& args) {
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
   return 0;
+}
+
+int run_render(const Args& args) {
+  return run_render_to(args, std::cout);
 }
 
 }  // namespace ovoid::cli

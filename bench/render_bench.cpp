@@ -4,7 +4,13 @@
 // Scenes (render/stock_scenes.h, shared with the tests and figures): 60 random ellipsoids, and a
 // torus mesh of 20,000 triangles under 4 translucent ellipsoids. Wall-clock time (UseRealTime):
 // llvmpipe rasterises on its own threads, so the calling thread's CPU time would undercount.
+// A real clip as `ovoid render CLIP --all` draws it (app/render_clip.h: the same check, scenes and
+// camera): CMU 131_01 from ../shared/data (OVOID_SHARED_DATA overrides), 31 ellipsoids, its first
+// 300 frames; skipped with a message when absent. Each iteration draws the next of the 300 frames
+// (posed and checked once, before timing); its PNG encoding is timed apart.
 // Run:  build/bench/render_bench --benchmark_filter='BM_Frame|BM_PngEncode'
+//          --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//       build/bench/render_bench --benchmark_filter='BM_CmuClip'
 //          --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //       build/bench/render_bench --benchmark_filter=BM_Clip   (one 300-frame pass, about 30 s)
 #include <benchmark/benchmark.h>
@@ -12,9 +18,13 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <map>
 #include <memory>
 
+#include "anim/scene.h"
+#include "app/render_clip.h"
 #include "core/ellipsoid.h"
 #include "render/camera.h"
 #include "render/renderer.h"
@@ -89,6 +99,75 @@ void BM_PngEncode_1280x720(benchmark::State& state) {
   state.counters["png_bytes"] = static_cast<double>(bytes);
 }
 
+// --- a real clip, as `ovoid render CLIP --all` draws it ---
+
+constexpr int kClipFrames = 300;
+const char* const kClipFile = "cmu_131_01_mj_start_walk_stop.bvh";
+
+/// The scenes of the clip's first 300 frames (empty when the file is absent), built once.
+const std::vector<Scene>& clip_scenes() {
+  static const std::vector<Scene> scenes = [] {
+    std::vector<Scene> out;
+    const char* env = std::getenv("OVOID_SHARED_DATA");
+    const std::filesystem::path dir =
+        env && *env ? std::filesystem::path(env)
+                    : std::filesystem::path(OVOID_SOURCE_DIR) / ".." / "shared" / "data";
+    const std::filesystem::path file = dir / kClipFile;
+    if (!std::filesystem::exists(file)) return out;
+    const ovoid::anim::Scene scene = ovoid::anim::load_scene_or_clip(file.string());
+    const ovoid::cli::ClipRun run = ovoid::cli::check_clip(scene, 0, kClipFrames - 1, false);
+    const ovoid::render::Camera camera = ovoid::cli::clip_camera(
+        scene, std::nullopt, run.bounds, static_cast<double>(kWidth) / kHeight);
+    const std::vector<char> shown(run.result.names.size(), 1);
+    for (const ovoid::cli::ClipFrame& f : run.frames)
+      out.push_back(ovoid::cli::frame_scene_of(f, shown, false, camera, run.marker_length));
+    return out;
+  }();
+  return scenes;
+}
+
+bool have_clip(benchmark::State& state) {
+  if (clip_scenes().size() == static_cast<std::size_t>(kClipFrames)) return true;
+  state.SkipWithError((std::string("shared data file ") + kClipFile +
+                       " is absent or shorter than 300 frames (set OVOID_SHARED_DATA)")
+                          .c_str());
+  return false;
+}
+
+// Draw time of one 1280×720 frame of the clip (Arg: supersampling), frames taken in turn.
+void BM_CmuClipFrame(benchmark::State& state) {
+  if (!have_clip(state)) return;
+  Renderer& r = renderer(static_cast<int>(state.range(0)));
+  std::size_t f = 0;
+  for (auto _ : state) {
+    ovoid::render::Image image = r.render(clip_scenes()[f], kWidth, kHeight);
+    benchmark::DoNotOptimize(image.rgb.data());
+    f = (f + 1) % clip_scenes().size();
+  }
+  state.SetLabel(std::to_string(clip_scenes().front().ellipsoids.size()) + " ellipsoids, " +
+                 std::to_string(state.range(0)) + "x" + std::to_string(state.range(0)) +
+                 " samples");
+}
+
+// PNG encoding of the clip's frames (drawn with 2×2 supersampling before timing), in turn.
+void BM_CmuClipPngEncode(benchmark::State& state) {
+  if (!have_clip(state)) return;
+  static const std::vector<ovoid::render::Image> images = [] {
+    std::vector<ovoid::render::Image> out;
+    for (int f = 0; f < kClipFrames; f += 30)
+      out.push_back(renderer(2).render(clip_scenes()[f], kWidth, kHeight));
+    return out;
+  }();
+  std::size_t f = 0, bytes = 0;
+  for (auto _ : state) {
+    const std::vector<std::uint8_t> png = ovoid::render::encode_png(images[f]);
+    bytes = png.size();
+    benchmark::DoNotOptimize(png.data());
+    f = (f + 1) % images.size();
+  }
+  state.counters["png_bytes"] = static_cast<double>(bytes);
+}
+
 // A 300-frame clip: the 60 ellipsoids turning about the scene's centre, each frame rendered with
 // 2×2 supersampling and encoded to PNG (in memory). One iteration; the counter is per frame.
 void BM_Clip300FramesToPng(benchmark::State& state) {
@@ -120,6 +199,8 @@ void BM_Clip300FramesToPng(benchmark::State& state) {
 BENCHMARK(BM_Frame_60Ellipsoids)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame_Mesh20kTriangles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PngEncode_1280x720)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CmuClipFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CmuClipPngEncode)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Clip300FramesToPng)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <stdexcept>
 
 #include "core/error.h"
 
@@ -49,6 +50,68 @@ Image read_png(const std::string& path) {
       std::vector<std::uint8_t>(pixels, pixels + static_cast<std::size_t>(width) * height * 3)};
   stbi_image_free(pixels);
   return image;
+}
+
+Image shrink(const Image& image, int factor) {
+  if (factor < 1) throw std::invalid_argument("shrink: factor must be >= 1");
+  Image out{(image.width + factor - 1) / factor, (image.height + factor - 1) / factor, {}};
+  out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      const int x1 = std::min(image.width, (x + 1) * factor),
+                y1 = std::min(image.height, (y + 1) * factor);
+      long sum[3] = {0, 0, 0};
+      long count = 0;
+      for (int v = y * factor; v < y1; ++v) {
+        for (int u = x * factor; u < x1; ++u) {
+          const std::size_t i = (static_cast<std::size_t>(v) * image.width + u) * 3;
+          for (int k = 0; k < 3; ++k) sum[k] += image.rgb[i + k];
+          ++count;
+        }
+      }
+      const std::size_t o = (static_cast<std::size_t>(y) * out.width + x) * 3;
+      for (int k = 0; k < 3; ++k)
+        out.rgb[o + k] = static_cast<std::uint8_t>((2 * sum[k] + count) / (2 * count));
+    }
+  }
+  return out;
+}
+
+Image tile_images(const std::vector<Image>& tiles, const TileLayout& layout) {
+  if (layout.columns < 1) throw std::invalid_argument("tile_images: columns must be >= 1");
+  if (layout.border < 0) throw std::invalid_argument("tile_images: border must be >= 0");
+  if (tiles.empty()) return {};
+  const int w = tiles.front().width, h = tiles.front().height, b = layout.border;
+  for (const Image& t : tiles) {
+    if (t.width != w || t.height != h)
+      throw std::invalid_argument("tile_images: tiles of different sizes");
+  }
+  const int count = static_cast<int>(tiles.size());
+  const int columns = std::min(layout.columns, count), rows = (count + columns - 1) / columns;
+  Image sheet{columns * w + (columns + 1) * b, rows * h + (rows + 1) * b, {}};
+  sheet.rgb.resize(static_cast<std::size_t>(sheet.width) * sheet.height * 3);
+  auto fill = [&](int x0, int y0, int x1, int y1, const std::array<std::uint8_t, 3>& c) {
+    for (int y = y0; y < y1; ++y) {
+      for (int x = x0; x < x1; ++x) {
+        const std::size_t i = (static_cast<std::size_t>(y) * sheet.width + x) * 3;
+        for (int k = 0; k < 3; ++k) sheet.rgb[i + k] = c[k];
+      }
+    }
+  };
+  fill(0, 0, sheet.width, sheet.height, layout.border_color);
+  for (int cell = 0; cell < rows * columns; ++cell) {
+    const int x0 = b + (cell % columns) * (w + b), y0 = b + (cell / columns) * (h + b);
+    if (cell >= count) {
+      fill(x0, y0, x0 + w, y0 + h, layout.empty_color);
+      continue;
+    }
+    const Image& t = tiles[cell];
+    for (int y = 0; y < h; ++y) {
+      std::copy_n(t.rgb.begin() + static_cast<std::ptrdiff_t>(y) * w * 3, w * 3,
+                  sheet.rgb.begin() + (static_cast<std::ptrdiff_t>(y0 + y) * sheet.width + x0) * 3);
+    }
+  }
+  return sheet;
 }
 
 ImageComparison compare_images(const Image& actual, const Image& expected, int channel_tolerance) {

@@ -1,5 +1,6 @@
 // ovoid::render::Image — an 8-bit RGB image, rows top to bottom; PNG encoding and decoding through
-// stb_image_write / stb_image (Debian's libstb); and the tolerant comparison used by golden tests.
+// stb_image_write / stb_image (Debian's libstb); the tolerant comparison used by golden tests; and
+// the pure image operations of the contact sheet (shrinking, tiling).
 #pragma once
 
 #include <array>
@@ -26,6 +27,27 @@ std::vector<std::uint8_t> encode_png(const Image& image);
 void write_png(const std::string& path, const Image& image);
 /// Reads an RGB or RGBA PNG (alpha dropped); throws InputError naming the path.
 Image read_png(const std::string& path);
+
+/// The image reduced by an integer factor >= 1: each factor × factor block of pixels averaged per
+/// channel, rounded to nearest; blocks cut by the right or bottom edge average the pixels they
+/// hold. The result is ceil(width / factor) × ceil(height / factor). Throws std::invalid_argument
+/// for factor < 1.
+Image shrink(const Image& image, int factor);
+
+/// How tile_images lays out its grid.
+struct TileLayout {
+  int columns = 6;  ///< >= 1; fewer when there are fewer tiles
+  int border = 2;   ///< pixels around and between tiles, >= 0
+  std::array<std::uint8_t, 3> border_color{96, 96, 96};
+  std::array<std::uint8_t, 3> empty_color{255, 255, 255};  ///< cells of the last row left empty
+};
+
+/// The tiles, all of one size w × h, in a grid row by row (tile i at row i / c, column i % c, with
+/// c = min(columns, tiles)): the image is c·w + (c+1)·border wide and r·h + (r+1)·border high,
+/// r = ceil(tiles / c); tile i's top left pixel is at (border + (i % c)(w + border),
+/// border + (i / c)(h + border)). No tiles: an empty image. Throws std::invalid_argument for tiles
+/// of different sizes, columns < 1 or border < 0.
+Image tile_images(const std::vector<Image>& tiles, const TileLayout& layout = {});
 
 /// Per-pixel comparison of two images of the same size.
 struct ImageComparison {

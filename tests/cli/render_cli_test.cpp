@@ -155,8 +155,8 @@ TEST_CASE("render and figures reject bad options and input with exit code 2", "[
       {"render " + csv.string() + " --out " + out.string() + " --context glx",
        "unknown provider 'glx'"},
       {"render " + csv.string() + " --out " + out.string() + " --frame 3",
-       "unknown option '--frame'"},
-      {"render clip.bvh --out " + out.string(), "only pair CSV files"},
+       "option '--frame': only for a clip or scene"},
+      {"render clip.bvh --out " + out.string(), "one of --frame N, --all, --frames A:B"},
       {"figures --out " + out.string() + " --only fig99", "unknown figure 'fig99'"},
   };
   for (const Case& c : cases) {

@@ -1,0 +1,266 @@
+// `ovoid render CLIP|SCENE` as a user runs it, on the shipped demo clips: a drawn frame agrees
+// with `ovoid check` (read back from the PNG: the limbs drawn red are exactly those check reports
+// colliding in that frame), the camera does not depend on the frames asked for, the contact sheet
+// tiles the colliding frames, and bad input exits 2 before anything is written.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "render/image.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// One folder per test process: CTest runs the test cases in parallel processes.
+fs::path temp_dir() {
+  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("render-clip-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = temp_dir() / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+Run run_ovoid(const std::string& arguments) {
+  const fs::path out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
+  const std::string command = std::string("'") + OVOID_EXE + "' " + arguments + " > '" +
+                              out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::stringstream s(text);
+  for (std::string line; std::getline(s, line);) lines.push_back(line);
+  return lines;
+}
+
+const std::string kArmSwing = std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_arm_swing.json";
+
+using Pixel = std::array<std::uint8_t, 3>;
+
+long count(const ovoid::render::Image& image, bool (*test)(const Pixel&)) {
+  long n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) n += test(image.at(x, y)) ? 1 : 0;
+  }
+  return n;
+}
+
+bool reddish(const Pixel& p) {
+  // Red, not amber: green and blue stay together (shading and white highlights keep them equal).
+  return p[0] > p[1] + 60 && p[0] > p[2] + 60 && std::abs(int(p[1]) - int(p[2])) < 30;
+}
+bool bluish(const Pixel& p) {
+  return p[2] > p[0] + 30 && p[2] > p[1];
+}
+bool drawn(const Pixel& p) {
+  return p[0] < 245 || p[1] < 245 || p[2] < 245;  // not the white background
+}
+
+/// The limbs in a pair whose intervals contain `frame`, from the JSON report of `ovoid check`.
+std::set<std::string> colliding_in_check(const nlohmann::json& check, int frame) {
+  std::set<std::string> limbs;
+  for (const nlohmann::json& c : check["collisions"]) {
+    for (const nlohmann::json& interval : c["intervals"]) {
+      if (interval[0] <= frame && frame <= interval[1]) {
+        limbs.insert(c["a"].get<std::string>());
+        limbs.insert(c["b"].get<std::string>());
+      }
+    }
+  }
+  return limbs;
+}
+
+nlohmann::json check_report(const std::string& clip) {
+  const Run r = run_ovoid("check '" + clip + "' --json -");
+  REQUIRE(r.exit_code == 1);  // the arm swing interpenetrates
+  return nlohmann::json::parse(r.out);
+}
+
+}  // namespace
+
+TEST_CASE("a rendered frame agrees with check: the limbs drawn red are the colliding ones",
+          "[cli][render][clip]") {
+  const nlohmann::json check = check_report(kArmSwing);
+  REQUIRE(check["collisions"].size() == 3);
+  const int frame = check["collisions"][0]["deepest_frame"];
+  const std::set<std::string> expected = colliding_in_check(check, frame);
+  REQUIRE(expected.size() >= 2);
+
+  // The whole frame: red and blue limbs both drawn.
+  const fs::path whole = fresh_dir("whole"), json = temp_dir() / "whole.json";
+  const Run r = run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) +
+                          " --out " + whole.string() + " --size 240x180 --json " + json.string());
+  REQUIRE(r.exit_code == 0);
+  char file[32];
+  std::snprintf(file, sizeof file, "frame-%05d.png", frame);
+  const std::size_t pairs_in_frame = [&] {
+    std::size_t n = 0;
+    for (const nlohmann::json& c : check["collisions"])
+      for (const nlohmann::json& i : c["intervals"]) n += i[0] <= frame && frame <= i[1];
+    return n;
+  }();
+  CHECK(r.out == (whole / file).string() + " colliding " + std::to_string(pairs_in_frame) +
+                     " pairs\n" + (whole / "contact-sheet.png").string() +
+                     " contact sheet of frames " + std::to_string(frame) + "\n");
+  const ovoid::render::Image image = ovoid::render::read_png((whole / file).string());
+  CHECK(count(image, reddish) > 100);
+  CHECK(count(image, bluish) > 100);
+
+  // Each limb alone, the same camera: red exactly when check reports it colliding in the frame.
+  const nlohmann::json doc = nlohmann::json::parse(slurp(json));
+  REQUIRE(doc["version"] == 1);
+  const std::vector<std::string> names = doc["ellipsoids"];
+  REQUIRE(names.size() == 15);
+  std::set<std::string> red;
+  for (const std::string& name : names) {
+    CAPTURE(name);
+    const fs::path alone = fresh_dir("alone-" + name);
+    REQUIRE(run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --only " +
+                      name + " --out " + alone.string() + " --size 240x180 --supersample 1")
+                .exit_code == 0);
+    const ovoid::render::Image limb = ovoid::render::read_png((alone / file).string());
+    const long pixels = count(limb, drawn), reds = count(limb, reddish);
+    REQUIRE(pixels > 10);  // the limb is in view
+    CAPTURE(pixels, reds);
+    CHECK((reds == 0 || reds > pixels / 2));  // all of a limb is one colour
+    if (reds > 0) red.insert(name);
+  }
+  CHECK(red == expected);
+}
+
+TEST_CASE("a frame with no collision has no red pixel; framing does not depend on the range",
+          "[cli][render][clip]") {
+  const nlohmann::json check = check_report(kArmSwing);
+  REQUIRE(colliding_in_check(check, 1).empty());
+  const fs::path one = fresh_dir("one"), two = fresh_dir("two");
+  const Run r =
+      run_ovoid("render '" + kArmSwing + "' --frame 1 --out " + one.string() + " --size 240x180");
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out == (one / "frame-00001.png").string() + " free\n");
+  CHECK(r.err.find("no contact sheet") != std::string::npos);
+  CHECK_FALSE(fs::exists(one / "contact-sheet.png"));
+  const ovoid::render::Image image = ovoid::render::read_png((one / "frame-00001.png").string());
+  CHECK(count(image, reddish) == 0);
+  CHECK(count(image, bluish) > 100);
+  // The same frame drawn as part of a range: the same bytes (one camera for the whole clip).
+  REQUIRE(
+      run_ovoid("render '" + kArmSwing + "' --frames 0:2 --out " + two.string() + " --size 240x180")
+          .exit_code == 0);
+  CHECK(slurp(two / "frame-00001.png") == slurp(one / "frame-00001.png"));
+  CHECK(fs::exists(two / "frame-00000.png"));
+  CHECK(fs::exists(two / "frame-00002.png"));
+  CHECK_FALSE(fs::exists(two / "frame-00003.png"));  // A:B is inclusive
+}
+
+TEST_CASE(
+    "render --all reports per frame the pairs check reports, and the contact sheet tiles them",
+    "[cli][render][clip]") {
+  const nlohmann::json check = check_report(kArmSwing);
+  const fs::path out = fresh_dir("all"), json = temp_dir() / "all.json";
+  const Run r = run_ovoid("render '" + kArmSwing + "' --all --out " + out.string() +
+                          " --size 96x72 --supersample 1 --json " + json.string());
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(slurp(json));
+  const int frames = check["frames"];
+  REQUIRE(doc["images"].size() == static_cast<std::size_t>(frames));
+  std::vector<int> colliding;
+  for (int f = 0; f < frames; ++f) {
+    CAPTURE(f);
+    std::set<std::pair<std::string, std::string>> expected, got;
+    for (const nlohmann::json& c : check["collisions"])
+      for (const nlohmann::json& i : c["intervals"])
+        if (i[0] <= f && f <= i[1])
+          expected.insert({c["a"].get<std::string>(), c["b"].get<std::string>()});
+    const nlohmann::json& image = doc["images"][f];
+    CHECK(image["frame"] == f);
+    for (const nlohmann::json& p : image["pairs"])
+      got.insert({p["a"].get<std::string>(), p["b"].get<std::string>()});
+    CHECK(got == expected);
+    CHECK((image["state"] == "free") == expected.empty());
+    if (!expected.empty()) colliding.push_back(f);
+  }
+  REQUIRE(colliding.size() == 41);
+  // 41 colliding frames: 24 evenly spaced tiles, first and last included, in frame order.
+  CHECK(r.err.find("24 of the 41 colliding frames") != std::string::npos);
+  const nlohmann::json& sheet = doc["contact_sheet"];
+  REQUIRE(sheet["tiles"].size() == 24);
+  CHECK(sheet["tiles"].front()["frame"] == colliding.front());
+  CHECK(sheet["tiles"].back()["frame"] == colliding.back());
+  for (std::size_t k = 1; k < 24; ++k)
+    CHECK(sheet["tiles"][k - 1]["frame"] < sheet["tiles"][k]["frame"]);
+  const ovoid::render::Image tiled = ovoid::render::read_png((out / "contact-sheet.png").string());
+  CHECK(tiled.width == 6 * 96 + 7 * 2);
+  CHECK(tiled.height == 4 * 72 + 5 * 2);
+  // Tile 7 (row 1, column 1) is its frame's image, pixel for pixel (96 px wide: not shrunk).
+  const int frame7 = sheet["tiles"][7]["frame"];
+  char file[32];
+  std::snprintf(file, sizeof file, "frame-%05d.png", frame7);
+  const ovoid::render::Image frame = ovoid::render::read_png((out / file).string());
+  bool same = true;
+  for (int y = 0; y < 72; ++y)
+    for (int x = 0; x < 96; ++x) same = same && tiled.at(2 + 98 + x, 2 + 74 + y) == frame.at(x, y);
+  CHECK(same);
+  const std::vector<std::string> lines = lines_of(r.out);
+  REQUIRE(lines.size() == static_cast<std::size_t>(frames) + 1);
+  CHECK(lines.back().rfind((out / "contact-sheet.png").string() + " contact sheet of frames " +
+                               std::to_string(colliding.front()) + " ",
+                           0) == 0);
+}
+
+TEST_CASE("render of a clip rejects bad input with exit code 2 and writes nothing",
+          "[cli][render][clip]") {
+  const fs::path out = fresh_dir("bad");
+  const std::string clip = "'" + kArmSwing + "' --out " + out.string();
+  struct Case {
+    std::string arguments;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"render " + clip, "one of --frame N, --all, --frames A:B"},
+      {"render " + clip + " --frame 61", "option '--frame': frame 61 is beyond the clip"},
+      {"render " + clip + " --frames 50:70", "option '--frames': frame 70 is beyond the clip"},
+      {"render " + clip + " --frames 5:2", "option '--frames'"},
+      {"render " + clip + " --frames 5", "option '--frames'"},
+      {"render " + clip + " --frame -1", "option '--frame'"},
+      {"render " + clip + " --frame 1 --all", "give exactly one"},
+      {"render " + clip + " --frame 1 --frames 1:2", "give exactly one"},
+      {"render " + clip + " --frame 1 --camera fisheye", "option '--camera'"},
+      {"render " + clip + " --frame 1 --only Nose", "option '--only': no ellipsoid named 'Nose'"},
+      {"render /nonexistent/clip.bvh --out " + out.string() + " --frame 0",
+       "/nonexistent/clip.bvh"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.arguments);
+    const Run r = run_ovoid(c.arguments);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find(c.message) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
