@@ -71,11 +71,16 @@ ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones) {
   anim::CheckOptions options;
   options.observe = [&](int frame, const std::vector<std::vector<Eigen::Affine3d>>& joints,
                         const std::vector<Ellipsoid>& world) {
+    Aabb box = {Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
+                Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
     for (const Ellipsoid& e : world) {
       const Aabb b = e.aabb();
-      run.bounds.min = run.bounds.min.cwiseMin(b.min);
-      run.bounds.max = run.bounds.max.cwiseMax(b.max);
+      box.min = box.min.cwiseMin(b.min);
+      box.max = box.max.cwiseMax(b.max);
     }
+    run.bounds.min = run.bounds.min.cwiseMin(box.min);
+    run.bounds.max = run.bounds.max.cwiseMax(box.max);
+    if (frame == 0) run.marker_length = kMarkerFraction * (box.max - box.min).norm();
     if (frame < first || frame > last) return;
     ClipFrame f{frame, world, {}, {}};
     if (bones) {
@@ -96,7 +101,6 @@ ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones) {
     run.frames.back().contacts = contacts;
   };
   run.result = anim::check_scene(scene, options);
-  run.marker_length = kMarkerFraction * (run.bounds.max - run.bounds.min).norm();
   return run;
 }
 

@@ -37,7 +37,8 @@ struct ClipRun {
   anim::CheckResult result;
   std::vector<ClipFrame> frames;
   Aabb bounds;  ///< every ellipsoid over every frame of the clip
-  /// Contact arrows' length: kMarkerFraction × the diagonal of `bounds` (the same in every frame).
+  /// Contact arrows' length: kMarkerFraction × the diagonal of frame 0's box of ellipsoids (the
+  /// characters' size, not the ground they cover; the same in every frame).
   double marker_length = 0;
 };
 

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -299,10 +300,13 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
   const bool json_to_stdout = parser.value("--json") == "-";
   if (!json_to_stdout) out << lines.str() << std::flush;
   const double n = static_cast<double>(std::max<std::size_t>(1, run.frames.size()));
+  std::ostringstream times;
+  times << std::fixed << std::setprecision(1) << 1000 * draw_seconds / n << " ms, PNG "
+        << 1000 * png_seconds / n << " ms";
   std::cerr << "ovoid render: " << run.frames.size() << " frames of " << input << " ("
             << colliding.size() << " colliding) at " << draw.width << "x" << draw.height
-            << " pixels in " << out_dir << "; draw " << 1000 * draw_seconds / n << " ms, PNG "
-            << 1000 * png_seconds / n << " ms a frame (" << renderer.description() << ")\n";
+            << " pixels in " << out_dir << "; draw " << times.str() << " a frame ("
+            << renderer.description() << ")\n";
   if (!sheet_note.empty()) std::cerr << "ovoid render: " << sheet_note << "\n";
   if (parser.has("--json")) {
     const nlohmann::json doc = {

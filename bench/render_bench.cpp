@@ -7,7 +7,8 @@
 // A real clip as `ovoid render CLIP --all` draws it (app/render_clip.h: the same check, scenes and
 // camera): CMU 131_01 from ../shared/data (OVOID_SHARED_DATA overrides), 31 ellipsoids, its first
 // 300 frames; skipped with a message when absent. Each iteration draws the next of the 300 frames
-// (posed and checked once, before timing); its PNG encoding is timed apart.
+// (posed and checked once, before timing), 300 iterations a repetition; the PNG encoding of every
+// 30th frame (drawn 2×2) is timed apart.
 // Run:  build/bench/render_bench --benchmark_filter='BM_Frame|BM_PngEncode'
 //          --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 //       build/bench/render_bench --benchmark_filter='BM_CmuClip'
@@ -199,8 +200,13 @@ void BM_Clip300FramesToPng(benchmark::State& state) {
 BENCHMARK(BM_Frame_60Ellipsoids)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Frame_Mesh20kTriangles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PngEncode_1280x720)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_CmuClipFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_CmuClipPngEncode)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CmuClipFrame)
+    ->Arg(1)
+    ->Arg(2)
+    ->Iterations(300)  // each repetition: the 300 frames once
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_CmuClipPngEncode)->Iterations(10)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Clip300FramesToPng)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 int main(int argc, char** argv) {
