@@ -28,6 +28,7 @@
 #include "app/pairs_csv.h"
 #include "core/classify.h"
 #include "core/error.h"
+#include "render/context.h"
 
 namespace ovoid::cli {
 namespace {
@@ -86,9 +87,14 @@ void render_clap(const std::string& out_dir) {
   }
   std::cerr << "\novoid demo: the colliding frames of the clap, drawn by 'ovoid render " << clap
             << " --frames " << first << ":" << last << "':\n";
-  run_render_to({clap, "--frames", std::to_string(first) + ":" + std::to_string(last), "--out",
-                 out_dir + "/clap", "--size", "640x360"},
-                std::cerr);
+  try {
+    run_render_to({clap, "--frames", std::to_string(first) + ":" + std::to_string(last), "--out",
+                   out_dir + "/clap", "--size", "640x360"},
+                  std::cerr);
+  } catch (const render::RenderError& e) {
+    // No OpenGL here: the checks above stand; say why there is no picture.
+    std::cerr << "ovoid demo: could not draw the clap (" << e.what() << ")\n";
+  }
 }
 
 }  // namespace

@@ -154,7 +154,7 @@ TEST_CASE("a rendered frame agrees with check: the limbs drawn red are the colli
   CHECK(red == expected);
 }
 
-TEST_CASE("a frame with no collision has no red pixel; framing does not depend on the range",
+TEST_CASE("a frame with no collision has no red pixel, and framing does not depend on the range",
           "[cli][render][clip]") {
   const nlohmann::json check = check_report(kArmSwing);
   REQUIRE(colliding_in_check(check, 1).empty());
@@ -263,4 +263,43 @@ TEST_CASE("render of a clip rejects bad input with exit code 2 and writes nothin
     CHECK(r.err.find(c.message) != std::string::npos);
     CHECK_FALSE(fs::exists(out));
   }
+}
+
+TEST_CASE("render uses the scene's camera unless --camera is given, and --bones draws bones",
+          "[cli][render][clip]") {
+  // demo_arm_swing.json says "camera": {"preset": "front"}.
+  const fs::path plain = fresh_dir("plain"), front = fresh_dir("front"), iso = fresh_dir("iso"),
+                 bones = fresh_dir("bones");
+  const std::string frame = " --frame 30 --size 160x120 --supersample 1 --out ";
+  REQUIRE(run_ovoid("render '" + kArmSwing + "'" + frame + plain.string()).exit_code == 0);
+  REQUIRE(run_ovoid("render '" + kArmSwing + "'" + frame + front.string() + " --camera front")
+              .exit_code == 0);
+  REQUIRE(
+      run_ovoid("render '" + kArmSwing + "'" + frame + iso.string() + " --camera iso").exit_code ==
+      0);
+  REQUIRE(run_ovoid("render '" + kArmSwing + "'" + frame + bones.string() + " --bones").exit_code ==
+          0);
+  const std::string file = "frame-00030.png";
+  CHECK(slurp(plain / file) == slurp(front / file));
+  CHECK(slurp(plain / file) != slurp(iso / file));
+  // Bones: dark grey line pixels that the solid drawing does not have (markers are near-black).
+  auto dark_grey = [](const Pixel& p) {
+    return p[0] > 20 && p[0] < 90 && std::abs(int(p[0]) - int(p[1])) < 12 &&
+           std::abs(int(p[1]) - int(p[2])) < 12;
+  };
+  const ovoid::render::Image with = ovoid::render::read_png((bones / file).string()),
+                             without = ovoid::render::read_png((plain / file).string());
+  CHECK(count(with, dark_grey) > count(without, dark_grey) + 20);
+
+  // A bad camera in the scene file: exit 2 naming the file and key, nothing written.
+  const fs::path scene = temp_dir() / "bad-camera.json", out = fresh_dir("bad-camera");
+  nlohmann::json doc = nlohmann::json::parse(slurp(kArmSwing));
+  doc["characters"][0]["clip"] = std::string(OVOID_SOURCE_DIR) + "/assets/clips/" +
+                                 doc["characters"][0]["clip"].get<std::string>();
+  doc["camera"] = {{"preset", "fisheye"}};
+  std::ofstream(scene) << doc.dump(2);
+  const Run r = run_ovoid("render '" + scene.string() + "' --frame 0 --out " + out.string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("bad-camera.json: camera.preset") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
 }
