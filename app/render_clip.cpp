@@ -64,11 +64,12 @@ render::Camera clip_camera(const anim::Scene& scene, const std::optional<render:
 
 /// Checks the whole clip (so the framing and the answers do not depend on the range) and keeps
 /// the frames in [first, last].
-ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones) {
+ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones, double fps) {
   ClipRun run;
   run.bounds = {Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),
                 Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity())};
   anim::CheckOptions options;
+  options.fps = fps;
   options.observe = [&](int frame, const std::vector<std::vector<Eigen::Affine3d>>& joints,
                         const std::vector<Ellipsoid>& world) {
     Aabb box = {Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()),

@@ -44,7 +44,8 @@ struct ClipRun {
 
 /// Checks the whole clip (so that the framing and the answers do not depend on the range) and
 /// keeps the frames first..last (inclusive); with `bones`, each joint–parent segment as a line.
-ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones);
+/// fps as CheckOptions::fps (0: the scene's, else the first clip's rate).
+ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones, double fps = 0.0);
 
 /// The camera of a run: `preset` when given, else the scene's "camera" (a preset, or position +
 /// target with optional up and fov, degrees), else iso; presets frame `bounds`. Throws InputError

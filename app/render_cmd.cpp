@@ -141,11 +141,13 @@ FrameRange read_frame_range(const ArgParser& parser) {
   return range;
 }
 
-/// Frames of the longest clip at the rate `ovoid check` uses (the scene's fps, else the first
-/// clip's), and that rate.
-std::pair<int, double> clip_frame_count(const anim::Scene& scene) {
+/// Frames of the longest clip at the rate `ovoid check` uses (--fps, else the scene's fps, else
+/// the first clip's), and that rate.
+std::pair<int, double> clip_frame_count(const anim::Scene& scene, double fps_option) {
   if (scene.characters.empty()) throw InputError(scene.path + ": no characters");
-  const double fps = scene.fps > 0 ? scene.fps : scene.characters.front().clip_data.fps;
+  const double fps = fps_option > 0  ? fps_option
+                     : scene.fps > 0 ? scene.fps
+                                     : scene.characters.front().clip_data.fps;
   if (!(fps > 0) || !std::isfinite(fps)) throw InputError(scene.path + ": no frame rate");
   int frames = 0;
   for (const anim::SceneCharacter& c : scene.characters)
@@ -195,8 +197,21 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
   const FrameRange range = read_frame_range(parser);
   const bool bones = parser.has("--bones");
   const std::string out_dir = parser.value("--out");
+  double fps_option = 0;
+  if (parser.has("--fps")) {
+    const std::string text = parser.value("--fps");
+    std::size_t used = 0;
+    try {
+      fps_option = std::stod(text, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (text.empty() || used != text.size() || !std::isfinite(fps_option) || !(fps_option > 0))
+      throw UsageError("option '--fps': expected a number of frames per second > 0 (got '" + text +
+                       "')");
+  }
   const anim::Scene scene = anim::load_scene_or_clip(input);
-  const auto [clip_frames, fps] = clip_frame_count(scene);
+  const auto [clip_frames, fps] = clip_frame_count(scene, fps_option);
   const int last = range.last < 0 ? clip_frames - 1 : range.last;
   if (last >= clip_frames || clip_frames == 0) {
     std::ostringstream fps_text;
@@ -205,7 +220,7 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
                      " is beyond the clip (frames 0:" + std::to_string(clip_frames - 1) + ", " +
                      std::to_string(clip_frames) + " at " + fps_text.str() + " fps)");
   }
-  ClipRun run = check_clip(scene, range.first, last, bones);
+  ClipRun run = check_clip(scene, range.first, last, bones, fps_option);
   const anim::CheckResult& result = run.result;
   std::vector<char> shown(result.names.size(), 1);
   if (parser.has("--only")) {
@@ -326,7 +341,7 @@ int run_render_to(const Args& args, std::ostream& out) {
   ArgParser parser(
       "render",
       "INPUT --out DIR [--frame N | --all | --frames A:B] [--size WxH] [--camera NAME] "
-      "[--bones] [--only NAMES] [--json PATH]",
+      "[--fps F] [--bones] [--only NAMES] [--json PATH]",
       "Draws INPUT as PNG images into DIR. INPUT is either\n"
       "- a pair CSV as read by 'ovoid classify' (header " +
           pairs_csv_header() +
@@ -347,6 +362,9 @@ int run_render_to(const Args& args, std::ostream& out) {
   parser.option("--frame", "N", "clip: draw frame N (0-based)");
   parser.flag("--all", "clip: draw every frame");
   parser.option("--frames", "A:B", "clip: draw frames A to B (0-based, inclusive)");
+  parser.option("--fps", "F",
+                "clip: sample at F frames per second, as 'ovoid check --fps' (default: the\n"
+                "scene's or the clip's rate)");
   parser.flag("--bones", "clip: also draw the bones as lines (ellipsoids translucent)");
   parser.option("--only", "NAMES",
                 "clip: draw only these ellipsoids (comma-separated, named as by 'ovoid check'),\n"
@@ -361,7 +379,7 @@ int run_render_to(const Args& args, std::ostream& out) {
 
   std::vector<NamedScene> scenes;
   if (ends_with(input, ".csv") || input == "-") {
-    for (const char* clip_only : {"--frame", "--all", "--frames", "--bones", "--only"}) {
+    for (const char* clip_only : {"--frame", "--all", "--frames", "--fps", "--bones", "--only"}) {
       if (parser.has(clip_only))
         throw UsageError(std::string("option '") + clip_only + "': only for a clip or scene");
     }

@@ -303,3 +303,39 @@ TEST_CASE("render uses the scene's camera unless --camera is given, and --bones 
   CHECK(r.err.find("bad-camera.json: camera.preset") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
+
+TEST_CASE("render --fps samples the clip as check --fps does", "[cli][render][clip]") {
+  const Run check = run_ovoid("check '" + kArmSwing + "' --fps 60 --json -");
+  REQUIRE(check.exit_code == 1);
+  const nlohmann::json report = nlohmann::json::parse(check.out);
+  const int frames = report["frames"];
+  REQUIRE(frames == 121);  // 2 s at 60 fps
+  const fs::path out = fresh_dir("fps"), json = temp_dir() / "fps.json";
+  REQUIRE(run_ovoid("render '" + kArmSwing + "' --fps 60 --frames 0:120 --out " + out.string() +
+                    " --size 32x24 --supersample 1 --json " + json.string())
+              .exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(slurp(json));
+  REQUIRE(doc["images"].size() == 121);
+  for (int f = 0; f < frames; ++f) {
+    CAPTURE(f);
+    std::set<std::pair<std::string, std::string>> expected, got;
+    for (const nlohmann::json& c : report["collisions"])
+      for (const nlohmann::json& i : c["intervals"])
+        if (i[0] <= f && f <= i[1])
+          expected.insert({c["a"].get<std::string>(), c["b"].get<std::string>()});
+    for (const nlohmann::json& p : doc["images"][f]["pairs"])
+      got.insert({p["a"].get<std::string>(), p["b"].get<std::string>()});
+    CHECK(got == expected);
+  }
+  CHECK(doc["images"][120]["time"].get<double>() == Approx(2.0));
+  const Run beyond = run_ovoid("render '" + kArmSwing + "' --fps 60 --frame 121 --out " +
+                               fresh_dir("fps-bad").string());
+  CHECK(beyond.exit_code == 2);
+  CHECK(beyond.err.find("frame 121 is beyond the clip (frames 0:120, 121 at 60 fps)") !=
+        std::string::npos);
+  const Run negative = run_ovoid("render '" + kArmSwing + "' --fps -3 --frame 1 --out " +
+                                 fresh_dir("fps-bad").string());
+  CHECK(negative.exit_code == 2);
+  CHECK(negative.err.find("option '--fps'") != std::string::npos);
+  CHECK_FALSE(fs::exists(temp_dir() / "fps-bad"));
+}
