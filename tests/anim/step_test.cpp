@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "anim/report.h"
 #include "anim/scene.h"
@@ -169,6 +170,23 @@ int compare_with_brute_force(const Scene& scene, int first, int last) {
   std::vector<std::vector<ovoid::Ellipsoid>> frames;
   options.observe = [&](int, const std::vector<std::vector<Eigen::Affine3d>>&,
                         const std::vector<ovoid::Ellipsoid>& world) { frames.push_back(world); };
+  // The per-frame report `ovoid render` draws from: the frame's colliding pairs, sorted by names,
+  // each with the certified relation of the frame's ellipsoids.
+  std::map<int, std::set<std::pair<std::string, std::string>>> observed;
+  long contacts_wrong = 0;
+  options.observe_contacts = [&](int frame, const std::vector<FrameContact>& contacts) {
+    std::set<std::pair<std::string, std::string>>& set = observed[frame];
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      const FrameContact& c = contacts[k];
+      set.insert({names[c.a], names[c.b]});
+      const std::vector<ovoid::Ellipsoid>& world = frames.back();
+      contacts_wrong += !(names[c.a] < names[c.b]) ||
+                        c.relation != ovoid::classify(world[c.a], world[c.b]).relation ||
+                        (k > 0 && !(std::tie(names[contacts[k - 1].a], names[contacts[k - 1].b]) <
+                                    std::tie(names[c.a], names[c.b])));
+    }
+    if (set.empty()) observed.erase(frame);
+  };
   const CheckResult r = check_scene(scene, options);
   std::set<std::pair<std::string, std::string>> skipped;
   for (const SkippedPair& s : r.skipped) skipped.insert({r.names[s.a], r.names[s.b]});
@@ -195,6 +213,8 @@ int compare_with_brute_force(const Scene& scene, int first, int last) {
   INFO(scene.path << ": " << pairs << " pair-frames, " << colliding << " colliding");
   CHECK(colliding > 0);  // the sample means something
   CHECK(looped == brute);
+  CHECK(observed == brute);
+  CHECK(contacts_wrong == 0);
   return static_cast<int>(frames.size());
 }
 
