@@ -318,7 +318,8 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
   std::ostringstream times;
   times << std::fixed << std::setprecision(1) << 1000 * draw_seconds / n << " ms, PNG "
         << 1000 * png_seconds / n << " ms";
-  std::cerr << "ovoid render: " << run.frames.size() << " frames of " << input << " ("
+  std::cerr << "ovoid render: " << run.frames.size()
+            << (run.frames.size() == 1 ? " frame of " : " frames of ") << input << " ("
             << colliding.size() << " colliding) at " << draw.width << "x" << draw.height
             << " pixels in " << out_dir << "; draw " << times.str() << " a frame ("
             << renderer.description() << ")\n";
@@ -362,13 +363,10 @@ int run_render_to(const Args& args, std::ostream& out) {
   parser.option("--frame", "N", "clip: draw frame N (0-based)");
   parser.flag("--all", "clip: draw every frame");
   parser.option("--frames", "A:B", "clip: draw frames A to B (0-based, inclusive)");
-  parser.option("--fps", "F",
-                "clip: sample at F frames per second, as 'ovoid check --fps' (default: the\n"
-                "scene's or the clip's rate)");
+  parser.option("--fps", "F", "clip: sample at F frames per second, as 'ovoid check --fps'");
   parser.flag("--bones", "clip: also draw the bones as lines (ellipsoids translucent)");
   parser.option("--only", "NAMES",
-                "clip: draw only these ellipsoids (comma-separated, named as by 'ovoid check'),\n"
-                "the camera unchanged");
+                "clip: draw only these ellipsoids (comma-separated, as named by check)");
   parser.option("--json", "PATH", "also write the list of images as JSON ('-' for stdout)");
   declare_draw_options(parser, 800, 600, "the scene's camera, else iso");
   parser.positional("INPUT", 1, 1);
