@@ -39,8 +39,9 @@ add_subdirectory(app)
 
 if(OVOID_BUILD_TESTS OR OVOID_BUILD_BENCH OR OVOID_BUILD_FUZZ)
   add_subdirectory(testkit)
-  add_subdirectory(assets)
 endif()
+# Always: the generated head mesh there is `ovoid figures`' stand-in for the skull.
+add_subdirectory(assets)
 if(OVOID_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -13,11 +13,14 @@ add_library(ovoid_cli STATIC
   render_options.cpp
   render_cmd.cpp
   figures_cmd.cpp
+  figures_mesh.cpp
 )
 target_link_libraries(ovoid_cli PUBLIC ovoid_core ovoid_anim ovoid_render PRIVATE ovoid_warnings)
 target_compile_definitions(ovoid_cli PRIVATE OVOID_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets"
                                              OVOID_VERSION="${PROJECT_VERSION}")
 target_link_libraries(ovoid_cli PRIVATE nlohmann_json::nlohmann_json)
+# The generated head (assets/meshes) stands in for the shared skull in `ovoid figures`.
+target_link_libraries(ovoid_cli PRIVATE ovoid_assets_meshes)
 
 add_executable(ovoid main.cpp)
 target_compile_definitions(ovoid PRIVATE OVOID_VERSION_STRING="${PROJECT_VERSION}")

@@ -24,9 +24,9 @@ namespace fs = std::filesystem;
 
 constexpr const char* kStudyName = "ovoid_bench_study";
 
-// $OVOID_BENCH_STUDY, else beside this binary, else the build tree's bench/ folder (this binary in
-// app/), else the installed libexec/ovoid folder (this binary in bin/).
-std::vector<fs::path> study_candidates() {
+}  // namespace
+
+std::vector<fs::path> bench_study_candidates() {
   std::vector<fs::path> c;
   if (const char* env = std::getenv("OVOID_BENCH_STUDY"); env && *env) c.emplace_back(env);
   std::error_code ec;
@@ -40,11 +40,9 @@ std::vector<fs::path> study_candidates() {
   return c;
 }
 
-}  // namespace
-
 int run_bench(const Args& args) {
   if (!parse_bench_options(args, std::cout)) return 0;
-  const std::vector<fs::path> candidates = study_candidates();
+  const std::vector<fs::path> candidates = bench_study_candidates();
   for (const fs::path& p : candidates) {
     if (::access(p.c_str(), X_OK) != 0) continue;
     std::vector<std::string> storage{p.string()};

@@ -1,23 +1,39 @@
-// ovoid figures --out DIR [--only IDS] [--size WxH] [--camera NAME] — the thesis's figures.
+// ovoid figures --out DIR [--only IDS] [--size WxH] [--camera NAME] [--data DIR] [--bench DIR]
+// — the thesis's figures.
 //
-// Each figure is one function from a FigureContext to an image and one row of kFigures; the
-// file is named after the figure (fig24-ellipsoids.png ...). So far the figures that need only
-// core/: 24 (ten thousand ellipsoids), 25 (polyhedra of 6, 50 and 170 vertices), 26 (enclosing and
-// core spheres) and a contact figure (certified relation, contact point, normal, separating
-// plane). TODO(#6): figures 3 and 16–23 need meshes, fits and clips (anim/, core/fit.h): add
-// one function and one kFigures row each.
+// Each figure is one function from a FigureContext to an image and one table row (app/figures.h);
+// the file is named after the figure (fig24-ellipsoids.png ...). Here: the figures that need only
+// core/ — 24 (ten thousand ellipsoids), 25 (polyhedra of 6, 50 and 170 vertices), 26 (enclosing
+// and core spheres) and a contact figure (certified relation, contact point, normal, separating
+// plane) — and the benchmark charts; figures 3 and 16–23 (meshes, fits, rigs) are in
+// figures_mesh.cpp.
+//
+// The charts (thesis charts 1–2, redone as ovoid's benchmark plots) are the benchmark study's own
+// gnuplot plots (bench/study_report.h, write_plots), copied under the figures' names: from an
+// `ovoid bench` output folder given by --bench, else from a quick study (`ovoid bench --quick`,
+// about 10 s) run into a temporary folder. They keep the study's size (1100x750).
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/bench_options.h"
 #include "app/cli.h"
 #include "app/commands.h"
+#include "app/figures.h"
 #include "app/render_options.h"
 #include "core/classify.h"
 #include "core/ellipsoid.h"
+#include "core/error.h"
 #include "core/polyhedron.h"
 #include "render/camera.h"
 #include "render/image.h"
@@ -26,27 +42,7 @@
 namespace ovoid::cli {
 namespace {
 
-struct FigureContext {
-  render::Renderer& renderer;
-  int width, height;
-  std::optional<render::CameraPreset> camera;  ///< --camera, overriding each figure's own view
-  std::ostream& notes;                         ///< stderr: what a figure found or substituted
-
-  double aspect() const { return static_cast<double>(width) / height; }
-  /// Draws the scene seen along `toward_eye` unless --camera names a preset.
-  render::Image draw(render::Scene scene, const Eigen::Vector3d& toward_eye) const {
-    scene.camera = camera ? render::frame_scene(scene, *camera, aspect())
-                          : render::frame_scene_along(scene, toward_eye, {0, 1, 0}, aspect());
-    return renderer.render(scene, width, height);
-  }
-};
-
-struct Figure {
-  const char* id;
-  const char* file;
-  const char* caption;
-  render::Image (*make)(const FigureContext&);
-};
+namespace fs = std::filesystem;
 
 const render::Color kFree = render::state_color(render::ContactState::Free);
 const render::Color kTouching = render::state_color(render::ContactState::Touching);
@@ -170,6 +166,23 @@ render::Image contact_pair(const FigureContext& ctx) {
   return ctx.draw(render::merged(separated.scene, overlapping.scene), {0.55, 0.45, 1.0});
 }
 
+// The benchmark charts: the study's plots copied from ctx.bench_dir (checked before any figure is
+// drawn, see run_figures).
+void copy_plot(const FigureContext& ctx, const char* id, const std::string& name,
+               const std::string& path) {
+  const fs::path from = fs::path(ctx.bench_dir) / name;
+  std::error_code ec;
+  fs::copy_file(from, path, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw InputError(path + ": cannot copy " + from.string() + ": " + ec.message());
+  ctx.notes << "  " << id << ": " << name << " of " << ctx.bench_source << "\n";
+}
+void chart1_runtime(const FigureContext& ctx, const std::string& path) {
+  copy_plot(ctx, "chart1", "runtime_vs_error.png", path);
+}
+void chart2_epsilon(const FigureContext& ctx, const std::string& path) {
+  copy_plot(ctx, "chart2", "error_vs_epsilon.png", path);
+}
+
 const Figure kFigures[] = {
     {"fig24", "fig24-ellipsoids.png", "ten thousand ellipsoids in 3-D space, those in contact red",
      fig24_ellipsoids},
@@ -179,59 +192,182 @@ const Figure kFigures[] = {
      fig26_spheres},
     {"contact", "contact-pair.png", "separating plane, contact points and normals of two pairs",
      contact_pair},
+    {"chart1", "chart1-runtime-vs-error.png",
+     "benchmark: run time against error rate, one point per method", nullptr, chart1_runtime},
+    {"chart2", "chart2-error-vs-epsilon.png",
+     "benchmark: error rate against epsilon on the near-tangent set", nullptr, chart2_epsilon},
 };
+
+bool is_chart(const Figure& f) {
+  return f.write != nullptr;
+}
+
+/// Every figure in figure order: 3, 16–23 (figures_mesh.cpp), 24–26, contact, the charts.
+std::vector<const Figure*> all_figures() {
+  std::vector<const Figure*> all;
+  for (const Figure& f : mesh_figures()) all.push_back(&f);
+  for (const Figure& f : kFigures) all.push_back(&f);
+  return all;
+}
 
 std::string figure_ids() {
   std::string ids;
-  for (const Figure& f : kFigures) ids += (ids.empty() ? "" : ", ") + std::string(f.id);
+  for (const Figure* f : all_figures()) ids += (ids.empty() ? "" : ", ") + std::string(f->id);
   return ids;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// The study program `ovoid bench` runs, or "" when it was not built.
+std::string study_program() {
+  for (const fs::path& p : bench_study_candidates()) {
+    if (::access(p.c_str(), X_OK) == 0) return p.string();
+  }
+  return "";
+}
+
+/// A temporary folder removed (with what it holds) when this goes out of scope.
+struct TemporaryDir {
+  std::string path;
+  ~TemporaryDir() {
+    std::error_code ec;
+    if (!path.empty()) fs::remove_all(path, ec);
+  }
+};
+
+/// Runs the quick study into dir; throws InputError naming its log on failure.
+void run_quick_study(const std::string& program, const std::string& dir) {
+  const std::string log = dir + "/study.log";
+  const std::string command = shell_quote(program) + " --quick --out " + shell_quote(dir) + " > " +
+                              shell_quote(dir + "/summary.txt") + " 2> " + shell_quote(log);
+  if (std::system(command.c_str()) != 0)
+    throw InputError(program + ": the quick benchmark study failed; see " + log);
 }
 
 }  // namespace
 
 int run_figures(const Args& args) {
-  ArgParser parser("figures", "--out DIR [--only IDS] [--size WxH] [--camera NAME] [--json PATH]",
-                   "Draws the thesis's figures into DIR, one PNG each named after its figure:\n"
-                   "  " +
-                       figure_ids() +
-                       ".\n"
-                       "Prints 'FILE caption' per figure on stdout; notes on stderr.");
+  ArgParser parser(
+      "figures",
+      "--out DIR [--only IDS] [--size WxH] [--camera NAME] [--data DIR] [--bench DIR] "
+      "[--json PATH]",
+      "Draws the thesis's figures into DIR, one PNG each named after its figure:\n"
+      "  " +
+          figure_ids() +
+          ".\n"
+          "Figures 3 and 16-23 use the shared meshes and clips in --data (skull, fish, "
+          "cesium_man,\n"
+          "CMU 131_01); where one is absent the project's own asset stands in and stderr says so.\n"
+          "The charts are the benchmark study's plots: from --bench DIR, else from a quick study\n"
+          "(ovoid bench --quick, about 10 s); without the study program they are left out of the\n"
+          "default list (and naming them is an error).\n"
+          "Prints 'FILE caption' per figure on stdout; notes on stderr.");
   parser.option("--out", "DIR", "output folder (created; required)");
   parser.option("--only", "IDS", "comma-separated figure ids (default all)");
+  parser.option("--data", "DIR",
+                "the shared third-party data (default $OVOID_SHARED_DATA, else ../shared/data "
+                "beside the source tree)");
+  parser.option("--bench", "DIR",
+                "an 'ovoid bench' output folder whose plots become the charts (default: run a "
+                "quick study)");
   parser.option("--json", "PATH", "also write the list of figures as JSON ('-' for stdout)");
   declare_draw_options(parser, 800, 600, "each figure's own view");
   if (!parser.parse(args, std::cout)) return 0;
   if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid figures --help')");
   const DrawOptions draw = read_draw_options(parser, 800, 600);
 
+  const std::vector<const Figure*> all = all_figures();
   std::vector<const Figure*> chosen;
   if (parser.has("--only")) {
     std::stringstream list(parser.value("--only"));
     std::string id;
     while (std::getline(list, id, ',')) {
       const Figure* found = nullptr;
-      for (const Figure& f : kFigures) found = id == f.id ? &f : found;
+      for (const Figure* f : all) found = id == f->id ? f : found;
       if (found == nullptr)
         throw UsageError("option '--only': unknown figure '" + id + "' (" + figure_ids() + ")");
       if (std::find(chosen.begin(), chosen.end(), found) == chosen.end()) chosen.push_back(found);
     }
   } else {
-    for (const Figure& f : kFigures) chosen.push_back(&f);
+    chosen = all;
+  }
+
+  std::string data_dir = parser.value("--data");
+  if (data_dir.empty()) {
+    const char* env = std::getenv("OVOID_SHARED_DATA");
+    data_dir = env && *env ? std::string(env)
+                           : (fs::path(OVOID_SOURCE_ASSETS) / ".." / ".." / "shared" / "data")
+                                 .lexically_normal()
+                                 .string();
+  }
+
+  // The charts' source, settled before anything is drawn.
+  const bool charts =
+      std::any_of(chosen.begin(), chosen.end(), [](const Figure* f) { return is_chart(*f); });
+  std::string bench_dir, bench_source;
+  TemporaryDir study_dir;
+  std::string program;
+  if (charts && parser.has("--bench")) {
+    bench_dir = parser.value("--bench");
+    bench_source = "the study in " + bench_dir;
+    for (const char* name : {"runtime_vs_error.png", "error_vs_epsilon.png"}) {
+      if (!fs::is_regular_file(fs::path(bench_dir) / name))
+        throw InputError("option '--bench': " + (fs::path(bench_dir) / name).string() +
+                         " is missing (write it with 'ovoid bench --out " + bench_dir + "')");
+    }
+  } else if (charts) {
+    program = study_program();
+    if (program.empty() && parser.has("--only"))
+      throw InputError(
+          "the charts need the benchmark program ovoid_bench_study (configure with "
+          "-DOVOID_BUILD_BENCH=ON) or an 'ovoid bench' output folder given by --bench DIR");
+    if (program.empty()) {
+      std::cerr << "ovoid figures: chart1, chart2 left out: the benchmark program "
+                   "ovoid_bench_study was not built (or give --bench DIR)\n";
+      chosen.erase(std::remove_if(chosen.begin(), chosen.end(),
+                                  [](const Figure* f) { return is_chart(*f); }),
+                   chosen.end());
+    }
   }
 
   const std::string out_dir = parser.value("--out");
   make_output_dir(out_dir);
+  if (!program.empty()) {
+    std::string pattern = (fs::temp_directory_path() / "ovoid-figures-XXXXXX").string();
+    if (::mkdtemp(pattern.data()) == nullptr)
+      throw InputError(pattern + ": cannot create a temporary folder: " + std::strerror(errno));
+    study_dir.path = pattern;
+    std::cerr << "ovoid figures: running the quick benchmark study for the charts (" << program
+              << " --quick)\n";
+    run_quick_study(program, study_dir.path);
+    bench_dir = study_dir.path;
+    bench_source = "a quick study ('ovoid bench --quick', run now)";
+  }
+
   render::Renderer renderer(draw.render);
-  const FigureContext ctx{renderer, draw.width, draw.height, draw.camera, std::cerr};
+  nlohmann::json details;
+  FigureContext ctx{renderer, draw.width, draw.height,  draw.camera, std::cerr,
+                    data_dir, bench_dir,  bench_source, &details};
   std::cerr << "ovoid figures: " << chosen.size() << " figures of " << draw.width << "x"
             << draw.height << " pixels (" << renderer.description() << ")\n";
   nlohmann::json figures = nlohmann::json::array();
   std::ostringstream lines;
   for (const Figure* f : chosen) {
     const std::string path = out_dir + "/" + f->file;
-    render::write_png(path, f->make(ctx));
+    details = nlohmann::json::object();
+    if (f->make != nullptr) {
+      render::write_png(path, f->make(ctx));
+    } else {
+      f->write(ctx, path);
+    }
     lines << path << ' ' << f->caption << '\n';
-    figures.push_back({{"id", f->id}, {"file", path}, {"caption", f->caption}});
+    nlohmann::json entry = {{"id", f->id}, {"file", path}, {"caption", f->caption}};
+    entry.update(details);
+    figures.push_back(entry);
   }
   if (parser.value("--json") != "-") std::cout << lines.str() << std::flush;
   if (parser.has("--json")) {
@@ -240,6 +376,7 @@ int run_figures(const Args& args) {
                                 {"width", draw.width},
                                 {"height", draw.height},
                                 {"renderer", renderer.description()},
+                                {"data", data_dir},
                                 {"figures", figures}};
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }

@@ -177,7 +177,8 @@ TEST_CASE("render and figures reject bad options and input with exit code 2", "[
 
 TEST_CASE("figures are written under their figures' names", "[cli][render]") {
   const fs::path out = fresh_dir("figures");
-  const Run r = run_ovoid("figures --out " + out.string() + " --size 160x120");
+  const Run r = run_ovoid("figures --out " + out.string() +
+                          " --only fig24,fig25,fig26,contact --size 160x120");
   REQUIRE(r.exit_code == 0);
   const std::vector<std::string> lines = lines_of(r.out);
   REQUIRE(lines.size() == 4);
