@@ -269,11 +269,19 @@ FigureMesh placed(const FigureMesh& m, const Eigen::Quaterniond& rotation,
   return out;
 }
 
+/// Figure 23: the direction from the first skull to the second (mostly sideways, a little up and
+/// forward, so that their boxes overlap), the bisection steps for the touching distance along
+/// it, and the gap added then as a fraction of the two ellipsoids' widths along it.
+const Eigen::Vector3d kSkullsApart(1.0, 0.3, 0.25);
+constexpr int kSkullBisections = 60;
+constexpr double kSkullGap = 0.02;
+
 // Figure 23: "two skulls close but not colliding, rejected by their ellipsoids". Two copies of
 // the skull face each other, each with its own weighted ellipsoid (fitted to the placed copy, so
-// it holds every vertex exactly); the second is moved along x until the certified classify first
-// says separated (bisection), then a further 4 % of the ellipsoids' width apart. Both ellipsoids
-// are drawn in the colour of their relation with the separating plane and the contact point.
+// it holds every vertex exactly); the second is moved along kSkullsApart until the certified
+// classify first says separated (bisection), then a further 2 % of the ellipsoids' widths apart.
+// Both ellipsoids are drawn in the colour of their relation with the separating plane and the
+// contact point.
 render::Image fig23_two_skulls(const FigureContext& ctx) {
   const FigureMesh base = skull(ctx, "fig23");
   const FigureMesh a =
@@ -284,19 +292,20 @@ render::Image fig23_two_skulls(const FigureContext& ctx) {
              Eigen::Vector3d::Zero());
   const Ellipsoid ea = fit(FitMethod::Weighted, a.vertices, a.triangles).ellipsoid;
   const Ellipsoid eb0 = fit(FitMethod::Weighted, b0.vertices, b0.triangles).ellipsoid;
-  auto moved = [&](double dx) {
-    return Ellipsoid(eb0.center() + Eigen::Vector3d(dx, 0, 0), eb0.orientation(), eb0.radii());
+  const Eigen::Vector3d along = kSkullsApart.normalized();
+  auto moved = [&](double t) {
+    return Ellipsoid(eb0.center() + t * along, eb0.orientation(), eb0.radii());
   };
-  // classify is separated at hi (the boxes apart) and not at lo = 0 (the same centre).
+  // classify is separated at hi (the enclosing spheres apart) and not at lo = 0 (one centre).
   double lo = 0, hi = 2 * (ea.max_radius() + eb0.max_radius());
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < kSkullBisections; ++i) {
     const double mid = 0.5 * (lo + hi);
     (classify(ea, moved(mid)).relation == Relation::Separated ? hi : lo) = mid;
   }
-  const double dx = hi + 0.04 * (ea.box_half_extents().x() + eb0.box_half_extents().x());
+  const double t = hi + kSkullGap * (ea.support(along) + eb0.support(along));
   const FigureMesh b =
       placed(base, Eigen::Quaterniond(Eigen::AngleAxisd(-kQuarterTurn, Eigen::Vector3d::UnitY())),
-             Eigen::Vector3d(dx, 0, 0));
+             t * along);
   const Ellipsoid eb = fit(FitMethod::Weighted, b.vertices, b.triangles).ellipsoid;
   const ClassifyResult c = classify(ea, eb);
   const render::PairScene pair = render::pair_scene(ea, eb, kBoundOpacity);
