@@ -11,7 +11,7 @@
 // The charts (thesis charts 1–2, redone as ovoid's benchmark plots) are the benchmark study's own
 // gnuplot plots (bench/study_report.h, write_plots), copied under the figures' names: from an
 // `ovoid bench` output folder given by --bench, else from a quick study (`ovoid bench --quick`,
-// about 10 s) run into a temporary folder. They keep the study's size (1100x750).
+// about 5 s) run into a temporary folder. They keep the study's size (1100x750).
 #include <unistd.h>
 
 #include <algorithm>
@@ -263,7 +263,7 @@ int run_figures(const Args& args) {
           "cesium_man,\n"
           "CMU 131_01); where one is absent the project's own asset stands in and stderr says so.\n"
           "The charts are the benchmark study's plots: from --bench DIR, else from a quick study\n"
-          "(ovoid bench --quick, about 10 s); without the study program they are left out of the\n"
+          "(ovoid bench --quick, about 5 s); without the study program they are left out of the\n"
           "default list (and naming them is an error).\n"
           "Prints 'FILE caption' per figure on stdout; notes on stderr.");
   parser.option("--out", "DIR", "output folder (created; required)");
