@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -206,36 +207,220 @@ void apply_gltf_interpolation(const std::string& path, const Skeleton& skeleton,
 
 }  // namespace
 
-BvhFrameCount count_bvh_frames(const std::string& path) {
-  std::istringstream in(slurp(path));
-  BvhFrameCount count;
-  std::string line;
-  bool motion = false, rows = false, declared = false;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const size_t first = line.find_first_not_of(" \t");
-    if (first == std::string::npos) continue;
-    const std::string trimmed = line.substr(first);
-    if (rows) {
-      ++count.rows;
-    } else if (trimmed.rfind("MOTION", 0) == 0) {
-      motion = true;
-    } else if (motion && trimmed.rfind("Frames:", 0) == 0) {
-      try {
-        count.declared = std::stoi(trimmed.substr(7));
-      } catch (const std::exception&) {
-        throw InputError(path + ":" + std::to_string(number) + ": field 'Frames': not a number");
+namespace {
+
+/// The BVH pre-validator: a tokenizer over the whole text with line numbers, and the grammar
+/// assimp's BVH importer reads (one ROOT, nested JOINTs and End Sites, OFFSET and CHANNELS, then
+/// MOTION, Frames, Frame Time and the rows). Everything assimp would allocate from is checked
+/// against what the file holds before assimp sees it.
+class BvhValidator {
+ public:
+  BvhValidator(const std::string& path, const std::string& text) : path_(path), text_(text) {}
+
+  BvhFrameCount run() {
+    expect("HIERARCHY", "HIERARCHY");
+    expect("ROOT", "ROOT");
+    node(1);
+    expect("MOTION", "MOTION");
+    if (channels_ == 0) fail(line_, "CHANNELS", "the hierarchy has no channels");
+    expect("Frames:", "Frames");
+    const int frames_line = line_;
+    BvhFrameCount count;
+    const long long declared = frame_count(take("Frames"));
+    expect("Frame", "Frame Time");
+    expect("Time:", "Frame Time");
+    const std::string time = take("Frame Time");
+    const double seconds = number(time, "Frame Time");
+    if (!(seconds > 0)) fail(line_, "Frame Time", "must be > 0 (got " + time + ")");
+    // The rows: every non-empty line after Frame Time holds exactly one value per channel.
+    skip_to_line_end();
+    while (pos_ < text_.size()) {
+      const size_t end = std::min(text_.find('\n', pos_), text_.size());
+      int values = 0;
+      size_t k = pos_;
+      while (k < end) {
+        while (k < end && is_space(text_[k])) ++k;
+        if (k == end) break;
+        const size_t begin = k;
+        while (k < end && !is_space(text_[k])) ++k;
+        ++values;
+        if (values <= channels_) {
+          number(text_.substr(begin, k - begin), channel_name(values - 1));
+        }
       }
-      declared = true;
-    } else if (motion && trimmed.rfind("Frame Time:", 0) == 0) {
-      rows = true;
+      if (values > 0) {
+        ++count.rows;
+        if (values != channels_) {
+          fail(line_, "frame " + std::to_string(count.rows - 1),
+               std::to_string(values) + " values, but the hierarchy has " +
+                   std::to_string(channels_) + " channels");
+        }
+      }
+      pos_ = end + 1;
+      ++line_;
+    }
+    if (declared == 0) fail(frames_line, "Frames", "the clip has no frames (got 0)");
+    if (count.rows < declared) {
+      fail(frames_line, "Frames",
+           "the header says " + std::to_string(declared) + " frames but only " +
+               std::to_string(count.rows) + " motion rows follow");
+    }
+    count.declared = static_cast<int>(declared);
+    return count;
+  }
+
+ private:
+  static constexpr int kMaxDepth = 1000;
+  static constexpr int kMaxChannelsPerJoint = 6;
+
+  static bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+  }
+
+  [[noreturn]] void fail(int line, const std::string& field, const std::string& what) const {
+    throw InputError(path_ + ":" + std::to_string(line) + ": field '" + field + "': " + what);
+  }
+
+  /// The next whitespace-separated token; "" at the end of the text.
+  std::string next() {
+    while (pos_ < text_.size() && is_space(text_[pos_])) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    const size_t begin = pos_;
+    while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
+    return text_.substr(begin, pos_ - begin);
+  }
+
+  std::string take(const std::string& field) {
+    std::string token = next();
+    if (token.empty()) fail(line_, field, "the file ends here (truncated?)");
+    return token;
+  }
+
+  void expect(const char* word, const std::string& field) {
+    const std::string token = take(field);
+    if (token != word)
+      fail(line_, field, std::string("expected '") + word + "' (got '" + shown(token) + "')");
+  }
+
+  static std::string shown(const std::string& token) {
+    std::string s;
+    for (char c : token.substr(0, 40)) {
+      s +=
+          (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
+    }
+    return token.size() > 40 ? s + "..." : s;
+  }
+
+  /// A finite decimal number (what assimp's reader parses: no hexadecimal, inf or nan).
+  double number(const std::string& token, const std::string& field) const {
+    size_t i = token[0] == '-' || token[0] == '+' ? 1 : 0;
+    bool digits = false;
+    while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])))
+      ++i, digits = true;
+    if (i < token.size() && token[i] == '.') {
+      ++i;
+      while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])))
+        ++i, digits = true;
+    }
+    if (digits && i < token.size() && (token[i] == 'e' || token[i] == 'E')) {
+      size_t j = i + 1;
+      if (j < token.size() && (token[j] == '-' || token[j] == '+')) ++j;
+      const size_t exponent = j;
+      while (j < token.size() && std::isdigit(static_cast<unsigned char>(token[j]))) ++j;
+      if (j > exponent) i = j;
+    }
+    if (!digits || i != token.size())
+      fail(line_, field, "not a number (got '" + shown(token) + "')");
+    const double x = std::strtod(token.c_str(), nullptr);
+    if (!std::isfinite(x)) fail(line_, field, "not finite (got '" + shown(token) + "')");
+    return x;
+  }
+
+  /// A whole number >= 0 (up to 18 digits; compared with the rows present afterwards).
+  long long frame_count(const std::string& token) const {
+    const bool all_digits = std::all_of(token.begin(), token.end(), [](char c) {
+      return std::isdigit(static_cast<unsigned char>(c));
+    });
+    if (!all_digits || token.size() > 18) {
+      fail(line_, "Frames", "expected a whole number of frames (got '" + shown(token) + "')");
+    }
+    return std::stoll(token);
+  }
+
+  void skip_to_line_end() {
+    const size_t end = text_.find('\n', pos_);
+    pos_ = end == std::string::npos ? text_.size() : end + 1;
+    ++line_;
+  }
+
+  std::string channel_name(int k) const { return channel_names_[k]; }
+
+  void offset(const std::string& joint) {
+    for (const char* axis : {"x", "y", "z"}) {
+      number(take(joint + ".OFFSET"), joint + ".OFFSET." + axis);
     }
   }
-  if (!motion || !declared || !rows)
-    throw InputError(path + ": no MOTION section with Frames and Frame Time");
-  return count;
+
+  void node(int depth) {
+    if (depth > kMaxDepth) fail(line_, "JOINT", "nested deeper than " + std::to_string(kMaxDepth));
+    const std::string name = take("JOINT");
+    if (name == "{" || name == "}") fail(line_, "JOINT", "a joint needs a name");
+    expect("{", name);
+    while (true) {
+      const std::string token = take(name);
+      if (token == "}") return;
+      if (token == "OFFSET") {
+        offset(name);
+      } else if (token == "CHANNELS") {
+        const std::string count = take(name + ".CHANNELS");
+        if (count.size() != 1 || count[0] < '0' || count[0] > '0' + kMaxChannelsPerJoint) {
+          fail(line_, name + ".CHANNELS",
+               "expected a channel count from 0 to 6 (got '" + shown(count) + "')");
+        }
+        for (int c = 0; c < count[0] - '0'; ++c) {
+          const std::string channel = take(name + ".CHANNELS");
+          static const char* const kChannels[] = {"Xposition", "Yposition", "Zposition",
+                                                  "Xrotation", "Yrotation", "Zrotation"};
+          if (std::none_of(std::begin(kChannels), std::end(kChannels),
+                           [&](const char* k) { return channel == k; })) {
+            fail(line_, name + ".CHANNELS",
+                 "unknown channel '" + shown(channel) + "' (expected X/Y/Z position/rotation)");
+          }
+          channel_names_.push_back(name + "." + channel);
+          ++channels_;
+        }
+      } else if (token == "JOINT") {
+        node(depth + 1);
+      } else if (token == "End") {
+        expect("Site", name + ".End Site");
+        expect("{", name + ".End Site");
+        std::string t;
+        while ((t = take(name + ".End Site")) != "}") {
+          if (t != "OFFSET") fail(line_, name + ".End Site", "unexpected '" + shown(t) + "'");
+          offset(name + ".End Site");
+        }
+      } else {
+        fail(line_, name,
+             "unexpected '" + shown(token) + "' (expected OFFSET, CHANNELS, JOINT, End Site or })");
+      }
+    }
+  }
+
+  const std::string& path_;
+  const std::string& text_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  int channels_ = 0;
+  std::vector<std::string> channel_names_;
+};
+
+}  // namespace
+
+BvhFrameCount validate_bvh(const std::string& path) {
+  const std::string text = slurp(path);
+  return BvhValidator(path, text).run();
 }
 
 Character import_character(const std::string& path) {
@@ -244,6 +429,10 @@ Character import_character(const std::string& path) {
   character.path = path;
   const std::string ext = extension(path);
   character.is_bvh = ext == ".bvh";
+  // BVH is checked before assimp reads it: assimp allocates what the header declares (Frames:
+  // 10^9 with three rows is a bad_alloc or the whole memory) and reads values across row ends.
+  BvhFrameCount bvh_count;
+  if (character.is_bvh) bvh_count = validate_bvh(path);
 
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
@@ -376,7 +565,7 @@ Character import_character(const std::string& path) {
   }
   if (ext == ".gltf" || ext == ".glb") apply_gltf_interpolation(path, skeleton, character.clips);
   if (character.is_bvh && !character.clips.empty()) {
-    const BvhFrameCount count = count_bvh_frames(path);
+    const BvhFrameCount& count = bvh_count;
     if (count.declared != count.rows) {
       character.clips.front().warnings.push_back(
           path + ": header says Frames: " + std::to_string(count.declared) + " but " +

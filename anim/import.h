@@ -19,7 +19,8 @@
 // - glTF: assimp 5.2 drops the samplers' interpolation mode. The file's own JSON is read again:
 //   STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
 //   linearly through assimp's values and a warning names them.
-// Errors (missing file, unreadable content, no joints) throw InputError naming the file.
+// Errors (missing file, unreadable content, no joints) throw InputError naming the file; BVH
+// files are pre-validated (validate_bvh) so that assimp only ever reads a well-formed one.
 #pragma once
 
 #include <string>
@@ -59,11 +60,17 @@ Character import_character(const std::string& path);
 Clip select_clip(const Character& character, const std::string& name);
 
 /// The (frames declared, motion rows present) of a BVH text; rows counts non-empty lines after
-/// "Frame Time:". Throws InputError when the MOTION section is malformed.
+/// "Frame Time:".
 struct BvhFrameCount {
   int declared = 0;
   int rows = 0;
 };
-BvhFrameCount count_bvh_frames(const std::string& path);
+/// Checks a BVH file before assimp reads it, and counts its frames: the hierarchy's grammar (one
+/// ROOT, JOINT nesting up to 1000 deep, OFFSET with 3 numbers, CHANNELS with 0 to 6 known
+/// channels, End Site), MOTION with "Frames: N" (N >= 1) and "Frame Time: T" (T > 0), and
+/// at least N rows of exactly one finite decimal number per channel. Throws InputError
+/// "FILE:LINE: field 'NAME': what is wrong" (fields: keywords, JOINT.OFFSET.x,
+/// JOINT.Xrotation, "frame K", Frames, Frame Time).
+BvhFrameCount validate_bvh(const std::string& path);
 
 }  // namespace ovoid::anim
