@@ -66,7 +66,9 @@ Eigen::Quaterniond interpolate(const KeyTrack<Eigen::Quaterniond>& track, double
 }  // namespace
 
 int Clip::frame_count(double rate) const {
-  return static_cast<int>(std::floor(duration * rate + 1e-6)) + 1;
+  const double frames = std::floor(duration * rate + 1e-6) + 1;
+  // Saturates instead of overflowing (check_scene refuses counts above 10^8 with a message).
+  return frames < 2147483647.0 ? static_cast<int>(frames) : 2147483647;
 }
 
 template <class Value>

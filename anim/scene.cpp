@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -68,14 +69,21 @@ struct Reader {
   Eigen::Vector3d positive3(const json& v, const std::string& key) const {
     const Eigen::Vector3d r = vec3(v, key);
     if (!(r.array() > 0).all()) fail(key, "every value must be > 0");
+    // A subnormal semi-axis has no finite reciprocal (the classifier's unit-sphere frame).
+    if (!(r.array() >= std::numeric_limits<double>::min()).all())
+      fail(key, "every value must be >= 2.2e-308 (a normal double)");
     return r;
   }
 
   Eigen::Quaterniond quaternion(const json& v, const std::string& key) const {
     if (!v.is_array() || v.size() != 4) fail(key, "expected [w, x, y, z]");
-    const Eigen::Quaterniond q(number(v[0], key + "[0]"), number(v[1], key + "[1]"),
-                               number(v[2], key + "[2]"), number(v[3], key + "[3]"));
-    if (!(q.norm() > 0)) fail(key, "the quaternion is zero");
+    Eigen::Quaterniond q(number(v[0], key + "[0]"), number(v[1], key + "[1]"),
+                         number(v[2], key + "[2]"), number(v[3], key + "[3]"));
+    // Scaled by its largest component first, so that neither 1e300 nor 1e-320 over- or
+    // underflows the norm.
+    const double largest = q.coeffs().cwiseAbs().maxCoeff();
+    if (!(largest > 0)) fail(key, "the quaternion is zero");
+    q.coeffs() /= largest;
     return q.normalized();
   }
 };
@@ -129,6 +137,9 @@ void apply_ellipsoids(const Reader& r, const json& overrides, const std::string&
     if (spec.contains("radii_scale")) {
       found->radii =
           found->radii.cwiseProduct(r.positive3(spec["radii_scale"], k + ".radii_scale"));
+      if (!found->radii.allFinite() || !(found->radii.minCoeff() > 0)) {
+        r.fail(k + ".radii_scale", "the scaled radii overflow or underflow");
+      }
     }
   }
 }
@@ -207,13 +218,13 @@ Scene load_scene(const std::string& path) {
   json doc;
   try {
     doc = json::parse(text.str());
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw InputError(path + ": not valid JSON (" + e.what() + ")");
   }
   const Reader r{path};
   r.only_keys(doc, "", {"version", "units", "fps", "characters", "ignore", "camera"});
   if (!doc.contains("version")) r.fail("version", "missing (write \"version\": 1)");
-  if (!doc["version"].is_number_integer() || doc["version"].get<int>() != 1) {
+  if (!doc["version"].is_number_integer() || doc["version"] != 1) {  // no get<int>: 2^32 + 1
     r.fail("version", "only version 1 is known");
   }
   Scene scene;
@@ -234,8 +245,8 @@ Scene load_scene(const std::string& path) {
     const std::string k = "characters[" + std::to_string(i) + "]";
     const json& spec = characters[i];
     r.only_keys(spec, k,
-                {"name", "clip", "animation", "scale", "placement", "generate_rig", "ellipsoids",
-                 "extra_ellipsoids"});
+                {"name", "clip", "animation", "scale", "placement", "generate_rig", "rig",
+                 "skin_weight_threshold", "ellipsoids", "extra_ellipsoids"});
     SceneCharacter c;
     if (!spec.contains("clip")) r.fail(k + ".clip", "missing");
     c.clip = r.text(spec["clip"], k + ".clip");

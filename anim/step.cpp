@@ -76,6 +76,24 @@ Ellipsoid grown(const Ellipsoid& e, double delta) {
   return Ellipsoid(e.center(), e.orientation(), e.radii() * (1.0 + delta / e.min_radius()));
 }
 
+/// More frames than this in one check are refused (at 8 µs a frame, 10^8 frames take 13 minutes;
+/// a clip of 10^9 frames is a unit mistake, e.g. --fps in frames per millisecond).
+constexpr double kMaxFrames = 1e8;
+
+/// world_ellipsoid, with the scene, frame and ellipsoid named when the placed values are not
+/// valid (a clip value or a placement so large that the world pose overflows).
+template <class Transform>
+Ellipsoid placed(const std::string& scene, int frame, const std::string& name,
+                 const Transform& transform, const RigEllipsoid& local) {
+  try {
+    return world_ellipsoid(transform, local);
+  } catch (const InputError& e) {
+    const std::string where = frame < 0 ? "rest pose" : "frame " + std::to_string(frame);
+    throw InputError(scene + ": " + where + ": ellipsoid '" + name + "': " + e.what() +
+                     " (the clip's values or the scene's placement overflow)");
+  }
+}
+
 bool same_pose(const Ellipsoid& p, const Ellipsoid& q) {
   return p.center() == q.center() && p.orientation().coeffs() == q.orientation().coeffs();
 }
@@ -124,6 +142,14 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   result.fps = fps;
   result.start_time = scene.characters.front().clip_data.start;
   for (const SceneCharacter& c : scene.characters) {
+    const double frames = std::floor(c.clip_data.duration * fps + 1e-6) + 1;
+    if (!(frames <= kMaxFrames)) {
+      std::ostringstream s;
+      s << scene.path << ": character '" << c.name << "': " << c.clip_data.duration << " s at "
+        << fps << " fps is " << frames << " frames, more than ovoid checks (" << kMaxFrames
+        << "); lower --fps or the scene's fps";
+      throw InputError(s.str());
+    }
     result.clip_frames = std::max(result.clip_frames, c.clip_data.frame_count(fps));
   }
   result.first_frame = options.first_frame;
@@ -169,8 +195,8 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
         forward_kinematics(ch.character.skeleton, rest_pose(ch.character.skeleton), ch.placement());
   }
   for (const Body& b : bodies) {
-    world.push_back(world_ellipsoid(joints[b.character][b.joint],
-                                    scene.characters[b.character].rig.ellipsoids[b.ellipsoid]));
+    world.push_back(placed(scene.path, -1, result.names[world.size()], joints[b.character][b.joint],
+                           scene.characters[b.character].rig.ellipsoids[b.ellipsoid]));
   }
   std::vector<char> animated_character(scene.characters.size(), 0);
   for (size_t c = 0; c < scene.characters.size(); ++c) {
@@ -261,9 +287,10 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     for (int i = 0; i < n; ++i) {
       const Body& b = bodies[i];
       const RigEllipsoid& local = scene.characters[b.character].rig.ellipsoids[b.ellipsoid];
-      Ellipsoid e = similar[b.character]
-                        ? world_ellipsoid(similarities[b.character][b.joint], local)
-                        : world_ellipsoid(joints[b.character][b.joint], local);
+      Ellipsoid e =
+          similar[b.character]
+              ? placed(scene.path, k, result.names[i], similarities[b.character][b.joint], local)
+              : placed(scene.path, k, result.names[i], joints[b.character][b.joint], local);
       if (k > result.first_frame) {
         const double moved = (e.center() - previous_center[i]).norm();
         if (moved > 2.0 * e.min_radius()) {
