@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "anim/mesh_import.h"
 #include "core/error.h"
 
 namespace ovoid::anim {
@@ -433,6 +434,7 @@ Character import_character(const std::string& path) {
   // 10^9 with three rows is a bad_alloc or the whole memory) and reads values across row ends.
   BvhFrameCount bvh_count;
   if (character.is_bvh) bvh_count = validate_bvh(path);
+  prevalidate_mesh_file(path);
 
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);

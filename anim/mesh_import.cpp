@@ -3,9 +3,12 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <unordered_map>
 
@@ -82,11 +85,176 @@ Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
   return e;
 }
 
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+[[noreturn]] void header_error(const std::string& path, int line, const std::string& field,
+                               const std::string& what) {
+  throw InputError(path + ":" + std::to_string(line) + ": field '" + field + "': " + what);
+}
+
+/// Non-empty lines of text from `pos` on (a line holding only white space does not count).
+long long count_data_lines(const std::string& text, size_t pos) {
+  long long lines = 0;
+  bool content = false;
+  for (size_t i = pos; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      lines += content;
+      content = false;
+    } else if (c != ' ' && c != '\t' && c != '\r') {
+      content = true;
+    }
+  }
+  return lines + content;
+}
+
+long long header_count(const std::string& path, int line, const std::string& field,
+                       const std::string& token) {
+  const bool digits =
+      !token.empty() && token.size() <= 18 && std::all_of(token.begin(), token.end(), [](char c) {
+        return std::isdigit(static_cast<unsigned char>(c));
+      });
+  if (!digits) header_error(path, line, field, "expected a count >= 0 (got '" + token + "')");
+  return std::stoll(token);
+}
+
+/// PLY: the element counts of the header against what follows it. assimp reserves and loops over
+/// the declared counts (an ASCII header declaring 10^8 vertices over three lines runs for minutes).
+void prevalidate_ply(const std::string& path, const std::string& text) {
+  if (text.compare(0, 3, "ply") != 0 && text.compare(0, 3, "PLY") != 0) return;  // assimp says so
+  std::istringstream in(text);
+  std::string line, format;
+  int number = 0;
+  struct Element {
+    std::string name;
+    long long count;
+    int line;
+    long long min_bytes;  // per item, binary: the scalar properties and the list counts
+  };
+  std::vector<Element> elements;
+  auto size_of = [&](const std::string& type) -> int {
+    static const std::pair<const char*, int> kSizes[] = {
+        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+    for (const auto& [name, size] : kSizes)
+      if (type == name) return size;
+    header_error(path, number, "property", "unknown type '" + type + "'");
+  };
+  size_t data = std::string::npos;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "format") {
+      words >> format;
+    } else if (word == "element") {
+      std::string name, count;
+      words >> name >> count;
+      elements.push_back({name, header_count(path, number, "element " + name, count), number, 0});
+    } else if (word == "property" && !elements.empty()) {
+      std::string type;
+      words >> type;
+      if (type == "list") {
+        std::string count_type;
+        words >> count_type;
+        elements.back().min_bytes += size_of(count_type);
+      } else {
+        elements.back().min_bytes += size_of(type);
+      }
+    } else if (word == "end_header") {
+      data = static_cast<size_t>(in.tellg() < 0 ? text.size() : static_cast<size_t>(in.tellg()));
+      break;
+    }
+  }
+  if (data == std::string::npos) header_error(path, number, "end_header", "missing (truncated?)");
+  if (format == "ascii") {
+    const long long lines = count_data_lines(text, data);
+    long long needed = 0;
+    for (const Element& e : elements) {
+      needed += e.count;
+      if (needed > lines) {
+        header_error(path, e.line, "element " + e.name,
+                     "the header declares " + std::to_string(e.count) + " items but only " +
+                         std::to_string(lines) + " data lines follow end_header (truncated?)");
+      }
+    }
+  } else {
+    const long long bytes = static_cast<long long>(text.size() - data);
+    long long needed = 0;
+    for (const Element& e : elements) {
+      if (e.min_bytes > 0 && e.count > (bytes - needed) / e.min_bytes) {
+        header_error(path, e.line, "element " + e.name,
+                     "the header declares " + std::to_string(e.count) + " items of at least " +
+                         std::to_string(e.min_bytes) + " bytes but only " + std::to_string(bytes) +
+                         " bytes follow end_header (truncated?)");
+      }
+      needed += e.count * e.min_bytes;
+    }
+  }
+}
+
+/// OFF: "OFF" then "NV NF NE"; NV + NF lines must follow. assimp's reader asserts (aborts the
+/// process) in its triangulation step when fewer faces than declared are present.
+void prevalidate_off(const std::string& path, const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  std::vector<std::string> counts;
+  bool keyword = false;
+  while (counts.size() < 3 && std::getline(in, line)) {
+    ++number;
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::string word;
+    while (counts.size() < 3 && words >> word) {
+      if (!keyword) {
+        keyword = true;
+        if (word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0) continue;
+      }
+      counts.push_back(word);
+    }
+  }
+  if (counts.size() < 2) header_error(path, number, "counts", "missing (expected NV NF NE)");
+  const long long vertices = header_count(path, number, "vertex count", counts[0]);
+  const long long faces = header_count(path, number, "face count", counts[1]);
+  const std::streamoff at = in.tellg();
+  const long long lines = count_data_lines(text, at < 0 ? text.size() : static_cast<size_t>(at));
+  if (vertices + faces > lines) {
+    header_error(path, number, "counts",
+                 "the header declares " + std::to_string(vertices) + " vertices and " +
+                     std::to_string(faces) + " faces but only " + std::to_string(lines) +
+                     " lines follow (truncated?)");
+  }
+}
+
+}  // namespace
+
+void prevalidate_mesh_file(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".ply" && ext != ".off") return;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;  // the reader reports it
+  std::stringstream s;
+  s << in.rdbuf();
+  if (ext == ".ply") prevalidate_ply(path, s.str());
+  if (ext == ".off") prevalidate_off(path, s.str());
+}
+
+namespace {
+
 // Reads the scene; the Importer owns it, so the caller keeps the Importer alive.
 const aiScene& read_scene(Assimp::Importer& importer, const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": cannot open the file (no such file)");
+  prevalidate_mesh_file(path);
   // Read first, then triangulate: given the step directly, ReadFile fails a file of points or
   // lines with "No meshes remaining", whereas this loader reports "no triangles" itself. Points
   // and lines stay in the scene and are skipped face by face.

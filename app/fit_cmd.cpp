@@ -127,8 +127,8 @@ int run_fit(const Args& args) {
               << mesh.corners_welded << " welded), " << mesh.triangles.size() << " triangles\n";
   }
 
+  // The JSON file first: when it cannot be written, stdout stays empty (no partial output).
   const bool json_to_stdout = parser.value("--json") == "-";
-  if (!json_to_stdout) std::cout << text << std::flush;
   if (parser.has("--json")) {
     nlohmann::json doc = {
         {"version", 1}, {"command", "fit"}, {"file", path}, {"units", "mesh units"}};
@@ -141,6 +141,7 @@ int run_fit(const Args& args) {
     }
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
+  if (!json_to_stdout) std::cout << text << std::flush;
   return 0;
 }
 
