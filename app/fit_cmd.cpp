@@ -19,7 +19,7 @@ std::vector<FitMethod> parse_methods(const std::string& name) {
   if (name == "all")
     return std::vector<FitMethod>(std::begin(kAllFitMethods), std::end(kAllFitMethods));
   const std::optional<FitMethod> m = parse_fit_method(name);
-  if (!m) throw UsageError("unknown method '" + name + "' (see 'ovoid fit --help')");
+  if (!m) throw UsageError("--method: unknown method '" + name + "' (see 'ovoid fit --help')");
   return {*m};
 }
 

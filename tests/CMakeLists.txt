@@ -39,7 +39,8 @@ target_compile_definitions(fit_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>
 add_dependencies(fit_cli_tests ovoid)
 # --- end fit ---
 
-ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp cli/check_cli_test.cpp)
+ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp cli/check_cli_test.cpp
+  cli/bad_input_test.cpp)
 target_link_libraries(cli_tests PRIVATE ovoid_cli ovoid_render nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                              OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
