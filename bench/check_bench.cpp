@@ -8,6 +8,11 @@
 //   BM_CheckSalsaPair          the two salsa dancers in one scene (86 ellipsoids)
 //   BM_CheckFourCharacters     four characters (131_01, 131_02, both salsa) side by side
 //   BM_BroadPhase{Sweep,Brute} the boxes of every frame of a clip: pairs found per frame, time
+//   BM_LongRun100kFrames       issue 7: CMU 131_01 looped to 100,000 frames, checked once
+//   BM_LongRun1000Ellipsoids   issue 7: 131_01 with its rig grown to 1,000 ellipsoids (random
+//                              extra ellipsoids on its bones, seed 7001), the whole clip
+//   Both report the resident set (VmRSS) at 10 %, 50 % and 100 % of the frames and the peak
+//   (VmHWM), in MiB: flat figures show that memory does not grow with the frames checked.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -16,6 +21,8 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <random>
+#include <sstream>
 
 #include "anim/scene.h"
 #include "anim/step.h"
@@ -220,6 +227,82 @@ void BM_BroadPhaseBrute(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+/// A field of /proc/self/status ("VmRSS", "VmHWM") in MiB; 0 when unreadable.
+double status_mib(const std::string& field) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(field + ":", 0) == 0) {
+      std::istringstream words(line.substr(field.size() + 1));
+      double kib = 0;
+      words >> kib;
+      return kib / 1024.0;
+    }
+  }
+  return 0.0;
+}
+
+/// One check of the whole range with the resident set sampled every tenth of the frames.
+void run_long(benchmark::State& state, const Scene& scene, CheckOptions options, int frames) {
+  std::vector<double> rss;
+  options.progress_every = std::max(1, frames / 10);
+  options.progress = [&](int, int) { rss.push_back(status_mib("VmRSS")); };
+  CheckResult last;
+  for (auto _ : state) {
+    rss.clear();
+    last = check_scene(scene, options);
+    benchmark::DoNotOptimize(last.collisions.data());
+  }
+  report(state, last);
+  state.SetItemsProcessed(state.iterations() * last.frames);
+  if (rss.size() >= 10) {
+    state.counters["rss_10pct_MiB"] = rss[0];
+    state.counters["rss_50pct_MiB"] = rss[4];
+    state.counters["rss_100pct_MiB"] = rss[9];
+  }
+  state.counters["peak_rss_MiB"] = status_mib("VmHWM");
+}
+
+void BM_LongRun100kFrames(benchmark::State& state) {
+  const Scene* base = clip_scene("cmu_131_01_mj_start_walk_stop.bvh");
+  if (!base) {
+    state.SkipWithError("shared data file cmu_131_01_mj_start_walk_stop.bvh is absent");
+    return;
+  }
+  Scene scene = *base;
+  scene.characters[0].clip_data = looped(base->characters[0].clip_data, 100000);
+  CheckOptions options;
+  options.last_frame = 99999;
+  run_long(state, scene, options, 100000);
+}
+
+void BM_LongRun1000Ellipsoids(benchmark::State& state) {
+  const Scene* base = clip_scene("cmu_131_01_mj_start_walk_stop.bvh");
+  if (!base) {
+    state.SkipWithError("shared data file cmu_131_01_mj_start_walk_stop.bvh is absent");
+    return;
+  }
+  Scene scene = *base;
+  Rig& rig = scene.characters[0].rig;
+  const std::vector<RigEllipsoid> bones = rig.ellipsoids;
+  std::mt19937_64 random(7001);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::map<std::string, int> count;
+  while (rig.ellipsoids.size() < 1000) {
+    RigEllipsoid e = bones[random() % bones.size()];
+    const double size = e.radii.maxCoeff();
+    e.center += Eigen::Vector3d(unit(random), unit(random), unit(random)) * size;
+    e.radii *= 0.3 + 0.2 * (unit(random) + 1.0);
+    e.rotation =
+        Eigen::Quaterniond(Eigen::Vector4d(unit(random), unit(random), unit(random), unit(random)))
+            .normalized();
+    e.name = e.name + "#" + std::to_string(++count[e.name]);
+    rig.ellipsoids.push_back(e);
+  }
+  const int frames = scene.characters[0].clip_data.frame_count();
+  run_long(state, scene, {}, frames);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(BM_CheckClip, cmu_01_01, std::string("cmu_01_01_forward_jumps.bvh"))
@@ -235,6 +318,8 @@ BENCHMARK_CAPTURE(BM_CheckClip, bcn_epileptic, std::string("bcn_epileptic.x"))
 BENCHMARK(BM_CheckLooped131)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckSalsaPair)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckFourCharacters)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LongRun100kFrames)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_LongRun1000Ellipsoids)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_BroadPhaseSweep)->Arg(0)->Arg(1);
 BENCHMARK(BM_BroadPhaseBrute)->Arg(0)->Arg(1);
 
