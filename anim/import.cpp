@@ -565,7 +565,15 @@ Character import_character(const std::string& path) {
     character.clips.push_back(
         convert_animation(*scene->mAnimations[a], skeleton, character.is_bvh, path));
   }
-  if (ext == ".gltf" || ext == ".glb") apply_gltf_interpolation(path, skeleton, character.clips);
+  if (ext == ".gltf" || ext == ".glb") {
+    // The file's own JSON is read leniently (assimp accepted the file): a key of an unexpected
+    // type there is an error naming the file, not an internal error.
+    try {
+      apply_gltf_interpolation(path, skeleton, character.clips);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(path + ": animations: " + e.what());
+    }
+  }
   if (character.is_bvh && !character.clips.empty()) {
     const BvhFrameCount& count = bvh_count;
     if (count.declared != count.rows) {

@@ -14,8 +14,9 @@
 //
 // Quirks handled and reported as warnings in the clip:
 // - BVH: per-joint channel orders and mixed orders (assimp composes each joint's rotations in the
-//   order its CHANNELS line gives them), CRLF line endings, and a "Frames:" header that disagrees
-//   with the number of motion rows (assimp keeps the header's count; the warning says so).
+//   order its CHANNELS line gives them), CRLF line endings, and a "Frames:" header below the
+//   number of motion rows (assimp keeps the header's count; the warning says so; fewer rows
+//   than declared are an error of validate_bvh).
 // - glTF: assimp 5.2 drops the samplers' interpolation mode. The file's own JSON is read again:
 //   STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
 //   linearly through assimp's values and a warning names them.
