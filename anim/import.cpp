@@ -314,12 +314,19 @@ class BvhValidator {
     return token.size() > 40 ? s + "..." : s;
   }
 
-  /// A finite decimal number (what assimp's reader parses: no hexadecimal, inf or nan).
+  /// A finite decimal number (what assimp's reader parses: no hexadecimal, inf or nan), with at
+  /// most 18 significant digits before the point and 4 in the exponent: assimp's integer parser
+  /// throws on 64-bit overflow, and its BVH reader then leaks the nodes it has built (found by
+  /// fuzz_bvh, docs/reliability.md).
   double number(const std::string& token, const std::string& field) const {
     size_t i = token[0] == '-' || token[0] == '+' ? 1 : 0;
     bool digits = false;
+    while (i < token.size() && token[i] == '0') ++i, digits = true;
+    const size_t significant = i;
     while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])))
       ++i, digits = true;
+    if (i - significant > 18)
+      fail(line_, field, "more than 18 digits before the point (got '" + shown(token) + "')");
     if (i < token.size() && token[i] == '.') {
       ++i;
       while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])))
@@ -328,9 +335,12 @@ class BvhValidator {
     if (digits && i < token.size() && (token[i] == 'e' || token[i] == 'E')) {
       size_t j = i + 1;
       if (j < token.size() && (token[j] == '-' || token[j] == '+')) ++j;
+      while (j < token.size() && token[j] == '0') ++j;
       const size_t exponent = j;
       while (j < token.size() && std::isdigit(static_cast<unsigned char>(token[j]))) ++j;
-      if (j > exponent) i = j;
+      if (j - exponent > 4)
+        fail(line_, field, "an exponent of more than 4 digits (got '" + shown(token) + "')");
+      if (j > i + 1 && std::isdigit(static_cast<unsigned char>(token[j - 1]))) i = j;
     }
     if (!digits || i != token.size())
       fail(line_, field, "not a number (got '" + shown(token) + "')");

@@ -19,7 +19,7 @@ for t in "${targets[@]}"; do
   log="$build/$t.log"
   seeds=()
   [ -d "$here/tests/fuzz/corpus/$name" ] && seeds=("$here/tests/fuzz/corpus/$name")
-  "$build/tests/fuzz/$t" -max_total_time="$seconds" -print_final_stats=1 "$build/corpus/$name" \
+  "$build/tests/fuzz/$t" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$build/$t-" "$build/corpus/$name" \
     "${seeds[@]}" > "$log" 2>&1 || { tail -40 "$log"; echo "fuzz: $t FAILED" >&2; exit 1; }
   runs=$(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}')
   echo "fuzz: $t survived ${runs:-?} executions in ${seconds} s"
