@@ -283,12 +283,17 @@ class BvhValidator {
   }
 
   /// The next whitespace-separated token; "" at the end of the text.
+  /// As assimp's tokenizer: a token that begins with a brace is that brace alone ("}}Spine" is
+  /// "}", "}", "Spine"); otherwise it runs to the next white space. (fuzz_bvh found that a
+  /// mismatch here lets a file through that assimp fails on, leaking its nodes.)
   std::string next() {
     while (pos_ < text_.size() && is_space(text_[pos_])) {
       if (text_[pos_] == '\n') ++line_;
       ++pos_;
     }
     const size_t begin = pos_;
+    if (pos_ < text_.size() && (text_[pos_] == '{' || text_[pos_] == '}'))
+      return text_.substr(pos_++, 1);
     while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
     return text_.substr(begin, pos_ - begin);
   }

@@ -301,6 +301,16 @@ TEST_CASE("bad BVH clips: exit 2, file, line and field named, no output", "[cli]
        "far.bvh",
        bvh("Frames: 2\nFrame Time: 0.1\n1e308 1e308 0 0 0 0 0 0 0\n" + kRows),
        {"frame 0", "ellipsoid"}},
+      {"31 digits (assimp throws and leaks)",
+       "check",
+       "digits.bvh",
+       "HIERARCHY\nROOT Hips\n{\n OFFSET 0 1666666666666666666666666666666 0\n",
+       {"digits.bvh:4", "Hips.OFFSET.y", "18 digits"}},
+      {"brace run into a name (assimp splits it)",
+       "check",
+       "brace.bvh",
+       "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n JOINT }}Spine\n",
+       {"brace.bvh:5", "a joint needs a name"}},
       {"binary garbage", "check", "garbage.bvh", garbage(3000, 3), {"garbage.bvh:1", "HIERARCHY"}},
   });
 }

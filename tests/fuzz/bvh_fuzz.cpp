@@ -20,8 +20,17 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fs = std::filesystem;
-  static const std::string path =
-      (fs::temp_directory_path() / ("ovoid-fuzz-" + std::to_string(::getpid()) + ".bvh")).string();
+  struct TempFile {
+    std::string path =
+        (fs::temp_directory_path() / ("ovoid-fuzz-" + std::to_string(::getpid()) + ".bvh"))
+            .string();
+    ~TempFile() {
+      std::error_code ec;
+      fs::remove(path, ec);
+    }
+  };
+  static const TempFile file;
+  const std::string& path = file.path;
   std::ofstream(path, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   try {

@@ -32,15 +32,22 @@ const char kClip[] =
     "MOTION\nFrames: 2\nFrame Time: 0.1\n"
     "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0 -90 0 0 90 0 0\n";
 
-fs::path folder() {
-  static const fs::path dir = [] {
-    const fs::path d =
-        fs::temp_directory_path() / ("ovoid-fuzz-scene-" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    std::ofstream(d / "clip.bvh", std::ios::binary) << kClip;
-    return d;
-  }();
-  return dir;
+/// A temporary folder holding the clip, removed at exit.
+struct Folder {
+  fs::path path = fs::temp_directory_path() / ("ovoid-fuzz-scene-" + std::to_string(::getpid()));
+  Folder() {
+    fs::create_directories(path);
+    std::ofstream(path / "clip.bvh", std::ios::binary) << kClip;
+  }
+  ~Folder() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+const fs::path& folder() {
+  static const Folder dir;
+  return dir.path;
 }
 
 }  // namespace
