@@ -365,9 +365,14 @@ class BvhValidator {
     return std::stoll(token);
   }
 
+  /// Past the end of the Frame Time line, which must hold nothing more (assimp would read what
+  /// follows as the first row, and the rows would be counted one short).
   void skip_to_line_end() {
-    const size_t end = text_.find('\n', pos_);
-    pos_ = end == std::string::npos ? text_.size() : end + 1;
+    const size_t end = std::min(text_.find('\n', pos_), text_.size());
+    for (size_t k = pos_; k < end; ++k) {
+      if (!is_space(text_[k])) fail(line_, "Frame Time", "more after the frame time on its line");
+    }
+    pos_ = end == text_.size() ? end : end + 1;
     ++line_;
   }
 
