@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -234,17 +236,79 @@ void prevalidate_off(const std::string& path, const std::string& text) {
   }
 }
 
+/// OBJ: vertex lines ("v x y z ...") hold three numbers, and face lines ("f a b c ...",
+/// "a/t/n" corners) indices of vertices the file defines (negative: relative to the vertices so
+/// far). assimp's reader reports neither with a line ("OBJ: vertex index out of range" for
+/// "v a b c").
+void prevalidate_obj(const std::string& path, const std::string& text) {
+  // The line's keyword ("v", "f") and the rest, leading white space skipped.
+  auto split = [](const std::string& line, std::string& rest) {
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || first + 1 >= line.size()) return '\0';
+    const char key = line[first];
+    if (line[first + 1] != ' ' && line[first + 1] != '\t') return '\0';
+    rest = line.substr(first + 2);
+    return key;
+  };
+  long long total = 0;
+  std::string line, rest;
+  {
+    std::istringstream in(text);
+    while (std::getline(in, line)) total += split(line, rest) == 'v';
+  }
+  std::istringstream in(text);
+  int number = 0;
+  long long vertices = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const char key = split(line, rest);
+    if (key != 'v' && key != 'f') continue;
+    std::istringstream words(rest);
+    std::string word;
+    if (key == 'v') {
+      // Non-finite values ("nan", "inf", 1e999) are numbers here: the mesh builder reports them
+      // with the vertex ("coordinate is not finite").
+      for (const char* axis : {"x", "y", "z"}) {
+        if (!(words >> word)) header_error(path, number, std::string("v.") + axis, "missing");
+        char* end = nullptr;
+        std::strtod(word.c_str(), &end);
+        if (*end != '\0') {
+          header_error(path, number, std::string("v.") + axis,
+                       "not a number (got '" + word.substr(0, 40) + "')");
+        }
+      }
+      ++vertices;
+      continue;
+    }
+    int corner = 0;
+    while (words >> word) {
+      ++corner;
+      char* end = nullptr;
+      const long long index = std::strtoll(word.c_str(), &end, 10);
+      const bool bad_syntax = end == word.c_str() || (*end != '\0' && *end != '/');
+      const bool out_of_range =
+          index == 0 || (index > 0 && index > total) || (index < 0 && -index > vertices);
+      if (bad_syntax || out_of_range) {
+        header_error(path, number, "f corner " + std::to_string(corner),
+                     "not the index of a vertex (got '" + word.substr(0, 40) + "', the file has " +
+                         std::to_string(total) + " vertices)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 void prevalidate_mesh_file(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext != ".ply" && ext != ".off") return;
+  if (ext != ".ply" && ext != ".off" && ext != ".obj") return;
   std::ifstream in(path, std::ios::binary);
   if (!in) return;  // the reader reports it
   std::stringstream s;
   s << in.rdbuf();
   if (ext == ".ply") prevalidate_ply(path, s.str());
   if (ext == ".off") prevalidate_off(path, s.str());
+  if (ext == ".obj") prevalidate_obj(path, s.str());
 }
 
 namespace {
