@@ -66,14 +66,49 @@ LocalTransform decompose(const aiMatrix4x4& m) {
   return t;
 }
 
-void flatten(const aiNode* node, int parent, Skeleton& skeleton) {
+void flatten(const std::string& path, const aiNode* node, int parent, Skeleton& skeleton) {
   const int index = skeleton.size();
   Joint joint;
   joint.name = node->mName.C_Str();
   joint.parent = parent;
-  joint.rest = decompose(node->mTransformation);
+  const aiMatrix4x4& m = node->mTransformation;
+  for (const float v : {m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4,
+                        m.d1, m.d2, m.d3, m.d4}) {
+    if (!std::isfinite(v))
+      throw InputError(path + ": node '" + joint.name + "': its transform is not finite");
+  }
+  joint.rest = decompose(m);
   skeleton.joints.push_back(joint);
-  for (unsigned i = 0; i < node->mNumChildren; ++i) flatten(node->mChildren[i], index, skeleton);
+  for (unsigned i = 0; i < node->mNumChildren; ++i)
+    flatten(path, node->mChildren[i], index, skeleton);
+}
+
+/// A channel's keys must be finite, and its rotation keys non-zero quaternions (a zero one has no
+/// rotation; normalising it gives NaN poses).
+void check_keys(const std::string& path, const aiAnimation& anim, const aiNodeAnim& ch) {
+  const auto fail = [&](const char* what, unsigned k, const std::string& why) {
+    throw InputError(path + ": animation '" + anim.mName.C_Str() + "': channel '" +
+                     ch.mNodeName.C_Str() + "': " + what + " key " + std::to_string(k) + ": " +
+                     why);
+  };
+  const auto finite3 = [](const aiVector3D& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  for (unsigned k = 0; k < ch.mNumPositionKeys; ++k) {
+    if (!std::isfinite(ch.mPositionKeys[k].mTime)) fail("translation", k, "time is not finite");
+    if (!finite3(ch.mPositionKeys[k].mValue)) fail("translation", k, "value is not finite");
+  }
+  for (unsigned k = 0; k < ch.mNumScalingKeys; ++k) {
+    if (!std::isfinite(ch.mScalingKeys[k].mTime)) fail("scale", k, "time is not finite");
+    if (!finite3(ch.mScalingKeys[k].mValue)) fail("scale", k, "value is not finite");
+  }
+  for (unsigned k = 0; k < ch.mNumRotationKeys; ++k) {
+    const aiQuaternion& q = ch.mRotationKeys[k].mValue;
+    if (!std::isfinite(ch.mRotationKeys[k].mTime)) fail("rotation", k, "time is not finite");
+    if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+      fail("rotation", k, "quaternion is not finite");
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) fail("rotation", k, "quaternion is zero");
+  }
 }
 
 template <class Key, class Value, class Convert>
@@ -127,6 +162,7 @@ Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton, bool i
                               std::string(ch.mNodeName.C_Str()) + "' ignored");
       continue;
     }
+    check_keys(path, anim, ch);
     JointTrack& track = clip.tracks[*joint];
     auto vec = [](const aiVector3D& v) { return Eigen::Vector3d(v.x, v.y, v.z); };
     auto quat = [](const aiQuaternion& q) {
@@ -462,7 +498,7 @@ Character import_character(const std::string& path) {
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path + ": cannot read (" + importer.GetErrorString() + ")");
   }
-  flatten(scene->mRootNode, -1, character.skeleton);
+  flatten(path, scene->mRootNode, -1, character.skeleton);
   Skeleton& skeleton = character.skeleton;
   const int n = skeleton.size();
   character.is_bone.assign(n, 0);

@@ -91,6 +91,23 @@ std::string ply_header(const std::string& format, long vertices, long faces) {
          std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
 }
 
+/// A two-node glTF whose node "arm" is animated by two rotation keys, the buffer given in base64
+/// (times 0 and 1 s as float32, then two float32 quaternions x y z w).
+std::string animated_gltf(const std::string& base64) {
+  return "{\"asset\": {\"version\": \"2.0\"}, \"scene\": 0, \"scenes\": [{\"nodes\": [0]}], "
+         "\"nodes\": [{\"name\": \"root\", \"children\": [1]}, {\"name\": \"arm\", "
+         "\"translation\": [0, 1, 0]}], \"buffers\": [{\"byteLength\": 40, \"uri\": "
+         "\"data:application/octet-stream;base64," +
+         base64 +
+         "\"}], \"bufferViews\": [{\"buffer\": 0, \"byteLength\": 8}, {\"buffer\": 0, "
+         "\"byteOffset\": 8, \"byteLength\": 32}], \"accessors\": [{\"bufferView\": 0, "
+         "\"componentType\": 5126, \"count\": 2, \"type\": \"SCALAR\", \"min\": [0], \"max\": "
+         "[1]}, {\"bufferView\": 1, \"componentType\": 5126, \"count\": 2, \"type\": \"VEC4\"}], "
+         "\"animations\": [{\"name\": \"wave\", \"channels\": [{\"sampler\": 0, \"target\": "
+         "{\"node\": 1, \"path\": \"rotation\"}}], \"samplers\": [{\"input\": 0, \"output\": 1, "
+         "\"interpolation\": \"LINEAR\"}]}]}";
+}
+
 struct Case {
   std::string name;     ///< what is wrong
   std::string command;  ///< check, rig, fit, classify
@@ -301,11 +318,11 @@ TEST_CASE("bad BVH clips: exit 2, file, line and field named, no output", "[cli]
        "HIERARCHY\nROOT Hips\n{\n OFFSET 0 0 0\n CHANNELS 1 Wrotation\n",
        {"channel.bvh:5", "Wrotation"}},
       {"nesting 1100 deep", "check", "deep.bvh", deep, {"deep.bvh", "nested deeper than 1000"}},
-      {"values overflowing the pose",
+      {"values beyond single precision (assimp's)",
        "check",
        "far.bvh",
        bvh("Frames: 2\nFrame Time: 0.1\n1e308 1e308 0 0 0 0 0 0 0\n" + kRows),
-       {"frame 0", "ellipsoid"}},
+       {"channel 'Hips'", "translation key 0", "not finite"}},
       {"31 digits (assimp throws and leaks)",
        "check",
        "digits.bvh",
@@ -344,6 +361,16 @@ TEST_CASE("bad glTF and FBX files: exit 2, file named, no output", "[cli][bad-in
        "cut.glb",
        std::string("glTF\x02\0\0\0\xff\xff\xff\x7f", 12),
        {"cannot read"}},
+      {"zero quaternion key",
+       "check",
+       "zeroq.gltf",
+       animated_gltf("AAAAAAAAgD8AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAACAPw=="),
+       {"animation 'wave'", "channel 'arm'", "rotation key 0", "zero"}},
+      {"NaN quaternion key",
+       "check",
+       "nanq.gltf",
+       animated_gltf("AAAAAAAAgD8AAMB/AAAAAAAAAAAAAIA/AAAAAAAAAAAAAAAAAACAPw=="),
+       {"channel 'arm'", "rotation key 0", "not finite"}},
       {"binary garbage .fbx", "check", "garbage.fbx", garbage(3000, 5), {"cannot read"}},
   });
 }
