@@ -80,6 +80,10 @@ Ellipsoid grown(const Ellipsoid& e, double delta) {
 /// a clip of 10^9 frames is a unit mistake, e.g. --fps in frames per millisecond).
 constexpr double kMaxFrames = 1e8;
 
+/// More ellipsoids than this in one scene are refused: the pair table (skipped pairs, rest-pose
+/// overlaps) is quadratic in them (10^4 ellipsoids: 5 * 10^7 pairs, seconds; 10^6: 5 * 10^11).
+constexpr int kMaxEllipsoids = 10000;
+
 /// world_ellipsoid, with the scene, frame and ellipsoid named when the placed values are not
 /// valid (a clip value or a placement so large that the world pose overflows).
 template <class Transform>
@@ -115,6 +119,12 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     }
   }
   const int n = static_cast<int>(bodies.size());
+  if (n > kMaxEllipsoids) {
+    throw InputError(scene.path + ": " + std::to_string(n) +
+                     " ellipsoids, more than ovoid checks in one scene (" +
+                     std::to_string(kMaxEllipsoids) +
+                     "): every pair is classified once in the rest pose");
+  }
   if (n == 0) {
     throw InputError(scene.path +
                      ": no ellipsoids to check (no skin, no meshes, no animated joints, no "
