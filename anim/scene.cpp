@@ -151,8 +151,8 @@ void apply_extras(const Reader& r, const json& extras, const std::string& key, S
     const size_t hash = e.name.find('#');
     if (hash != std::string::npos) ++count[e.name.substr(0, hash)];
   }
-  if (extras.size() > 10000) {  // check_scene's limit on a scene's ellipsoids
-    r.fail(key, std::to_string(extras.size()) + " entries, more than a scene may hold (10000)");
+  if (extras.size() > 2000) {  // check_scene's limit on a character's ellipsoids
+    r.fail(key, std::to_string(extras.size()) + " entries, more than a character may hold (2000)");
   }
   for (size_t i = 0; i < extras.size(); ++i) {
     const std::string k = key + "[" + std::to_string(i) + "]";

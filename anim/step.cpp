@@ -80,9 +80,11 @@ Ellipsoid grown(const Ellipsoid& e, double delta) {
 /// a clip of 10^9 frames is a unit mistake, e.g. --fps in frames per millisecond).
 constexpr double kMaxFrames = 1e8;
 
-/// More ellipsoids than this in one scene are refused: the pair table (skipped pairs, rest-pose
-/// overlaps) is quadratic in them (10^4 ellipsoids: 5 * 10^7 pairs, seconds; 10^6: 5 * 10^11).
+/// More ellipsoids than these are refused: the pair table is quadratic in the scene's ellipsoids
+/// (a byte a pair), and every pair of one character is classified in the rest pose and may be
+/// listed as skipped (10,000 ellipsoids on one bone took 53 s and 15 GB: docs/reliability.md).
 constexpr int kMaxEllipsoids = 10000;
+constexpr int kMaxCharacterEllipsoids = 2000;
 
 /// world_ellipsoid, with the scene, frame and ellipsoid named when the placed values are not
 /// valid (a clip value or a placement so large that the world pose overflows).
@@ -124,6 +126,15 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
                      " ellipsoids, more than ovoid checks in one scene (" +
                      std::to_string(kMaxEllipsoids) +
                      "): every pair is classified once in the rest pose");
+  }
+  for (size_t c = 0; c < scene.characters.size(); ++c) {
+    const size_t count = scene.characters[c].rig.ellipsoids.size();
+    if (count > static_cast<size_t>(kMaxCharacterEllipsoids)) {
+      throw InputError(scene.path + ": character '" + scene.characters[c].name +
+                       "': " + std::to_string(count) +
+                       " ellipsoids, more than ovoid checks on one character (" +
+                       std::to_string(kMaxCharacterEllipsoids) + ")");
+    }
   }
   if (n == 0) {
     throw InputError(scene.path +

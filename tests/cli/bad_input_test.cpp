@@ -142,17 +142,19 @@ void run_cases(const std::vector<Case>& cases) {
 
 TEST_CASE("bad scene files: exit 2, file and key named, no output", "[cli][bad-input]") {
   write_file("noframes.bvh", bvh("Frames: 0\nFrame Time: 0.1\n"));
-  std::string many;  // 6,000 extra ellipsoids on each of two characters: 12,004 in the scene
-  for (int i = 0; i < 6000; ++i)
+  // 1,800 extra ellipsoids on each of six characters: 10,812 in the scene (limit 10,000), and
+  // 3,600 on one character (limit 2,000).
+  std::string many;
+  for (int i = 0; i < 1800; ++i)
     many += std::string(i ? ", " : "") + "{\"bone\": \"Spine\", \"radii\": [1, 1, 1]}";
-  const std::string two_crowds =
-      "{\"version\": 1, \"characters\": [{\"clip\": \"good.bvh\", "
-      "\"extra_ellipsoids\": [" +
-      many +
-      "]}, {\"name\": \"b\", "
-      "\"clip\": \"good.bvh\", \"extra_ellipsoids\": [" +
-      many + "]}]}";
-  const std::string one_crowd = scene(", \"extra_ellipsoids\": [" + many + ", " + many + "]");
+  std::string crowds = "{\"version\": 1, \"characters\": [";
+  for (int c = 0; c < 6; ++c) {
+    crowds += std::string(c ? ", " : "") + "{\"name\": \"c" + std::to_string(c) +
+              "\", \"clip\": \"good.bvh\", \"extra_ellipsoids\": [" + many + "]}";
+  }
+  const std::string two_crowds = crowds + "]}";
+  const std::string one_crowd =
+      scene(", \"extra_ellipsoids\": [" + many + ", " + many + "]");  // 3,600
   std::string deep;
   run_cases({
       {"missing file", "check", "absent.json", "", {"cannot open"}, "", true},
@@ -231,16 +233,16 @@ TEST_CASE("bad scene files: exit 2, file and key named, no output", "[cli][bad-i
        "huge.json",
        scene(", \"scale\": 1e308"),
        {"rest pose", "ellipsoid 'Hips'"}},
-      {"absurd size: 12,000 extras in one character",
+      {"absurd size: 3,600 extras in one character",
        "check",
        "crowd.json",
        one_crowd,
-       {"characters[0].extra_ellipsoids", "12000 entries"}},
-      {"absurd size: 12,004 ellipsoids in a scene",
+       {"characters[0].extra_ellipsoids", "3600 entries"}},
+      {"absurd size: 10,812 ellipsoids in a scene",
        "check",
        "crowds.json",
        two_crowds,
-       {"12004 ellipsoids", "more than ovoid checks"}},
+       {"10812 ellipsoids", "more than ovoid checks"}},
       {"version 2^32 + 1",
        "check",
        "version.json",
