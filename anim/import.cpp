@@ -491,6 +491,10 @@ Character import_character(const std::string& path) {
   BvhFrameCount bvh_count;
   if (character.is_bvh) bvh_count = validate_bvh(path);
   prevalidate_mesh_file(path);
+  // assimp 5.2's format detection reads uninitialised memory on an empty file (valgrind).
+  std::error_code size_error;
+  if (std::filesystem::file_size(path, size_error) == 0 && !size_error)
+    throw InputError(path + ": cannot read (the file is empty)");
 
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);

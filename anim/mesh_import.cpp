@@ -287,7 +287,7 @@ void prevalidate_obj(const std::string& path, const std::string& text) {
       const long long index = std::strtoll(word.c_str(), &end, 10);
       const bool bad_syntax = end == word.c_str() || (*end != '\0' && *end != '/');
       const bool out_of_range =
-          index == 0 || (index > 0 && index > total) || (index < 0 && -index > vertices);
+          index == 0 || (index > 0 && index > total) || (index < 0 && index < -vertices);
       if (bad_syntax || out_of_range) {
         header_error(path, number, "f corner " + std::to_string(corner),
                      "not the index of a vertex (got '" + word.substr(0, 40) + "', the file has " +
@@ -318,6 +318,9 @@ const aiScene& read_scene(Assimp::Importer& importer, const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": cannot open the file (no such file)");
+  // assimp 5.2's format detection reads uninitialised memory on an empty file (valgrind).
+  if (std::filesystem::file_size(path, ec) == 0 && !ec)
+    throw InputError(path + ": cannot read the mesh: the file is empty");
   prevalidate_mesh_file(path);
   // Read first, then triangulate: given the step directly, ReadFile fails a file of points or
   // lines with "No meshes remaining", whereas this loader reports "no triangles" itself. Points

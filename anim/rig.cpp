@@ -364,6 +364,13 @@ Rig build_rig(const Character& character, RigKind kind, double weight_threshold)
 Ellipsoid world_ellipsoid(const Eigen::Affine3d& joint_world, const RigEllipsoid& e) {
   const Eigen::Vector3d center = joint_world * e.center;
   const Eigen::Matrix3d linear = joint_world.linear() * e.rotation.toRotationMatrix();
+  // An overflowing pose (a placement scale of 1e308) is reported here: Eigen's SVD of a matrix
+  // with infinities leaves its U uninitialised (valgrind).
+  if (!center.allFinite() || !linear.allFinite()) {
+    throw InputError("ellipsoid: the world pose is not finite (centre " +
+                     std::to_string(center.x()) + " " + std::to_string(center.y()) + " " +
+                     std::to_string(center.z()) + ")");
+  }
   // Fast path: the joint's linear part is a rotation times a uniform scale k (then the columns of
   // `linear` are orthogonal with equal norms k).
   const Eigen::Matrix3d gram = linear.transpose() * linear;

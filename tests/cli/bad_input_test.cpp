@@ -47,8 +47,9 @@ fs::path write_file(const std::string& name, const std::string& text) {
 
 Run run_ovoid(const std::string& arguments) {
   const fs::path out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
-  const std::string command = std::string("ulimit -v 4000000; '") + OVOID_EXE + "' " + arguments +
-                              " > '" + out.string() + "' 2> '" + err.string() + "'";
+  // No ulimit -v here: the sanitizer build reserves terabytes of address space for its shadow.
+  const std::string command = std::string("'") + OVOID_EXE + "' " + arguments + " > '" +
+                              out.string() + "' 2> '" + err.string() + "'";
   const int status = std::system(command.c_str());
   return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
