@@ -6,6 +6,7 @@
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "anim/mesh_import.h"
 #include "core/error.h"
 
 namespace ovoid::anim {
@@ -64,14 +66,49 @@ LocalTransform decompose(const aiMatrix4x4& m) {
   return t;
 }
 
-void flatten(const aiNode* node, int parent, Skeleton& skeleton) {
+void flatten(const std::string& path, const aiNode* node, int parent, Skeleton& skeleton) {
   const int index = skeleton.size();
   Joint joint;
   joint.name = node->mName.C_Str();
   joint.parent = parent;
-  joint.rest = decompose(node->mTransformation);
+  const aiMatrix4x4& m = node->mTransformation;
+  for (const float v : {m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4,
+                        m.d1, m.d2, m.d3, m.d4}) {
+    if (!std::isfinite(v))
+      throw InputError(path + ": node '" + joint.name + "': its transform is not finite");
+  }
+  joint.rest = decompose(m);
   skeleton.joints.push_back(joint);
-  for (unsigned i = 0; i < node->mNumChildren; ++i) flatten(node->mChildren[i], index, skeleton);
+  for (unsigned i = 0; i < node->mNumChildren; ++i)
+    flatten(path, node->mChildren[i], index, skeleton);
+}
+
+/// A channel's keys must be finite, and its rotation keys non-zero quaternions (a zero one has no
+/// rotation; normalising it gives NaN poses).
+void check_keys(const std::string& path, const aiAnimation& anim, const aiNodeAnim& ch) {
+  const auto fail = [&](const char* what, unsigned k, const std::string& why) {
+    throw InputError(path + ": animation '" + anim.mName.C_Str() + "': channel '" +
+                     ch.mNodeName.C_Str() + "': " + what + " key " + std::to_string(k) + ": " +
+                     why);
+  };
+  const auto finite3 = [](const aiVector3D& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  for (unsigned k = 0; k < ch.mNumPositionKeys; ++k) {
+    if (!std::isfinite(ch.mPositionKeys[k].mTime)) fail("translation", k, "time is not finite");
+    if (!finite3(ch.mPositionKeys[k].mValue)) fail("translation", k, "value is not finite");
+  }
+  for (unsigned k = 0; k < ch.mNumScalingKeys; ++k) {
+    if (!std::isfinite(ch.mScalingKeys[k].mTime)) fail("scale", k, "time is not finite");
+    if (!finite3(ch.mScalingKeys[k].mValue)) fail("scale", k, "value is not finite");
+  }
+  for (unsigned k = 0; k < ch.mNumRotationKeys; ++k) {
+    const aiQuaternion& q = ch.mRotationKeys[k].mValue;
+    if (!std::isfinite(ch.mRotationKeys[k].mTime)) fail("rotation", k, "time is not finite");
+    if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
+      fail("rotation", k, "quaternion is not finite");
+    if (q.w == 0 && q.x == 0 && q.y == 0 && q.z == 0) fail("rotation", k, "quaternion is zero");
+  }
 }
 
 template <class Key, class Value, class Convert>
@@ -125,6 +162,7 @@ Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton, bool i
                               std::string(ch.mNodeName.C_Str()) + "' ignored");
       continue;
     }
+    check_keys(path, anim, ch);
     JointTrack& track = clip.tracks[*joint];
     auto vec = [](const aiVector3D& v) { return Eigen::Vector3d(v.x, v.y, v.z); };
     auto quat = [](const aiQuaternion& q) {
@@ -206,36 +244,240 @@ void apply_gltf_interpolation(const std::string& path, const Skeleton& skeleton,
 
 }  // namespace
 
-BvhFrameCount count_bvh_frames(const std::string& path) {
-  std::istringstream in(slurp(path));
-  BvhFrameCount count;
-  std::string line;
-  bool motion = false, rows = false, declared = false;
-  int number = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const size_t first = line.find_first_not_of(" \t");
-    if (first == std::string::npos) continue;
-    const std::string trimmed = line.substr(first);
-    if (rows) {
-      ++count.rows;
-    } else if (trimmed.rfind("MOTION", 0) == 0) {
-      motion = true;
-    } else if (motion && trimmed.rfind("Frames:", 0) == 0) {
-      try {
-        count.declared = std::stoi(trimmed.substr(7));
-      } catch (const std::exception&) {
-        throw InputError(path + ":" + std::to_string(number) + ": field 'Frames': not a number");
+namespace {
+
+/// The BVH pre-validator: a tokenizer over the whole text with line numbers, and the grammar
+/// assimp's BVH importer reads (one ROOT, nested JOINTs and End Sites, OFFSET and CHANNELS, then
+/// MOTION, Frames, Frame Time and the rows). Everything assimp would allocate from is checked
+/// against what the file holds before assimp sees it.
+class BvhValidator {
+ public:
+  BvhValidator(const std::string& path, const std::string& text) : path_(path), text_(text) {}
+
+  BvhFrameCount run() {
+    expect("HIERARCHY", "HIERARCHY");
+    expect("ROOT", "ROOT");
+    node(1);
+    expect("MOTION", "MOTION");
+    if (channels_ == 0) fail(line_, "CHANNELS", "the hierarchy has no channels");
+    expect("Frames:", "Frames");
+    const int frames_line = line_;
+    BvhFrameCount count;
+    const long long declared = frame_count(take("Frames"));
+    expect("Frame", "Frame Time");
+    expect("Time:", "Frame Time");
+    const std::string time = take("Frame Time");
+    const double seconds = number(time, "Frame Time");
+    if (!(seconds > 0)) fail(line_, "Frame Time", "must be > 0 (got " + time + ")");
+    // The rows: every non-empty line after Frame Time holds exactly one value per channel.
+    skip_to_line_end();
+    while (pos_ < text_.size()) {
+      const size_t end = std::min(text_.find('\n', pos_), text_.size());
+      int values = 0;
+      size_t k = pos_;
+      while (k < end) {
+        while (k < end && is_space(text_[k])) ++k;
+        if (k == end) break;
+        const size_t begin = k;
+        while (k < end && !is_space(text_[k])) ++k;
+        ++values;
+        if (values <= channels_) {
+          number(text_.substr(begin, k - begin), channel_name(values - 1));
+        }
       }
-      declared = true;
-    } else if (motion && trimmed.rfind("Frame Time:", 0) == 0) {
-      rows = true;
+      if (values > 0) {
+        ++count.rows;
+        if (values != channels_) {
+          fail(line_, "frame " + std::to_string(count.rows - 1),
+               std::to_string(values) + " values, but the hierarchy has " +
+                   std::to_string(channels_) + " channels");
+        }
+      }
+      pos_ = end + 1;
+      ++line_;
+    }
+    if (declared == 0) fail(frames_line, "Frames", "the clip has no frames (got 0)");
+    if (count.rows < declared) {
+      fail(frames_line, "Frames",
+           "the header says " + std::to_string(declared) + " frames but only " +
+               std::to_string(count.rows) + " motion rows follow");
+    }
+    count.declared = static_cast<int>(declared);
+    return count;
+  }
+
+ private:
+  static constexpr int kMaxDepth = 1000;
+  static constexpr int kMaxChannelsPerJoint = 6;
+
+  static bool is_space(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+  }
+
+  [[noreturn]] void fail(int line, const std::string& field, const std::string& what) const {
+    throw InputError(path_ + ":" + std::to_string(line) + ": field '" + field + "': " + what);
+  }
+
+  /// The next whitespace-separated token; "" at the end of the text.
+  /// As assimp's tokenizer: a token that begins with a brace is that brace alone ("}}Spine" is
+  /// "}", "}", "Spine"); otherwise it runs to the next white space. (fuzz_bvh found that a
+  /// mismatch here lets a file through that assimp fails on, leaking its nodes.)
+  std::string next() {
+    while (pos_ < text_.size() && is_space(text_[pos_])) {
+      if (text_[pos_] == '\n') ++line_;
+      ++pos_;
+    }
+    const size_t begin = pos_;
+    if (pos_ < text_.size() && (text_[pos_] == '{' || text_[pos_] == '}'))
+      return text_.substr(pos_++, 1);
+    while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
+    return text_.substr(begin, pos_ - begin);
+  }
+
+  std::string take(const std::string& field) {
+    std::string token = next();
+    if (token.empty()) fail(line_, field, "the file ends here (truncated?)");
+    return token;
+  }
+
+  void expect(const char* word, const std::string& field) {
+    const std::string token = take(field);
+    if (token != word)
+      fail(line_, field, std::string("expected '") + word + "' (got '" + shown(token) + "')");
+  }
+
+  static std::string shown(const std::string& token) {
+    std::string s;
+    for (char c : token.substr(0, 40)) {
+      s +=
+          (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) ? '?' : c;
+    }
+    return token.size() > 40 ? s + "..." : s;
+  }
+
+  /// A finite decimal number (what assimp's reader parses: no hexadecimal, inf or nan), with at
+  /// most 18 significant digits before the point and 4 in the exponent: assimp's integer parser
+  /// throws on 64-bit overflow, and its BVH reader then leaks the nodes it has built (found by
+  /// fuzz_bvh, docs/reliability.md).
+  double number(const std::string& token, const std::string& field) const {
+    size_t i = token[0] == '-' || token[0] == '+' ? 1 : 0;
+    bool digits = false;
+    while (i < token.size() && token[i] == '0') ++i, digits = true;
+    const size_t significant = i;
+    while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])))
+      ++i, digits = true;
+    if (i - significant > 18)
+      fail(line_, field, "more than 18 digits before the point (got '" + shown(token) + "')");
+    if (i < token.size() && token[i] == '.') {
+      ++i;
+      while (i < token.size() && std::isdigit(static_cast<unsigned char>(token[i])))
+        ++i, digits = true;
+    }
+    if (digits && i < token.size() && (token[i] == 'e' || token[i] == 'E')) {
+      size_t j = i + 1;
+      if (j < token.size() && (token[j] == '-' || token[j] == '+')) ++j;
+      while (j < token.size() && token[j] == '0') ++j;
+      const size_t exponent = j;
+      while (j < token.size() && std::isdigit(static_cast<unsigned char>(token[j]))) ++j;
+      if (j - exponent > 4)
+        fail(line_, field, "an exponent of more than 4 digits (got '" + shown(token) + "')");
+      if (j > i + 1 && std::isdigit(static_cast<unsigned char>(token[j - 1]))) i = j;
+    }
+    if (!digits || i != token.size())
+      fail(line_, field, "not a number (got '" + shown(token) + "')");
+    const double x = std::strtod(token.c_str(), nullptr);
+    if (!std::isfinite(x)) fail(line_, field, "not finite (got '" + shown(token) + "')");
+    return x;
+  }
+
+  /// A whole number >= 0 (up to 18 digits; compared with the rows present afterwards).
+  long long frame_count(const std::string& token) const {
+    const bool all_digits = std::all_of(token.begin(), token.end(), [](char c) {
+      return std::isdigit(static_cast<unsigned char>(c));
+    });
+    if (!all_digits || token.size() > 18) {
+      fail(line_, "Frames", "expected a whole number of frames (got '" + shown(token) + "')");
+    }
+    return std::stoll(token);
+  }
+
+  /// Past the end of the Frame Time line, which must hold nothing more (assimp would read what
+  /// follows as the first row, and the rows would be counted one short).
+  void skip_to_line_end() {
+    const size_t end = std::min(text_.find('\n', pos_), text_.size());
+    for (size_t k = pos_; k < end; ++k) {
+      if (!is_space(text_[k])) fail(line_, "Frame Time", "more after the frame time on its line");
+    }
+    pos_ = end == text_.size() ? end : end + 1;
+    ++line_;
+  }
+
+  std::string channel_name(int k) const { return channel_names_[k]; }
+
+  void offset(const std::string& joint) {
+    for (const char* axis : {"x", "y", "z"}) {
+      number(take(joint + ".OFFSET"), joint + ".OFFSET." + axis);
     }
   }
-  if (!motion || !declared || !rows)
-    throw InputError(path + ": no MOTION section with Frames and Frame Time");
-  return count;
+
+  void node(int depth) {
+    if (depth > kMaxDepth) fail(line_, "JOINT", "nested deeper than " + std::to_string(kMaxDepth));
+    const std::string name = take("JOINT");
+    if (name == "{" || name == "}") fail(line_, "JOINT", "a joint needs a name");
+    expect("{", name);
+    while (true) {
+      const std::string token = take(name);
+      if (token == "}") return;
+      if (token == "OFFSET") {
+        offset(name);
+      } else if (token == "CHANNELS") {
+        const std::string count = take(name + ".CHANNELS");
+        if (count.size() != 1 || count[0] < '0' || count[0] > '0' + kMaxChannelsPerJoint) {
+          fail(line_, name + ".CHANNELS",
+               "expected a channel count from 0 to 6 (got '" + shown(count) + "')");
+        }
+        for (int c = 0; c < count[0] - '0'; ++c) {
+          const std::string channel = take(name + ".CHANNELS");
+          static const char* const kChannels[] = {"Xposition", "Yposition", "Zposition",
+                                                  "Xrotation", "Yrotation", "Zrotation"};
+          if (std::none_of(std::begin(kChannels), std::end(kChannels),
+                           [&](const char* k) { return channel == k; })) {
+            fail(line_, name + ".CHANNELS",
+                 "unknown channel '" + shown(channel) + "' (expected X/Y/Z position/rotation)");
+          }
+          channel_names_.push_back(name + "." + channel);
+          ++channels_;
+        }
+      } else if (token == "JOINT") {
+        node(depth + 1);
+      } else if (token == "End") {
+        expect("Site", name + ".End Site");
+        expect("{", name + ".End Site");
+        std::string t;
+        while ((t = take(name + ".End Site")) != "}") {
+          if (t != "OFFSET") fail(line_, name + ".End Site", "unexpected '" + shown(t) + "'");
+          offset(name + ".End Site");
+        }
+      } else {
+        fail(line_, name,
+             "unexpected '" + shown(token) + "' (expected OFFSET, CHANNELS, JOINT, End Site or })");
+      }
+    }
+  }
+
+  const std::string& path_;
+  const std::string& text_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  int channels_ = 0;
+  std::vector<std::string> channel_names_;
+};
+
+}  // namespace
+
+BvhFrameCount validate_bvh(const std::string& path) {
+  const std::string text = slurp(path);
+  return BvhValidator(path, text).run();
 }
 
 Character import_character(const std::string& path) {
@@ -244,6 +486,15 @@ Character import_character(const std::string& path) {
   character.path = path;
   const std::string ext = extension(path);
   character.is_bvh = ext == ".bvh";
+  // BVH is checked before assimp reads it: assimp allocates what the header declares (Frames:
+  // 10^9 with three rows is a bad_alloc or the whole memory) and reads values across row ends.
+  BvhFrameCount bvh_count;
+  if (character.is_bvh) bvh_count = validate_bvh(path);
+  prevalidate_mesh_file(path);
+  // assimp 5.2's format detection reads uninitialised memory on an empty file (valgrind).
+  std::error_code size_error;
+  if (std::filesystem::file_size(path, size_error) == 0 && !size_error)
+    throw InputError(path + ": cannot read (the file is empty)");
 
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
@@ -251,7 +502,7 @@ Character import_character(const std::string& path) {
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path + ": cannot read (" + importer.GetErrorString() + ")");
   }
-  flatten(scene->mRootNode, -1, character.skeleton);
+  flatten(path, scene->mRootNode, -1, character.skeleton);
   Skeleton& skeleton = character.skeleton;
   const int n = skeleton.size();
   character.is_bone.assign(n, 0);
@@ -374,9 +625,17 @@ Character import_character(const std::string& path) {
     character.clips.push_back(
         convert_animation(*scene->mAnimations[a], skeleton, character.is_bvh, path));
   }
-  if (ext == ".gltf" || ext == ".glb") apply_gltf_interpolation(path, skeleton, character.clips);
+  if (ext == ".gltf" || ext == ".glb") {
+    // The file's own JSON is read leniently (assimp accepted the file): a key of an unexpected
+    // type there is an error naming the file, not an internal error.
+    try {
+      apply_gltf_interpolation(path, skeleton, character.clips);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError(path + ": animations: " + e.what());
+    }
+  }
   if (character.is_bvh && !character.clips.empty()) {
-    const BvhFrameCount count = count_bvh_frames(path);
+    const BvhFrameCount& count = bvh_count;
     if (count.declared != count.rows) {
       character.clips.front().warnings.push_back(
           path + ": header says Frames: " + std::to_string(count.declared) + " but " +

@@ -14,12 +14,14 @@
 //
 // Quirks handled and reported as warnings in the clip:
 // - BVH: per-joint channel orders and mixed orders (assimp composes each joint's rotations in the
-//   order its CHANNELS line gives them), CRLF line endings, and a "Frames:" header that disagrees
-//   with the number of motion rows (assimp keeps the header's count; the warning says so).
+//   order its CHANNELS line gives them), CRLF line endings, and a "Frames:" header below the
+//   number of motion rows (assimp keeps the header's count; the warning says so; fewer rows
+//   than declared are an error of validate_bvh).
 // - glTF: assimp 5.2 drops the samplers' interpolation mode. The file's own JSON is read again:
 //   STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
 //   linearly through assimp's values and a warning names them.
-// Errors (missing file, unreadable content, no joints) throw InputError naming the file.
+// Errors (missing file, unreadable content, no joints) throw InputError naming the file; BVH
+// files are pre-validated (validate_bvh) so that assimp only ever reads a well-formed one.
 #pragma once
 
 #include <string>
@@ -59,11 +61,17 @@ Character import_character(const std::string& path);
 Clip select_clip(const Character& character, const std::string& name);
 
 /// The (frames declared, motion rows present) of a BVH text; rows counts non-empty lines after
-/// "Frame Time:". Throws InputError when the MOTION section is malformed.
+/// "Frame Time:".
 struct BvhFrameCount {
   int declared = 0;
   int rows = 0;
 };
-BvhFrameCount count_bvh_frames(const std::string& path);
+/// Checks a BVH file before assimp reads it, and counts its frames: the hierarchy's grammar (one
+/// ROOT, JOINT nesting up to 1000 deep, OFFSET with 3 numbers, CHANNELS with 0 to 6 known
+/// channels, End Site), MOTION with "Frames: N" (N >= 1) and "Frame Time: T" (T > 0), and
+/// at least N rows of exactly one finite decimal number per channel. Throws InputError
+/// "FILE:LINE: field 'NAME': what is wrong" (fields: keywords, JOINT.OFFSET.x,
+/// JOINT.Xrotation, "frame K", Frames, Frame Time).
+BvhFrameCount validate_bvh(const std::string& path);
 
 }  // namespace ovoid::anim

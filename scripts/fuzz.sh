@@ -11,7 +11,7 @@ mkdir -p "$build"
 CXX=clang++-14 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOVOID_BUILD_FUZZ=ON \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
   -DOVOID_BUILD_TESTS=OFF -DOVOID_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
-targets=(fuzz_pairs_csv fuzz_classify)
+targets=(fuzz_pairs_csv fuzz_classify fuzz_scene fuzz_bvh)
 cmake --build "$build" --target "${targets[@]}" -j "$(nproc)"
 for t in "${targets[@]}"; do
   name=${t#fuzz_}
@@ -19,7 +19,7 @@ for t in "${targets[@]}"; do
   log="$build/$t.log"
   seeds=()
   [ -d "$here/tests/fuzz/corpus/$name" ] && seeds=("$here/tests/fuzz/corpus/$name")
-  "$build/tests/fuzz/$t" -max_total_time="$seconds" -print_final_stats=1 "$build/corpus/$name" \
+  "$build/tests/fuzz/$t" -max_total_time="$seconds" -print_final_stats=1 -artifact_prefix="$build/$t-" "$build/corpus/$name" \
     "${seeds[@]}" > "$log" 2>&1 || { tail -40 "$log"; echo "fuzz: $t FAILED" >&2; exit 1; }
   runs=$(grep -E '^stat::number_of_executed_units' "$log" | awk '{print $2}')
   echo "fuzz: $t survived ${runs:-?} executions in ${seconds} s"
