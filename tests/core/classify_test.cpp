@@ -3,6 +3,7 @@
 #include "core/classify.h"
 
 #include <catch2/catch.hpp>
+#include <optional>
 
 #include "core/contact.h"
 #include "core/exact.h"
@@ -152,6 +153,39 @@ TEST_CASE("classify is invariant under a common scaling and a common rigid motio
         REQUIRE(classify(a, b).relation == p.truth);
       }
     }
+  }
+  SECTION("common power-of-two scaling over the whole exponent range") {
+    // Down to where coordinates become subnormal and up to where they overflow: the pre-tests'
+    // relative bounds fail there (a sweep found touching pairs called separated at 2^-270), so
+    // classify must rescale or go exact. Scalings that would lose a bit are skipped.
+    const int exponent =
+        GENERATE(-1060, -1000, -700, -400, -300, -270, -200, -129, 129, 200, 400, 700, 1000, 1020);
+    CAPTURE(exponent);
+    auto scaled = [&](const Ellipsoid& e) -> std::optional<Ellipsoid> {
+      const Eigen::Vector3d c = e.center() * std::ldexp(1.0, exponent);
+      const Eigen::Vector3d r = e.radii() * std::ldexp(1.0, exponent);
+      for (int i = 0; i < 3; ++i) {
+        if (!std::isfinite(c(i)) || !std::isfinite(r(i)) ||
+            std::ldexp(c(i), -exponent) != e.center()(i) ||
+            std::ldexp(r(i), -exponent) != e.radii()(i))
+          return std::nullopt;
+      }
+      return Ellipsoid(c, e.orientation(), r);
+    };
+    int checked = 0;
+    const PairSet* sets[] = {&test::near_tangent_pairs(), &test::touching_pairs(),
+                             &test::containment_pairs()};
+    for (const PairSet* set : sets) {
+      for (size_t i = 0; i < set->pairs.size(); i += 7) {
+        const LabelledPair& p = set->pairs[i];
+        const std::optional<Ellipsoid> a = scaled(p.a), b = scaled(p.b);
+        if (!a || !b) continue;
+        CAPTURE(set->name, i);
+        REQUIRE(classify(*a, *b).relation == p.truth);
+        ++checked;
+      }
+    }
+    CHECK(checked > 20);
   }
   SECTION("common rigid motion, on pairs with margin") {
     std::mt19937 rng(7);

@@ -1,7 +1,8 @@
 // Differential fuzz target: classify against the exact oracle (and itself, swapped) on pairs built
 // from the input bytes in three ways: raw doubles (any finite values, wide ranges), near-tangent
 // pairs (a pair scaled to (1 ± 2^-k) times its contact scale, k up to 60), and exactly touching
-// constructions (spheres at integer distances). Any disagreement aborts with the pair printed.
+// constructions (spheres at integer distances); the last two also scaled by 2^k over the whole
+// exponent range. Any disagreement aborts with the pair printed.
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -52,6 +53,27 @@ void check(const ovoid::Ellipsoid& a, const ovoid::Ellipsoid& b) {
   std::abort();
 }
 
+/// Checks the pair and, where it is exact (no bit lost to underflow, nothing overflows), the pair
+/// scaled by 2^k: the relation must not change. k spans the whole exponent range, where the
+/// pre-tests' relative error bounds alone would fail (core/classify.cpp).
+void check_scaled(const ovoid::Ellipsoid& a, const ovoid::Ellipsoid& b, int k) {
+  check(a, b);
+  const ovoid::Ellipsoid* pair[2] = {&a, &b};
+  Eigen::Vector3d c[2], r[2];
+  for (int e = 0; e < 2; ++e) {
+    for (int i = 0; i < 3; ++i) {
+      c[e](i) = std::ldexp(pair[e]->center()(i), k);
+      r[e](i) = std::ldexp(pair[e]->radii()(i), k);
+      if (!std::isfinite(c[e](i)) || !std::isfinite(r[e](i)) ||
+          std::ldexp(c[e](i), -k) != pair[e]->center()(i) ||
+          std::ldexp(r[e](i), -k) != pair[e]->radii()(i))
+        return;
+    }
+  }
+  check(ovoid::Ellipsoid(c[0], a.orientation(), r[0]),
+        ovoid::Ellipsoid(c[1], b.orientation(), r[1]));
+}
+
 ovoid::Ellipsoid nice(Reader& in, double spread) {
   return ovoid::Ellipsoid(
       Eigen::Vector3d(in.in(-spread, spread), in.in(-spread, spread), in.in(-spread, spread)),
@@ -88,8 +110,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (!(c.scale > 1e-3 && c.scale < 1e3)) return 0;
         const int k = in.byte() % 61;
         const double t = c.scale * (1 + (in.byte() % 2 ? 1 : -1) * std::ldexp(1.0, -k));
-        check(ovoid::Ellipsoid(a.center(), a.orientation(), a.radii() * t),
-              ovoid::Ellipsoid(b.center(), b.orientation(), b.radii() * t));
+        const int high = in.byte();
+        const int scale = (high << 8 | in.byte()) % 2098 - 1074;
+        check_scaled(ovoid::Ellipsoid(a.center(), a.orientation(), a.radii() * t),
+                     ovoid::Ellipsoid(b.center(), b.orientation(), b.radii() * t), scale);
         break;
       }
       default: {  // spheres at an integer distance, split at a dyadic fraction
@@ -99,10 +123,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const double ra = std::floor(d * (1 + in.byte()) / 257.0 * 64) / 64 + 1.0 / 64;
         const double rb = (in.byte() % 3 == 0 ? d : std::floor(d * 64) / 64) - ra;
         if (!(rb > 0)) return 0;
-        check(ovoid::Ellipsoid(Eigen::Vector3d::Zero(), Eigen::Quaterniond(in.in(-1, 1), 1, 0, 0),
-                               Eigen::Vector3d::Constant(ra)),
-              ovoid::Ellipsoid(Eigen::Vector3d(x, y, z), Eigen::Quaterniond(1, in.in(-1, 1), 0, 0),
-                               Eigen::Vector3d::Constant(rb)));
+        const int high = in.byte();
+        const int scale = (high << 8 | in.byte()) % 2098 - 1074;
+        check_scaled(
+            ovoid::Ellipsoid(Eigen::Vector3d::Zero(), Eigen::Quaterniond(in.in(-1, 1), 1, 0, 0),
+                             Eigen::Vector3d::Constant(ra)),
+            ovoid::Ellipsoid(Eigen::Vector3d(x, y, z), Eigen::Quaterniond(1, in.in(-1, 1), 0, 0),
+                             Eigen::Vector3d::Constant(rb)),
+            scale);
         break;
       }
     }
