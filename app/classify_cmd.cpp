@@ -30,7 +30,8 @@ int run_classify(const Args& args) {
   const std::string method_name = parser.value("--method", "certified");
   const std::optional<Method> method = parse_method(method_name);
   if (!method)
-    throw UsageError("--method: unknown method '" + method_name + "' (see 'ovoid classify --help')");
+    throw UsageError("--method: unknown method '" + method_name +
+                     "' (see 'ovoid classify --help')");
   const std::string path = parser.positionals().front();
   const std::vector<PairRow> rows = read_pairs_csv(path);
 

@@ -17,41 +17,23 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/cli_run.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using ovoid::test::Run;
+using ovoid::test::slurp;
 
 fs::path temp_dir() {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("bad-input-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+  return ovoid::test::process_temp_dir("bad-input");
 }
-
 fs::path write_file(const std::string& name, const std::string& text) {
-  const fs::path p = temp_dir() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
+  return ovoid::test::write_text_file(temp_dir(), name, text);
 }
-
 Run run_ovoid(const std::string& arguments) {
-  const fs::path out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
-  // No ulimit -v here: the sanitizer build reserves terabytes of address space for its shadow.
-  const std::string command = std::string("'") + OVOID_EXE + "' " + arguments + " > '" +
-                              out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  return ovoid::test::run_ovoid(temp_dir(), arguments);
 }
 
 /// Deterministic binary garbage (no "ply"/"HIERARCHY"/"{" magic at the start).

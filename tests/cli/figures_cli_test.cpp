@@ -17,6 +17,7 @@
 #include "anim/mesh_import.h"
 #include "core/classify.h"
 #include "render/image.h"
+#include "tests/support/cli_run.h"
 #include "tests/support/exact_enclosure.h"
 #include "tests/support/shared_data.h"
 
@@ -24,37 +25,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
-  int exit_code;
-  std::string out, err;
-};
+using ovoid::test::Run;
+using ovoid::test::slurp;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// One folder per test process: CTest runs the test cases in parallel processes.
 fs::path temp_dir() {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("figures-cli-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
+  return ovoid::test::process_temp_dir("figures-cli");
+}
+Run run_ovoid(const std::string& arguments) {
+  return ovoid::test::run_ovoid(temp_dir(), arguments);
 }
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = temp_dir() / name;
   fs::remove_all(dir);
   return dir;
-}
-
-Run run_ovoid(const std::string& arguments) {
-  const fs::path out = temp_dir() / "stdout.txt", err = temp_dir() / "stderr.txt";
-  const std::string command = std::string("'") + OVOID_EXE + "' " + arguments + " > '" +
-                              out.string() + "' 2> '" + err.string() + "'";
-  const int status = std::system(command.c_str());
-  return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
 const char* const kMeshFigures = "fig03,fig16,fig17,fig18,fig19,fig20,fig22,fig23";

@@ -1,0 +1,54 @@
+// Running the real `ovoid` binary from a CLI test: its exit code, stdout and stderr. Each test
+// process gets its own folder under OVOID_TEST_TMP (ctest runs test cases in parallel processes).
+// The including target defines OVOID_EXE (the binary) and OVOID_TEST_TMP.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace ovoid::test {
+
+struct Run {
+  int exit_code;
+  std::string out, err;
+};
+
+inline std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// OVOID_TEST_TMP/<prefix>-<pid>, created.
+inline std::filesystem::path process_temp_dir(const std::string& prefix) {
+  const std::filesystem::path dir =
+      std::filesystem::path(OVOID_TEST_TMP) / (prefix + "-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+inline std::filesystem::path write_text_file(const std::filesystem::path& dir,
+                                             const std::string& name, const std::string& text) {
+  const std::filesystem::path p = dir / name;
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+/// Runs `OVOID_EXE arguments` through the shell, stdout and stderr captured in files of `dir`.
+/// No ulimit -v: the sanitizer build reserves terabytes of address space for its shadow.
+inline Run run_ovoid(const std::filesystem::path& dir, const std::string& arguments) {
+  const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string command = std::string("'") + OVOID_EXE + "' " + arguments + " > '" +
+                              out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(command.c_str());
+  return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+}  // namespace ovoid::test
