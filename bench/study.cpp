@@ -6,13 +6,21 @@
 // the ellipsoids' FCL objects and polyhedra (construction timed separately); score every method on
 // every set in an untimed pass; time the methods (study_methods.h); write DIR/results.csv,
 // DIR/summary.md, DIR/*.png and, with --json, the JSON document.
+#include <poll.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <csignal>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
 
 #include "app/bench_options.h"
 #include "app/cli.h"
+#include "bench/peers.h"
 #include "bench/study_report.h"
 #include "core/error.h"
 
@@ -27,19 +35,79 @@ constexpr std::uint32_t kGenericSeed = 52001;
 constexpr std::uint32_t kNearTangentSeed = 52002;
 constexpr std::uint32_t kTouchingSeed = 52003;
 constexpr std::uint32_t kExtremeSeed = 52004;
+constexpr std::uint32_t kStressSeed = 52005;
+// A peer call on one pair that takes longer than this is taken as not returning (FCL's default
+// solver did not return in 15 minutes on an internally tangent stress pair; every other call here
+// takes microseconds).
+constexpr int kPeerTimeoutSeconds = 2;
 
 struct Sizes {
   int generic_per_class;     // thesis §5.1.1: 5,000 colliding and 5,000 separated
   int near_tangent_per_eps;  // pairs per ε and side
   int touching;
   int extreme;
+  int stress;  // testkit::stress_set (issue 7's numerical stress kinds); not part of "all"
   int repetitions;
 };
-constexpr Sizes kFull = {5000, 200, 1000, 1000, 15};
-constexpr Sizes kQuick = {1000, 20, 300, 300, 7};
+constexpr Sizes kFull = {5000, 200, 1000, 1000, 1002, 15};
+constexpr Sizes kQuick = {1000, 20, 300, 300, 300, 7};
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The indices of the pairs of `set` on which FCL's collide (either solver) does not return
+/// within kPeerTimeoutSeconds. A child process runs the calls in order and reports each pair it
+/// finishes through a pipe; when it falls silent for the timeout, the pair it is on is recorded,
+/// the child is killed and a new one goes on from the next pair.
+std::vector<size_t> pairs_fcl_cannot_finish(const PairSet& set) {
+  namespace bench = ovoid::bench;
+  std::vector<size_t> stuck;
+  size_t next = 0;
+  while (next < set.pairs.size()) {
+    int fds[2];
+    if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
+    std::cout << std::flush;
+    std::cerr << std::flush;
+    const pid_t child = ::fork();
+    if (child < 0) throw std::runtime_error("fork failed");
+    if (child == 0) {
+      ::close(fds[0]);
+      for (size_t i = next; i < set.pairs.size(); ++i) {
+        const bench::FclEllipsoid a(set.pairs[i].a), b(set.pairs[i].b);
+        bench::fcl_collide(a, b, bench::FclSolver::Libccd);
+        bench::fcl_collide(a, b, bench::FclSolver::Indep);
+        const std::uint64_t done = i;
+        if (::write(fds[1], &done, sizeof done) != sizeof done) ::_exit(1);
+      }
+      ::_exit(0);
+    }
+    ::close(fds[1]);
+    size_t finished_up_to = next;  // the first pair not yet reported
+    for (;;) {
+      pollfd pfd{fds[0], POLLIN, 0};
+      const int ready = ::poll(&pfd, 1, kPeerTimeoutSeconds * 1000);
+      if (ready < 0 && errno == EINTR) continue;
+      if (ready == 0) {  // silent: the child is stuck on pair finished_up_to
+        ::kill(child, SIGKILL);
+        stuck.push_back(finished_up_to);
+        next = finished_up_to + 1;
+        break;
+      }
+      std::uint64_t done = 0;
+      const ssize_t got = ::read(fds[0], &done, sizeof done);
+      if (got != static_cast<ssize_t>(sizeof done)) {  // the child has ended
+        if (finished_up_to < set.pairs.size()) stuck.push_back(finished_up_to);  // it died there
+        next = std::min(finished_up_to + 1, set.pairs.size());
+        break;
+      }
+      finished_up_to = static_cast<size_t>(done) + 1;
+    }
+    ::close(fds[0]);
+    int status = 0;
+    ::waitpid(child, &status, 0);
+  }
+  return stuck;
 }
 
 int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
@@ -52,7 +120,7 @@ int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
     sizes.generic_per_class = std::max(1, options.pairs / 2);
     const int sides = 2 * static_cast<int>(ovoid::testkit::near_tangent_epsilons().size());
     sizes.near_tangent_per_eps = std::max(1, options.pairs / sides);
-    sizes.touching = sizes.extreme = options.pairs;
+    sizes.touching = sizes.extreme = sizes.stress = options.pairs;
     run.mode += " (--pairs " + std::to_string(options.pairs) + ")";
   }
   if (options.repetitions > 0) sizes.repetitions = options.repetitions;
@@ -92,6 +160,24 @@ int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
       "near-tangent");
   generate([&] { return ovoid::testkit::touching_set(kTouchingSeed, sizes.touching); }, "touching");
   generate([&] { return ovoid::testkit::extreme_set(kExtremeSeed, sizes.extreme); }, "extreme");
+  generate([&] { return ovoid::testkit::stress_set(kStressSeed, sizes.stress); }, "stress");
+  {
+    // The stress set is timed with every method, FCL included, so pairs on which FCL does not
+    // return are found first (in child processes) and left out, with their kind, for all methods.
+    PairSet& stress = sets.back();
+    std::cerr << "ovoid bench: screening the stress set for pairs FCL does not finish ("
+              << kPeerTimeoutSeconds << " s each)..." << std::flush;
+    const std::vector<size_t> stuck = pairs_fcl_cannot_finish(stress);
+    std::cerr << ' ' << stuck.size() << " found\n";
+    for (auto it = stuck.rbegin(); it != stuck.rend(); ++it) {
+      run.excluded.push_back("stress pair " + std::to_string(*it) + " (" +
+                             ovoid::testkit::stress_kind(static_cast<int>(*it % 6)) +
+                             "): FCL's collide did not return within " +
+                             std::to_string(kPeerTimeoutSeconds) + " s");
+      stress.pairs.erase(stress.pairs.begin() + static_cast<std::ptrdiff_t>(*it));
+    }
+    std::reverse(run.excluded.begin(), run.excluded.end());
+  }
 
   // One storage for all pairs; the study's sets are index lists into it.
   std::vector<ovoid::testkit::LabelledPair> all;
@@ -104,7 +190,7 @@ int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
       const size_t i = all.size();
       all.push_back(p);
       set.indices.push_back(i);
-      whole.indices.push_back(i);
+      if (s.name != "stress") whole.indices.push_back(i);
       if (s.name == "generic")
         (ovoid::collides(p.truth) ? colliding : separated).indices.push_back(i);
     }

@@ -207,6 +207,7 @@ nlohmann::json results_json(const StudyRun& run) {
           {"mode", run.mode},
           {"repetitions", run.repetitions},
           {"generated_sets", sets},
+          {"excluded", run.excluded},
           {"results", results},
           {"near_tangent", near},
           {"construction", construction},
@@ -226,6 +227,7 @@ std::string summary_markdown(const StudyRun& run) {
     o << ' ' << g.name << " " << g.pairs << " pairs (seed " << g.seed << ", labelled in "
       << fixed(g.label_seconds, 1) << " s);";
   }
+  for (const std::string& e : run.excluded) o << "\n- Left out: " << e;
   o << "\n- Timing: ns per pair in thread CPU time, median (min–max) of " << run.repetitions
     << " repetitions; each repetition runs the method over every pair of the set (at least "
     << fixed(kMinRepetitionSeconds * 1e3, 0)

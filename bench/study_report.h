@@ -27,6 +27,8 @@ struct StudyRun {
   std::string mode;  ///< "full", "quick", or "custom" (--pairs)
   int repetitions = 0;
   std::vector<GeneratedSet> generated;
+  /// Pairs left out of a set before timing, and why (e.g. a peer that does not return).
+  std::vector<std::string> excluded;
   std::vector<double> epsilons;
   std::vector<StudySet> sets;
   const PreparedPairs* prepared = nullptr;

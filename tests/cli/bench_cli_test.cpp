@@ -41,7 +41,7 @@ const std::set<std::string> kMethods = {"cofactor-sturm",    "cofactor-descartes
                                         "core-spheres",      "aabb"};
 const std::set<std::string> kSets = {
     "generic-separated", "generic-colliding", "generic", "near-tangent",
-    "touching",          "extreme",           "all"};
+    "touching",          "extreme",           "stress",  "all"};
 
 }  // namespace
 
@@ -108,12 +108,18 @@ TEST_CASE("bench writes results, summary, plots and JSON whose counts agree with
     // Inscribed polyhedra can only miss collisions. Not on the extreme set: libccd's GJK uses
     // absolute tolerances, and on the pairs scaled to 1e-6 file units it reports an intersection
     // after one iteration for separated pairs (seen with seed 52004), a peer failure the study
-    // shows.
-    if (method.rfind("gjk-polyhedra-", 0) == 0 && set != "extreme" && set != "all") CHECK(fc == 0);
+    // shows (the stress set's 1e-8 ellipsoids likewise).
+    if (method.rfind("gjk-polyhedra-", 0) == 0 && set != "extreme" && set != "stress" &&
+        set != "all")
+      CHECK(fc == 0);
   }
   CHECK(pairs["generic"] == pairs["generic-separated"] + pairs["generic-colliding"]);
+  // The stress set is timed on its own, not in "all"; pairs FCL cannot finish are left out of it
+  // and listed.
   CHECK(pairs["all"] ==
         pairs["generic"] + pairs["near-tangent"] + pairs["touching"] + pairs["extreme"]);
+  REQUIRE(doc["excluded"].is_array());
+  CHECK(pairs["stress"] + static_cast<int>(doc["excluded"].size()) == 28);
 
   // The near-tangent breakdown adds up to the near-tangent rows.
   std::map<std::string, int> near_errors, near_pairs;
