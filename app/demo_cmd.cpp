@@ -11,7 +11,7 @@
 // each summary on stderr, writes DIR/<clip>.txt and DIR/<clip>.json, and compares the colliding
 // pairs and their frame intervals with assets/clips/demo_expected.json.
 // Part 3, a picture: draws the colliding frames of the clap with `ovoid render` into DIR/clap/
-// (frame-NNNNN.png and contact-sheet.png, 640x360) and prints their paths on stderr.
+// (frame-NNNNN.png and contact-sheet.png, 320x400, front view) and prints their paths on stderr.
 // Exit 0 when both parts give the expected results, 1 otherwise.
 #include <algorithm>
 #include <array>
@@ -89,7 +89,7 @@ void render_clap(const std::string& out_dir) {
             << " --frames " << first << ":" << last << "':\n";
   try {
     run_render_to({clap, "--frames", std::to_string(first) + ":" + std::to_string(last), "--out",
-                   out_dir + "/clap", "--size", "640x360"},
+                   out_dir + "/clap", "--size", "320x400", "--camera", "front"},
                   std::cerr);
   } catch (const render::RenderError& e) {
     // No OpenGL here: the checks above stand; say why there is no picture.
