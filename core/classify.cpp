@@ -13,6 +13,7 @@
 namespace ovoid {
 
 std::optional<Relation> prefilter_level(const Ellipsoid& a, const Ellipsoid& b) {
+  if (!in_pretest_range(a, b)) return std::nullopt;
   if (enclosing_spheres_separated(a, b)) return Relation::Separated;
   if (core_spheres_overlap(a, b)) return Relation::Overlapping;
   if (boxes_separated(a, b)) return Relation::Separated;
@@ -44,24 +45,12 @@ Relation exact_level(const Ellipsoid& a, const Ellipsoid& b) {
 
 namespace {
 
-// The pre-tests' error bounds are relative bounds: they hold while no intermediate result
-// underflows or overflows. Their intermediates are of degree at most 4 in the lengths (the squared
-// norm inside |(R D)^T n|), so lengths (semi-axes, centre coordinates) within [2^-128, 2^128] keep
-// every one inside the normal range with a margin; exact zeros are harmless. (The double filter
-// works on dimensionless ratios and escalates on non-finite values.) Outside it, the
-// pair is scaled by a power of two (exact, and the relation does not change), and where no
-// exact scaling brings it in range (semi-axes 2^256 apart, or a centre 2^256 times the largest
-// semi-axis) it goes straight to the exact level. Found by a sweep over 2^-1070 ... 2^1020:
-// at 2^-270 and below the centre-line and box pre-tests called touching pairs separated.
-constexpr double kSafeLow = 0x1p-128;
-constexpr double kSafeHigh = 0x1p128;
+// A pair outside the pre-tests' range (in_pretest_range, core/prefilter.h) is scaled by a power
+// of two — exact, and the relation does not change — so that it is inside; where no exact scaling
+// brings it in (semi-axes 2^256 apart, or a centre 2^256 times the largest semi-axis, or a bit
+// lost to underflow) it goes straight to the exact level.
 
-bool in_safe_range(const Ellipsoid& e) {
-  return e.min_radius() >= kSafeLow && e.max_radius() <= kSafeHigh &&
-         e.center().cwiseAbs().maxCoeff() <= kSafeHigh;
-}
-
-/// `e` scaled by 2^k, or nullopt when a coordinate would lose a bit (underflow).
+/// `e` scaled by 2^k, or nullopt when a coordinate would lose a bit (underflow) or overflow.
 std::optional<Ellipsoid> scaled_exactly(const Ellipsoid& e, int k) {
   Eigen::Vector3d c, r;
   for (int i = 0; i < 3; ++i) {
@@ -79,7 +68,7 @@ ClassifyResult classify_out_of_range(const Ellipsoid& a, const Ellipsoid& b) {
   // Bring the larger of the two largest semi-axes into [0.5, 1).
   const int k = -(std::ilogb(std::max(a.max_radius(), b.max_radius())) + 1);
   const std::optional<Ellipsoid> sa = scaled_exactly(a, k), sb = scaled_exactly(b, k);
-  if (sa && sb && in_safe_range(*sa) && in_safe_range(*sb)) return classify(*sa, *sb);
+  if (sa && sb && in_pretest_range(*sa, *sb)) return classify(*sa, *sb);
   return {exact_level(a, b),
           a.is_sphere() && b.is_sphere() ? Decider::ExactSpheres : Decider::Exact};
 }
@@ -87,7 +76,7 @@ ClassifyResult classify_out_of_range(const Ellipsoid& a, const Ellipsoid& b) {
 }  // namespace
 
 ClassifyResult classify(const Ellipsoid& a, const Ellipsoid& b) {
-  if (!in_safe_range(a) || !in_safe_range(b)) return classify_out_of_range(a, b);
+  if (!in_pretest_range(a, b)) return classify_out_of_range(a, b);
   if (enclosing_spheres_separated(a, b)) return {Relation::Separated, Decider::SphereSeparation};
   if (core_spheres_overlap(a, b)) return {Relation::Overlapping, Decider::SphereOverlap};
   if (boxes_separated(a, b)) return {Relation::Separated, Decider::BoxSeparation};

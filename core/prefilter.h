@@ -2,7 +2,8 @@
 //
 // Certified versions (used by classify first): each answers true only when the conclusion holds
 // for the exact ellipsoids, with the rounding of its few operations bounded; false means "cannot
-// tell", never the opposite conclusion.
+// tell", never the opposite conclusion. Precondition: in_pretest_range(a, b) — the bounds are
+// relative and do not cover underflow or overflow.
 // Plain versions (thesis §5.3 and the benchmark's cheap alternatives): the relation the bounding
 // or core volumes themselves have, in double, as an approximation of the ellipsoids' relation.
 #pragma once
@@ -11,6 +12,20 @@
 #include "core/relation.h"
 
 namespace ovoid {
+
+/// The range where the certified pre-tests' error bounds hold: every semi-axis and centre
+/// coordinate of both within [2^-128, 2^128] in magnitude (centre coordinates may be 0). Their
+/// intermediates are of degree at most 4 in these lengths (the squared norm inside |S^T Δc|), so
+/// none can leave the normal range. Outside it they may be wrong: a touching pair scaled by
+/// 2^-270 was called separated by centre_line_separated and boxes_separated.
+inline bool in_pretest_range(const Ellipsoid& a, const Ellipsoid& b) {
+  constexpr double low = 0x1p-128, high = 0x1p128;
+  auto in_range = [&](const Ellipsoid& e) {
+    return e.min_radius() >= low && e.max_radius() <= high &&
+           e.center().cwiseAbs().maxCoeff() <= high;
+  };
+  return in_range(a) && in_range(b);
+}
 
 /// The enclosing spheres (radius max_radius) are disjoint, so the ellipsoids are separated.
 bool enclosing_spheres_separated(const Ellipsoid& a, const Ellipsoid& b);
