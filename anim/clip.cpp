@@ -65,9 +65,12 @@ Eigen::Quaterniond interpolate(const KeyTrack<Eigen::Quaterniond>& track, double
 
 }  // namespace
 
+double Clip::frames_at(double rate) const {
+  return std::floor(duration * rate + 1e-6) + 1;
+}
+
 int Clip::frame_count(double rate) const {
-  const double frames = std::floor(duration * rate + 1e-6) + 1;
-  // Saturates instead of overflowing (check_scene refuses counts above 10^8 with a message).
+  const double frames = frames_at(rate);
   return frames < 2147483647.0 ? static_cast<int>(frames) : 2147483647;
 }
 

@@ -47,7 +47,10 @@ struct Clip {
   double fps = 30.0;                  ///< the clip's own frame rate (frames per second)
   std::vector<std::string> warnings;  ///< from loading (row counts, interpolation modes)
 
-  /// Number of frames at `rate` frames per second covering [start, start + duration].
+  /// Number of frames at `rate` frames per second covering [start, start + duration], as a
+  /// double (it may exceed int: a unit mistake in a rate or a key time).
+  double frames_at(double rate) const;
+  /// frames_at(rate), saturated at INT_MAX (check_scene refuses counts above 10^8).
   int frame_count(double rate) const;
   int frame_count() const { return frame_count(fps); }
 };

@@ -106,6 +106,30 @@ bool same_pose(const Ellipsoid& p, const Ellipsoid& q) {
 
 }  // namespace
 
+double check_frame_rate(const Scene& scene, double fps_option) {
+  if (scene.characters.empty()) throw InputError(scene.path + ": no characters");
+  const double fps = fps_option > 0  ? fps_option
+                     : scene.fps > 0 ? scene.fps
+                                     : scene.characters.front().clip_data.fps;
+  if (!(fps > 0) || !std::isfinite(fps)) throw InputError("--fps: must be > 0");
+  return fps;
+}
+
+int check_clip_frames(const Scene& scene, double fps) {
+  int frames = 0;
+  for (const SceneCharacter& c : scene.characters) {
+    if (!(c.clip_data.frames_at(fps) <= kMaxFrames)) {
+      std::ostringstream s;
+      s << scene.path << ": character '" << c.name << "': " << c.clip_data.duration << " s at "
+        << fps << " fps is " << c.clip_data.frames_at(fps) << " frames, more than ovoid checks ("
+        << kMaxFrames << "); lower --fps or the scene's fps";
+      throw InputError(s.str());
+    }
+    frames = std::max(frames, c.clip_data.frame_count(fps));
+  }
+  return frames;
+}
+
 CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   const auto start_clock = std::chrono::steady_clock::now();
   CheckResult result;
@@ -155,24 +179,10 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   };
 
   // Frame rate and range.
-  if (scene.characters.empty()) throw InputError(scene.path + ": no characters");
-  const double fps = options.fps > 0 ? options.fps
-                     : scene.fps > 0 ? scene.fps
-                                     : scene.characters.front().clip_data.fps;
-  if (!(fps > 0) || !std::isfinite(fps)) throw InputError("--fps: must be > 0");
+  const double fps = check_frame_rate(scene, options.fps);
   result.fps = fps;
   result.start_time = scene.characters.front().clip_data.start;
-  for (const SceneCharacter& c : scene.characters) {
-    const double frames = std::floor(c.clip_data.duration * fps + 1e-6) + 1;
-    if (!(frames <= kMaxFrames)) {
-      std::ostringstream s;
-      s << scene.path << ": character '" << c.name << "': " << c.clip_data.duration << " s at "
-        << fps << " fps is " << frames << " frames, more than ovoid checks (" << kMaxFrames
-        << "); lower --fps or the scene's fps";
-      throw InputError(s.str());
-    }
-    result.clip_frames = std::max(result.clip_frames, c.clip_data.frame_count(fps));
-  }
+  result.clip_frames = check_clip_frames(scene, fps);
   result.first_frame = options.first_frame;
   result.last_frame = options.last_frame < 0 ? result.clip_frames - 1 : options.last_frame;
   if (result.first_frame < 0 || result.last_frame >= result.clip_frames ||

@@ -112,4 +112,12 @@ struct CheckResult {
 /// Checks `scene` over the frames in `options`. Throws InputError for a bad frame range or fps.
 CheckResult check_scene(const Scene& scene, const CheckOptions& options);
 
+/// The frame rate check_scene uses: `fps_option` when > 0, else the scene's, else its first
+/// clip's. Throws InputError when the scene has no characters or no usable rate.
+double check_frame_rate(const Scene& scene, double fps_option);
+
+/// Frames of the scene's longest clip at `fps` (CheckResult::clip_frames). Throws InputError
+/// naming the character when a clip has more frames at that rate than ovoid checks (10^8).
+int check_clip_frames(const Scene& scene, double fps);
+
 }  // namespace ovoid::anim

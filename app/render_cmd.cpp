@@ -141,20 +141,6 @@ FrameRange read_frame_range(const ArgParser& parser) {
   return range;
 }
 
-/// Frames of the longest clip at the rate `ovoid check` uses (--fps, else the scene's fps, else
-/// the first clip's), and that rate.
-std::pair<int, double> clip_frame_count(const anim::Scene& scene, double fps_option) {
-  if (scene.characters.empty()) throw InputError(scene.path + ": no characters");
-  const double fps = fps_option > 0  ? fps_option
-                     : scene.fps > 0 ? scene.fps
-                                     : scene.characters.front().clip_data.fps;
-  if (!(fps > 0) || !std::isfinite(fps)) throw InputError(scene.path + ": no frame rate");
-  int frames = 0;
-  for (const anim::SceneCharacter& c : scene.characters)
-    frames = std::max(frames, c.clip_data.frame_count(fps));
-  return {frames, fps};
-}
-
 std::string frame_state(const ClipFrame& f) {
   if (f.contacts.empty()) return "free";
   const bool overlapping =
@@ -211,7 +197,9 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
                        "')");
   }
   const anim::Scene scene = anim::load_scene_or_clip(input);
-  const auto [clip_frames, fps] = clip_frame_count(scene, fps_option);
+  // The rate and frame count `ovoid check` uses (--fps, else the scene's, else the first clip's).
+  const double fps = anim::check_frame_rate(scene, fps_option);
+  const int clip_frames = anim::check_clip_frames(scene, fps);
   const int last = range.last < 0 ? clip_frames - 1 : range.last;
   if (last >= clip_frames || clip_frames == 0) {
     std::ostringstream fps_text;
