@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include "anim/report.h"
@@ -17,31 +18,16 @@ namespace ovoid::cli {
 namespace {
 
 double parse_number(const std::string& option, const std::string& text) {
-  size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(value)) {
-    throw UsageError(option + ": expected a number (got '" + text + "')");
-  }
-  return value;
+  const std::optional<double> value = parse_finite(text);
+  if (!value) throw UsageError(option + ": expected a number (got '" + text + "')");
+  return *value;
 }
 
 int parse_frame(const std::string& text) {
-  size_t used = 0;
-  int value = -1;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < 0) {
+  const std::optional<long> value = parse_integer(text, 0, std::numeric_limits<int>::max());
+  if (!value)
     throw UsageError("--frames: expected A:B with frame numbers >= 0 (got '" + text + "')");
-  }
-  return value;
+  return static_cast<int>(*value);
 }
 
 std::string csv_number(double x) {

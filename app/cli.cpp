@@ -1,5 +1,6 @@
 #include "app/cli.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,30 @@ void ArgParser::print_help(std::ostream& out) const {
     out << left << ' ' << s.help << '\n';
   }
   out << "  --help                 this text\n";
+}
+
+std::optional<double> parse_finite(const std::string& text) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+std::optional<long> parse_integer(const std::string& text, long low, long high) {
+  std::size_t used = 0;
+  long value = 0;
+  try {
+    value = std::stol(text, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != text.size() || value < low || value > high) return std::nullopt;
+  return value;
 }
 
 void write_text(const std::string& path, const std::string& text) {

@@ -49,6 +49,13 @@ class ArgParser {
   std::vector<std::string> positionals_;
 };
 
+/// The whole of `text` as a finite number (std::stod's syntax), or nullopt: empty, trailing
+/// characters, out of range, NaN or Inf. Commands word their own messages around it.
+std::optional<double> parse_finite(const std::string& text);
+
+/// The whole of `text` as an integer in [low, high] (std::stol's syntax), or nullopt.
+std::optional<long> parse_integer(const std::string& text, long low, long high);
+
 /// Opens PATH for writing ("-" is stdout) and writes text; throws InputError naming the path.
 void write_text(const std::string& path, const std::string& text);
 

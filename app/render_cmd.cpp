@@ -91,17 +91,10 @@ constexpr int kThumbnailMaxWidth = 320;  ///< pixels; thumbnails are the frames 
 /// A whole number >= 0 as the whole of `text`, else a UsageError naming the option.
 int parse_frame_number(const std::string& option, const std::string& text,
                        const std::string& expected) {
-  std::size_t used = 0;
-  long value = -1;
-  try {
-    value = std::stol(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (text.empty() || used != text.size() || value < 0 || value > 100000000) {
+  const std::optional<long> value = parse_integer(text, 0, 100000000);
+  if (!value)
     throw UsageError("option '" + option + "': expected " + expected + " (got '" + text + "')");
-  }
-  return static_cast<int>(value);
+  return static_cast<int>(*value);
 }
 
 /// The frames asked for: exactly one of --frame N, --all, --frames A:B (A:B inclusive, as in
@@ -186,15 +179,11 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
   double fps_option = 0;
   if (parser.has("--fps")) {
     const std::string text = parser.value("--fps");
-    std::size_t used = 0;
-    try {
-      fps_option = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (text.empty() || used != text.size() || !std::isfinite(fps_option) || !(fps_option > 0))
+    const std::optional<double> value = parse_finite(text);
+    if (!value || !(*value > 0))
       throw UsageError("option '--fps': expected a number of frames per second > 0 (got '" + text +
                        "')");
+    fps_option = *value;
   }
   const anim::Scene scene = anim::load_scene_or_clip(input);
   // The rate and frame count `ovoid check` uses (--fps, else the scene's, else the first clip's).
