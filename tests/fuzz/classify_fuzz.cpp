@@ -55,7 +55,7 @@ void check(const ovoid::Ellipsoid& a, const ovoid::Ellipsoid& b) {
 
 /// Checks the pair and, where it is exact (no bit lost to underflow, nothing overflows), the pair
 /// scaled by 2^k: the relation must not change. k spans the whole exponent range, where the
-/// pre-tests' relative error bounds alone would fail (core/classify.cpp).
+/// pre-tests' relative error bounds alone would fail (in_pretest_range, core/prefilter.h).
 void check_scaled(const ovoid::Ellipsoid& a, const ovoid::Ellipsoid& b, int k) {
   check(a, b);
   const ovoid::Ellipsoid* pair[2] = {&a, &b};
