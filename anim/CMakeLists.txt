@@ -5,7 +5,11 @@ add_library(ovoid_anim STATIC
   import.cpp
   rig.cpp
   scene.cpp
-  step.cpp
+  pose.cpp
+  pair_filter.cpp
+  narrow.cpp
+  summary.cpp
+  check.cpp
   report.cpp
   mesh_import.cpp
 )

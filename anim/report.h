@@ -20,7 +20,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "anim/step.h"
+#include "anim/check.h"
 
 namespace ovoid::anim {
 

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "anim/limits.h"
 #include "core/error.h"
 
 namespace ovoid::anim {
@@ -151,8 +152,9 @@ void apply_extras(const Reader& r, const json& extras, const std::string& key, S
     const size_t hash = e.name.find('#');
     if (hash != std::string::npos) ++count[e.name.substr(0, hash)];
   }
-  if (extras.size() > 2000) {  // check_scene's limit on a character's ellipsoids
-    r.fail(key, std::to_string(extras.size()) + " entries, more than a character may hold (2000)");
+  if (extras.size() > static_cast<size_t>(kMaxCharacterEllipsoids)) {
+    r.fail(key, std::to_string(extras.size()) + " entries, more than a character may hold (" +
+                    std::to_string(kMaxCharacterEllipsoids) + ")");
   }
   for (size_t i = 0; i < extras.size(); ++i) {
     const std::string k = key + "[" + std::to_string(i) + "]";

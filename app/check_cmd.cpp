@@ -9,7 +9,7 @@
 
 #include "anim/report.h"
 #include "anim/scene.h"
-#include "anim/step.h"
+#include "anim/check.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "anim/scene.h"
-#include "anim/step.h"
+#include "anim/check.h"
 #include "core/ellipsoid.h"
 #include "render/camera.h"
 #include "render/scene.h"

@@ -27,7 +27,7 @@
 #include <vector>
 
 #include "anim/scene.h"
-#include "anim/step.h"
+#include "anim/check.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/pairs_csv.h"

@@ -25,7 +25,7 @@
 #include <sstream>
 
 #include "anim/scene.h"
-#include "anim/step.h"
+#include "anim/check.h"
 #include "core/broadphase.h"
 
 namespace {

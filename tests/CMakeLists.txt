@@ -54,7 +54,11 @@ add_test(NAME "install: outside consumer builds against the installed package"
 ovoid_test(anim_tests
   anim/skeleton_test.cpp
   anim/import_test.cpp
-  anim/step_test.cpp
+  anim/check_test.cpp
+  anim/pair_filter_test.cpp
+  anim/pose_test.cpp
+  anim/narrow_test.cpp
+  anim/summary_test.cpp
   anim/scene_test.cpp
   anim/data_test.cpp
   anim/gltf_test.cpp

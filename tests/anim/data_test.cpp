@@ -6,7 +6,7 @@
 #include "anim/report.h"
 #include "anim/rig.h"
 #include "anim/scene.h"
-#include "anim/step.h"
+#include "anim/check.h"
 #include "tests/support/shared_data.h"
 
 TEST_CASE("the shared clips and characters load and check", "[anim][data]") {

@@ -15,7 +15,7 @@
 #include <string_view>
 
 #include "anim/scene.h"
-#include "anim/step.h"
+#include "anim/check.h"
 #include "core/error.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

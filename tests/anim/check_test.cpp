@@ -9,9 +9,9 @@
 #include <set>
 #include <tuple>
 
+#include "anim/check.h"
 #include "anim/report.h"
 #include "anim/scene.h"
-#include "anim/step.h"
 #include "core/classify.h"
 #include "tests/support/shared_data.h"
 
@@ -188,8 +188,10 @@ int compare_with_brute_force(const Scene& scene, int first, int last) {
     if (set.empty()) observed.erase(frame);
   };
   const CheckResult r = check_scene(scene, options);
+  // The pairs never checked come from the pair filter alone, not from check_scene's result.
   std::set<std::pair<std::string, std::string>> skipped;
-  for (const SkippedPair& s : r.skipped) skipped.insert({r.names[s.a], r.names[s.b]});
+  const PairFilter filter = scene_pair_filter(scene);
+  for (const SkippedPair& s : filter.skipped()) skipped.insert({names[s.a], names[s.b]});
   long pairs = 0, colliding = 0;
   for (size_t f = 0; f < frames.size(); ++f) {
     for (size_t i = 0; i < names.size(); ++i) {

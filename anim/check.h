@@ -1,26 +1,15 @@
-// ovoid::anim::check_scene — the frame loop of `ovoid check`.
+// ovoid::anim::check_scene — the frame loop of `ovoid check`, a loop over its stages.
 //
-// For each frame k of the checked range (time t = start + k / fps, clamped to each clip):
-//   1. sample every character's clip, forward kinematics with its placement → joint world
-//      transforms → world ellipsoids (rig.h);
+// Once per scene: the pose stage (pose.h) numbers the scene's ellipsoids and poses the rest pose;
+// the pair filter (pair_filter.h) decides which pairs are never checked, and why. Then for each
+// frame k of the checked range (time t = start + k / fps, clamped to each clip):
+//   1. pose (pose.h): sample every clip, forward kinematics with the placement, world ellipsoids;
 //   2. broad phase: SweepAndPrune (core/broadphase.h) on the ellipsoids' boxes (grown by half the
-//      clearance each when --clearance is given) → candidate pairs;
-//   3. drop the pairs the scene never needs (decided once, before the loop, and listed in the
-//      result with their reason): ellipsoids on the same bone; parent–child bones (the nearest
-//      ancestor bone that carries an ellipsoid); pairs of one character that collide in its rest
-//      pose; the scene's ignores;
-//   4. ovoid::classify (certified) each remaining candidate, reusing the previous frame's answer
-//      when neither ellipsoid's world pose changed bit for bit since then (not "the relative pose
-//      did not change": a relative pose computed in floating point is almost never bit-identical
-//      across frames once both bones move, and comparing it with a tolerance would give up the
-//      certified answer; still limbs, frozen channels and held frames do reuse); for colliding
-//      pairs (overlapping or touching) ovoid::contact gives the scale s, depth and contact point;
-//   5. with a clearance D > 0, a separated candidate whose ellipsoids, each grown to contain its
-//      D/2-neighbourhood (radii × (1 + D / (2 r_min)), a conservative superset), collide is a near
-//      miss: no pair closer than D is missed, and some up to a little farther may be listed.
-// Per pair the result keeps the colliding frame intervals, the deepest frame (least s), its depth
-// and contact point; per ellipsoid it watches for possible tunnelling (the centre moving more than
-// the ellipsoid's smallest diameter between two consecutive frames).
+//      clearance each when --clearance is given) → candidate pairs, minus the filtered ones;
+//   3. narrow (narrow.h): the certified relation of each candidate, its contact when colliding,
+//      near misses with a clearance;
+//   4. summary (summary.h): per pair the frame intervals and the deepest frame; per ellipsoid the
+//      possible-tunnelling watch.
 #pragma once
 
 #include <Eigen/Core>
@@ -30,7 +19,10 @@
 #include <utility>
 #include <vector>
 
+#include "anim/narrow.h"
+#include "anim/pair_filter.h"
 #include "anim/scene.h"
+#include "anim/summary.h"
 #include "core/classify.h"
 #include "core/contact.h"
 #include "core/ellipsoid.h"
@@ -62,33 +54,6 @@ struct CheckOptions {
   /// (names[a], names[b]): exactly the pairs whose intervals in CheckResult::collisions contain
   /// the frame (for `ovoid render`, which draws what check reports). May be empty.
   std::function<void(int, const std::vector<FrameContact>&)> observe_contacts;
-};
-
-/// What happened to one pair over the checked frames.
-struct PairSummary {
-  int a = -1, b = -1;  ///< indices into CheckResult::names, names[a] < names[b] (byte order)
-  std::vector<std::pair<int, int>> intervals;  ///< inclusive frame intervals, ascending
-  int frames = 0;                              ///< frames in the intervals
-  int deepest_frame = -1;  ///< collisions: least s; near misses: the closest frame
-  double min_scale = 0.0;  ///< the Perram–Wertheim s there (dimensionless)
-  double max_depth = 0.0;  ///< collisions: depth there, file units; near misses: the gap
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< contact point there, world, file units
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< from a towards b
-};
-
-struct SkippedPair {
-  int a = -1, b = -1;  ///< names[a] < names[b]
-  std::string reason;  ///< "same bone", "parent-child", "overlapping in the rest pose",
-                       ///< "ignored by the scene"
-};
-
-struct CheckStats {
-  long candidate_pairs = 0;                      ///< broad-phase pairs summed over frames
-  long classified = 0;                           ///< classify calls
-  long reused = 0;                               ///< answers reused from the previous frame
-  long contacts = 0;                             ///< contact-function calls
-  std::array<long, kDeciderCount> decided_by{};  ///< classify calls per deciding level
-  double seconds = 0.0;                          ///< wall time of the loop (posing to summaries)
 };
 
 struct CheckResult {

@@ -1,0 +1,109 @@
+#include "anim/pair_filter.h"
+
+#include <algorithm>
+#include <map>
+
+#include "core/classify.h"
+
+namespace ovoid::anim {
+namespace {
+
+/// Per joint of the character: its nearest proper ancestor that carries an ellipsoid, or -1.
+std::vector<int> carrier_parents(const SceneCharacter& ch) {
+  const Skeleton& skeleton = ch.character.skeleton;
+  std::vector<char> carries(skeleton.joints.size(), 0);
+  for (const RigEllipsoid& e : ch.rig.ellipsoids) carries[e.joint] = 1;
+  std::vector<int> up(skeleton.joints.size(), -1);
+  for (int j = 0; j < skeleton.size(); ++j) {
+    for (int p = skeleton.joints[j].parent; p >= 0; p = skeleton.joints[p].parent) {
+      if (carries[p]) {
+        up[j] = p;
+        break;
+      }
+    }
+  }
+  return up;
+}
+
+bool is_animated(const SceneCharacter& ch) {
+  for (const JointTrack& t : ch.clip_data.tracks) {
+    if (!t.translation.empty() || !t.rotation.empty() || !t.scale.empty()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+const char* to_string(SkipReason reason) {
+  switch (reason) {
+    case SkipReason::SameBone:
+      return "same bone";
+    case SkipReason::ParentChild:
+      return "parent-child";
+    case SkipReason::RestOverlap:
+      return "overlapping in the rest pose";
+    case SkipReason::Ignored:
+      return "ignored by the scene";
+    case SkipReason::None:
+      break;
+  }
+  return "";
+}
+
+PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
+                       const std::vector<Ellipsoid>& rest, const std::vector<std::string>& names)
+    : n_(static_cast<int>(ellipsoids.size())),
+      table_(static_cast<size_t>(n_) * n_, SkipReason::None) {
+  std::vector<std::vector<int>> up;
+  std::vector<char> animated;
+  for (const SceneCharacter& ch : scene.characters) {
+    up.push_back(carrier_parents(ch));
+    animated.push_back(is_animated(ch));
+  }
+  for (int i = 0; i < n_; ++i) {
+    for (int j = i + 1; j < n_; ++j) {
+      const SceneEllipsoid &p = ellipsoids[i], &q = ellipsoids[j];
+      if (p.character != q.character) continue;
+      const std::vector<int>& parent = up[p.character];
+      SkipReason& reason = table_[slot(i, j)];
+      if (p.joint == q.joint) {
+        reason = SkipReason::SameBone;
+      } else if (!animated[p.character]) {
+        continue;
+      } else if (parent[p.joint] == q.joint || parent[q.joint] == p.joint) {
+        reason = SkipReason::ParentChild;
+      } else if (collides(classify(rest[i], rest[j]).relation)) {
+        reason = SkipReason::RestOverlap;
+      }
+    }
+  }
+  std::map<std::string, int> index_of;
+  for (int i = 0; i < n_; ++i) index_of[names[i]] = i;
+  for (const std::array<std::string, 2>& pair : scene.ignore) {
+    const int i = index_of.at(pair[0]), j = index_of.at(pair[1]);
+    if (i != j && table_[slot(i, j)] == SkipReason::None) table_[slot(i, j)] = SkipReason::Ignored;
+  }
+  const NameOrder order(names);
+  for (int i = 0; i < n_; ++i) {
+    for (int j = i + 1; j < n_; ++j) {
+      const SkipReason r = table_[slot(i, j)];
+      if (r == SkipReason::None) {
+        ++checked_;
+        continue;
+      }
+      const auto [a, b] = order.ordered(i, j);
+      skipped_.push_back({a, b, to_string(r)});
+    }
+  }
+  std::sort(skipped_.begin(), skipped_.end(), [&](const SkippedPair& x, const SkippedPair& y) {
+    return order.pair_less(x.a, x.b, y.a, y.b);
+  });
+}
+
+PairFilter scene_pair_filter(const Scene& scene) {
+  ScenePoser poser(scene);
+  poser.pose_rest();
+  return PairFilter(scene, poser.ellipsoids(), poser.world(), poser.names());
+}
+
+}  // namespace ovoid::anim
