@@ -66,6 +66,7 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   const auto start_clock = std::chrono::steady_clock::now();
   CheckResult result;
   result.units = scene.units;
+  if (!scene.characters.empty()) result.animation = scene.characters.front().clip_data.name;
   ScenePoser poser(scene);
   result.names = poser.names();
   const NameOrder order(result.names);

@@ -57,6 +57,7 @@ struct CheckOptions {
 };
 
 struct CheckResult {
+  std::string animation;           ///< the first character's animation (clip) name
   std::vector<std::string> names;  ///< every ellipsoid, in scene order
   int first_frame = 0, last_frame = -1;
   int frames = 0;       ///< frames checked (last - first + 1)

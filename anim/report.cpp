@@ -95,10 +95,12 @@ json report_json(const CheckResult& r, const std::string& path, double clearance
   json doc = {{"version", 1},
               {"command", "check"},
               {"file", path},
+              {"animation", r.animation},
               {"frames", r.frames},
               {"first_frame", r.first_frame},
               {"last_frame", r.last_frame},
               {"fps", r.fps},
+              {"start_time", r.start_time},
               {"units", r.units.empty() ? "file units" : r.units},
               {"ellipsoids", r.names.size()},
               {"pairs_checked", r.pairs_considered},
@@ -138,10 +140,12 @@ json report_json(const CheckResult& r, const std::string& path, double clearance
 std::string report_text(const CheckResult& r, const std::string& path, double clearance) {
   const std::string units = r.units.empty() ? "file units" : r.units;
   std::ostringstream out;
-  out << "ovoid check: " << path << ": frames " << r.first_frame << ":" << r.last_frame << " ("
-      << r.frames << " at " << r.fps << " fps, " << fixed(r.time_of(r.first_frame), 3) << "-"
-      << fixed(r.time_of(r.last_frame), 3) << " s), " << r.names.size() << " ellipsoids, "
-      << r.pairs_considered << " pairs checked, " << r.skipped.size() << " skipped\n";
+  out << "ovoid check: " << path;
+  if (!r.animation.empty()) out << " animation '" << r.animation << "'";
+  out << ": frames " << r.first_frame << ":" << r.last_frame << " (" << r.frames << " at " << r.fps
+      << " fps, " << fixed(r.time_of(r.first_frame), 3) << "-" << fixed(r.time_of(r.last_frame), 3)
+      << " s), " << r.names.size() << " ellipsoids, " << r.pairs_considered << " pairs checked, "
+      << r.skipped.size() << " skipped\n";
   if (r.collisions.empty()) {
     out << "no interpenetration\n";
   } else {

@@ -1,7 +1,8 @@
 // ovoid::anim report — the check result as a text table and as JSON (DESIGN.md, "The CLI").
 //
 // JSON (version 1; every key documented in docs/anim.md):
-//   { "version": 1, "command": "check", "file": PATH, "frames": N, "first_frame": A,
+//   { "version": 1, "command": "check", "file": PATH, "animation": NAME, "frames": N,
+//     "first_frame": A, "start_time": SECONDS (clip time of frame 0),
 //     "last_frame": B, "fps": F, "units": U, "ellipsoids": E, "pairs_checked": P,
 //     "collisions": [ { "a": NAME, "b": NAME, "intervals": [[FIRST, LAST], ...],
 //                       "seconds": [[T0, T1], ...], "frames": K, "deepest_frame": D,

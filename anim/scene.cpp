@@ -215,6 +215,62 @@ Scene scene_from_clip(const std::string& path) {
   return scene;
 }
 
+std::vector<Scene> scenes_from_clip(const std::string& path, const std::string& animation) {
+  Scene base;
+  base.path = path;
+  SceneCharacter c;
+  c.name = fs::path(path).stem().string();
+  c.clip = path;
+  c.clip_path = path;
+  c.character = import_character(path);
+  c.rig = build_rig(c.character, RigKind::Auto);
+  const std::vector<int> picked = pick_animations(c.character, animation);
+  std::vector<Scene> scenes;
+  for (int index : picked) {
+    Scene scene = base;
+    SceneCharacter one = c;
+    one.clip_data = index < 0 ? select_clip(c.character, "") : c.character.clips[index];
+    one.animation = index < 0 ? "" : one.clip_data.name;
+    scene.characters.push_back(std::move(one));
+    scenes.push_back(std::move(scene));
+  }
+  return scenes;
+}
+
+std::vector<int> pick_animations(const Character& character, const std::string& animation) {
+  const int count = static_cast<int>(character.clips.size());
+  if (count == 0) {
+    if (animation.empty() || animation == "all") return {-1};
+    throw InputError(character.path + ": --animation '" + animation +
+                     "': the file has no animation (it is checked in its rest pose)");
+  }
+  std::vector<int> out;
+  if (animation.empty() || animation == "all") {
+    for (int i = 0; i < count; ++i) out.push_back(i);
+    return out;
+  }
+  for (int i = 0; i < count; ++i) {
+    if (character.clips[i].name == animation) return {i};
+  }
+  const bool digits = std::all_of(animation.begin(), animation.end(),
+                                  [](char ch) { return ch >= '0' && ch <= '9'; });
+  if (digits && animation.size() < 9 && std::stoi(animation) < count) return {std::stoi(animation)};
+  std::string known;
+  for (int i = 0; i < count; ++i)
+    known += (i ? ", " : "") + std::to_string(i) + " '" + character.clips[i].name + "'";
+  throw InputError(character.path + ": --animation '" + animation +
+                   "': no animation of that name or index (the file has " + known + ")");
+}
+
+int clip_keys(const Clip& clip) {
+  size_t keys = 0;
+  for (const JointTrack& t : clip.tracks) {
+    keys =
+        std::max({keys, t.translation.times.size(), t.rotation.times.size(), t.scale.times.size()});
+  }
+  return static_cast<int>(keys);
+}
+
 Scene load_scene(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open");

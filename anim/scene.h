@@ -68,6 +68,19 @@ Scene load_scene(const std::string& path);
 /// The one-character scene of a clip or character file, with its generated rig (RigKind::Auto).
 Scene scene_from_clip(const std::string& path);
 
+/// The indices (into Character::clips) of the animations `animation` selects: "" or "all" every
+/// one, else the one of that name, else the one of that 0-based index; {-1} (the rest pose) for a
+/// file without animations. Throws InputError naming the file and listing its animations when
+/// nothing matches.
+std::vector<int> pick_animations(const Character& character, const std::string& animation);
+
+/// One scene per animation that `animation` selects (pick_animations) of a clip or character
+/// file, each with the generated rig; the file is read once.
+std::vector<Scene> scenes_from_clip(const std::string& path, const std::string& animation);
+
+/// The most keys of any track of the clip (its key count, for listings).
+int clip_keys(const Clip& clip);
+
 /// load_scene for a .json path, scene_from_clip otherwise.
 Scene load_scene_or_clip(const std::string& path);
 

@@ -1,15 +1,18 @@
-// ovoid check CLIP|SCENE [--json PATH] [--frames A:B] [--fps F] [--clearance D]
-//                        [--dump-joints CSV] [--dump-ellipsoids CSV]
+// ovoid check CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--frames A:B]
+//                        [--fps F] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]
 // Exit 0: no interpenetration; 1: interpenetration found; 2: error (nothing on stdout).
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <sstream>
 
+#include "anim/check.h"
 #include "anim/report.h"
 #include "anim/scene.h"
-#include "anim/check.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"
@@ -37,13 +40,99 @@ std::string csv_number(double x) {
   return s.str();
 }
 
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return ext;
+}
+
+/// `--list`: index, name, duration and key count of each animation of the file (of each
+/// character's file, for a scene).
+std::string list_animations(const std::string& path, bool is_scene) {
+  std::ostringstream out;
+  auto list = [&](const anim::Character& character, const std::string& label) {
+    out << label << ": " << character.clips.size()
+        << (character.clips.size() == 1 ? " animation" : " animations") << "\n";
+    for (size_t i = 0; i < character.clips.size(); ++i) {
+      const anim::Clip& clip = character.clips[i];
+      char line[64];
+      std::snprintf(line, sizeof line, "%.3f s", clip.duration);
+      out << "  " << i << "  '" << clip.name << "'  " << line << "  " << anim::clip_keys(clip)
+          << " keys\n";
+    }
+  };
+  if (!is_scene) {
+    list(anim::import_character(path), path);
+    return out.str();
+  }
+  const anim::Scene scene = anim::load_scene(path);
+  for (const anim::SceneCharacter& c : scene.characters)
+    list(c.character, c.name + " (" + c.clip_path + ")");
+  return out.str();
+}
+
+/// check_scene with the progress line and the --dump-* observers.
+anim::CheckResult check_one(const anim::Scene& scene, anim::CheckOptions options,
+                            std::ostringstream* joints_csv, std::ostringstream* ellipsoids_csv) {
+  const std::vector<std::string> ellipsoid_names = anim::scene_ellipsoid_names(scene);
+  if (joints_csv) *joints_csv << "frame,joint,x,y,z\n";
+  if (ellipsoids_csv) *ellipsoids_csv << "frame,name,cx,cy,cz,qw,qx,qy,qz,ra,rb,rc\n";
+  if (joints_csv || ellipsoids_csv) {
+    options.observe = [&](int frame, const std::vector<std::vector<Eigen::Affine3d>>& joints,
+                          const std::vector<Ellipsoid>& world) {
+      if (joints_csv) {
+        for (size_t c = 0; c < joints.size(); ++c) {
+          const anim::Skeleton& skeleton = scene.characters[c].character.skeleton;
+          const std::string prefix =
+              scene.characters.size() == 1 ? "" : scene.characters[c].name + "/";
+          for (size_t j = 0; j < joints[c].size(); ++j) {
+            const Eigen::Vector3d p = joints[c][j].translation();
+            *joints_csv << frame << ',' << prefix << skeleton.joints[j].name << ','
+                        << csv_number(p.x()) << ',' << csv_number(p.y()) << ',' << csv_number(p.z())
+                        << '\n';
+          }
+        }
+      }
+      if (ellipsoids_csv) {
+        for (size_t i = 0; i < world.size(); ++i) {
+          const Ellipsoid& e = world[i];
+          Eigen::Quaterniond q = e.orientation().normalized();
+          if (q.w() < 0) q.coeffs() = -q.coeffs();
+          *ellipsoids_csv << frame << ',' << ellipsoid_names[i];
+          for (double v : {e.center().x(), e.center().y(), e.center().z(), q.w(), q.x(), q.y(),
+                           q.z(), e.radii().x(), e.radii().y(), e.radii().z()}) {
+            *ellipsoids_csv << ',' << csv_number(v);
+          }
+          *ellipsoids_csv << '\n';
+        }
+      }
+    };
+  }
+  options.progress_every = 2000;
+  options.progress = [](int done, int total) {
+    std::cerr << "ovoid check: frame " << done << " of " << total << "\n";
+  };
+  return anim::check_scene(scene, options);
+}
+
+void print_stats(const anim::CheckResult& result) {
+  std::cerr << "ovoid check: " << result.frames << " frames in " << result.stats.seconds << " s ("
+            << result.stats.classified << " pairs classified, " << result.stats.reused
+            << " reused; decided by";
+  for (int i = 0; i < kDeciderCount; ++i) {
+    if (result.stats.decided_by[i] > 0)
+      std::cerr << ' ' << to_string(static_cast<Decider>(i)) << ' ' << result.stats.decided_by[i];
+  }
+  std::cerr << ")\n";
+}
+
 }  // namespace
 
 int run_check(const Args& args) {
   ArgParser parser(
       "check",
-      "CLIP|SCENE [--json PATH] [--frames A:B] [--fps F] [--clearance D] [--dump-joints CSV] "
-      "[--dump-ellipsoids CSV]",
+      "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--frames A:B] [--fps F] "
+      "[--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]",
       "Steps through a clip (BVH, glTF/.glb, FBX, .dae, .x, .ase) or a scene file (.json) and\n"
       "reports the pairs of body ellipsoids that interpenetrate (overlap or touch): frame "
       "intervals,\n"
@@ -52,6 +141,9 @@ int run_check(const Args& args) {
       "The table goes to stdout (unless --json -), progress to stderr.\n"
       "Exit 0: no interpenetration; 1: interpenetration found; 2: error.");
   parser.option("--json", "PATH", "write the JSON report ('-' for stdout)");
+  parser.option("--animation", "NAME|INDEX|all",
+                "which animation of a clip file to check (default: all, each reported)");
+  parser.flag("--list", "list the file's animations (index, name, duration, keys) and exit");
   parser.option("--frames", "A:B", "check frames A to B only (0-based, inclusive)");
   parser.option("--fps", "F",
                 "sample at F frames per second (default: the scene's or the clip's rate)");
@@ -80,74 +172,58 @@ int run_check(const Args& args) {
     if (!(options.clearance > 0)) throw UsageError("--clearance: must be > 0");
   }
   const std::string path = parser.positionals().front();
-  const anim::Scene scene = anim::load_scene_or_clip(path);
-
-  std::ostringstream joints_csv, ellipsoids_csv;
+  const bool is_scene = lower_extension(path) == ".json";
+  if (is_scene && parser.has("--animation")) {
+    throw UsageError("--animation: " + path +
+                     " is a scene file: name each character's animation in it ('animation')");
+  }
+  if (parser.has("--list")) {
+    std::cout << list_animations(path, is_scene);
+    return 0;
+  }
+  const std::vector<anim::Scene> scenes =
+      is_scene ? std::vector<anim::Scene>{anim::load_scene(path)}
+               : anim::scenes_from_clip(path, parser.value("--animation"));
   const bool dump_joints = parser.has("--dump-joints"),
              dump_ellipsoids = parser.has("--dump-ellipsoids");
-  if (dump_joints) joints_csv << "frame,joint,x,y,z\n";
-  if (dump_ellipsoids) ellipsoids_csv << "frame,name,cx,cy,cz,qw,qx,qy,qz,ra,rb,rc\n";
-  std::vector<std::string> ellipsoid_names;
-  for (int c = 0; c < static_cast<int>(scene.characters.size()); ++c) {
-    for (int e = 0; e < static_cast<int>(scene.characters[c].rig.ellipsoids.size()); ++e) {
-      ellipsoid_names.push_back(scene.ellipsoid_name(c, e));
-    }
+  if ((dump_joints || dump_ellipsoids) && scenes.size() > 1) {
+    throw UsageError(std::string(dump_joints ? "--dump-joints" : "--dump-ellipsoids") + ": " +
+                     path + " has " + std::to_string(scenes.size()) +
+                     " animations: choose one with --animation");
   }
-  if (dump_joints || dump_ellipsoids) {
-    options.observe = [&](int frame, const std::vector<std::vector<Eigen::Affine3d>>& joints,
-                          const std::vector<Ellipsoid>& world) {
-      if (dump_joints) {
-        for (size_t c = 0; c < joints.size(); ++c) {
-          const anim::Skeleton& skeleton = scene.characters[c].character.skeleton;
-          const std::string prefix =
-              scene.characters.size() == 1 ? "" : scene.characters[c].name + "/";
-          for (size_t j = 0; j < joints[c].size(); ++j) {
-            const Eigen::Vector3d p = joints[c][j].translation();
-            joints_csv << frame << ',' << prefix << skeleton.joints[j].name << ','
-                       << csv_number(p.x()) << ',' << csv_number(p.y()) << ',' << csv_number(p.z())
-                       << '\n';
-          }
-        }
-      }
-      if (dump_ellipsoids) {
-        for (size_t i = 0; i < world.size(); ++i) {
-          const Ellipsoid& e = world[i];
-          Eigen::Quaterniond q = e.orientation().normalized();
-          if (q.w() < 0) q.coeffs() = -q.coeffs();
-          ellipsoids_csv << frame << ',' << ellipsoid_names[i];
-          for (double v : {e.center().x(), e.center().y(), e.center().z(), q.w(), q.x(), q.y(),
-                           q.z(), e.radii().x(), e.radii().y(), e.radii().z()}) {
-            ellipsoids_csv << ',' << csv_number(v);
-          }
-          ellipsoids_csv << '\n';
-        }
-      }
-    };
+  std::vector<anim::CheckResult> results;
+  std::ostringstream joints_csv, ellipsoids_csv;
+  for (const anim::Scene& scene : scenes) {
+    results.push_back(check_one(scene, options, dump_joints ? &joints_csv : nullptr,
+                                dump_ellipsoids ? &ellipsoids_csv : nullptr));
   }
-  options.progress_every = 2000;
-  options.progress = [](int done, int total) {
-    std::cerr << "ovoid check: frame " << done << " of " << total << "\n";
-  };
-  const anim::CheckResult result = anim::check_scene(scene, options);
 
-  const std::string text = anim::report_text(result, path, options.clearance);
   const bool json_to_stdout = parser.value("--json") == "-";
   if (dump_joints) write_text(parser.value("--dump-joints"), joints_csv.str());
   if (dump_ellipsoids) write_text(parser.value("--dump-ellipsoids"), ellipsoids_csv.str());
   if (parser.has("--json")) {
-    write_text(parser.value("--json"),
-               anim::report_json(result, path, options.clearance).dump(2) + "\n");
+    nlohmann::json doc;
+    if (results.size() == 1) {
+      doc = anim::report_json(results.front(), path, options.clearance);
+    } else {
+      // Several animations of one file: one report per animation, in file order.
+      doc = {{"version", 1},
+             {"command", "check"},
+             {"file", path},
+             {"animations", nlohmann::json::array()}};
+      for (const anim::CheckResult& r : results)
+        doc["animations"].push_back(anim::report_json(r, path, options.clearance));
+    }
+    write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
-  (json_to_stdout ? std::cerr : std::cout) << text << std::flush;
-  std::cerr << "ovoid check: " << result.frames << " frames in " << result.stats.seconds << " s ("
-            << result.stats.classified << " pairs classified, " << result.stats.reused
-            << " reused; decided by";
-  for (int i = 0; i < kDeciderCount; ++i) {
-    if (result.stats.decided_by[i] > 0)
-      std::cerr << ' ' << to_string(static_cast<Decider>(i)) << ' ' << result.stats.decided_by[i];
+  bool collided = false;
+  for (const anim::CheckResult& result : results) {
+    (json_to_stdout ? std::cerr : std::cout)
+        << anim::report_text(result, path, options.clearance) << std::flush;
+    print_stats(result);
+    collided |= !result.collisions.empty();
   }
-  std::cerr << ")\n";
-  return result.collisions.empty() ? 0 : 1;
+  return collided ? 1 : 0;
 }
 
 }  // namespace ovoid::cli

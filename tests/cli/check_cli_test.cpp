@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "tests/support/cli_run.h"
+#include "tests/support/shared_data.h"
 
 namespace {
 
@@ -195,4 +196,50 @@ TEST_CASE("check --clearance lists near misses without changing the exit code", 
   const Run narrow = run_ovoid("check '" + clip.string() + "' --clearance 0.001 --json -");
   CHECK(nlohmann::json::parse(narrow.out)["near_misses"].size() <= doc["near_misses"].size());
   CHECK(run_ovoid("check '" + clip.string() + "' --clearance 0").exit_code == 2);
+}
+
+TEST_CASE("check --list names a file's animations and --animation picks one by name or index",
+          "[cli][check][animation]") {
+  const fs::path clip = write_file("one.bvh", clip_text(true));
+  const Run list = run_ovoid("check '" + clip.string() + "' --list");
+  CHECK(list.exit_code == 0);
+  CHECK_THAT(list.out, Catch::Matchers::Contains("1 animation\n"));
+  CHECK_THAT(list.out, Catch::Matchers::Contains("0.400 s  5 keys"));
+  const Run by_index = run_ovoid("check '" + clip.string() + "' --animation 0");
+  CHECK(by_index.exit_code == 1);
+  const Run missing = run_ovoid("check '" + clip.string() + "' --animation 1");
+  CHECK(missing.exit_code == 2);
+  CHECK(missing.out.empty());
+  CHECK_THAT(missing.err, Catch::Matchers::Contains("one.bvh: --animation '1': no animation"));
+  const fs::path scene = write_file(
+      "s.json", "{\"version\": 1, \"characters\": [{\"clip\": \"" + clip.string() + "\"}]}");
+  const Run on_scene = run_ovoid("check '" + scene.string() + "' --animation 0");
+  CHECK(on_scene.exit_code == 2);
+  CHECK_THAT(on_scene.err, Catch::Matchers::Contains("is a scene file"));
+}
+
+TEST_CASE("a file with several animations is checked whole, one report per animation",
+          "[cli][check][animation][data]") {
+  const std::string robot = ovoid::test::shared_data("robot_expressive.glb");
+  const Run list = run_ovoid("check '" + robot + "' --list");
+  REQUIRE(list.exit_code == 0);
+  CHECK_THAT(list.out, Catch::Matchers::Contains("14 animations"));
+  CHECK_THAT(list.out, Catch::Matchers::Contains("12  'Wave'  1.833 s  45 keys"));
+  const fs::path wave_json = temp_dir() / "wave.json", index_json = temp_dir() / "index.json";
+  run_ovoid("check '" + robot + "' --animation Wave --json '" + wave_json.string() + "'");
+  run_ovoid("check '" + robot + "' --animation 12 --json '" + index_json.string() + "'");
+  const nlohmann::json wave = nlohmann::json::parse(slurp(wave_json));
+  CHECK(wave["animation"] == "Wave");
+  CHECK(wave["frames"] == 45);
+  nlohmann::json by_index = nlohmann::json::parse(slurp(index_json));
+  nlohmann::json wave_copy = wave;
+  wave_copy["stats"].erase("seconds");
+  by_index["stats"].erase("seconds");
+  CHECK(by_index == wave_copy);
+  const fs::path all_json = temp_dir() / "all.json";
+  run_ovoid("check '" + robot + "' --json '" + all_json.string() + "'");
+  const nlohmann::json all = nlohmann::json::parse(slurp(all_json));
+  REQUIRE(all["animations"].size() == 14);
+  CHECK(all["animations"][12]["animation"] == "Wave");
+  CHECK(all["animations"][12]["collisions"] == wave["collisions"]);
 }
