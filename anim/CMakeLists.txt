@@ -9,6 +9,7 @@ add_library(ovoid_anim STATIC
   pair_filter.cpp
   narrow.cpp
   summary.cpp
+  tolerance.cpp
   check.cpp
   report.cpp
   mesh_import.cpp

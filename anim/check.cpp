@@ -80,6 +80,15 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
       result.warnings.insert(result.warnings.end(), list->begin(), list->end());
   }
 
+  if (options.tolerance >= 0) {
+    result.tolerance = options.tolerance;
+    result.tolerance_origin = "--tolerance";
+  } else {
+    const Tolerance d = default_tolerance(scene);
+    result.tolerance = d.depth;
+    result.tolerance_origin = d.origin;
+  }
+
   poser.pose_rest();
   const PairFilter filter(scene, poser.ellipsoids(), poser.world(), result.names);
   result.skipped = filter.skipped();
@@ -87,7 +96,7 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
 
   const size_t n = result.names.size();
   NarrowPhase narrow(n * n, options.clearance);
-  PairSummaries collisions(n * n), near_misses(n * n);
+  PairSummaries collisions(n * n), contacts(n * n), near_misses(n * n);
   TunnelWatch tunnels(n);
   SweepAndPrune sweep;
   std::vector<Aabb> boxes;
@@ -107,8 +116,10 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
       const auto [a, b] = order.ordered(pair.a, pair.b);
       const PairAnswer& answer = narrow.answer(slot, k, a, b, world, poser.changed(), result.stats);
       if (answer.colliding()) {
-        collisions.add(slot, a, b, k, answer.contact);
-        frame_contacts.push_back({a, b, answer.relation, answer.contact});
+        const bool deep =
+            answer.relation == Relation::Overlapping && answer.contact.depth > result.tolerance;
+        (deep ? collisions : contacts).add(slot, a, b, k, answer.contact);
+        frame_contacts.push_back({a, b, answer.relation, answer.contact, deep});
       } else if (answer.near) {
         near_misses.add(slot, a, b, k, answer.contact);
       }
@@ -126,6 +137,7 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   }
 
   result.collisions = collisions.sorted(order);
+  result.contacts = contacts.sorted(order);
   result.near_misses = near_misses.sorted(order);
   for (PairSummary& p : result.near_misses) p.max_depth = -p.max_depth;  // the gap, file units
   for (std::string& w : tunnels.warnings(result.names, scene.units))

@@ -23,17 +23,19 @@
 #include "anim/pair_filter.h"
 #include "anim/scene.h"
 #include "anim/summary.h"
+#include "anim/tolerance.h"
 #include "core/classify.h"
 #include "core/contact.h"
 #include "core/ellipsoid.h"
 
 namespace ovoid::anim {
 
-/// One colliding pair (overlapping or touching) of one frame, as check_scene classified it.
+/// One pair of one frame whose ellipsoids meet (overlap or touch), as check_scene classified it.
 struct FrameContact {
   int a = -1, b = -1;  ///< indices into CheckResult::names, names[a] < names[b] (byte order)
   Relation relation = Relation::Overlapping;  ///< certified: Overlapping or Touching
   Contact contact{};                          ///< contact(world[a], world[b])
+  bool collision = false;                     ///< deeper than the tolerance (else a contact)
 };
 
 struct CheckOptions {
@@ -41,6 +43,9 @@ struct CheckOptions {
   int last_frame = -1;     ///< inclusive; -1 = the last frame of the longest clip
   double fps = 0.0;        ///< 0: the scene's fps, else the first clip's own rate
   double clearance = 0.0;  ///< file units; > 0 enables near-miss reporting
+  /// File units: a penetration deeper than this is a collision, a shallower one or a touch a
+  /// contact. < 0: the scene's default (tolerance.h).
+  double tolerance = -1.0;
   /// Called every `progress_every` frames with (frames done, frames in range); may be empty.
   std::function<void(int, int)> progress;
   int progress_every = 1000;
@@ -50,9 +55,10 @@ struct CheckOptions {
   std::function<void(int, const std::vector<std::vector<Eigen::Affine3d>>&,
                      const std::vector<Ellipsoid>&)>
       observe;
-  /// Called once per frame after classification with that frame's colliding pairs, sorted by
-  /// (names[a], names[b]): exactly the pairs whose intervals in CheckResult::collisions contain
-  /// the frame (for `ovoid render`, which draws what check reports). May be empty.
+  /// Called once per frame after classification with that frame's meeting pairs, sorted by
+  /// (names[a], names[b]): exactly the pairs whose intervals in CheckResult::collisions (those
+  /// with `collision`) or CheckResult::contacts contain the frame (for `ovoid render`, which
+  /// draws what check reports). May be empty.
   std::function<void(int, const std::vector<FrameContact>&)> observe_contacts;
 };
 
@@ -65,7 +71,10 @@ struct CheckResult {
   double fps = 0.0;
   double start_time = 0.0;  ///< seconds of frame 0
   std::string units;
-  std::vector<PairSummary> collisions;   ///< sorted by (names[a], names[b])
+  double tolerance = 0.0;                ///< file units (CheckOptions::tolerance or the default)
+  std::string tolerance_origin;          ///< how the tolerance was chosen
+  std::vector<PairSummary> collisions;   ///< frames deeper than the tolerance; sorted by names
+  std::vector<PairSummary> contacts;     ///< frames touching or shallower; sorted likewise
   std::vector<PairSummary> near_misses;  ///< sorted likewise; empty without clearance
   std::vector<SkippedPair> skipped;      ///< sorted likewise
   std::vector<std::string> warnings;     ///< clip warnings, then tunnelling

@@ -12,6 +12,8 @@ using nlohmann::json;
 
 /// Tunnelling warnings shown in the text summary (all are in the JSON).
 constexpr int kTextTunnellingWarnings = 5;
+/// Contact pairs named in the text summary (all are in the JSON).
+constexpr size_t kTextContacts = 8;
 
 json vec(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
@@ -73,21 +75,27 @@ int colliding_frames(const CheckResult& result) {
   return count;
 }
 
-json report_json(const CheckResult& r, const std::string& path, double clearance) {
-  json collisions = json::array();
-  for (const PairSummary& p : r.collisions) {
-    collisions.push_back({{"a", r.names[p.a]},
-                          {"b", r.names[p.b]},
-                          {"intervals", intervals_json(p)},
-                          {"seconds", seconds_json(r, p)},
-                          {"frames", p.frames},
-                          {"deepest_frame", p.deepest_frame},
-                          {"deepest_time", r.time_of(p.deepest_frame)},
-                          {"min_scale", p.min_scale},
-                          {"max_depth", p.max_depth},
-                          {"contact_point", vec(p.point)},
-                          {"normal", vec(p.normal)}});
+json pairs_json(const CheckResult& r, const std::vector<PairSummary>& pairs) {
+  json out = json::array();
+  for (const PairSummary& p : pairs) {
+    out.push_back({{"a", r.names[p.a]},
+                   {"b", r.names[p.b]},
+                   {"intervals", intervals_json(p)},
+                   {"seconds", seconds_json(r, p)},
+                   {"frames", p.frames},
+                   {"deepest_frame", p.deepest_frame},
+                   {"deepest_time", r.time_of(p.deepest_frame)},
+                   {"min_scale", p.min_scale},
+                   {"max_depth", p.max_depth},
+                   {"contact_point", vec(p.point)},
+                   {"normal", vec(p.normal)},
+                   {"level", "ellipsoids"}});
   }
+  return out;
+}
+
+json report_json(const CheckResult& r, const std::string& path, double clearance) {
+  const json collisions = pairs_json(r, r.collisions);
   json skipped = json::array();
   for (const SkippedPair& s : r.skipped) {
     skipped.push_back({{"a", r.names[s.a]}, {"b", r.names[s.b]}, {"reason", s.reason}});
@@ -104,12 +112,16 @@ json report_json(const CheckResult& r, const std::string& path, double clearance
               {"units", r.units.empty() ? "file units" : r.units},
               {"ellipsoids", r.names.size()},
               {"pairs_checked", r.pairs_considered},
+              {"tolerance", r.tolerance},
+              {"tolerance_origin", r.tolerance_origin},
               {"collisions", collisions},
+              {"contacts", pairs_json(r, r.contacts)},
               {"skipped", skipped},
               {"warnings", r.warnings},
               {"totals",
                {{"colliding_pairs", r.collisions.size()},
                 {"colliding_frames", colliding_frames(r)},
+                {"contact_pairs", r.contacts.size()},
                 {"near_miss_pairs", r.near_misses.size()},
                 {"skipped_pairs", r.skipped.size()}}},
               {"stats",
@@ -145,9 +157,11 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
   out << ": frames " << r.first_frame << ":" << r.last_frame << " (" << r.frames << " at " << r.fps
       << " fps, " << fixed(r.time_of(r.first_frame), 3) << "-" << fixed(r.time_of(r.last_frame), 3)
       << " s), " << r.names.size() << " ellipsoids, " << r.pairs_considered << " pairs checked, "
-      << r.skipped.size() << " skipped\n";
+      << r.skipped.size() << " skipped; tolerance " << fixed(r.tolerance, 4) << " " << units << " ("
+      << r.tolerance_origin << ")\n";
   if (r.collisions.empty()) {
-    out << "no interpenetration\n";
+    out << (r.contacts.empty() ? "no interpenetration\n"
+                               : "no collision (nothing deeper than the tolerance)\n");
   } else {
     out << r.collisions.size() << " colliding pairs in " << colliding_frames(r) << " frames:\n";
     size_t wa = 1, wb = 1, wf = 6, ws = 7;
@@ -165,6 +179,19 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
           << pad(std::to_string(p.deepest_frame), 7) << pad(fixed(p.min_scale, 4), 8)
           << fixed(p.max_depth, 4) << "\n";
     }
+  }
+  if (!r.contacts.empty()) {
+    out << r.contacts.size() << (r.contacts.size() == 1 ? " pair" : " pairs")
+        << " in contact (touching, or at most " << fixed(r.tolerance, 4) << " " << units
+        << " deep):";
+    const size_t shown = std::min<size_t>(r.contacts.size(), kTextContacts);
+    for (size_t i = 0; i < shown; ++i) {
+      const PairSummary& p = r.contacts[i];
+      out << (i ? ", " : " ") << r.names[p.a] << "-" << r.names[p.b] << " (" << p.frames
+          << (p.frames == 1 ? " frame)" : " frames)");
+    }
+    if (r.contacts.size() > shown) out << ", +" << r.contacts.size() - shown << " more";
+    out << "\n";
   }
   if (clearance > 0) {
     out << r.near_misses.size() << " near misses (closer than " << clearance << " " << units << ")";

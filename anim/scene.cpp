@@ -1,6 +1,7 @@
 #include "anim/scene.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -218,6 +219,11 @@ Scene scene_from_clip(const std::string& path) {
 std::vector<Scene> scenes_from_clip(const std::string& path, const std::string& animation) {
   Scene base;
   base.path = path;
+  // glTF 2.0 §3.4: "The units for all linear distances are meters." Other formats say nothing
+  // ovoid can rely on (BVH has no units; assimp does not report FBX's unit scale).
+  std::string ext = fs::path(path).extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == ".gltf" || ext == ".glb") base.units = "m";
   SceneCharacter c;
   c.name = fs::path(path).stem().string();
   c.clip = path;

@@ -1,6 +1,7 @@
 // ovoid check CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--frames A:B]
 //                        [--fps F] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]
-// Exit 0: no interpenetration; 1: interpenetration found; 2: error (nothing on stdout).
+// Exit 0: no collision (touching or shallower than the tolerance: contacts); 1: a collision
+// found; 2: error (nothing on stdout).
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -132,14 +133,14 @@ int run_check(const Args& args) {
   ArgParser parser(
       "check",
       "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--frames A:B] [--fps F] "
-      "[--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]",
+      "[--tolerance D] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]",
       "Steps through a clip (BVH, glTF/.glb, FBX, .dae, .x, .ase) or a scene file (.json) and\n"
-      "reports the pairs of body ellipsoids that interpenetrate (overlap or touch): frame "
-      "intervals,\n"
-      "deepest frame, Perram-Wertheim scale s, depth in file units, contact point. Parent-child\n"
-      "bones, pairs overlapping in the rest pose and the scene's ignores are skipped and listed.\n"
+      "reports the pairs of body ellipsoids that interpenetrate: collisions (deeper than the\n"
+      "tolerance) and contacts (touching or shallower), with frame intervals, deepest frame,\n"
+      "Perram-Wertheim scale s, depth in file units, contact point. Parent-child bones, pairs\n"
+      "overlapping in the rest pose and the scene's ignores are skipped and listed.\n"
       "The table goes to stdout (unless --json -), progress to stderr.\n"
-      "Exit 0: no interpenetration; 1: interpenetration found; 2: error.");
+      "Exit 0: no collision (contacts only); 1: a collision found; 2: error.");
   parser.option("--json", "PATH", "write the JSON report ('-' for stdout)");
   parser.option("--animation", "NAME|INDEX|all",
                 "which animation of a clip file to check (default: all, each reported)");
@@ -147,6 +148,9 @@ int run_check(const Args& args) {
   parser.option("--frames", "A:B", "check frames A to B only (0-based, inclusive)");
   parser.option("--fps", "F",
                 "sample at F frames per second (default: the scene's or the clip's rate)");
+  parser.option("--tolerance", "D",
+                "penetrations up to D file units deep are contacts, deeper ones collisions "
+                "(default: 1 cm of skin compression, scaled by the body's size)");
   parser.option("--clearance", "D", "also report pairs closer than D file units (near misses)");
   parser.option("--dump-joints", "CSV", "write frame,joint,x,y,z per joint and frame");
   parser.option("--dump-ellipsoids", "CSV", "write frame,name,cx,cy,cz,qw,qx,qy,qz,ra,rb,rc");
@@ -166,6 +170,10 @@ int run_check(const Args& args) {
   if (parser.has("--fps")) {
     options.fps = parse_number("--fps", parser.value("--fps"));
     if (!(options.fps > 0)) throw UsageError("--fps: must be > 0");
+  }
+  if (parser.has("--tolerance")) {
+    options.tolerance = parse_number("--tolerance", parser.value("--tolerance"));
+    if (!(options.tolerance >= 0)) throw UsageError("--tolerance: must be >= 0");
   }
   if (parser.has("--clearance")) {
     options.clearance = parse_number("--clearance", parser.value("--clearance"));

@@ -17,12 +17,13 @@
 #include <array>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "anim/check.h"
 #include "anim/report.h"
 #include "anim/scene.h"
-#include "anim/check.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/pairs_csv.h"
@@ -56,11 +57,27 @@ int run_animation_demo(const std::string& out_dir) {
     write_text(out_dir + "/" + it.key() + ".txt", text);
     write_text(out_dir + "/" + it.key() + ".json",
                anim::report_json(result, scene_path, 0.0).dump(2) + "\n");
+    // The generator's closed form gives the frames where the ellipsoids meet: a pair's
+    // collision and contact frames together.
+    std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, int>>> meeting;
+    for (const auto* list : {&result.collisions, &result.contacts}) {
+      for (const anim::PairSummary& p : *list) {
+        auto& v = meeting[{result.names[p.a], result.names[p.b]}];
+        v.insert(v.end(), p.intervals.begin(), p.intervals.end());
+      }
+    }
     nlohmann::json got = nlohmann::json::array();
-    for (const anim::PairSummary& p : result.collisions) {
+    for (auto& [names, v] : meeting) {
+      std::sort(v.begin(), v.end());
       nlohmann::json intervals = nlohmann::json::array();
-      for (const auto& [first, last] : p.intervals) intervals.push_back({first, last});
-      got.push_back({{"a", result.names[p.a]}, {"b", result.names[p.b]}, {"intervals", intervals}});
+      for (const auto& [first, last] : v) {
+        if (!intervals.empty() && intervals.back()[1].get<int>() + 1 >= first) {
+          intervals.back()[1] = std::max(intervals.back()[1].get<int>(), last);
+        } else {
+          intervals.push_back({first, last});
+        }
+      }
+      got.push_back({{"a", names.first}, {"b", names.second}, {"intervals", intervals}});
     }
     const bool same = got == it.value();
     std::cerr << "\n" << text;
@@ -79,8 +96,12 @@ int run_animation_demo(const std::string& out_dir) {
 void render_clap(const std::string& out_dir) {
   const std::string clap = assets_dir() + "/clips/demo_clap.json";
   const anim::CheckResult result = anim::check_scene(anim::load_scene(clap), {});
-  if (result.collisions.empty()) return;
+  if (result.collisions.empty() && result.contacts.empty()) return;
   int first = result.last_frame, last = result.first_frame;
+  for (const anim::PairSummary& p : result.contacts) {
+    first = std::min(first, p.intervals.front().first);
+    last = std::max(last, p.intervals.back().second);
+  }
   for (const anim::PairSummary& p : result.collisions) {
     first = std::min(first, p.intervals.front().first);
     last = std::max(last, p.intervals.back().second);

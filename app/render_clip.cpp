@@ -109,7 +109,9 @@ render::Scene frame_scene_of(const ClipFrame& f, const std::vector<char>& shown,
                              const render::Camera& camera, double marker_length) {
   std::vector<render::ContactState> state(f.world.size(), render::ContactState::Free);
   for (const anim::FrameContact& c : f.contacts) {
-    const render::ContactState s = render::state_of(c.relation);
+    // Red: a collision (deeper than the check's tolerance); amber: a contact.
+    const render::ContactState s =
+        c.collision ? render::ContactState::Colliding : render::ContactState::Touching;
     for (int i : {c.a, c.b}) {
       if (state[i] != render::ContactState::Colliding) state[i] = s;
     }

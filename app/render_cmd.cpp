@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "anim/scene.h"
 #include "anim/check.h"
+#include "anim/scene.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/pairs_csv.h"
@@ -136,10 +136,9 @@ FrameRange read_frame_range(const ArgParser& parser) {
 
 std::string frame_state(const ClipFrame& f) {
   if (f.contacts.empty()) return "free";
-  const bool overlapping =
-      std::any_of(f.contacts.begin(), f.contacts.end(),
-                  [](const anim::FrameContact& c) { return c.relation == Relation::Overlapping; });
-  return std::string(overlapping ? "colliding " : "touching ") + std::to_string(f.contacts.size()) +
+  const bool collision = std::any_of(f.contacts.begin(), f.contacts.end(),
+                                     [](const anim::FrameContact& c) { return c.collision; });
+  return std::string(collision ? "colliding " : "contact ") + std::to_string(f.contacts.size()) +
          (f.contacts.size() == 1 ? " pair" : " pairs");
 }
 
@@ -163,6 +162,7 @@ nlohmann::json contacts_json(const ClipFrame& f, const anim::CheckResult& result
         {{"a", result.names[c.a]},
          {"b", result.names[c.b]},
          {"relation", to_string(c.relation)},
+         {"state", c.collision ? "collision" : "contact"},
          {"scale", c.contact.scale},
          {"depth", c.contact.depth},
          {"contact_point", {c.contact.point.x(), c.contact.point.y(), c.contact.point.z()}},

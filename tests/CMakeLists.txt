@@ -59,6 +59,7 @@ ovoid_test(anim_tests
   anim/pose_test.cpp
   anim/narrow_test.cpp
   anim/summary_test.cpp
+  anim/tolerance_test.cpp
   anim/scene_test.cpp
   anim/data_test.cpp
   anim/gltf_test.cpp

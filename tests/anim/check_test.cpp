@@ -174,6 +174,7 @@ int compare_with_brute_force(const Scene& scene, int first, int last) {
   // each with the certified relation of the frame's ellipsoids.
   std::map<int, std::set<std::pair<std::string, std::string>>> observed;
   long contacts_wrong = 0;
+  const double r_tolerance = default_tolerance(scene).depth;
   options.observe_contacts = [&](int frame, const std::vector<FrameContact>& contacts) {
     std::set<std::pair<std::string, std::string>>& set = observed[frame];
     for (std::size_t k = 0; k < contacts.size(); ++k) {
@@ -182,6 +183,8 @@ int compare_with_brute_force(const Scene& scene, int first, int last) {
       const std::vector<ovoid::Ellipsoid>& world = frames.back();
       contacts_wrong += !(names[c.a] < names[c.b]) ||
                         c.relation != ovoid::classify(world[c.a], world[c.b]).relation ||
+                        c.collision != (c.relation == ovoid::Relation::Overlapping &&
+                                        ovoid::contact(world[c.a], world[c.b]).depth > r_tolerance) ||
                         (k > 0 && !(std::tie(names[contacts[k - 1].a], names[contacts[k - 1].b]) <
                                     std::tie(names[c.a], names[c.b])));
     }
@@ -206,10 +209,13 @@ int compare_with_brute_force(const Scene& scene, int first, int last) {
       }
     }
   }
+  // Collisions and contacts together are the frames where a pair's ellipsoids meet.
   std::map<int, std::set<std::pair<std::string, std::string>>> looped;
-  for (const PairSummary& p : r.collisions) {
-    for (const auto& [a, b] : p.intervals) {
-      for (int k = a; k <= b; ++k) looped[k].insert({r.names[p.a], r.names[p.b]});
+  for (const auto* list : {&r.collisions, &r.contacts}) {
+    for (const PairSummary& p : *list) {
+      for (const auto& [a, b] : p.intervals) {
+        for (int k = a; k <= b; ++k) looped[k].insert({r.names[p.a], r.names[p.b]});
+      }
     }
   }
   INFO(scene.path << ": " << pairs << " pair-frames, " << colliding << " colliding");

@@ -177,10 +177,11 @@ TEST_CASE(
   for (int f = 0; f < frames; ++f) {
     CAPTURE(f);
     std::set<std::pair<std::string, std::string>> expected, got;
-    for (const nlohmann::json& c : check["collisions"])
-      for (const nlohmann::json& i : c["intervals"])
-        if (i[0] <= f && f <= i[1])
-          expected.insert({c["a"].get<std::string>(), c["b"].get<std::string>()});
+    for (const char* list : {"collisions", "contacts"})
+      for (const nlohmann::json& c : check[list])
+        for (const nlohmann::json& i : c["intervals"])
+          if (i[0] <= f && f <= i[1])
+            expected.insert({c["a"].get<std::string>(), c["b"].get<std::string>()});
     const nlohmann::json& image = doc["images"][f];
     CHECK(image["frame"] == f);
     for (const nlohmann::json& p : image["pairs"])
@@ -303,10 +304,11 @@ TEST_CASE("render --fps samples the clip as check --fps does", "[cli][render][cl
   for (int f = 0; f < frames; ++f) {
     CAPTURE(f);
     std::set<std::pair<std::string, std::string>> expected, got;
-    for (const nlohmann::json& c : report["collisions"])
-      for (const nlohmann::json& i : c["intervals"])
-        if (i[0] <= f && f <= i[1])
-          expected.insert({c["a"].get<std::string>(), c["b"].get<std::string>()});
+    for (const char* list : {"collisions", "contacts"})
+      for (const nlohmann::json& c : report[list])
+        for (const nlohmann::json& i : c["intervals"])
+          if (i[0] <= f && f <= i[1])
+            expected.insert({c["a"].get<std::string>(), c["b"].get<std::string>()});
     for (const nlohmann::json& p : doc["images"][f]["pairs"])
       got.insert({p["a"].get<std::string>(), p["b"].get<std::string>()});
     CHECK(got == expected);
