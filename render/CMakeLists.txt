@@ -1,7 +1,11 @@
 # ovoid_render: the headless renderer. Context providers are built when their libraries are found
 # (OSMesa: libosmesa6-dev; EGL: libegl-dev + libgl1-mesa-dri), at least one is required; the
 # provider is chosen at run time ($OVOID_GL_CONTEXT or RenderOptions::provider). GL entry points
-# are resolved through the context (render/gl_functions.h): no libGL is linked.
+# are resolved through the context (render/gl_functions.h): no libGL is linked. The providers'
+# libraries are not linked either, only their headers are used: each is dlopen'ed by its soname when
+# its first context is created (render/shared_library.h), so `ovoid check` never loads Mesa.
+set(OVOID_OSMESA_LIBRARY "libOSMesa.so.8" CACHE STRING "OSMesa library dlopen'ed by the renderer")
+set(OVOID_EGL_LIBRARY "libEGL.so.1" CACHE STRING "EGL library dlopen'ed by the renderer")
 pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
 pkg_check_modules(EGL IMPORTED_TARGET egl)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -22,20 +26,24 @@ add_library(ovoid_render STATIC
   view.cpp
   renderer.cpp
   image.cpp
+  shared_library.cpp
   stock_scenes.cpp
 )
 add_library(ovoid::render ALIAS ovoid_render)
 target_include_directories(ovoid_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
                            PRIVATE ${OVOID_GLCOREARB_DIR})
-target_link_libraries(ovoid_render PUBLIC ovoid_core PRIVATE PkgConfig::STB ovoid_warnings)
+target_link_libraries(ovoid_render PUBLIC ovoid_core PRIVATE PkgConfig::STB ovoid_warnings
+                                                            ${CMAKE_DL_LIBS})
+target_compile_definitions(ovoid_render PRIVATE OVOID_OSMESA_LIBRARY="${OVOID_OSMESA_LIBRARY}"
+                                                OVOID_EGL_LIBRARY="${OVOID_EGL_LIBRARY}")
 if(OSMESA_FOUND)
   target_sources(ovoid_render PRIVATE context_osmesa.cpp)
   target_compile_definitions(ovoid_render PRIVATE OVOID_RENDER_HAVE_OSMESA)
-  target_link_libraries(ovoid_render PRIVATE PkgConfig::OSMESA)
+  target_include_directories(ovoid_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 endif()
 if(EGL_FOUND)
   target_sources(ovoid_render PRIVATE context_egl.cpp)
   target_compile_definitions(ovoid_render PRIVATE OVOID_RENDER_HAVE_EGL)
-  target_link_libraries(ovoid_render PRIVATE PkgConfig::EGL)
+  target_include_directories(ovoid_render PRIVATE ${EGL_INCLUDE_DIRS})
 endif()
 message(STATUS "render: OSMesa ${OSMESA_FOUND}, EGL ${EGL_FOUND}")

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "core/error.h"
+#include "render/shared_library.h"
 
 namespace ovoid::render {
 
@@ -40,6 +41,22 @@ std::vector<ContextProvider> built_providers() {
   return built;
 }
 
+const char* library_of(ContextProvider provider) {
+  switch (provider) {
+    case ContextProvider::OSMesa:
+      return OVOID_OSMESA_LIBRARY;
+    case ContextProvider::Egl:
+      return OVOID_EGL_LIBRARY;
+  }
+  return "?";
+}
+
+bool provider_available(ContextProvider provider) {
+  bool is_built = false;
+  for (ContextProvider b : built_providers()) is_built = is_built || b == provider;
+  return is_built && SharedLibrary::available(library_of(provider));
+}
+
 ContextProvider default_provider() {
   const std::vector<ContextProvider> built = built_providers();
   if (const char* env = std::getenv("OVOID_GL_CONTEXT"); env != nullptr && *env != '\0') {
@@ -53,6 +70,9 @@ ContextProvider default_provider() {
     return *p;
   }
   if (built.empty()) throw RenderError("no OpenGL context provider was built (need OSMesa or EGL)");
+  for (ContextProvider b : built) {
+    if (provider_available(b)) return b;
+  }
   return built.front();
 }
 

@@ -8,10 +8,14 @@
 //   context made current with no surface at all.
 // The renderer calls GL only through function pointers resolved by proc_address() of the context
 // it owns (render/gl_functions.h), so neither libGL nor a global loader is linked and both
-// providers can live in one process.
+// providers can live in one process. The provider libraries themselves are not linked either:
+// each is dlopen'ed when its first context is created (render/shared_library.h), so a program
+// that draws nothing never loads Mesa. A provider is "built" when its headers were found at
+// configure time and "available" when its library also loads on this machine.
 //
-// Choice: an explicit provider, else $OVOID_GL_CONTEXT ("osmesa" or "egl"), else OSMesa when built,
-// else EGL.
+// Choice: an explicit provider, else $OVOID_GL_CONTEXT ("osmesa" or "egl"), else the first built
+// provider that is available (OSMesa, then EGL), else the first built one (whose creation then
+// fails with the loader's message).
 #pragma once
 
 #include <memory>
@@ -34,8 +38,13 @@ const char* to_string(ContextProvider provider);  ///< "osmesa", "egl"
 std::optional<ContextProvider> parse_context_provider(const std::string& name);
 /// The providers compiled into this build, OSMesa first.
 std::vector<ContextProvider> built_providers();
+/// The library a provider loads at run time: "libOSMesa.so.8", "libEGL.so.1" (CMake cache
+/// variables OVOID_OSMESA_LIBRARY, OVOID_EGL_LIBRARY).
+const char* library_of(ContextProvider provider);
+/// Whether the provider is built and its library loads (loading it, once per process).
+bool provider_available(ContextProvider provider);
 /// $OVOID_GL_CONTEXT when set (throws InputError naming the variable for an unknown or unbuilt
-/// provider), else the first built provider.
+/// provider), else the first available provider, else the first built one.
 ContextProvider default_provider();
 
 class GlContext {
@@ -49,7 +58,7 @@ class GlContext {
 };
 
 /// Creates (and makes current) a 3.3 core profile context; throws RenderError when the provider is
-/// not built or refuses.
+/// not built, its library cannot be loaded (naming the library and what to install) or it refuses.
 std::unique_ptr<GlContext> create_context(ContextProvider provider);
 
 }  // namespace ovoid::render

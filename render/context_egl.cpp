@@ -2,6 +2,7 @@
 // GL entry points come from eglGetProcAddress, which resolves core functions as well
 // (EGL_KHR_get_all_proc_addresses, checked below). The display is never terminated: EGL returns the
 // same display to every context of the process, and terminating it would invalidate the others.
+// libEGL is opened at run time (render/shared_library.h); <EGL/egl.h> gives the types only.
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
@@ -11,9 +12,39 @@
 #include <string>
 
 #include "render/context.h"
+#include "render/shared_library.h"
 
 namespace ovoid::render {
 namespace {
+
+// The EGL entry points ovoid calls, resolved from the library once per process.
+struct EglApi {
+  decltype(&eglGetError) get_error;
+  decltype(&eglQueryString) query_string;
+  decltype(&eglGetProcAddress) get_proc_address;
+  decltype(&eglInitialize) initialize;
+  decltype(&eglBindAPI) bind_api;
+  decltype(&eglCreateContext) create_context;
+  decltype(&eglDestroyContext) destroy_context;
+  decltype(&eglMakeCurrent) make_current;
+};
+
+const EglApi& egl_api() {
+  static const EglApi api = [] {
+    const SharedLibrary& lib =
+        SharedLibrary::open(library_of(ContextProvider::Egl),
+                            "install an EGL loader and Mesa (Debian: libegl1 libgl1-mesa-dri)");
+    return EglApi{lib.function<decltype(&eglGetError)>("eglGetError"),
+                  lib.function<decltype(&eglQueryString)>("eglQueryString"),
+                  lib.function<decltype(&eglGetProcAddress)>("eglGetProcAddress"),
+                  lib.function<decltype(&eglInitialize)>("eglInitialize"),
+                  lib.function<decltype(&eglBindAPI)>("eglBindAPI"),
+                  lib.function<decltype(&eglCreateContext)>("eglCreateContext"),
+                  lib.function<decltype(&eglDestroyContext)>("eglDestroyContext"),
+                  lib.function<decltype(&eglMakeCurrent)>("eglMakeCurrent")};
+  }();
+  return api;
+}
 
 bool has_extension(const char* list, const char* name) {
   if (list == nullptr) return false;
@@ -26,33 +57,33 @@ bool has_extension(const char* list, const char* name) {
 
 std::string egl_error(const char* what) {
   char code[16];
-  std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(eglGetError()));
+  std::snprintf(code, sizeof code, "0x%04x", static_cast<unsigned>(egl_api().get_error()));
   return std::string("EGL: ") + what + " failed (error " + code + ")";
 }
 
 class EglGlContext final : public GlContext {
  public:
-  EglGlContext() {
-    const char* client_extensions = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+  EglGlContext() : api_(egl_api()) {
+    const char* client_extensions = api_.query_string(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!has_extension(client_extensions, "EGL_MESA_platform_surfaceless")) {
       throw RenderError("EGL: the surfaceless platform (EGL_MESA_platform_surfaceless) is missing");
     }
     auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        api_.get_proc_address("eglGetPlatformDisplayEXT"));
     if (get_platform_display == nullptr)
       throw RenderError("EGL: eglGetPlatformDisplayEXT is missing");
     display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display_ == EGL_NO_DISPLAY) throw RenderError(egl_error("eglGetPlatformDisplayEXT"));
     EGLint major = 0, minor = 0;
-    if (!eglInitialize(display_, &major, &minor)) throw RenderError(egl_error("eglInitialize"));
-    const char* extensions = eglQueryString(display_, EGL_EXTENSIONS);
+    if (!api_.initialize(display_, &major, &minor)) throw RenderError(egl_error("eglInitialize"));
+    const char* extensions = api_.query_string(display_, EGL_EXTENSIONS);
     for (const char* needed : {"EGL_KHR_surfaceless_context", "EGL_KHR_get_all_proc_addresses",
                                "EGL_KHR_no_config_context"}) {
       if (!has_extension(extensions, needed)) {
         throw RenderError(std::string("EGL: the display lacks ") + needed);
       }
     }
-    if (!eglBindAPI(EGL_OPENGL_API)) throw RenderError(egl_error("eglBindAPI(OpenGL)"));
+    if (!api_.bind_api(EGL_OPENGL_API)) throw RenderError(egl_error("eglBindAPI(OpenGL)"));
     const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION,
                                  3,
                                  EGL_CONTEXT_MINOR_VERSION,
@@ -60,30 +91,31 @@ class EglGlContext final : public GlContext {
                                  EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                  EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
                                  EGL_NONE};
-    context_ = eglCreateContext(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
+    context_ = api_.create_context(display_, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
     if (context_ == EGL_NO_CONTEXT) {
       throw RenderError(egl_error("eglCreateContext(3.3 core)"));
     }
     make_current();
   }
   ~EglGlContext() override {
-    eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    eglDestroyContext(display_, context_);
+    api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+    api_.destroy_context(display_, context_);
   }
   EglGlContext(const EglGlContext&) = delete;
   EglGlContext& operator=(const EglGlContext&) = delete;
 
   void make_current() override {
-    if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
+    if (!api_.make_current(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) {
       throw RenderError(egl_error("eglMakeCurrent"));
     }
   }
   void* proc_address(const char* name) const override {
-    return reinterpret_cast<void*>(eglGetProcAddress(name));
+    return reinterpret_cast<void*>(api_.get_proc_address(name));
   }
   ContextProvider provider() const override { return ContextProvider::Egl; }
 
  private:
+  const EglApi& api_;
   EGLDisplay display_ = EGL_NO_DISPLAY;
   EGLContext context_ = EGL_NO_CONTEXT;
 };

@@ -40,7 +40,7 @@ add_dependencies(fit_cli_tests ovoid)
 # --- end fit ---
 
 ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp cli/render_clip_cli_test.cpp
-  cli/check_cli_test.cpp cli/figures_cli_test.cpp cli/bad_input_test.cpp)
+  cli/check_cli_test.cpp cli/figures_cli_test.cpp cli/bad_input_test.cpp cli/render_loading_test.cpp)
 target_link_libraries(cli_tests PRIVATE ovoid_cli ovoid_render nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                              OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -83,6 +83,7 @@ endif()
 
 # The renderer: golden images (tests/golden/, regenerate with OVOID_UPDATE_GOLDEN=1, see
 # tests/render/golden.h) and properties of what is drawn, on both context providers.
-ovoid_test(render_tests render/renderer_test.cpp render/image_test.cpp)
+ovoid_test(render_tests render/renderer_test.cpp render/image_test.cpp
+  render/shared_library_test.cpp)
 target_link_libraries(render_tests PRIVATE ovoid_render)
 target_compile_definitions(render_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
