@@ -12,6 +12,7 @@ add_library(ovoid_cli STATIC
   fit_cmd.cpp
   render_options.cpp
   render_clip.cpp
+  render_pair.cpp
   render_cmd.cpp
   figures_cmd.cpp
   figures_mesh.cpp

@@ -31,6 +31,7 @@
 #include "app/commands.h"
 #include "app/figures.h"
 #include "app/render_options.h"
+#include "app/render_pair.h"
 #include "core/classify.h"
 #include "core/ellipsoid.h"
 #include "core/error.h"
@@ -153,12 +154,12 @@ render::Image fig26_spheres(const FigureContext& ctx) {
 render::Image contact_pair(const FigureContext& ctx) {
   const Eigen::Quaterniond qa(Eigen::AngleAxisd(0.4, Eigen::Vector3d::UnitZ()));
   const Eigen::Quaterniond qb(Eigen::AngleAxisd(-0.7, Eigen::Vector3d(0.3, 1, 0.2).normalized()));
-  const render::PairScene separated =
-      render::pair_scene(Ellipsoid({-4.5, 0, 0}, qa, {2.0, 1.0, 0.9}),
-                         Ellipsoid({-0.6, 1.2, 0.3}, qb, {1.4, 0.9, 0.7}));
-  const render::PairScene overlapping =
-      render::pair_scene(Ellipsoid({4.0, 0, 0}, qa, {2.0, 1.0, 0.9}),
-                         Ellipsoid({6.6, 1.0, 0.3}, qb, {1.4, 0.9, 0.7}), 0.5f);
+  const ClassifiedPair separated =
+      classified_pair(Ellipsoid({-4.5, 0, 0}, qa, {2.0, 1.0, 0.9}),
+                      Ellipsoid({-0.6, 1.2, 0.3}, qb, {1.4, 0.9, 0.7}));
+  const ClassifiedPair overlapping =
+      classified_pair(Ellipsoid({4.0, 0, 0}, qa, {2.0, 1.0, 0.9}),
+                      Ellipsoid({6.6, 1.0, 0.3}, qb, {1.4, 0.9, 0.7}), 0.5f);
   ctx.notes << "  contact: left " << to_string(separated.relation) << " (scale "
             << separated.contact.scale << "), right " << to_string(overlapping.relation)
             << " (scale " << overlapping.contact.scale << ", depth " << overlapping.contact.depth

@@ -20,13 +20,13 @@
 #include "anim/rig.h"
 #include "app/cli.h"
 #include "app/figures.h"
+#include "app/render_pair.h"
 #include "assets/meshes/head_mesh.h"
 #include "core/classify.h"
 #include "core/contact.h"
 #include "core/error.h"
 #include "core/fit.h"
 #include "core/polyhedron.h"
-#include "render/stock_scenes.h"
 
 namespace ovoid::cli {
 namespace {
@@ -308,7 +308,7 @@ render::Image fig23_two_skulls(const FigureContext& ctx) {
              t * along);
   const Ellipsoid eb = fit(FitMethod::Weighted, b.vertices, b.triangles).ellipsoid;
   const ClassifyResult c = classify(ea, eb);
-  const render::PairScene pair = render::pair_scene(ea, eb, kBoundOpacity);
+  const ClassifiedPair pair = classified_pair(ea, eb, kBoundOpacity);
   if (c.relation != Relation::Separated)
     throw InputError("fig23: the placed skulls' ellipsoids are " +
                      std::string(to_string(c.relation)) + ", not separated");

@@ -6,7 +6,7 @@
 // - FILE.csv, the pair CSV of `ovoid classify`: one image per pair, pair-NNN.png (NNN the
 //   1-based pair number), both ellipsoids translucent in the colour of the certified relation
 //   (free / touching / colliding), the Perram–Wertheim contact point and normal, and the
-//   separating plane of separated pairs (render::pair_scene).
+//   separating plane of separated pairs (classified_pair, app/render_pair.h).
 // - CLIP|SCENE, anything `ovoid check` reads: the clip is checked by anim::check_scene (the same
 //   call and the same certified per-frame answers as `ovoid check`) over all its frames, and each
 //   frame asked for becomes frame-NNNNN.png: every ellipsoid in the colour of its state in that
@@ -33,10 +33,10 @@
 #include "app/pairs_csv.h"
 #include "app/render_clip.h"
 #include "app/render_options.h"
+#include "app/render_pair.h"
 #include "core/error.h"
 #include "render/camera.h"
 #include "render/image.h"
-#include "render/stock_scenes.h"
 
 namespace ovoid::cli {
 namespace {
@@ -62,7 +62,7 @@ std::vector<NamedScene> scenes_from_pairs_csv(const std::string& path) {
   const std::vector<PairRow> rows = read_pairs_csv(path);
   std::vector<NamedScene> scenes;
   for (std::size_t i = 0; i < rows.size(); ++i) {
-    render::PairScene p = render::pair_scene(rows[i].a, rows[i].b, kPairOpacity);
+    ClassifiedPair p = classified_pair(rows[i].a, rows[i].b, kPairOpacity);
     const std::string relation = to_string(p.relation);
     nlohmann::json entry = {
         {"pair", i + 1},

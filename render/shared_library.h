@@ -1,7 +1,7 @@
 // ovoid::render::SharedLibrary — a GL provider library (libOSMesa, libEGL) opened at run time.
 //
 // The `ovoid` binary links no GL library: the providers are dlopen'ed the first time something is
-// drawn, so the commands that draw nothing (check, classify, fit, rig) do not pay for loading
+// drawn, so the commands that draw nothing (`ovoid check` and the others) do not pay for loading
 // Mesa and LLVM at start-up (about 100 ms of CPU per start with Debian 12's Mesa 22.3). A library
 // stays loaded until the process exits: Mesa's drivers keep process-wide state (LLVM, the EGL
 // display) that unloading would pull from under live contexts.

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <random>
 
-#include "core/classify.h"
 #include "core/error.h"
 
 namespace ovoid::render {
@@ -27,19 +26,20 @@ ContactState state_of(Relation relation) {
   return ContactState::Free;
 }
 
-PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity) {
-  PairScene p{{}, classify(a, b).relation, contact(a, b)};
-  const Color color = state_color(state_of(p.relation));
-  p.scene.ellipsoids.push_back(shape_of(a, color, opacity));
-  p.scene.ellipsoids.push_back(shape_of(b, color, opacity));
-  p.scene.legend.push_back(color);
+Scene pair_scene(const Ellipsoid& a, const Ellipsoid& b, Relation relation, const Contact& contact,
+                 float opacity) {
+  Scene scene;
+  const Color color = state_color(state_of(relation));
+  scene.ellipsoids.push_back(shape_of(a, color, opacity));
+  scene.ellipsoids.push_back(shape_of(b, color, opacity));
+  scene.legend.push_back(color);
   const double size = std::min(a.max_radius(), b.max_radius());
-  p.scene.markers.push_back(ContactMarker{p.contact.point, p.contact.normal, 0.6 * size});
-  if (p.relation == Relation::Separated) {
-    p.scene.planes.push_back(
-        PlaneShape{p.contact.plane.normal, p.contact.plane.offset, p.contact.point, 0.8 * size});
+  scene.markers.push_back(ContactMarker{contact.point, contact.normal, 0.6 * size});
+  if (relation == Relation::Separated) {
+    scene.planes.push_back(
+        PlaneShape{contact.plane.normal, contact.plane.offset, contact.point, 0.8 * size});
   }
-  return p;
+  return scene;
 }
 
 std::vector<Ellipsoid> random_ellipsoids(int count, std::uint32_t seed, double extent,

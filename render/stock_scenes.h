@@ -14,17 +14,14 @@ namespace ovoid::render {
 /// The state a certified relation is drawn in: separated → free, touching, overlapping → colliding.
 ContactState state_of(Relation relation);
 
-struct PairScene {
-  Scene scene;
-  Relation relation;  ///< classify(a, b), certified
-  Contact contact;    ///< contact(a, b)
-};
-
-/// Two ellipsoids coloured by their certified relation, the Perram–Wertheim contact point with
-/// the normal from a towards b (arrow length 0.6 × the smaller of the two longest semi-axes), and,
-/// for separated pairs, the separating plane of core/contact.h as a translucent square.
-/// opacity < 1 draws the ellipsoids translucent. The legend holds the state's colour.
-PairScene pair_scene(const Ellipsoid& a, const Ellipsoid& b, float opacity = 1.0f);
+/// Two ellipsoids drawn with the answers the caller already has (render decides nothing):
+/// coloured by `relation` (state_of), the contact point of `contact` with its normal from a towards
+/// b (arrow length 0.6 × the smaller of the two longest semi-axes), and, when `relation` is
+/// separated, the separating plane of `contact` as a translucent square. opacity < 1 draws the
+/// ellipsoids translucent. The legend holds the state's colour. The certified answers and this
+/// scene together: app/render_pair.h.
+Scene pair_scene(const Ellipsoid& a, const Ellipsoid& b, Relation relation, const Contact& contact,
+                 float opacity = 1.0f);
 
 /// `count` ellipsoids with centres uniform in the cube [-extent/2, extent/2]³, semi-axes uniform in
 /// [0.25, 1] × radius, uniformly random orientations; std::mt19937 with the given seed, so the same

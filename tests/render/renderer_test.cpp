@@ -8,6 +8,8 @@
 #include <map>
 #include <memory>
 
+#include "core/classify.h"
+#include "core/contact.h"
 #include "core/error.h"
 #include "golden.h"
 #include "render/camera.h"
@@ -57,13 +59,17 @@ const Ellipsoid kA({0, 0, 0}, Eigen::Quaterniond(1, 0, 0, 0.3), {2.0, 1.0, 1.0})
 const Ellipsoid kOverlapping({2.5, 0.4, 0}, Eigen::Quaterniond(1, 0.2, 0.4, 0), {1.5, 1.0, 0.8});
 const Ellipsoid kSeparated({4.5, 1.0, 0}, Eigen::Quaterniond(1, 0.2, 0.4, 0), {1.5, 1.0, 0.8});
 
+// The pair drawn with its certified relation and contact, decided here (render decides nothing).
+Scene pair_scene(const Ellipsoid& a, const Ellipsoid& b) {
+  return ovoid::render::pair_scene(a, b, ovoid::classify(a, b).relation, ovoid::contact(a, b));
+}
+
 // The three golden scenes: an overlapping pair with its contact marker, a separated pair with its
 // separating plane, and a translucent and a wireframe ellipsoid over a mesh with a line.
 Scene golden_scene(const std::string& name) {
-  if (name == "pair-overlapping") return framed(ovoid::render::pair_scene(kA, kOverlapping).scene);
+  if (name == "pair-overlapping") return framed(pair_scene(kA, kOverlapping));
   if (name == "pair-separated")
-    return framed(ovoid::render::pair_scene(kA, kSeparated).scene,
-                  ovoid::render::CameraPreset::Iso);
+    return framed(pair_scene(kA, kSeparated), ovoid::render::CameraPreset::Iso);
   Scene s;
   s.meshes.push_back(ovoid::render::torus_mesh(2.0, 0.6, 32, 16));
   s.ellipsoids.push_back(ovoid::render::shape_of(
@@ -93,12 +99,11 @@ TEST_CASE("an empty scene is background only", "[render]") {
 TEST_CASE("a colliding pair is drawn red and a separated pair is not", "[render]") {
   const ContextProvider provider = GENERATE(from_range(ovoid::render::built_providers()));
   CAPTURE(ovoid::render::to_string(provider));
-  const ovoid::render::PairScene colliding = ovoid::render::pair_scene(kA, kOverlapping);
-  const ovoid::render::PairScene separated = ovoid::render::pair_scene(kA, kSeparated);
-  REQUIRE(colliding.relation == ovoid::Relation::Overlapping);
-  REQUIRE(separated.relation == ovoid::Relation::Separated);
-  const Image red = renderer(provider).render(framed(colliding.scene), kWidth, kHeight);
-  const Image blue = renderer(provider).render(framed(separated.scene), kWidth, kHeight);
+  REQUIRE(ovoid::classify(kA, kOverlapping).relation == ovoid::Relation::Overlapping);
+  REQUIRE(ovoid::classify(kA, kSeparated).relation == ovoid::Relation::Separated);
+  const Image red =
+      renderer(provider).render(framed(pair_scene(kA, kOverlapping)), kWidth, kHeight);
+  const Image blue = renderer(provider).render(framed(pair_scene(kA, kSeparated)), kWidth, kHeight);
   // The pair covers a good part of the frame; shading keeps the hue, only highlights go pale.
   CHECK(fraction(red, reddish) > 0.15);
   CHECK(fraction(red, bluish) == 0.0);
