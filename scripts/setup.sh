@@ -1,18 +1,31 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages that ovoid's build, tests, benchmarks and renderer need.
+# Installs the Debian 12 packages that ovoid's build, tests, benchmarks, renderer and every script
+# in scripts/ need: a fresh Debian 12 machine runs build.sh, test.sh, demo.sh, valgrind.sh and
+# fuzz.sh after this alone. Recommends are not installed, so each package a script calls is named.
 # Idempotent: packages already installed are skipped, and nothing runs when all are present.
 # Usage: scripts/setup.sh            (as root, or with sudo available)
 set -euo pipefail
 
 packages=(
+  # build (build.sh, test.sh, demo.sh)
   build-essential cmake pkg-config git
   libeigen3-dev libgmp-dev
   catch2 libbenchmark-dev
   libfcl-dev libccd-dev
   libassimp-dev nlohmann-json3-dev libqhull-dev
+  # the renderer: headers at build time, libOSMesa.so.8 / libEGL.so.1 + llvmpipe at run time
   libosmesa6-dev libegl-dev libgl1-mesa-dri libepoxy-dev libgl-dev libstb-dev
+  # `ovoid bench` plots
   gnuplot-nox
+  # formatting (clang-format -i)
   clang-format
+  # valgrind.sh
+  valgrind
+  # fuzz.sh: clang++-14 and its libFuzzer + ASan/UBSan runtimes (libclang_rt.fuzzer-x86_64.a;
+  # only a Recommends of clang-14, so named here)
+  clang-14 libclang-rt-14-dev
+  # readelf / ld for inspecting the binaries (also pulled in by build-essential)
+  binutils
 )
 
 missing=()
