@@ -96,6 +96,53 @@ json to_json(const Eigen::Quaterniond& q) {
   return json::array({p.w(), p.x(), p.y(), p.z()});
 }
 
+// The scene's "camera" (CameraSpec): a preset, or position + target with optional up and fov;
+// the two forms exclude each other, and every key is checked here, not when rendering.
+CameraSpec read_camera(const Reader& r, const json& spec) {
+  r.only_keys(spec, "camera", {"preset", "position", "target", "up", "fov"});
+  CameraSpec camera;
+  if (spec.contains("preset")) {
+    for (const char* other : {"position", "target", "up", "fov"}) {
+      if (spec.contains(other)) r.fail(Reader::join("camera", other), "not allowed with a preset");
+    }
+    camera.kind = CameraSpec::Kind::Preset;
+    camera.preset = r.text(spec["preset"], "camera.preset");
+    const bool known = std::any_of(kCameraPresets.begin(), kCameraPresets.end(),
+                                   [&](const char* p) { return camera.preset == p; });
+    if (!known) {
+      std::string list;
+      for (const char* p : kCameraPresets) list += (list.empty() ? "" : ", ") + std::string(p);
+      r.fail("camera.preset", "'" + camera.preset + "' is not a preset (" + list + ")");
+    }
+    return camera;
+  }
+  if (spec.empty()) return camera;
+  if (!spec.contains("position")) r.fail("camera.position", "missing (or give a preset)");
+  if (!spec.contains("target")) r.fail("camera.target", "missing");
+  camera.kind = CameraSpec::Kind::LookAt;
+  camera.position = r.vec3(spec["position"], "camera.position");
+  camera.target = r.vec3(spec["target"], "camera.target");
+  if (spec.contains("up")) camera.up = r.vec3(spec["up"], "camera.up");
+  if (spec.contains("fov")) {
+    camera.fov_degrees = r.number(spec["fov"], "camera.fov");
+    if (!(camera.fov_degrees > 0 && camera.fov_degrees < 180))
+      r.fail("camera.fov", "expected degrees in (0, 180)");
+  }
+  const Eigen::Vector3d view = camera.target - camera.position;
+  if (!(view.norm() > 0)) r.fail("camera.target", "coincides with camera.position");
+  if (!(camera.up.cross(view).norm() > 0))
+    r.fail("camera.up", "zero or parallel to the view direction (target - position)");
+  return camera;
+}
+
+json camera_to_json(const CameraSpec& camera) {
+  if (camera.kind == CameraSpec::Kind::Preset) return {{"preset", camera.preset}};
+  return {{"position", to_json(camera.position)},
+          {"target", to_json(camera.target)},
+          {"up", to_json(camera.up)},
+          {"fov", camera.fov_degrees}};
+}
+
 void load_character_data(SceneCharacter& c) {
   c.character = import_character(c.clip_path);
   c.clip_data = select_clip(c.character, c.animation);
@@ -234,10 +281,7 @@ Scene load_scene(const std::string& path) {
   scene.path = path;
   if (doc.contains("units")) scene.units = r.text(doc["units"], "units");
   if (doc.contains("fps")) scene.fps = r.positive(doc["fps"], "fps");
-  if (doc.contains("camera")) {
-    r.only_keys(doc["camera"], "camera", {"preset", "position", "target", "up", "fov"});
-    scene.camera = doc["camera"];
-  }
+  if (doc.contains("camera")) scene.camera = read_camera(r, doc["camera"]);
   if (!doc.contains("characters")) r.fail("characters", "missing");
   const json& characters = doc["characters"];
   if (!characters.is_array() || characters.empty())
@@ -379,7 +423,7 @@ json scene_to_json(const Scene& scene, const std::string& out_path) {
   }
   doc["characters"] = characters;
   if (!scene.ignore.empty()) doc["ignore"] = scene.ignore;
-  if (!scene.camera.empty()) doc["camera"] = scene.camera;
+  if (scene.camera.kind != CameraSpec::Kind::Default) doc["camera"] = camera_to_json(scene.camera);
   return doc;
 }
 

@@ -49,13 +49,32 @@ struct SceneCharacter {
   Eigen::Affine3d placement() const;
 };
 
+/// The preset names a scene's "camera" may give, in render/camera.h's order (anim/ does not see
+/// render/; tests/cli/render_clip_cli_test.cpp asserts the two lists are equal).
+inline constexpr std::array<const char*, 4> kCameraPresets = {"front", "side", "top", "iso"};
+
+/// The scene file's "camera", validated when the scene is loaded (so `ovoid check` rejects what
+/// `ovoid render` would); app/render_clip.cpp maps it to the renderer's camera. Either nothing
+/// (the renderer's default framing), a preset (framing the whole clip from a named side), or an
+/// explicit view in the scene's world frame, file units.
+struct CameraSpec {
+  enum class Kind { Default, Preset, LookAt };
+  Kind kind = Kind::Default;
+  std::string preset;  ///< Preset: one of kCameraPresets
+  /// LookAt: the eye, the point looked at (distinct from it) and the up direction (not parallel
+  /// to target − position).
+  Eigen::Vector3d position = Eigen::Vector3d::Zero(), target = Eigen::Vector3d::Zero(),
+                  up = Eigen::Vector3d::UnitY();
+  double fov_degrees = 30.0;  ///< LookAt: vertical field of view, in (0, 180)
+};
+
 struct Scene {
   std::string path;   ///< the scene file, or the clip when made from a clip
   std::string units;  ///< a label for reports ("" = "file units")
   double fps = 0.0;   ///< 0: the first character's clip rate
   std::vector<SceneCharacter> characters;
   std::vector<std::array<std::string, 2>> ignore;  ///< ellipsoid names, as in reports
-  nlohmann::json camera = nlohmann::json::object();
+  CameraSpec camera;
 
   /// The name of ellipsoid e of character c in reports: the ellipsoid's own name with one
   /// character, "CHARACTER/NAME" with several.

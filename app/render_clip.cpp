@@ -2,24 +2,20 @@
 
 #include <algorithm>
 #include <limits>
-#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
 #include <string>
 
-#include "core/error.h"
 #include "render/stock_scenes.h"
 
 namespace ovoid::cli {
 namespace {
 
-Eigen::Vector3d json_vector(const nlohmann::json& v, const std::string& file,
-                            const std::string& key) {
-  if (!v.is_array() || v.size() != 3 || !v[0].is_number() || !v[1].is_number() ||
-      !v[2].is_number()) {
-    throw InputError(file + ": camera." + key + ": expected [x, y, z]");
-  }
-  const Eigen::Vector3d x(v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
-  if (!x.allFinite()) throw InputError(file + ": camera." + key + ": not finite");
-  return x;
+render::CameraPreset camera_preset_of(const anim::CameraSpec& spec) {
+  const std::optional<render::CameraPreset> preset = render::parse_camera_preset(spec.preset);
+  // load_scene accepts only anim::kCameraPresets, the same list as render's (a test asserts it).
+  if (!preset) throw std::logic_error("camera preset '" + spec.preset + "' unknown to render/");
+  return *preset;
 }
 
 }  // namespace
@@ -28,36 +24,15 @@ render::Camera clip_camera(const anim::Scene& scene, const std::optional<render:
                            const Aabb& bounds, double aspect) {
   render::Scene box;  // a line along the box's diagonal: scene_bounds of it is the box
   box.lines.push_back({bounds.min, bounds.max, kBoneColor});
-  const nlohmann::json& spec = scene.camera;
-  if (!cli && spec.contains("position")) {
-    render::Camera camera;
-    camera.eye = json_vector(spec["position"], scene.path, "position");
-    if (!spec.contains("target")) throw InputError(scene.path + ": camera.target: missing");
-    camera.target = json_vector(spec["target"], scene.path, "target");
-    camera.up =
-        spec.contains("up") ? json_vector(spec["up"], scene.path, "up") : Eigen::Vector3d::UnitY();
-    if (spec.contains("fov")) {
-      if (!spec["fov"].is_number() || !(spec["fov"].get<double>() > 0) ||
-          !(spec["fov"].get<double>() < 180))
-        throw InputError(scene.path + ": camera.fov: expected degrees in (0, 180)");
-      camera.fov_y_degrees = spec["fov"].get<double>();
-    }
-    if ((camera.eye - camera.target).norm() == 0)
-      throw InputError(scene.path + ": camera: position and target coincide");
-    return camera;
+  const anim::CameraSpec& spec = scene.camera;
+  if (!cli && spec.kind == anim::CameraSpec::Kind::LookAt) {
+    return render::Camera{spec.position, spec.target, spec.up, spec.fov_degrees};
   }
   render::CameraPreset preset = render::CameraPreset::Iso;
   if (cli) {
     preset = *cli;
-  } else if (spec.contains("preset")) {
-    const std::optional<render::CameraPreset> named =
-        spec["preset"].is_string() ? render::parse_camera_preset(spec["preset"].get<std::string>())
-                                   : std::nullopt;
-    if (!named) {
-      throw InputError(scene.path + ": camera.preset: expected one of " +
-                       std::string(render::camera_preset_names()));
-    }
-    preset = *named;
+  } else if (spec.kind == anim::CameraSpec::Kind::Preset) {
+    preset = camera_preset_of(spec);
   }
   return render::frame_scene(box, preset, aspect);
 }

@@ -47,9 +47,9 @@ struct ClipRun {
 /// fps as CheckOptions::fps (0: the scene's, else the first clip's rate).
 ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones, double fps = 0.0);
 
-/// The camera of a run: `preset` when given, else the scene's "camera" (a preset, or position +
-/// target with optional up and fov, degrees), else iso; presets frame `bounds`. Throws InputError
-/// naming the scene file and key for a bad camera.
+/// The camera of a run: `preset` when given, else the scene's "camera" (anim::CameraSpec, checked
+/// when the scene was loaded: a preset, or position + target with up and fov, degrees), else iso;
+/// presets frame `bounds`.
 render::Camera clip_camera(const anim::Scene& scene,
                            const std::optional<render::CameraPreset>& preset, const Aabb& bounds,
                            double aspect);

@@ -149,3 +149,59 @@ TEST_CASE("the segment rig follows the bone: centred on the segment, long axis a
   CHECK(ovoid::anim::side_of("RightHip") == -1);
   CHECK(ovoid::anim::side_of("lowerback") == 0);
 }
+
+TEST_CASE("a bad camera is a load error naming its key", "[anim][scene][camera]") {
+  const auto camera = [](const std::string& spec) {
+    return scene_with("", ", \"camera\": " + spec);
+  };
+  require_error(camera("{\"preset\": \"fisheye\"}"),
+                "'camera.preset': 'fisheye' is not a preset (front, side, top, iso)");
+  require_error(camera("{\"preset\": 3}"), "'camera.preset': expected a string");
+  require_error(camera("{\"preset\": \"front\", \"fov\": 40}"),
+                "'camera.fov': not allowed with a preset");
+  require_error(camera("{\"zoom\": 2}"), "'camera.zoom': unknown key");
+  require_error(camera("{\"target\": [0, 0, 0]}"), "'camera.position': missing");
+  require_error(camera("{\"position\": [0, 0, 5]}"), "'camera.target': missing");
+  require_error(camera("{\"position\": [0, 0], \"target\": [0, 0, 0]}"),
+                "'camera.position': expected an array of 3 numbers");
+  require_error(camera("{\"position\": [1, 2, 3], \"target\": [1, 2, 3]}"),
+                "'camera.target': coincides with camera.position");
+  require_error(camera("{\"position\": [0, 5, 0], \"target\": [0, 0, 0]}"),
+                "'camera.up': zero or parallel to the view direction");
+  require_error(camera("{\"position\": [0, 0, 5], \"target\": [0, 0, 0], \"fov\": 180}"),
+                "'camera.fov': expected degrees in (0, 180)");
+  require_error(camera("[1, 2]"), "'camera': expected an object");
+}
+
+TEST_CASE("a camera is read when the scene is loaded and written back by scene_to_json",
+          "[anim][scene][camera]") {
+  using ovoid::anim::CameraSpec;
+  SECTION("none") {
+    CHECK(ovoid::anim::load_scene(write("c.json", scene_with(""))).camera.kind ==
+          CameraSpec::Kind::Default);
+  }
+  SECTION("a preset") {
+    const ovoid::anim::Scene s = ovoid::anim::load_scene(
+        write("c.json", scene_with("", ", \"camera\": {\"preset\": \"top\"}")));
+    CHECK(s.camera.kind == CameraSpec::Kind::Preset);
+    CHECK(s.camera.preset == "top");
+  }
+  SECTION("position and target, up and fov defaulted, and back") {
+    const ovoid::anim::Scene s = ovoid::anim::load_scene(
+        write("c.json",
+              scene_with("", ", \"camera\": {\"position\": [1, 2, 300], \"target\": [1, 2, 0]}")));
+    REQUIRE(s.camera.kind == CameraSpec::Kind::LookAt);
+    CHECK(s.camera.position == Eigen::Vector3d(1, 2, 300));
+    CHECK(s.camera.target == Eigen::Vector3d(1, 2, 0));
+    CHECK(s.camera.up == Eigen::Vector3d::UnitY());
+    CHECK(s.camera.fov_degrees == 30.0);
+    const std::string out = (temp_dir() / "camera-rig.json").string();
+    std::ofstream(out) << ovoid::anim::scene_to_json(s, out).dump(2);
+    const ovoid::anim::Scene back = ovoid::anim::load_scene(out);
+    CHECK(back.camera.kind == CameraSpec::Kind::LookAt);
+    CHECK(back.camera.position == s.camera.position);
+    CHECK(back.camera.target == s.camera.target);
+    CHECK(back.camera.up == s.camera.up);
+    CHECK(back.camera.fov_degrees == s.camera.fov_degrees);
+  }
+}

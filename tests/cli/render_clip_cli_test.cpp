@@ -10,9 +10,12 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
+#include "anim/scene.h"
+#include "render/camera.h"
 #include "render/image.h"
 #include "tests/support/cli_run.h"
 
@@ -284,8 +287,49 @@ TEST_CASE("render uses the scene's camera unless --camera is given, and --bones 
   std::ofstream(scene) << doc.dump(2);
   const Run r = run_ovoid("render '" + scene.string() + "' --frame 0 --out " + out.string());
   CHECK(r.exit_code == 2);
-  CHECK(r.err.find("bad-camera.json: camera.preset") != std::string::npos);
+  CHECK(r.err.find("bad-camera.json: key 'camera.preset'") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
+}
+
+TEST_CASE("check rejects the scene cameras that render rejects", "[cli][render][clip][camera]") {
+  // The camera is part of the scene file: read and checked when the scene is loaded, so every
+  // command that loads the scene gives the same error (exit 2, naming the file and key).
+  nlohmann::json doc = nlohmann::json::parse(slurp(kArmSwing));
+  doc["characters"][0]["clip"] = std::string(OVOID_SOURCE_DIR) + "/assets/clips/" +
+                                 doc["characters"][0]["clip"].get<std::string>();
+  const auto [camera, key] = GENERATE(
+      std::make_pair(nlohmann::json{{"preset", "fisheye"}}, std::string("camera.preset")),
+      std::make_pair(nlohmann::json{{"position", {0, 0, 1}}, {"target", {0, 0, 1}}},
+                     std::string("camera.target")),
+      std::make_pair(nlohmann::json{{"position", {0, 0, 500}}, {"target", {0, 0, 0}}, {"fov", 0}},
+                     std::string("camera.fov")),
+      std::make_pair(nlohmann::json{{"up", {0, 0, 1}}}, std::string("camera.position")));
+  CAPTURE(camera.dump(), key);
+  doc["camera"] = camera;
+  const fs::path scene = temp_dir() / "bad-camera-check.json";
+  std::ofstream(scene) << doc.dump(2);
+  const std::string expected = "bad-camera-check.json: key '" + key + "'";
+  const Run check = run_ovoid("check '" + scene.string() + "'");
+  CHECK(check.exit_code == 2);
+  CHECK(check.err.find(expected) != std::string::npos);
+  const fs::path out = fresh_dir("bad-camera-check");
+  const Run render = run_ovoid("render '" + scene.string() + "' --frame 0 --out " + out.string());
+  CHECK(render.exit_code == 2);
+  CHECK(render.err.find(expected) != std::string::npos);
+}
+
+TEST_CASE("a scene's camera presets are the renderer's presets", "[cli][render][camera]") {
+  // anim/ cannot include render/, so it keeps its own list of the names a scene file may give.
+  std::string names;
+  for (const char* name : ovoid::anim::kCameraPresets) {
+    CAPTURE(name);
+    const std::optional<ovoid::render::CameraPreset> preset =
+        ovoid::render::parse_camera_preset(name);
+    REQUIRE(preset);
+    CHECK(std::string(ovoid::render::to_string(*preset)) == name);
+    names += (names.empty() ? "" : ", ") + std::string(name);
+  }
+  CHECK(names == ovoid::render::camera_preset_names());
 }
 
 TEST_CASE("render --fps samples the clip as check --fps does", "[cli][render][clip]") {
