@@ -57,6 +57,14 @@ bool provider_available(ContextProvider provider) {
   return is_built && SharedLibrary::available(library_of(provider));
 }
 
+std::vector<ContextProvider> available_providers() {
+  std::vector<ContextProvider> available;
+  for (ContextProvider b : built_providers()) {
+    if (provider_available(b)) available.push_back(b);
+  }
+  return available;
+}
+
 ContextProvider default_provider() {
   const std::vector<ContextProvider> built = built_providers();
   if (const char* env = std::getenv("OVOID_GL_CONTEXT"); env != nullptr && *env != '\0') {

@@ -43,6 +43,8 @@ std::vector<ContextProvider> built_providers();
 const char* library_of(ContextProvider provider);
 /// Whether the provider is built and its library loads (loading it, once per process).
 bool provider_available(ContextProvider provider);
+/// The built providers whose library loads on this machine, OSMesa first.
+std::vector<ContextProvider> available_providers();
 /// $OVOID_GL_CONTEXT when set (throws InputError naming the variable for an unknown or unbuilt
 /// provider), else the first available provider, else the first built one.
 ContextProvider default_provider();

@@ -4,7 +4,9 @@
 #include "render/renderer.h"
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <memory>
 
@@ -14,6 +16,7 @@
 #include "golden.h"
 #include "render/camera.h"
 #include "render/stock_scenes.h"
+#include "tests/support/shared_data.h"  // kSkipExitCode
 
 namespace {
 
@@ -85,7 +88,7 @@ Scene golden_scene(const std::string& name) {
 }  // namespace
 
 TEST_CASE("an empty scene is background only", "[render]") {
-  const ContextProvider provider = GENERATE(from_range(ovoid::render::built_providers()));
+  const ContextProvider provider = GENERATE(from_range(ovoid::render::available_providers()));
   CAPTURE(ovoid::render::to_string(provider));
   Scene empty;
   empty.background = {0.2f, 0.4f, 0.6f};
@@ -97,7 +100,7 @@ TEST_CASE("an empty scene is background only", "[render]") {
 }
 
 TEST_CASE("a colliding pair is drawn red and a separated pair is not", "[render]") {
-  const ContextProvider provider = GENERATE(from_range(ovoid::render::built_providers()));
+  const ContextProvider provider = GENERATE(from_range(ovoid::render::available_providers()));
   CAPTURE(ovoid::render::to_string(provider));
   REQUIRE(ovoid::classify(kA, kOverlapping).relation == ovoid::Relation::Overlapping);
   REQUIRE(ovoid::classify(kA, kSeparated).relation == ovoid::Relation::Separated);
@@ -184,16 +187,23 @@ TEST_CASE("bad sizes and non-finite scenes are input errors", "[render]") {
                   ovoid::InputError);
 }
 
-// Both providers are built wherever their Debian packages are installed (scripts/setup.sh); a
-// build with only one compares nothing here and says so.
-bool both_providers_built() {
-  if (ovoid::render::built_providers().size() == 2) return true;
-  WARN("only one GL context provider is built: provider agreement not tested");
-  return false;
+// Both providers are built and load wherever their Debian packages are installed
+// (scripts/setup.sh). With fewer, there is nothing to compare: the test is skipped (exit 77,
+// SKIP_RETURN_CODE), not passed.
+bool both_providers_available() {
+  return ovoid::render::available_providers().size() == 2;
 }
 
 TEST_CASE("OSMesa and EGL give the same images within the golden tolerance", "[render]") {
-  if (!both_providers_built()) return;
+  if (!both_providers_available()) {
+    std::cout << "SKIP: " << ovoid::render::available_providers().size()
+              << " GL context provider(s) built and loadable here (OSMesa: "
+              << ovoid::render::library_of(ContextProvider::OSMesa)
+              << ", EGL: " << ovoid::render::library_of(ContextProvider::Egl)
+              << "); provider agreement needs both\n";
+    std::cout.flush();
+    std::exit(ovoid::test::kSkipExitCode);
+  }
   const std::string name =
       GENERATE(as<std::string>{}, "pair-overlapping", "pair-separated", "mesh-translucent");
   CAPTURE(name);
@@ -213,11 +223,11 @@ TEST_CASE("golden images, both context providers", "[render][golden]") {
   CAPTURE(name);
   const Scene scene = golden_scene(name);
   const Image first =
-      renderer(ovoid::render::built_providers().front()).render(scene, kWidth, kHeight);
+      renderer(ovoid::render::available_providers().front()).render(scene, kWidth, kHeight);
   ovoid::test::check_golden(first, name);
   // EGL is compared with the same golden; when goldens are being rewritten it is skipped.
   const char* update = std::getenv("OVOID_UPDATE_GOLDEN");
-  if ((update == nullptr || std::string(update) != "1") && both_providers_built()) {
+  if ((update == nullptr || std::string(update) != "1") && both_providers_available()) {
     ovoid::test::check_golden(renderer(ContextProvider::Egl).render(scene, kWidth, kHeight), name);
   }
 }
