@@ -16,7 +16,8 @@ std::mutex& registry_mutex() {
   return m;
 }
 
-// Opened libraries by name, never closed (see the header). nullptr: the last dlopen failed.
+// Opened libraries by name, never closed (see the header). An empty slot: the last dlopen of that
+// name failed (the next open() tries again).
 std::map<std::string, std::unique_ptr<SharedLibrary>>& registry() {
   static std::map<std::string, std::unique_ptr<SharedLibrary>> libraries;
   return libraries;
