@@ -4,14 +4,19 @@
 #include "render/renderer.h"
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <memory>
 
+#include "core/classify.h"
+#include "core/contact.h"
 #include "core/error.h"
 #include "golden.h"
 #include "render/camera.h"
 #include "render/stock_scenes.h"
+#include "tests/support/shared_data.h"  // kSkipExitCode
 
 namespace {
 
@@ -57,13 +62,17 @@ const Ellipsoid kA({0, 0, 0}, Eigen::Quaterniond(1, 0, 0, 0.3), {2.0, 1.0, 1.0})
 const Ellipsoid kOverlapping({2.5, 0.4, 0}, Eigen::Quaterniond(1, 0.2, 0.4, 0), {1.5, 1.0, 0.8});
 const Ellipsoid kSeparated({4.5, 1.0, 0}, Eigen::Quaterniond(1, 0.2, 0.4, 0), {1.5, 1.0, 0.8});
 
+// The pair drawn with its certified relation and contact, decided here (render decides nothing).
+Scene pair_scene(const Ellipsoid& a, const Ellipsoid& b) {
+  return ovoid::render::pair_scene(a, b, ovoid::classify(a, b).relation, ovoid::contact(a, b));
+}
+
 // The three golden scenes: an overlapping pair with its contact marker, a separated pair with its
 // separating plane, and a translucent and a wireframe ellipsoid over a mesh with a line.
 Scene golden_scene(const std::string& name) {
-  if (name == "pair-overlapping") return framed(ovoid::render::pair_scene(kA, kOverlapping).scene);
+  if (name == "pair-overlapping") return framed(pair_scene(kA, kOverlapping));
   if (name == "pair-separated")
-    return framed(ovoid::render::pair_scene(kA, kSeparated).scene,
-                  ovoid::render::CameraPreset::Iso);
+    return framed(pair_scene(kA, kSeparated), ovoid::render::CameraPreset::Iso);
   Scene s;
   s.meshes.push_back(ovoid::render::torus_mesh(2.0, 0.6, 32, 16));
   s.ellipsoids.push_back(ovoid::render::shape_of(
@@ -79,7 +88,7 @@ Scene golden_scene(const std::string& name) {
 }  // namespace
 
 TEST_CASE("an empty scene is background only", "[render]") {
-  const ContextProvider provider = GENERATE(from_range(ovoid::render::built_providers()));
+  const ContextProvider provider = GENERATE(from_range(ovoid::render::available_providers()));
   CAPTURE(ovoid::render::to_string(provider));
   Scene empty;
   empty.background = {0.2f, 0.4f, 0.6f};
@@ -91,14 +100,13 @@ TEST_CASE("an empty scene is background only", "[render]") {
 }
 
 TEST_CASE("a colliding pair is drawn red and a separated pair is not", "[render]") {
-  const ContextProvider provider = GENERATE(from_range(ovoid::render::built_providers()));
+  const ContextProvider provider = GENERATE(from_range(ovoid::render::available_providers()));
   CAPTURE(ovoid::render::to_string(provider));
-  const ovoid::render::PairScene colliding = ovoid::render::pair_scene(kA, kOverlapping);
-  const ovoid::render::PairScene separated = ovoid::render::pair_scene(kA, kSeparated);
-  REQUIRE(colliding.relation == ovoid::Relation::Overlapping);
-  REQUIRE(separated.relation == ovoid::Relation::Separated);
-  const Image red = renderer(provider).render(framed(colliding.scene), kWidth, kHeight);
-  const Image blue = renderer(provider).render(framed(separated.scene), kWidth, kHeight);
+  REQUIRE(ovoid::classify(kA, kOverlapping).relation == ovoid::Relation::Overlapping);
+  REQUIRE(ovoid::classify(kA, kSeparated).relation == ovoid::Relation::Separated);
+  const Image red =
+      renderer(provider).render(framed(pair_scene(kA, kOverlapping)), kWidth, kHeight);
+  const Image blue = renderer(provider).render(framed(pair_scene(kA, kSeparated)), kWidth, kHeight);
   // The pair covers a good part of the frame; shading keeps the hue, only highlights go pale.
   CHECK(fraction(red, reddish) > 0.15);
   CHECK(fraction(red, bluish) == 0.0);
@@ -179,16 +187,23 @@ TEST_CASE("bad sizes and non-finite scenes are input errors", "[render]") {
                   ovoid::InputError);
 }
 
-// Both providers are built wherever their Debian packages are installed (scripts/setup.sh); a
-// build with only one compares nothing here and says so.
-bool both_providers_built() {
-  if (ovoid::render::built_providers().size() == 2) return true;
-  WARN("only one GL context provider is built: provider agreement not tested");
-  return false;
+// Both providers are built and load wherever their Debian packages are installed
+// (scripts/setup.sh). With fewer, there is nothing to compare: the test is skipped (exit 77,
+// SKIP_RETURN_CODE), not passed.
+bool both_providers_available() {
+  return ovoid::render::available_providers().size() == 2;
 }
 
 TEST_CASE("OSMesa and EGL give the same images within the golden tolerance", "[render]") {
-  if (!both_providers_built()) return;
+  if (!both_providers_available()) {
+    std::cout << "SKIP: " << ovoid::render::available_providers().size()
+              << " GL context provider(s) built and loadable here (OSMesa: "
+              << ovoid::render::library_of(ContextProvider::OSMesa)
+              << ", EGL: " << ovoid::render::library_of(ContextProvider::Egl)
+              << "); provider agreement needs both\n";
+    std::cout.flush();
+    std::exit(ovoid::test::kSkipExitCode);
+  }
   const std::string name =
       GENERATE(as<std::string>{}, "pair-overlapping", "pair-separated", "mesh-translucent");
   CAPTURE(name);
@@ -208,11 +223,11 @@ TEST_CASE("golden images, both context providers", "[render][golden]") {
   CAPTURE(name);
   const Scene scene = golden_scene(name);
   const Image first =
-      renderer(ovoid::render::built_providers().front()).render(scene, kWidth, kHeight);
+      renderer(ovoid::render::available_providers().front()).render(scene, kWidth, kHeight);
   ovoid::test::check_golden(first, name);
   // EGL is compared with the same golden; when goldens are being rewritten it is skipped.
   const char* update = std::getenv("OVOID_UPDATE_GOLDEN");
-  if ((update == nullptr || std::string(update) != "1") && both_providers_built()) {
+  if ((update == nullptr || std::string(update) != "1") && both_providers_available()) {
     ovoid::test::check_golden(renderer(ContextProvider::Egl).render(scene, kWidth, kHeight), name);
   }
 }
