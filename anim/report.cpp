@@ -145,7 +145,10 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
   if (r.collisions.empty()) {
     out << "no interpenetration\n";
   } else {
-    out << r.collisions.size() << " colliding pairs in " << colliding_frames(r) << " frames:\n";
+    const int frames = colliding_frames(r);
+    out << r.collisions.size()
+        << (r.collisions.size() == 1 ? " colliding pair in " : " colliding pairs in ") << frames
+        << (frames == 1 ? " frame:\n" : " frames:\n");
     size_t wa = 1, wb = 1, wf = 6, ws = 7;
     for (const PairSummary& p : r.collisions) {
       wa = std::max(wa, r.names[p.a].size());
@@ -163,7 +166,8 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
     }
   }
   if (clearance > 0) {
-    out << r.near_misses.size() << " near misses (closer than " << clearance << " " << units << ")";
+    out << r.near_misses.size() << (r.near_misses.size() == 1 ? " near miss" : " near misses")
+        << " (closer than " << clearance << " " << units << ")";
     out << (r.near_misses.empty() ? "\n" : ":\n");
     for (const PairSummary& p : r.near_misses) {
       out << "  " << r.names[p.a] << "  " << r.names[p.b] << "  frames "

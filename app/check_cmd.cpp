@@ -7,9 +7,9 @@
 #include <limits>
 #include <sstream>
 
+#include "anim/check.h"
 #include "anim/report.h"
 #include "anim/scene.h"
-#include "anim/check.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"
@@ -140,11 +140,14 @@ int run_check(const Args& args) {
   }
   (json_to_stdout ? std::cerr : std::cout) << text << std::flush;
   std::cerr << "ovoid check: " << result.frames << " frames in " << result.stats.seconds << " s ("
-            << result.stats.classified << " pairs classified, " << result.stats.reused
-            << " reused; decided by";
+            << result.stats.classified << " pairs classified, " << result.stats.reused << " reused";
+  // Nothing classified (no broad-phase candidate in any frame): no "decided by" list at all.
+  const char* sep = "; decided by ";
   for (int i = 0; i < kDeciderCount; ++i) {
-    if (result.stats.decided_by[i] > 0)
-      std::cerr << ' ' << to_string(static_cast<Decider>(i)) << ' ' << result.stats.decided_by[i];
+    if (result.stats.decided_by[i] > 0) {
+      std::cerr << sep << to_string(static_cast<Decider>(i)) << ' ' << result.stats.decided_by[i];
+      sep = " ";
+    }
   }
   std::cerr << ")\n";
   return result.collisions.empty() ? 0 : 1;

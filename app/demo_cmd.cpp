@@ -20,9 +20,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "anim/check.h"
 #include "anim/report.h"
 #include "anim/scene.h"
-#include "anim/check.h"
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/pairs_csv.h"
@@ -66,7 +66,8 @@ int run_animation_demo(const std::string& out_dir) {
     std::cerr << "\n" << text;
     std::cerr << "  " << (same ? "as expected" : "DIFFERENT from the expected") << " ("
               << it.value().size()
-              << " colliding pairs computed in closed form by make_demo_clips)\n";
+              << (it.value().size() == 1 ? " colliding pair" : " colliding pairs")
+              << " computed in closed form by make_demo_clips)\n";
     if (!same) {
       std::cerr << "  expected: " << it.value().dump() << "\n  got:      " << got.dump() << "\n";
       ++wrong;

@@ -196,3 +196,18 @@ TEST_CASE("check --clearance lists near misses without changing the exit code", 
   CHECK(nlohmann::json::parse(narrow.out)["near_misses"].size() <= doc["near_misses"].size());
   CHECK(run_ovoid("check '" + clip.string() + "' --clearance 0").exit_code == 2);
 }
+
+TEST_CASE("check's report says 'pair' and 'frame' for one and no empty 'decided by'",
+          "[cli][check]") {
+  const std::string clips = std::string(OVOID_SOURCE_DIR) + "/assets/clips/";
+  const Run clap = run_ovoid("check '" + clips + "demo_clap.json'");
+  CAPTURE(clap.out, clap.err);
+  REQUIRE(clap.exit_code == 1);
+  CHECK_THAT(clap.out, Catch::Matchers::Contains("1 colliding pair in 11 frames:"));
+  const Run walk = run_ovoid("check '" + clips + "demo_walk.json'");
+  CAPTURE(walk.out, walk.err);
+  REQUIRE(walk.exit_code == 0);
+  CHECK_THAT(walk.out, Catch::Matchers::Contains("no interpenetration"));
+  CHECK_THAT(walk.err, Catch::Matchers::Contains("(0 pairs classified, 0 reused)"));
+  CHECK_THAT(walk.err, !Catch::Matchers::Contains("decided by"));
+}
