@@ -32,7 +32,8 @@ std::optional<BenchOptions> parse_bench_options(const Args& args, std::ostream& 
       "oracle.\n"
       "Writes DIR/results.csv, DIR/summary.md and DIR/*.png (gnuplot); prints the summary on "
       "stdout\n"
-      "and progress on stderr. The full run takes a few minutes, --quick well under two.\n"
+      "and progress on stderr. The full run needs about 21 s of CPU time, --quick about 4 s\n"
+      "(wall time: 80 s and 13 s on a busy 2-core machine).\n"
       "Needs the benchmark program ovoid_bench_study (built with -DOVOID_BUILD_BENCH=ON).");
   parser.option("--out", "DIR", "folder for results.csv, summary.md and the plots (created)");
   parser.flag("--quick", "smaller sets and fewer repetitions");

@@ -263,8 +263,8 @@ int run_figures(const Args& args) {
           "cesium_man,\n"
           "CMU 131_01); where one is absent the project's own asset stands in and stderr says so.\n"
           "The charts are the benchmark study's plots: from --bench DIR, else from a quick study\n"
-          "(ovoid bench --quick, about 5 s); without the study program they are left out of the\n"
-          "default list (and naming them is an error).\n"
+          "(ovoid bench --quick, about 4 s of CPU time); without the study program they are\n"
+          "left out of the default list (and naming them is an error).\n"
           "Prints 'FILE caption' per figure on stdout; notes on stderr.");
   parser.option("--out", "DIR", "output folder (created; required)");
   parser.option("--only", "IDS", "comma-separated figure ids (default all)");
