@@ -118,11 +118,14 @@ anim::CheckResult check_one(const anim::Scene& scene, anim::CheckOptions options
 
 void print_stats(const anim::CheckResult& result) {
   std::cerr << "ovoid check: " << result.frames << " frames in " << result.stats.seconds << " s ("
-            << result.stats.classified << " pairs classified, " << result.stats.reused
-            << " reused; decided by";
+            << result.stats.classified << " pairs classified, " << result.stats.reused << " reused";
+  // Nothing classified (no broad-phase candidate in any frame): no "decided by" list at all.
+  const char* sep = "; decided by ";
   for (int i = 0; i < kDeciderCount; ++i) {
-    if (result.stats.decided_by[i] > 0)
-      std::cerr << ' ' << to_string(static_cast<Decider>(i)) << ' ' << result.stats.decided_by[i];
+    if (result.stats.decided_by[i] > 0) {
+      std::cerr << sep << to_string(static_cast<Decider>(i)) << ' ' << result.stats.decided_by[i];
+      sep = " ";
+    }
   }
   std::cerr << ")\n";
 }

@@ -83,7 +83,8 @@ int run_animation_demo(const std::string& out_dir) {
     std::cerr << "\n" << text;
     std::cerr << "  " << (same ? "as expected" : "DIFFERENT from the expected") << " ("
               << it.value().size()
-              << " colliding pairs computed in closed form by make_demo_clips)\n";
+              << (it.value().size() == 1 ? " colliding pair" : " colliding pairs")
+              << " computed in closed form by make_demo_clips)\n";
     if (!same) {
       std::cerr << "  expected: " << it.value().dump() << "\n  got:      " << got.dump() << "\n";
       ++wrong;

@@ -243,3 +243,18 @@ TEST_CASE("a file with several animations is checked whole, one report per anima
   CHECK(all["animations"][12]["animation"] == "Wave");
   CHECK(all["animations"][12]["collisions"] == wave["collisions"]);
 }
+
+TEST_CASE("check's report says 'pair' and 'frame' for one and no empty 'decided by'",
+          "[cli][check]") {
+  const std::string clips = std::string(OVOID_SOURCE_DIR) + "/assets/clips/";
+  const Run clap = run_ovoid("check '" + clips + "demo_clap.json'");
+  CAPTURE(clap.out, clap.err);
+  REQUIRE(clap.exit_code == 1);
+  CHECK_THAT(clap.out, Catch::Matchers::Contains("1 colliding pair in 9 frames:"));
+  const Run walk = run_ovoid("check '" + clips + "demo_walk.json'");
+  CAPTURE(walk.out, walk.err);
+  REQUIRE(walk.exit_code == 0);
+  CHECK_THAT(walk.out, Catch::Matchers::Contains("no interpenetration"));
+  CHECK_THAT(walk.err, Catch::Matchers::Contains("(0 pairs classified, 0 reused)"));
+  CHECK_THAT(walk.err, !Catch::Matchers::Contains("decided by"));
+}
