@@ -33,6 +33,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 include(GNUInstallDirs)
 add_subdirectory(core)
+add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(anim)
 add_subdirectory(app)

@@ -1,10 +1,8 @@
 # The `ovoid` command. Its subcommands live in a library so that tests and fuzz targets can call
 # the readers directly; main.cpp only dispatches.
 add_library(ovoid_cli STATIC
-  cli.cpp
-  pairs_csv.cpp
+  assets.cpp
   bench_cmd.cpp
-  bench_options.cpp
   classify_cmd.cpp
   demo_cmd.cpp
   check_cmd.cpp
@@ -16,9 +14,8 @@ add_library(ovoid_cli STATIC
   figures_cmd.cpp
   figures_mesh.cpp
 )
-target_link_libraries(ovoid_cli PUBLIC ovoid_core ovoid_anim ovoid_render PRIVATE ovoid_warnings)
-target_compile_definitions(ovoid_cli PRIVATE OVOID_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets"
-                                             OVOID_VERSION="${PROJECT_VERSION}")
+target_link_libraries(ovoid_cli PUBLIC ovoid_io ovoid_core ovoid_anim ovoid_render PRIVATE ovoid_warnings)
+target_compile_definitions(ovoid_cli PRIVATE OVOID_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(ovoid_cli PRIVATE nlohmann_json::nlohmann_json)
 # The generated head (assets/meshes) stands in for the shared skull in `ovoid figures`.
 target_link_libraries(ovoid_cli PRIVATE ovoid_assets_meshes)

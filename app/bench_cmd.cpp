@@ -11,10 +11,9 @@
 #include <iostream>
 #include <vector>
 
-#include "app/bench_options.h"
-#include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/bench_options.h"
 
 namespace ovoid::cli {
 

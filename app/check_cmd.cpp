@@ -10,9 +10,10 @@
 #include "anim/report.h"
 #include "anim/scene.h"
 #include "anim/step.h"
-#include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/options.h"
+#include "io/output.h"
 
 namespace ovoid::cli {
 namespace {

@@ -5,10 +5,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/cli.h"
 #include "app/commands.h"
-#include "app/pairs_csv.h"
 #include "core/classify.h"
+#include "io/options.h"
+#include "io/output.h"
+#include "io/pairs_csv.h"
 
 namespace ovoid::cli {
 
@@ -30,8 +31,8 @@ int run_classify(const Args& args) {
   const std::string method_name = parser.value("--method", "certified");
   const std::optional<Method> method = parse_method(method_name);
   if (!method)
-    throw UsageError("--method: unknown method '" + method_name +
-                     "' (see 'ovoid classify --help')");
+    throw option_error("--method",
+                       "unknown method '" + method_name + "' (see 'ovoid classify --help')");
   const std::string path = parser.positionals().front();
   const std::vector<PairRow> rows = read_pairs_csv(path);
 

@@ -1,13 +1,13 @@
 // The subcommands of `ovoid`, each in its own file; main.cpp dispatches by name.
 #pragma once
 
+#include <filesystem>
 #include <ostream>
-#include <string>
 #include <vector>
 
-namespace ovoid::cli {
+#include "io/options.h"
 
-using Args = std::vector<std::string>;
+namespace ovoid::cli {
 
 int run_bench(const Args& args);     // bench_cmd.cpp
 int run_classify(const Args& args);  // classify_cmd.cpp
@@ -20,5 +20,11 @@ int run_render(const Args& args);    // render_cmd.cpp
 /// stderr).
 int run_render_to(const Args& args, std::ostream& out);  // render_cmd.cpp
 int run_figures(const Args& args);                       // figures_cmd.cpp
+
+/// Where `ovoid bench` looks for the study program ovoid_bench_study, in order:
+/// $OVOID_BENCH_STUDY, beside this binary, the build tree's bench/ folder (this binary in app/),
+/// the installed libexec/ovoid folder (this binary in bin/). bench_cmd.cpp; figures_cmd.cpp
+/// finds the study's plots through it.
+std::vector<std::filesystem::path> bench_study_candidates();
 
 }  // namespace ovoid::cli

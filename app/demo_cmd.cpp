@@ -23,11 +23,13 @@
 #include "anim/report.h"
 #include "anim/scene.h"
 #include "anim/step.h"
-#include "app/cli.h"
+#include "app/assets.h"
 #include "app/commands.h"
-#include "app/pairs_csv.h"
 #include "core/classify.h"
 #include "core/error.h"
+#include "io/options.h"
+#include "io/output.h"
+#include "io/pairs_csv.h"
 #include "render/context.h"
 
 namespace ovoid::cli {

@@ -26,8 +26,6 @@
 #include <string>
 #include <vector>
 
-#include "app/bench_options.h"
-#include "app/cli.h"
 #include "app/commands.h"
 #include "app/figures.h"
 #include "app/render_options.h"
@@ -35,6 +33,8 @@
 #include "core/ellipsoid.h"
 #include "core/error.h"
 #include "core/polyhedron.h"
+#include "io/options.h"
+#include "io/output.h"
 #include "render/camera.h"
 #include "render/image.h"
 #include "render/stock_scenes.h"

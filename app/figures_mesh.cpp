@@ -18,7 +18,7 @@
 #include "anim/import.h"
 #include "anim/mesh_import.h"
 #include "anim/rig.h"
-#include "app/cli.h"
+#include "app/assets.h"
 #include "app/figures.h"
 #include "assets/meshes/head_mesh.h"
 #include "core/classify.h"

@@ -6,10 +6,11 @@
 #include <sstream>
 
 #include "anim/mesh_import.h"
-#include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"
 #include "core/fit.h"
+#include "io/options.h"
+#include "io/output.h"
 
 namespace ovoid::cli {
 

@@ -4,9 +4,9 @@
 #include <iostream>
 #include <string>
 
-#include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/options.h"
 #include "render/context.h"
 
 namespace {
@@ -23,7 +23,8 @@ const Command kCommands[] = {
     {"check", ovoid::cli::run_check, "check a clip or scene for interpenetrating body ellipsoids"},
     {"rig", ovoid::cli::run_rig, "write a clip's or scene's ellipsoid rig as an editable scene"},
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
-    {"fit", ovoid::cli::run_fit, "bounding ellipsoids of a mesh, compared with the minimum-volume one"},
+    {"fit", ovoid::cli::run_fit,
+     "bounding ellipsoids of a mesh, compared with the minimum-volume one"},
     {"render", ovoid::cli::run_render, "draw ellipsoid pairs (and later clips) as PNG images"},
     {"figures", ovoid::cli::run_figures, "draw the thesis's figures as PNG images"},
 };

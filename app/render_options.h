@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "app/cli.h"
+#include "io/options.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 

@@ -3,8 +3,9 @@
 #include <iostream>
 
 #include "anim/scene.h"
-#include "app/cli.h"
 #include "app/commands.h"
+#include "io/options.h"
+#include "io/output.h"
 
 namespace ovoid::cli {
 namespace {
@@ -53,8 +54,7 @@ int run_rig(const Args& args) {
   parser.option("--out", "SCENE.json", "where to write the scene (required)");
   parser.positional("CLIP|SCENE", 1, 1);
   if (!parser.parse(args, std::cout)) return 0;
-  if (!parser.has("--out")) throw UsageError("--out SCENE.json is required");
-  const std::string out = parser.value("--out");
+  const std::string out = parser.required("--out");
   const anim::Scene scene = anim::load_scene_or_clip(parser.positionals().front());
   // Indented JSON, with each numeric array on one line so that a rig reads and edits easily.
   const std::string compact = numeric_arrays_on_one_line(

@@ -23,7 +23,7 @@ target_link_libraries(ovoid_core_bench PRIVATE ovoid_bench_support ovoid_testkit
 # The run-time-against-error study (thesis ch. 5) that `ovoid bench` runs: it is looked for beside
 # the `ovoid` binary, in the build tree's bench/ folder, and installed under libexec/ovoid.
 add_executable(ovoid_bench_study study.cpp study_methods.cpp study_report.cpp)
-target_link_libraries(ovoid_bench_study PRIVATE ovoid_bench_support ovoid_cli ovoid_testkit ovoid_core
+target_link_libraries(ovoid_bench_study PRIVATE ovoid_bench_support ovoid_io ovoid_testkit ovoid_core
                                                 nlohmann_json::nlohmann_json ovoid_warnings)
 install(TARGETS ovoid_bench_study RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/ovoid)
 # --- end study ---

@@ -18,11 +18,12 @@
 #include <filesystem>
 #include <iostream>
 
-#include "app/bench_options.h"
-#include "app/cli.h"
 #include "bench/peers.h"
 #include "bench/study_report.h"
 #include "core/error.h"
+#include "io/bench_options.h"
+#include "io/options.h"
+#include "io/output.h"
 
 namespace {
 

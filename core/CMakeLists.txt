@@ -1,4 +1,5 @@
 add_library(ovoid_core STATIC
+  error.cpp
   ellipsoid.cpp
   characteristic.cpp
   roots.cpp

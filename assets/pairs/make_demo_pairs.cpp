@@ -7,8 +7,8 @@
 #include <iostream>
 #include <random>
 
-#include "app/pairs_csv.h"
 #include "core/contact.h"
+#include "io/pairs_csv.h"
 #include "testkit/oracle.h"
 #include "testkit/pairsets.h"
 

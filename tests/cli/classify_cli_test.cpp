@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/pairs_csv.h"
+#include "io/pairs_csv.h"
 #include "tests/support/cli_run.h"
 
 namespace {
@@ -95,7 +95,7 @@ TEST_CASE("bad input is an error naming the line and field, with exit code 2 and
       {"negative radius", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,-3\n",
        ":2: field 'brc': semi-axis must be > 0"},
       {"zero quaternion", kHeader + "0,0,0,0,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,3\n",
-       ":2: fields 'aqw'..'aqz': quaternion must not be zero"},
+       ":2: field 'aqw..aqz': quaternion must not be zero"},
       {"short row", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2\n",
        ":2: expected 20 fields, got 19"},
       {"non-numeric", kHeader + "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,zero,0,1,2,3\n",

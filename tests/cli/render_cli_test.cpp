@@ -11,7 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/pairs_csv.h"
+#include "io/pairs_csv.h"
 #include "render/image.h"
 #include "tests/support/cli_run.h"
 

@@ -1,4 +1,5 @@
-// Small shared pieces of the `ovoid` command: option parsing, output files, asset lookup.
+// The option parser of the `ovoid` subcommands and of the programs that share their options
+// (bench/study.cpp): declared options, --help, and the one wording of a usage error.
 #pragma once
 
 #include <map>
@@ -9,6 +10,9 @@
 #include <vector>
 
 namespace ovoid::cli {
+
+/// A command's arguments, without the program and subcommand names.
+using Args = std::vector<std::string>;
 
 /// A command-line mistake (unknown option, missing value, wrong argument count). Exit code 2.
 class UsageError : public std::runtime_error {
@@ -33,6 +37,9 @@ class ArgParser {
 
   bool has(const std::string& name) const { return values_.count(name) > 0; }
   std::string value(const std::string& name, const std::string& fallback = "") const;
+  /// The value of an option the command cannot do without; a UsageError "missing NAME METAVAR"
+  /// when it was not given or given empty.
+  const std::string& required(const std::string& name) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
   void print_help(std::ostream& out) const;
 
@@ -56,11 +63,9 @@ std::optional<double> parse_finite(const std::string& text);
 /// The whole of `text` as an integer in [low, high] (std::stol's syntax), or nullopt.
 std::optional<long> parse_integer(const std::string& text, long low, long high);
 
-/// Opens PATH for writing ("-" is stdout) and writes text; throws InputError naming the path.
-void write_text(const std::string& path, const std::string& text);
-
-/// The folder of the assets the project ships: $OVOID_ASSETS, else the source tree's assets/,
-/// else <prefix>/share/ovoid/assets beside the installed binary.
-std::string assets_dir();
+/// The one wording of a bad option value: "option 'OPTION': WHAT (got 'VALUE')" (no "got" part when
+/// value is empty), as ArgParser words its own errors.
+UsageError option_error(const std::string& option, const std::string& what,
+                        const std::string& value = "");
 
 }  // namespace ovoid::cli

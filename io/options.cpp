@@ -1,12 +1,6 @@
-#include "app/cli.h"
+#include "io/options.h"
 
 #include <cmath>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <iostream>
-
-#include "core/error.h"
 
 namespace ovoid::cli {
 
@@ -79,6 +73,19 @@ bool ArgParser::parse(const std::vector<std::string>& args, std::ostream& out) {
   return true;
 }
 
+const std::string& ArgParser::required(const std::string& name) const {
+  const auto it = values_.find(name);
+  if (it == values_.end() || it->second.empty()) {
+    std::string metavar;
+    for (const Spec& s : specs_) {
+      if (s.name == name) metavar = s.metavar;
+    }
+    throw UsageError("missing " + name + (metavar.empty() ? "" : " " + metavar) + " (see 'ovoid " +
+                     command_ + " --help')");
+  }
+  return it->second;
+}
+
 std::string ArgParser::value(const std::string& name, const std::string& fallback) const {
   const auto it = values_.find(name);
   return it == values_.end() ? fallback : it->second;
@@ -119,34 +126,10 @@ std::optional<long> parse_integer(const std::string& text, long low, long high) 
   return value;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  if (path == "-") {
-    std::cout << text;
-    std::cout.flush();
-    return;
-  }
-  const std::filesystem::path p(path);
-  if (p.has_parent_path()) {
-    std::error_code ec;
-    std::filesystem::create_directories(p.parent_path(), ec);
-  }
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw InputError(path + ": cannot open for writing");
-  out << text;
-  if (!out) throw InputError(path + ": write failed");
-}
-
-std::string assets_dir() {
-  namespace fs = std::filesystem;
-  if (const char* env = std::getenv("OVOID_ASSETS"); env && *env) return env;
-  if (fs::is_directory(OVOID_SOURCE_ASSETS)) return OVOID_SOURCE_ASSETS;
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "ovoid" / "assets";
-    if (fs::is_directory(installed)) return installed.string();
-  }
-  throw InputError("cannot find ovoid's assets: set OVOID_ASSETS to the assets/ folder");
+UsageError option_error(const std::string& option, const std::string& what,
+                        const std::string& value) {
+  return UsageError("option '" + option + "': " + what +
+                    (value.empty() ? "" : " (got '" + value + "')"));
 }
 
 }  // namespace ovoid::cli

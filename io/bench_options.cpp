@@ -1,23 +1,13 @@
-#include "app/bench_options.h"
-
-#include <cerrno>
-#include <cstdlib>
-
-#include "app/cli.h"
+#include "io/bench_options.h"
 
 namespace ovoid::cli {
 
 namespace {
 
 int positive_count(const std::string& option, const std::string& text, int max) {
-  errno = 0;
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || v < 1 || v > max) {
-    throw UsageError("option '" + option + "': expected an integer from 1 to " +
-                     std::to_string(max) + ", got '" + text + "' (see 'ovoid bench --help')");
-  }
-  return static_cast<int>(v);
+  const std::optional<long> v = parse_integer(text, 1, max);
+  if (!v) throw option_error(option, "expected an integer from 1 to " + std::to_string(max), text);
+  return static_cast<int>(*v);
 }
 
 }  // namespace
@@ -42,13 +32,10 @@ std::optional<BenchOptions> parse_bench_options(const Args& args, std::ostream& 
   parser.option("--repetitions", "R", "timed repetitions per method and set (median, min, max)");
   if (!parser.parse(args, out)) return std::nullopt;
   BenchOptions o;
-  if (!parser.has("--out") || parser.value("--out").empty()) {
-    throw UsageError("missing --out DIR (see 'ovoid bench --help')");
-  }
-  o.out = parser.value("--out");
+  o.out = parser.required("--out");
   o.quick = parser.has("--quick");
   o.json = parser.value("--json");
-  if (parser.has("--json") && o.json.empty()) throw UsageError("option '--json': empty path");
+  if (parser.has("--json") && o.json.empty()) throw option_error("--json", "empty path");
   if (parser.has("--pairs")) o.pairs = positive_count("--pairs", parser.value("--pairs"), 1000000);
   if (parser.has("--repetitions"))
     o.repetitions = positive_count("--repetitions", parser.value("--repetitions"), 1000);

@@ -2,13 +2,11 @@
 // runs (bench/study.cpp), so that a mistake is reported (exit 2) before anything is measured.
 #pragma once
 
-#include <filesystem>
 #include <optional>
 #include <ostream>
 #include <string>
-#include <vector>
 
-#include "app/commands.h"
+#include "io/options.h"
 
 namespace ovoid::cli {
 
@@ -23,10 +21,5 @@ struct BenchOptions {
 /// nullopt when --help was asked for (the help is then printed on out). Throws UsageError on an
 /// unknown option, a missing --out, or a count that is not a positive integer.
 std::optional<BenchOptions> parse_bench_options(const Args& args, std::ostream& out);
-
-/// Where `ovoid bench` looks for the study program ovoid_bench_study, in order:
-/// $OVOID_BENCH_STUDY, beside this binary, the build tree's bench/ folder (this binary in app/),
-/// the installed libexec/ovoid folder (this binary in bin/). bench_cmd.cpp.
-std::vector<std::filesystem::path> bench_study_candidates();
 
 }  // namespace ovoid::cli

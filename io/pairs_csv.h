@@ -24,7 +24,8 @@ struct PairRow {
 /// The header line, without a line end.
 const std::string& pairs_csv_header();
 
-/// Parses the whole text; throws InputError "NAME:LINE: field 'F': ..." at the first bad row.
+/// Parses the whole text; throws InputError "NAME:LINE: field 'F': ..." (core/error.h's
+/// input_message) at the first bad row.
 std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& name);
 
 /// Reads and parses a file ("-" is standard input).

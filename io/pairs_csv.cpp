@@ -1,4 +1,4 @@
-#include "app/pairs_csv.h"
+#include "io/pairs_csv.h"
 
 #include <cerrno>
 #include <cmath>
@@ -42,29 +42,18 @@ std::vector<std::string_view> split(std::string_view line) {
   return fields;
 }
 
-std::string quoted(std::string_view s) {
-  std::string out = "'";
-  for (char c : s.substr(0, 40)) out += (static_cast<unsigned char>(c) < 32 || c == 127) ? '?' : c;
-  if (s.size() > 40) out += "...";
-  return out + "'";
-}
-
-[[noreturn]] void fail(const std::string& name, int line, const std::string& message) {
-  throw InputError(name + ":" + std::to_string(line) + ": " + message);
-}
-
 double parse_number(std::string_view field, const std::string& name, int line, int index) {
-  const std::string where = "field '" + std::string(kNames[index]) + "': ";
-  if (field.empty()) fail(name, line, where + "empty (expected a number)");
+  if (field.empty()) throw input_error(name, line, kNames[index], "empty (expected a number)");
   const std::string text(field);
   char* end = nullptr;
   errno = 0;
   const double value = std::strtod(text.c_str(), &end);
   if (end != text.c_str() + text.size())
-    fail(name, line, where + "not a number (got " + quoted(field) + ")");
-  if (!std::isfinite(value)) fail(name, line, where + "must be finite (got " + quoted(field) + ")");
+    throw input_error(name, line, kNames[index], "not a number", quote_input(field));
+  if (!std::isfinite(value))
+    throw input_error(name, line, kNames[index], "must be finite", quote_input(field));
   if (errno == ERANGE && value != 0.0)
-    fail(name, line, where + "out of range (got " + quoted(field) + ")");
+    throw input_error(name, line, kNames[index], "out of range", quote_input(field));
   return value;
 }
 
@@ -74,15 +63,12 @@ Ellipsoid parse_ellipsoid(const double* v, int offset, const std::string& name, 
       std::ostringstream got;
       got.precision(17);
       got << v[k];
-      fail(name, line,
-           "field '" + std::string(kNames[offset + k]) + "': semi-axis must be > 0 (got " +
-               got.str() + ")");
+      throw input_error(name, line, kNames[offset + k], "semi-axis must be > 0", got.str());
     }
   }
   if (v[3] == 0 && v[4] == 0 && v[5] == 0 && v[6] == 0) {
-    fail(name, line,
-         "fields '" + std::string(kNames[offset + 3]) + "'..'" + kNames[offset + 6] +
-             "': quaternion must not be zero");
+    throw input_error(name, line, std::string(kNames[offset + 3]) + ".." + kNames[offset + 6],
+                      "quaternion must not be zero");
   }
   return Ellipsoid(Eigen::Vector3d(v[0], v[1], v[2]), Eigen::Quaterniond(v[3], v[4], v[5], v[6]),
                    Eigen::Vector3d(v[7], v[8], v[9]));
@@ -114,20 +100,21 @@ std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& n
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
     if (line.find('\0') != std::string_view::npos)
-      fail(name, line_number, "binary data (NUL byte) in a text file");
+      throw input_error(name, line_number, "", "binary data (NUL byte) in a text file");
     const std::vector<std::string_view> fields = split(line);
     if (!seen_header) {
       bool ok = fields.size() == kFields;
       for (int i = 0; ok && i < kFields; ++i) ok = fields[i] == kNames[i];
       if (!ok)
-        fail(name, line_number,
-             "header must be '" + pairs_csv_header() + "' (got " + quoted(line) + ")");
+        throw input_error(name, line_number, "", "header must be '" + pairs_csv_header() + "'",
+                          quote_input(line));
       seen_header = true;
       continue;
     }
     if (fields.size() != kFields) {
-      fail(name, line_number,
-           "expected " + std::to_string(kFields) + " fields, got " + std::to_string(fields.size()));
+      throw input_error(
+          name, line_number, "",
+          "expected " + std::to_string(kFields) + " fields, got " + std::to_string(fields.size()));
     }
     double v[kFields];
     for (int i = 0; i < kFields; ++i) v[i] = parse_number(fields[i], name, line_number, i);
@@ -135,7 +122,7 @@ std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& n
                            parse_ellipsoid(v + 10, 10, name, line_number)});
   }
   if (!seen_header)
-    throw InputError(name + ": empty file (expected the header '" + pairs_csv_header() + "')");
+    throw input_error(name, 0, "", "empty file (expected the header '" + pairs_csv_header() + "')");
   return rows;
 }
 
@@ -146,11 +133,11 @@ std::vector<PairRow> read_pairs_csv(const std::string& path) {
     return parse_pairs_csv(text, "<stdin>");
   }
   if (std::filesystem::is_directory(path))
-    throw InputError(path + ": is a directory, not a CSV file");
+    throw input_error(path, 0, "", "is a directory, not a CSV file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open (no such file, or not readable)");
+  if (!in) throw input_error(path, 0, "", "cannot open (no such file, or not readable)");
   text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) throw InputError(path + ": read failed");
+  if (in.bad()) throw input_error(path, 0, "", "read failed");
   return parse_pairs_csv(text, path);
 }
 
