@@ -1,5 +1,6 @@
 add_library(ovoid_core STATIC
   error.cpp
+  number_text.cpp
   ellipsoid.cpp
   characteristic.cpp
   roots.cpp

@@ -1,6 +1,6 @@
 #include "io/options.h"
 
-#include <cmath>
+#include "core/number_text.h"
 
 namespace ovoid::cli {
 
@@ -103,15 +103,9 @@ void ArgParser::print_help(std::ostream& out) const {
 }
 
 std::optional<double> parse_finite(const std::string& text) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (used != text.size() || !std::isfinite(value)) return std::nullopt;
-  return value;
+  const NumberText number = read_number(text);
+  if (number.error != NumberError::None) return std::nullopt;
+  return number.value;
 }
 
 std::optional<long> parse_integer(const std::string& text, long low, long high) {

@@ -56,8 +56,9 @@ class ArgParser {
   std::vector<std::string> positionals_;
 };
 
-/// The whole of `text` as a finite number (std::stod's syntax), or nullopt: empty, trailing
-/// characters, out of range, NaN or Inf. Commands word their own messages around it.
+/// The whole of `text` as a finite number, read as core/number_text.h reads every number (every
+/// finite double, subnormals included), or nullopt: empty, trailing characters, beyond the largest
+/// double, NaN or Inf. Commands word their own messages around it.
 std::optional<double> parse_finite(const std::string& text);
 
 /// The whole of `text` as an integer in [low, high] (std::stol's syntax), or nullopt.

@@ -1,6 +1,5 @@
 #include "io/pairs_csv.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -11,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/number_text.h"
 
 namespace ovoid::cli {
 namespace {
@@ -43,18 +43,12 @@ std::vector<std::string_view> split(std::string_view line) {
 }
 
 double parse_number(std::string_view field, const std::string& name, int line, int index) {
-  if (field.empty()) throw input_error(name, line, kNames[index], "empty (expected a number)");
-  const std::string text(field);
-  char* end = nullptr;
-  errno = 0;
-  const double value = std::strtod(text.c_str(), &end);
-  if (end != text.c_str() + text.size())
-    throw input_error(name, line, kNames[index], "not a number", quote_input(field));
-  if (!std::isfinite(value))
-    throw input_error(name, line, kNames[index], "must be finite", quote_input(field));
-  if (errno == ERANGE && value != 0.0)
-    throw input_error(name, line, kNames[index], "out of range", quote_input(field));
-  return value;
+  const NumberText number = read_number(field);
+  if (number.error == NumberError::Empty)
+    throw input_error(name, line, kNames[index], to_string(number.error));
+  if (number.error != NumberError::None)
+    throw input_error(name, line, kNames[index], to_string(number.error), quote_input(field));
+  return number.value;
 }
 
 Ellipsoid parse_ellipsoid(const double* v, int offset, const std::string& name, int line) {

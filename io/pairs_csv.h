@@ -4,7 +4,8 @@
 //   ax,ay,az,aqw,aqx,aqy,aqz,ara,arb,arc,bx,by,bz,bqw,bqx,bqy,bqz,bra,brb,brc
 // centre, quaternion w x y z (need not be unit), semi-axes; for ellipsoid a, then b. Blank lines
 // and lines starting with '#' are skipped; CRLF line ends are accepted. Every field must be a
-// finite decimal (or hexadecimal) floating-point number, semi-axes > 0, quaternions non-zero.
+// finite decimal (or hexadecimal) floating-point number, read as core/number_text.h reads every
+// number (any finite double, subnormals included), semi-axes > 0, quaternions non-zero.
 #pragma once
 
 #include <string>
