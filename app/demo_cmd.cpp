@@ -37,21 +37,39 @@ namespace {
 
 std::vector<std::string> read_words(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open");
+  if (!in) throw input_error(path, 0, "", "cannot open");
   std::vector<std::string> words;
   std::string word;
   while (in >> word) words.push_back(word);
   return words;
 }
 
+/// The expected results of the demo clips (assets/clips/demo_expected.json, written by
+/// make_demo_clips): {"clips": {CLIP: [{"a", "b", "intervals"}, ...]}}. Read and checked before
+/// the demo prints anything; a file that is not that is an InputError naming it.
+nlohmann::json read_expected_clips(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw input_error(path, 0, "", "cannot open");
+  nlohmann::json expected;
+  try {
+    expected = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw input_error(path, 0, "", std::string("not valid JSON (") + e.what() + ")");
+  }
+  if (!expected.is_object() || !expected.contains("clips") || !expected["clips"].is_object())
+    throw input_error(path, 0, "clips", "expected an object of clip names");
+  for (auto it = expected["clips"].begin(); it != expected["clips"].end(); ++it) {
+    if (!it.value().is_array())
+      throw input_error(path, 0, "clips." + it.key(), "expected an array of colliding pairs");
+  }
+  return expected["clips"];
+}
+
 /// Checks the demo clips; returns the number whose collisions differ from the expected ones.
-int run_animation_demo(const std::string& out_dir) {
+int run_animation_demo(const std::string& out_dir, const nlohmann::json& expected_clips) {
   const std::string clips = assets_dir() + "/clips";
-  std::ifstream in(clips + "/demo_expected.json");
-  if (!in) throw InputError(clips + "/demo_expected.json: cannot open");
-  const nlohmann::json expected = nlohmann::json::parse(in);
   int wrong = 0;
-  for (auto it = expected.at("clips").begin(); it != expected.at("clips").end(); ++it) {
+  for (auto it = expected_clips.begin(); it != expected_clips.end(); ++it) {
     const std::string scene_path = clips + "/" + it.key() + ".json";
     const anim::CheckResult result = anim::check_scene(anim::load_scene(scene_path), {});
     const std::string text = anim::report_text(result, scene_path, 0.0);
@@ -120,9 +138,12 @@ int run_demo(const Args& args) {
   const std::vector<PairRow> rows = read_pairs_csv(pairs_path);
   const std::vector<std::string> expected = read_words(assets_dir() + "/pairs/demo_pairs.expected");
   if (expected.size() != rows.size()) {
-    throw InputError(pairs_path + ": " + std::to_string(rows.size()) + " pairs but " +
-                     std::to_string(expected.size()) + " expected labels");
+    throw input_error(pairs_path, 0, "",
+                      std::to_string(rows.size()) + " pairs but " +
+                          std::to_string(expected.size()) + " expected labels");
   }
+  const nlohmann::json expected_clips =
+      read_expected_clips(assets_dir() + "/clips/demo_expected.json");
 
   std::array<int, kMethodCount> wrong{};
   std::ostringstream words;
@@ -153,7 +174,7 @@ int run_demo(const Args& args) {
     std::cerr << "  " << name << (rows.size() - wrong[m]) << " of " << rows.size() << " right\n";
   }
   std::cerr << "  results in " << out_dir << "/classify.txt and classify.json\n";
-  const int clips_wrong = run_animation_demo(out_dir);
+  const int clips_wrong = run_animation_demo(out_dir, expected_clips);
   std::cerr << "\n  clip reports in " << out_dir << "/demo_*.txt and demo_*.json\n";
   render_clap(out_dir);
   if (wrong[0] != 0) {
