@@ -35,6 +35,10 @@ int run_classify(const Args& args) {
                        "unknown method '" + method_name + "' (see 'ovoid classify --help')");
   const std::string path = parser.positionals().front();
   const std::vector<PairRow> rows = read_pairs_csv(path);
+  // The outputs are opened once the input is known good and before anything is printed.
+  if (parser.has("--json") && parser.value("--json").empty())
+    throw option_error("--json", "empty path");
+  OutputFile json(parser.value("--json"));
 
   std::array<int, 3> counts{};
   std::array<int, kDeciderCount> deciders{};
@@ -60,8 +64,7 @@ int run_classify(const Args& args) {
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 
-  const bool json_to_stdout = parser.value("--json") == "-";
-  if (!json_to_stdout) std::cout << words.str() << std::flush;
+  if (!json.to_stdout()) std::cout << words.str() << std::flush;
   std::cerr << "ovoid classify: " << rows.size() << " pairs from " << path << " (" << method_name
             << "): " << counts[0] << " separated, " << counts[1] << " touching, " << counts[2]
             << " overlapping";
@@ -76,7 +79,7 @@ int run_classify(const Args& args) {
   }
   std::cerr << "; " << ms << " ms\n";
 
-  if (parser.has("--json")) {
+  if (json.enabled()) {
     nlohmann::json doc = {
         {"version", 1},
         {"command", "classify"},
@@ -85,7 +88,7 @@ int run_classify(const Args& args) {
         {"pairs", results},
         {"counts", {{"separated", counts[0]}, {"touching", counts[1]}, {"overlapping", counts[2]}}},
         {"milliseconds", ms}};
-    write_text(parser.value("--json"), doc.dump(2) + "\n");
+    json.write(doc.dump(2) + "\n");
   }
   return 0;
 }

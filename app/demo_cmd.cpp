@@ -144,6 +144,8 @@ int run_demo(const Args& args) {
   }
   const nlohmann::json expected_clips =
       read_expected_clips(assets_dir() + "/clips/demo_expected.json");
+  // The output folder is made and known writable before anything is printed.
+  prepare_output_dir(out_dir);
 
   std::array<int, kMethodCount> wrong{};
   std::ostringstream words;

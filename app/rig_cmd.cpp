@@ -56,10 +56,11 @@ int run_rig(const Args& args) {
   if (!parser.parse(args, std::cout)) return 0;
   const std::string out = parser.required("--out");
   const anim::Scene scene = anim::load_scene_or_clip(parser.positionals().front());
+  OutputFile out_file(out);  // opened before the scene is converted and anything is printed
   // Indented JSON, with each numeric array on one line so that a rig reads and edits easily.
   const std::string compact = numeric_arrays_on_one_line(
       anim::scene_to_json(scene, out == "-" ? "./scene.json" : out).dump(2));
-  write_text(out, compact + "\n");
+  out_file.write(compact + "\n");
   size_t count = 0;
   for (const anim::SceneCharacter& c : scene.characters) count += c.rig.ellipsoids.size();
   std::cerr << "ovoid rig: " << scene.characters.size() << " characters, " << count << " ellipsoids"

@@ -130,10 +130,12 @@ int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
   run.repetitions = sizes.repetitions;
   run.epsilons = ovoid::testkit::near_tangent_epsilons();
 
-  std::error_code ec;
-  std::filesystem::create_directories(options.out, ec);
-  if (!std::filesystem::is_directory(options.out))
-    throw ovoid::InputError(options.out + ": cannot create the folder");
+  // The outputs first: an --out or --json that cannot be written is an error before minutes of
+  // measurement, with stdout still empty.
+  ovoid::cli::OutputFile json(options.json);
+  ovoid::cli::prepare_output_dir(options.out);
+  ovoid::cli::OutputFile results_csv(options.out + "/results.csv");
+  ovoid::cli::OutputFile summary_md(options.out + "/summary.md");
 
   std::cerr << "ovoid bench: " << run.mode << " run on " << bench::describe(run.machine) << '\n';
   std::vector<PairSet> sets;
@@ -222,11 +224,10 @@ int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
   const std::vector<std::string> pngs = bench::write_plots(run, dir, warnings);
   for (const std::string& w : warnings) std::cerr << "ovoid bench: warning: " << w << '\n';
   run.seconds = seconds_since(start);
-  ovoid::cli::write_text(dir + "/results.csv", bench::results_csv(run));
+  results_csv.write(bench::results_csv(run));
   const std::string summary = bench::summary_markdown(run);
-  ovoid::cli::write_text(dir + "/summary.md", summary);
-  if (!options.json.empty())
-    ovoid::cli::write_text(options.json, bench::results_json(run).dump(2) + "\n");
+  summary_md.write(summary);
+  json.write(bench::results_json(run).dump(2) + "\n");
   if (options.json != "-") std::cout << summary << std::flush;
   std::cerr << "ovoid bench: wrote " << dir << "/results.csv, " << dir << "/summary.md";
   for (const std::string& p : pngs) std::cerr << ", " << dir << '/' << p;

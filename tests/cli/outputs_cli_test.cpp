@@ -1,0 +1,83 @@
+// Outputs are opened before anything is printed (issue 11, defect 7): a --json or --out that
+// cannot be written is an error (exit 2) naming the path while stdout is still empty; and bad
+// input creates no output file. On the real binary.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <string>
+
+#include "io/pairs_csv.h"
+#include "tests/support/cli_run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+using ovoid::test::Run;
+
+fs::path temp_dir() {
+  return ovoid::test::process_temp_dir("outputs-cli");
+}
+fs::path write_file(const std::string& name, const std::string& text) {
+  return ovoid::test::write_text_file(temp_dir(), name, text);
+}
+Run run_ovoid(const std::string& arguments) {
+  return ovoid::test::run_ovoid(temp_dir(), arguments);
+}
+
+/// A path under a regular file: no folder can be made there, even as root.
+std::string unwritable(const std::string& name) {
+  return (write_file("blocker", "a file, not a folder\n") / name).string();
+}
+
+const std::string kPairs = ovoid::cli::pairs_csv_header() +
+                           "\n0,0,0,1,0,0,0,1,1,1, 5,0,0,1,0,0,0,1,2,3\n"
+                           "0,0,0,1,0,0,0,1,1,1, 1.5,0,0,1,0,0,0,1,1,1\n";
+
+void fails_before_printing(const std::string& arguments, const std::string& path) {
+  CAPTURE(arguments);
+  const Run r = run_ovoid(arguments);
+  INFO(r.err);
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Catch::Matchers::Contains(path));
+  CHECK_THAT(r.err, !Catch::Matchers::Contains("internal error"));
+}
+
+}  // namespace
+
+TEST_CASE("an output that cannot be written is an error before anything is printed",
+          "[cli][outputs]") {
+  const std::string clip = std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_walk.bvh";
+  SECTION("classify --json") {
+    // Before, the words went to stdout and then the JSON failed (exit 2).
+    const std::string json = unwritable("x.json");
+    fails_before_printing("classify --json " + json + " " + write_file("p.csv", kPairs).string(),
+                          json);
+  }
+  SECTION("demo --out") {
+    // Before, the certified words went to stdout and then classify.txt failed.
+    const std::string out = unwritable("demo");
+    fails_before_printing("demo --out " + out, out);
+  }
+  SECTION("rig --out") {
+    const std::string out = unwritable("scene.json");
+    fails_before_printing("rig " + clip + " --out " + out, out);
+  }
+}
+
+TEST_CASE("bad input creates no output file", "[cli][outputs]") {
+  // Opening outputs first must not come before validating the input.
+  const fs::path json = temp_dir() / "never.json";
+  fs::remove(json);
+  const Run r =
+      run_ovoid("classify --json " + json.string() + " " +
+                write_file("bad.csv", ovoid::cli::pairs_csv_header() + "\n1,2\n").string());
+  CHECK(r.exit_code == 2);
+  CHECK_FALSE(fs::exists(json));
+  const fs::path scene = temp_dir() / "never-scene.json";
+  fs::remove(scene);
+  const Run rig =
+      run_ovoid("rig " + (temp_dir() / "missing.bvh").string() + " --out " + scene.string());
+  CHECK(rig.exit_code == 2);
+  CHECK_FALSE(fs::exists(scene));
+}
