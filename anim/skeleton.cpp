@@ -27,13 +27,6 @@ std::vector<std::vector<int>> Skeleton::children() const {
   return result;
 }
 
-bool Skeleton::is_ancestor(int ancestor, int joint) const {
-  for (int j = joint; j >= 0; j = joints[j].parent) {
-    if (j == ancestor) return true;
-  }
-  return false;
-}
-
 Pose rest_pose(const Skeleton& skeleton) {
   Pose pose;
   pose.reserve(skeleton.joints.size());

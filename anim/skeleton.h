@@ -44,8 +44,6 @@ struct Skeleton {
   std::optional<int> find_joint(const std::string& name) const;
   /// The children of each joint, in index order.
   std::vector<std::vector<int>> children() const;
-  /// True when `ancestor` is `joint` or one of its ancestors.
-  bool is_ancestor(int ancestor, int joint) const;
 };
 
 /// One local transform per joint.

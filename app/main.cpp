@@ -25,7 +25,7 @@ const Command kCommands[] = {
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
     {"fit", ovoid::cli::run_fit,
      "bounding ellipsoids of a mesh, compared with the minimum-volume one"},
-    {"render", ovoid::cli::run_render, "draw ellipsoid pairs (and later clips) as PNG images"},
+    {"render", ovoid::cli::run_render, "draw ellipsoid pairs, clips and scenes as PNG images"},
     {"figures", ovoid::cli::run_figures, "draw the thesis's figures as PNG images"},
 };
 

@@ -29,33 +29,19 @@ install(TARGETS ovoid_bench_study RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR
 # --- end study ---
 
 # --- fit benchmarks (issue 4) ---
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(fit_bench fit_bench.cpp)
-  target_link_libraries(fit_bench PRIVATE ovoid_core ovoid_assets_meshes benchmark::benchmark ovoid_warnings)
-else()
-  message(STATUS "fit benchmarks: Google Benchmark not found; fit_bench is not built")
-endif()
+add_executable(fit_bench fit_bench.cpp)
+target_link_libraries(fit_bench PRIVATE ovoid_core ovoid_assets_meshes benchmark::benchmark ovoid_warnings)
 # --- end fit benchmarks ---
 
 # --- check benchmarks ---
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(check_bench check_bench.cpp)
-  target_link_libraries(check_bench PRIVATE ovoid_anim ovoid_core benchmark::benchmark ovoid_warnings)
-  target_compile_definitions(check_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+add_executable(check_bench check_bench.cpp)
+target_link_libraries(check_bench PRIVATE ovoid_anim ovoid_core benchmark::benchmark ovoid_warnings)
+target_compile_definitions(check_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --- end check benchmarks ---
 
 # --- render benchmarks ---
 # Frame times of the headless renderer (issue 6): build/bench/render_bench
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(render_bench render_bench.cpp)
-  target_link_libraries(render_bench PRIVATE ovoid_render ovoid_cli benchmark::benchmark
-                                             ovoid_warnings)
-  target_compile_definitions(render_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-else()
-  message(STATUS "bench: Google Benchmark not found, render_bench not built")
-endif()
+add_executable(render_bench render_bench.cpp)
+target_link_libraries(render_bench PRIVATE ovoid_render ovoid_cli benchmark::benchmark ovoid_warnings)
+target_compile_definitions(render_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --- end render benchmarks ---

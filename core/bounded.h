@@ -30,7 +30,7 @@ struct Bounded<double> {
   double v = 0;
   double e = 0;
 
-  static constexpr double kU = 0x1p-53;
+  static constexpr double kU = kUnitRoundoff;
   static constexpr double kEta = 0x1p-1020;
 
   static Bounded exact(double x) { return {x, 0}; }
@@ -71,7 +71,7 @@ struct Bounded<DoubleDouble> {
   DoubleDouble v;
   double e = 0;
 
-  static constexpr double kU = 0x1p-53;
+  static constexpr double kU = kUnitRoundoff;
   static constexpr double kRho = 16 * kU * kU;
   static constexpr double kEta = 0x1p-1020;
   static constexpr double kLimit = 0x1p900;

@@ -36,7 +36,6 @@ const std::vector<BoxPair>& SweepAndPrune::update(const std::vector<Aabb>& boxes
     axis_ = axis;
   }
   // Insertion sort on the lower bound, starting from the previous call's order.
-  swaps_ = 0;
   for (int i = 1; i < n; ++i) {
     const int moving = order_[i];
     const double key = boxes[moving].min(axis);
@@ -44,7 +43,6 @@ const std::vector<BoxPair>& SweepAndPrune::update(const std::vector<Aabb>& boxes
     while (k >= 0 && boxes[order_[k]].min(axis) > key) {
       order_[k + 1] = order_[k];
       --k;
-      ++swaps_;
     }
     order_[k + 1] = moving;
   }

@@ -44,13 +44,9 @@ class SweepAndPrune {
   /// may change between calls (the kept order is then rebuilt).
   const std::vector<BoxPair>& update(const std::vector<Aabb>& boxes);
 
-  /// Adjacent swaps the last update's insertion sort made (a measure of frame coherence).
-  long last_swaps() const { return swaps_; }
-
  private:
   std::vector<int> order_;
   std::vector<BoxPair> pairs_;
-  long swaps_ = 0;
   int axis_ = -1;
 };
 

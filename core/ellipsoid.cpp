@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "core/constant.h"
 #include "core/error.h"
 
 namespace ovoid {
@@ -130,7 +131,6 @@ Eigen::Matrix4d Ellipsoid::quadric() const {
 }
 
 double Ellipsoid::volume() const {
-  constexpr double kPi = 3.14159265358979323846;
   return 4.0 / 3.0 * kPi * radii_(0) * radii_(1) * radii_(2);
 }
 

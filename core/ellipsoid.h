@@ -16,6 +16,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "core/constant.h"
+
 namespace ovoid {
 
 struct Sphere {
@@ -93,9 +95,9 @@ class Ellipsoid {
   Eigen::Quaterniond orientation_;
 };
 
-/// Error bounds of the stored rounded quantities, in units of the unit roundoff u = 2^-53.
-/// Derivations are in ellipsoid.cpp above the code that computes each quantity.
-inline constexpr double kUnitRoundoff = 0x1p-53;
+/// Error bounds of the stored rounded quantities, in units of the unit roundoff u = 2^-53
+/// (kUnitRoundoff, core/constant.h). Derivations are in ellipsoid.cpp above the code that computes
+/// each quantity.
 inline constexpr double kRotationEntryError = 16 * kUnitRoundoff;      ///< absolute
 inline constexpr double kScaledAxisError = 18 * kUnitRoundoff;         ///< relative to r_j
 inline constexpr double kInverseScaledAxisError = 20 * kUnitRoundoff;  ///< relative to fl(1/r_i)

@@ -5,7 +5,8 @@
 // and qhull's default facet merging, which absorbs round-off: every input point lies inside the
 // hull or within qhull's reported precision distance (a few ulps of the coordinates) of it. The
 // hull is therefore a floating-point approximation of the exact hull; callers that need exact
-// enclosure of the input (core/fit.h) check the input points themselves, never the hull alone.
+// enclosure of the input (core/enclose.h, which every fit of core/fit.h ends in) check the input
+// points themselves, never the hull alone.
 //
 // Frame and units: those of the input. Cost: O(n log n) expected.
 #pragma once
@@ -29,8 +30,8 @@ struct ConvexHull {
 };
 
 /// The convex hull of points. Preconditions: at least 4 finite points not all coplanar (see
-/// validate_fit_points in core/fit.h). Throws InputError when qhull rejects the input (its message
-/// is included).
+/// validate_fit_points in core/fit_input.h). Throws InputError when qhull rejects the input (its
+/// message is included).
 ConvexHull convex_hull(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace ovoid

@@ -4,12 +4,11 @@
 #include <limits>
 #include <string>
 
+#include "core/constant.h"
 #include "core/error.h"
 
 namespace ovoid {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The signed powers c(w, m) and s(w, m) of thesis §5.2.1.
 double signed_power(double value, double exponent) {

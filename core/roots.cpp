@@ -37,7 +37,8 @@ const char* to_string(Relation relation) {
   return "?";
 }
 
-// The thesis's Sturm sequence (§4.2.1), with f'/4 in place of the misprinted f' (STUDY.md §5):
+// The thesis's Sturm sequence (§4.2.1), with f'/4 in place of the misprinted f' (a positive factor
+// changes no sign the sequence counts):
 //   f2 = p x² + q x + r,  p = 3b²/16a - c/2, q = bc/8a - 3d/4, r = bd/16a - e
 //   f3 = s x + t,         s = (3b/4 - aq/p) q/p - (c/2 - ar/p), t = (3b/4 - aq/p) r/p - d/4
 //   f4 = u = (q - pt/s) t/s - r

@@ -12,7 +12,10 @@
 // - descartes_relation: the discriminant Δ, then the sign changes V of the coefficients: Δ > 0 and
 //   V = 2 → separated, Δ = 0 and V = 2 → touching, otherwise overlapping (thesis §4.2.2, with the
 //   standard quartic discriminant in place of the garbled resolvent formula). Wrong whenever f
-//   has an exact negative double root (every pair of spheres), where Δ = 0 (../shared/STUDY.md §2).
+//   has an exact negative double root (every pair of spheres): Δ, the product of the squared
+//   differences of the roots, is then 0 whatever the positive roots are, and the test answers
+//   "touching". The thesis sees Δ's sensitivity to rounding at a double root (§4.2.2, "Precise
+//   result in calculating the discriminant is required") and leaves it to further study (§6.2).
 //
 // And the certified one, for the bounded and exact scalar types:
 // - sturm_decide: the same Sturm sequence, division-free, every sign decided with its error

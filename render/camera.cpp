@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constant.h"
+
 namespace ovoid::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kFrameMargin = 1.08;  // the box's corners stay this far inside the view's edges
 
 void grow(Aabb& box, bool& empty, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {

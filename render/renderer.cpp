@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/constant.h"
 #include "core/error.h"
 #include "render/camera.h"
 #include "render/gl_functions.h"
@@ -19,7 +20,6 @@
 namespace ovoid::render {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kMaxImageSide = 8192;
 // Levels of detail of the instanced unit sphere: (slices, stacks) and the largest on-screen radius
 // (framebuffer pixels, i.e. after supersampling) each is used up to. An n-gon silhouette of radius

@@ -6,14 +6,10 @@
 #include <random>
 
 #include "core/classify.h"
+#include "core/constant.h"
 #include "core/error.h"
 
 namespace ovoid::render {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
 
 ContactState state_of(Relation relation) {
   switch (relation) {

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
+#include "core/constant.h"
+
 namespace ovoid::render {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector3f on_sphere(double longitude, double latitude) {
   return Eigen::Vector3d(std::cos(latitude) * std::cos(longitude), std::sin(latitude),

@@ -3,12 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/constant.h"
+
 namespace ovoid::render {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-}  // namespace
 
 Eigen::Vector3d unit_or_z(const Eigen::Vector3d& v) {
   const double norm = v.norm();
