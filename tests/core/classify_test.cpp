@@ -60,12 +60,14 @@ TEST_CASE("classify agrees with the exact oracle a hair either side of tangency"
 
 TEST_CASE("classify says touching exactly for exactly touching pairs", "[classify]") {
   const PairSet& set = test::touching_pairs();
+  REQUIRE_FALSE(set.pairs.empty());  // else the loop below asserts nothing
   for (const LabelledPair& p : set.pairs) REQUIRE(p.truth == Relation::Touching);
   CHECK(check_against_oracle(set).errors == 0);
 }
 
 TEST_CASE("containment and internal tangency are overlap", "[classify]") {
   const PairSet& set = test::containment_pairs();
+  REQUIRE_FALSE(set.pairs.empty());
   for (const LabelledPair& p : set.pairs) REQUIRE(p.truth == Relation::Overlapping);
   CHECK(check_against_oracle(set).errors == 0);
 }

@@ -4,7 +4,9 @@
 #include "render/renderer.h"
 
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <memory>
 
@@ -12,6 +14,7 @@
 #include "golden.h"
 #include "render/camera.h"
 #include "render/stock_scenes.h"
+#include "tests/support/shared_data.h"
 
 namespace {
 
@@ -179,16 +182,21 @@ TEST_CASE("bad sizes and non-finite scenes are input errors", "[render]") {
                   ovoid::InputError);
 }
 
-// Both providers are built wherever their Debian packages are installed (scripts/setup.sh); a
-// build with only one compares nothing here and says so.
+// Both providers are built wherever their Debian packages are installed (scripts/setup.sh).
 bool both_providers_built() {
-  if (ovoid::render::built_providers().size() == 2) return true;
-  WARN("only one GL context provider is built: provider agreement not tested");
-  return false;
+  return ovoid::render::built_providers().size() == 2;
 }
 
 TEST_CASE("OSMesa and EGL give the same images within the golden tolerance", "[render]") {
-  if (!both_providers_built()) return;
+  // With one provider there is nothing to compare: a skip (exit 77, reported by CTest as skipped,
+  // as for absent data in tests/support/shared_data.h), never a pass without an assertion.
+  if (!both_providers_built()) {
+    std::cout << "SKIP: only one GL context provider is built ("
+              << ovoid::render::to_string(ovoid::render::built_providers().front())
+              << "): OSMesa and EGL agreement not tested\n";
+    std::cout.flush();
+    std::exit(ovoid::test::kSkipExitCode);
+  }
   const std::string name =
       GENERATE(as<std::string>{}, "pair-overlapping", "pair-separated", "mesh-translucent");
   CAPTURE(name);
