@@ -40,8 +40,12 @@ PolyhedronGrid polyhedron_grid(int vertex_count) {
 }
 
 Polyhedron ellipsoid_polyhedron(const Ellipsoid& ellipsoid, const PolyhedronGrid& grid) {
-  if (grid.rings < 1) throw InputError("polyhedron grid: field 'rings' must be >= 1");
-  if (grid.segments < 3) throw InputError("polyhedron grid: field 'segments' must be >= 3");
+  if (grid.rings < 1)
+    throw input_error("polyhedron grid", 0, "rings", "must be >= 1", std::to_string(grid.rings));
+  if (grid.segments < 3) {
+    throw input_error("polyhedron grid", 0, "segments", "must be >= 3",
+                      std::to_string(grid.segments));
+  }
   for (double exponent : {grid.latitude_exponent, grid.longitude_exponent}) {
     if (!(std::isfinite(exponent) && exponent > 0)) {
       throw InputError("polyhedron grid: roundness exponents must be finite and > 0");
