@@ -14,9 +14,10 @@
 #include "anim/check.h"
 #include "anim/report.h"
 #include "anim/scene.h"
-#include "app/cli.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/options.h"
+#include "io/output.h"
 
 namespace ovoid::cli {
 namespace {
@@ -202,16 +203,25 @@ int run_check(const Args& args) {
                      path + " has " + std::to_string(scenes.size()) +
                      " animations: choose one with --animation");
   }
+  // Outputs are opened before anything is computed or printed: one that cannot be written is an
+  // error while stdout is still empty.
+  OutputFile json_out(parser.value("--json")), joints_out(parser.value("--dump-joints")),
+      ellipsoids_out(parser.value("--dump-ellipsoids"));
   std::vector<anim::CheckResult> results;
   std::ostringstream joints_csv, ellipsoids_csv;
-  for (const anim::Scene& scene : scenes) {
-    results.push_back(check_one(scene, options, dump_joints ? &joints_csv : nullptr,
-                                dump_ellipsoids ? &ellipsoids_csv : nullptr));
+  try {
+    for (const anim::Scene& scene : scenes) {
+      results.push_back(check_one(scene, options, dump_joints ? &joints_csv : nullptr,
+                                  dump_ellipsoids ? &ellipsoids_csv : nullptr));
+    }
+  } catch (...) {  // a bad frame range or rate: no output file is left behind
+    for (OutputFile* out : {&json_out, &joints_out, &ellipsoids_out}) out->discard();
+    throw;
   }
 
   const bool json_to_stdout = parser.value("--json") == "-";
-  if (dump_joints) write_text(parser.value("--dump-joints"), joints_csv.str());
-  if (dump_ellipsoids) write_text(parser.value("--dump-ellipsoids"), ellipsoids_csv.str());
+  joints_out.write(joints_csv.str());
+  ellipsoids_out.write(ellipsoids_csv.str());
   if (parser.has("--json")) {
     nlohmann::json doc;
     if (results.size() == 1) {
@@ -225,7 +235,7 @@ int run_check(const Args& args) {
       for (const anim::CheckResult& r : results)
         doc["animations"].push_back(anim::report_json(r, path, options.clearance));
     }
-    write_text(parser.value("--json"), doc.dump(2) + "\n");
+    json_out.write(doc.dump(2) + "\n");
   }
   bool collided = false;
   for (const anim::CheckResult& result : results) {

@@ -28,13 +28,14 @@
 
 #include "anim/check.h"
 #include "anim/scene.h"
-#include "app/cli.h"
 #include "app/commands.h"
-#include "app/pairs_csv.h"
 #include "app/render_clip.h"
 #include "app/render_options.h"
 #include "app/render_pair.h"
 #include "core/error.h"
+#include "io/options.h"
+#include "io/output.h"
+#include "io/pairs_csv.h"
 #include "render/camera.h"
 #include "render/image.h"
 

@@ -1,4 +1,4 @@
-// Benchmarks of `ovoid check`'s frame loop (anim/step.h) on the shared clips, and of the broad
+// Benchmarks of `ovoid check`'s frame loop (anim/check.h) on the shared clips, and of the broad
 // phase against brute force. Run: build/bench/check_bench [--benchmark_filter=...]
 // The clips come from ../shared/data (OVOID_SHARED_DATA overrides); a missing clip skips its
 // benchmarks with a message.

@@ -1,6 +1,6 @@
 // ovoid::SweepAndPrune — the pairs of axis-aligned boxes that overlap, kept incrementally.
 //
-// Broad phase of the frame loop (anim/step.h): given one box per ellipsoid (Ellipsoid::aabb(), in
+// Broad phase of the frame loop (anim/check.h): given one box per ellipsoid (Ellipsoid::aabb(), in
 // world coordinates), find every pair whose closed boxes intersect (touching boxes count, so that
 // touching ellipsoids are never dropped). Sweep and prune (Baraff, "Dynamic simulation of
 // non-penetrating rigid bodies", PhD thesis, Cornell 1992, §7.2; Cohen, Lin, Manocha & Ponamgi,
@@ -44,13 +44,9 @@ class SweepAndPrune {
   /// may change between calls (the kept order is then rebuilt).
   const std::vector<BoxPair>& update(const std::vector<Aabb>& boxes);
 
-  /// Adjacent swaps the last update's insertion sort made (a measure of frame coherence).
-  long last_swaps() const { return swaps_; }
-
  private:
   std::vector<int> order_;
   std::vector<BoxPair> pairs_;
-  long swaps_ = 0;
   int axis_ = -1;
 };
 
