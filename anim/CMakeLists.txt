@@ -8,6 +8,8 @@ add_library(ovoid_anim STATIC
   step.cpp
   report.cpp
   mesh_import.cpp
+  mesh_validate.cpp
+  bvh.cpp
 )
 add_library(ovoid::anim ALIAS ovoid_anim)
 target_include_directories(ovoid_anim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

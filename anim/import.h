@@ -21,7 +21,8 @@
 //   STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
 //   linearly through assimp's values and a warning names them.
 // Errors (missing file, unreadable content, no joints) throw InputError naming the file; BVH
-// files are pre-validated (validate_bvh) so that assimp only ever reads a well-formed one.
+// files are pre-validated (validate_bvh, anim/bvh.h) so that assimp only ever reads a well-formed
+// one.
 #pragma once
 
 #include <string>
@@ -59,19 +60,5 @@ Character import_character(const std::string& path);
 /// The clip named `name` (or the first clip when name is empty); a one-frame rest-pose clip when
 /// the file has no animation and name is empty. Throws InputError naming the missing clip.
 Clip select_clip(const Character& character, const std::string& name);
-
-/// The (frames declared, motion rows present) of a BVH text; rows counts non-empty lines after
-/// "Frame Time:".
-struct BvhFrameCount {
-  int declared = 0;
-  int rows = 0;
-};
-/// Checks a BVH file before assimp reads it, and counts its frames: the hierarchy's grammar (one
-/// ROOT, JOINT nesting up to 1000 deep, OFFSET with 3 numbers, CHANNELS with 0 to 6 known
-/// channels, End Site), MOTION with "Frames: N" (N >= 1) and "Frame Time: T" (T > 0), and
-/// at least N rows of exactly one finite decimal number per channel. Throws InputError
-/// "FILE:LINE: field 'NAME': what is wrong" (fields: keywords, JOINT.OFFSET.x,
-/// JOINT.Xrotation, "frame K", Frames, Frame Time).
-BvhFrameCount validate_bvh(const std::string& path);
 
 }  // namespace ovoid::anim

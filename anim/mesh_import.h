@@ -10,7 +10,8 @@
 // keeps them (its OBJ reader drops them), so the fits enclose every vertex the file's meshes hold.
 //
 // Errors (InputError, the message begins with the path): unreadable or unparsable file (assimp's
-// message), PLY/OFF headers declaring more than the file holds (prevalidate_mesh_file), no
+// message), PLY/OFF headers declaring more than the file holds (prevalidate_mesh_file,
+// anim/mesh_validate.h), no
 // triangles, a non-finite vertex ("mesh 'NAME' vertex K: coordinate is not finite (got X Y Z)", K
 // counting assimp's vertices of that mesh, which split the file's per corner).
 #pragma once
@@ -33,12 +34,6 @@ struct ImportedMesh {
   int corners_welded = 0;      ///< vertices removed by welding
   int degenerate_dropped = 0;  ///< triangles dropped because welding merged two of their corners
 };
-
-/// Checks what assimp would allocate or loop over before it reads the file: a PLY header's element
-/// counts against the data lines (ASCII) or bytes (binary) after end_header, an OFF header's
-/// vertex and face counts against the lines after it. Other extensions: nothing. Throws
-/// InputError "FILE:LINE: field 'element vertex': ...". import_mesh and import_character call it.
-void prevalidate_mesh_file(const std::string& path);
 
 /// Every mesh of the file, merged into one (welded across meshes too).
 ImportedMesh import_mesh(const std::string& path);

@@ -7,14 +7,10 @@
 
 #include "core/error.h"
 #include "core/fit.h"
+#include "core/text.h"
 
 namespace ovoid::anim {
 namespace {
-
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
 
 bool has(const std::string& s, const char* word) {
   return s.find(word) != std::string::npos;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/text.h"
 
 namespace ovoid::anim {
 namespace {
@@ -338,10 +339,7 @@ Scene load_scene(const std::string& path) {
 }
 
 Scene load_scene_or_clip(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char ch) { return std::tolower(ch); });
-  return ext == ".json" ? load_scene(path) : scene_from_clip(path);
+  return lower_extension(path) == ".json" ? load_scene(path) : scene_from_clip(path);
 }
 
 json scene_to_json(const Scene& scene, const std::string& out_path) {

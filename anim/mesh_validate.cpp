@@ -1,0 +1,233 @@
+#include "anim/mesh_validate.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "core/text.h"
+
+namespace ovoid::anim {
+namespace {
+
+[[noreturn]] void header_error(const std::string& path, int line, const std::string& field,
+                               const std::string& what) {
+  throw InputError(path + ":" + std::to_string(line) + ": field '" + field + "': " + what);
+}
+
+/// Non-empty lines of text from `pos` on (a line holding only white space does not count).
+long long count_data_lines(const std::string& text, size_t pos) {
+  long long lines = 0;
+  bool content = false;
+  for (size_t i = pos; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '\n') {
+      lines += content;
+      content = false;
+    } else if (c != ' ' && c != '\t' && c != '\r') {
+      content = true;
+    }
+  }
+  return lines + content;
+}
+
+long long header_count(const std::string& path, int line, const std::string& field,
+                       const std::string& token) {
+  const std::optional<long long> count = parse_count(token);
+  if (!count) header_error(path, line, field, "expected a count >= 0 (got '" + token + "')");
+  return *count;
+}
+
+/// PLY: the element counts of the header against what follows it. assimp reserves and loops over
+/// the declared counts (an ASCII header declaring 10^8 vertices over three lines runs for minutes).
+void prevalidate_ply(const std::string& path, const std::string& text) {
+  if (text.compare(0, 3, "ply") != 0 && text.compare(0, 3, "PLY") != 0) return;  // assimp says so
+  std::istringstream in(text);
+  std::string line, format;
+  int number = 0;
+  struct Element {
+    std::string name;
+    long long count;
+    int line;
+    long long min_bytes;  // per item, binary: the scalar properties and the list counts
+  };
+  std::vector<Element> elements;
+  auto size_of = [&](const std::string& type) -> int {
+    static const std::pair<const char*, int> kSizes[] = {
+        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+    for (const auto& [name, size] : kSizes)
+      if (type == name) return size;
+    header_error(path, number, "property", "unknown type '" + type + "'");
+  };
+  size_t data = std::string::npos;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "format") {
+      words >> format;
+    } else if (word == "element") {
+      std::string name, count;
+      words >> name >> count;
+      elements.push_back({name, header_count(path, number, "element " + name, count), number, 0});
+    } else if (word == "property" && !elements.empty()) {
+      std::string type;
+      words >> type;
+      if (type == "list") {
+        std::string count_type;
+        words >> count_type;
+        elements.back().min_bytes += size_of(count_type);
+      } else {
+        elements.back().min_bytes += size_of(type);
+      }
+    } else if (word == "end_header") {
+      data = static_cast<size_t>(in.tellg() < 0 ? text.size() : static_cast<size_t>(in.tellg()));
+      break;
+    }
+  }
+  if (data == std::string::npos) header_error(path, number, "end_header", "missing (truncated?)");
+  if (format == "ascii") {
+    const long long lines = count_data_lines(text, data);
+    long long needed = 0;
+    for (const Element& e : elements) {
+      needed += e.count;
+      if (needed > lines) {
+        header_error(path, e.line, "element " + e.name,
+                     "the header declares " + std::to_string(e.count) + " items but only " +
+                         std::to_string(lines) + " data lines follow end_header (truncated?)");
+      }
+    }
+  } else {
+    const long long bytes = static_cast<long long>(text.size() - data);
+    long long needed = 0;
+    for (const Element& e : elements) {
+      if (e.min_bytes > 0 && e.count > (bytes - needed) / e.min_bytes) {
+        header_error(path, e.line, "element " + e.name,
+                     "the header declares " + std::to_string(e.count) + " items of at least " +
+                         std::to_string(e.min_bytes) + " bytes but only " + std::to_string(bytes) +
+                         " bytes follow end_header (truncated?)");
+      }
+      needed += e.count * e.min_bytes;
+    }
+  }
+}
+
+/// OFF: "OFF" then "NV NF NE"; NV + NF lines must follow. assimp's reader asserts (aborts the
+/// process) in its triangulation step when fewer faces than declared are present.
+void prevalidate_off(const std::string& path, const std::string& text) {
+  std::istringstream in(text);
+  std::string line;
+  int number = 0;
+  std::vector<std::string> counts;
+  bool keyword = false;
+  while (counts.size() < 3 && std::getline(in, line)) {
+    ++number;
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::string word;
+    while (counts.size() < 3 && words >> word) {
+      if (!keyword) {
+        keyword = true;
+        if (word.size() >= 3 && word.compare(word.size() - 3, 3, "OFF") == 0) continue;
+      }
+      counts.push_back(word);
+    }
+  }
+  if (counts.size() < 2) header_error(path, number, "counts", "missing (expected NV NF NE)");
+  const long long vertices = header_count(path, number, "vertex count", counts[0]);
+  const long long faces = header_count(path, number, "face count", counts[1]);
+  const std::streamoff at = in.tellg();
+  const long long lines = count_data_lines(text, at < 0 ? text.size() : static_cast<size_t>(at));
+  if (vertices + faces > lines) {
+    header_error(path, number, "counts",
+                 "the header declares " + std::to_string(vertices) + " vertices and " +
+                     std::to_string(faces) + " faces but only " + std::to_string(lines) +
+                     " lines follow (truncated?)");
+  }
+}
+
+/// OBJ: vertex lines ("v x y z ...") hold three numbers, and face lines ("f a b c ...",
+/// "a/t/n" corners) indices of vertices the file defines (negative: relative to the vertices so
+/// far). assimp's reader reports neither with a line ("OBJ: vertex index out of range" for
+/// "v a b c").
+void prevalidate_obj(const std::string& path, const std::string& text) {
+  // The line's keyword ("v", "f") and the rest, leading white space skipped.
+  auto split = [](const std::string& line, std::string& rest) {
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || first + 1 >= line.size()) return '\0';
+    const char key = line[first];
+    if (line[first + 1] != ' ' && line[first + 1] != '\t') return '\0';
+    rest = line.substr(first + 2);
+    return key;
+  };
+  long long total = 0;
+  std::string line, rest;
+  {
+    std::istringstream in(text);
+    while (std::getline(in, line)) total += split(line, rest) == 'v';
+  }
+  std::istringstream in(text);
+  int number = 0;
+  long long vertices = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const char key = split(line, rest);
+    if (key != 'v' && key != 'f') continue;
+    std::istringstream words(rest);
+    std::string word;
+    if (key == 'v') {
+      // Non-finite values ("nan", "inf", 1e999) are numbers here: the mesh builder reports them
+      // with the vertex ("coordinate is not finite").
+      for (const char* axis : {"x", "y", "z"}) {
+        if (!(words >> word)) header_error(path, number, std::string("v.") + axis, "missing");
+        char* end = nullptr;
+        std::strtod(word.c_str(), &end);
+        if (*end != '\0') {
+          header_error(path, number, std::string("v.") + axis,
+                       "not a number (got '" + shown(word) + "')");
+        }
+      }
+      ++vertices;
+      continue;
+    }
+    int corner = 0;
+    while (words >> word) {
+      ++corner;
+      char* end = nullptr;
+      const long long index = std::strtoll(word.c_str(), &end, 10);
+      const bool bad_syntax = end == word.c_str() || (*end != '\0' && *end != '/');
+      const bool out_of_range =
+          index == 0 || (index > 0 && index > total) || (index < 0 && index < -vertices);
+      if (bad_syntax || out_of_range) {
+        header_error(path, number, "f corner " + std::to_string(corner),
+                     "not the index of a vertex (got '" + shown(word) + "', the file has " +
+                         std::to_string(total) + " vertices)");
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void prevalidate_mesh_file(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext != ".ply" && ext != ".off" && ext != ".obj") return;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;  // the reader reports it
+  std::stringstream bytes;
+  bytes << in.rdbuf();
+  const std::string text = bytes.str();
+  if (ext == ".ply") prevalidate_ply(path, text);
+  if (ext == ".off") prevalidate_off(path, text);
+  if (ext == ".obj") prevalidate_obj(path, text);
+}
+
+}  // namespace ovoid::anim
