@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -36,6 +39,7 @@ class BvhValidator {
     const std::string time = take("Frame Time");
     const double seconds = number(time, "Frame Time");
     if (!(seconds > 0)) fail(line_, "Frame Time", "must be > 0 (got " + time + ")");
+    count.fps = frame_rate_of(time, seconds);
     // The rows: every non-empty line after Frame Time holds exactly one value per channel.
     skip_to_line_end();
     while (pos_ < text_.size()) {
@@ -181,6 +185,14 @@ class BvhValidator {
     if (depth > kMaxDepth) fail(line_, "JOINT", "nested deeper than " + std::to_string(kMaxDepth));
     const std::string name = take("JOINT");
     if (name == "{" || name == "}") fail(line_, "JOINT", "a joint needs a name");
+    // Names must be unique: assimp applies every motion channel to the first node of its name, so
+    // a second "LeftArm" would move the first one and stand still itself.
+    const auto [first, inserted] = joint_lines_.try_emplace(name, line_);
+    if (!inserted) {
+      fail(line_, "JOINT",
+           "the name '" + shown(name) + "' is used twice (lines " + std::to_string(first->second) +
+               " and " + std::to_string(line_) + "); joint names must be unique");
+    }
     expect("{", name);
     while (true) {
       const std::string token = take(name);
@@ -228,12 +240,59 @@ class BvhValidator {
   int line_ = 1;
   int channels_ = 0;
   std::vector<std::string> channel_names_;
+  std::map<std::string, int> joint_lines_;  // each joint's name and the line that names it
 };
 
 }  // namespace
 
+double frame_rate_of(const std::string& token, double seconds) {
+  // The decimal exponent of the token's last digit: digits after the point, less the exponent.
+  const size_t point = token.find('.');
+  const size_t e = token.find_first_of("eE");
+  const size_t mantissa_end = e == std::string::npos ? token.size() : e;
+  const long decimals = point == std::string::npos || point > mantissa_end
+                            ? 0
+                            : static_cast<long>(mantissa_end - point - 1);
+  const long exponent =
+      e == std::string::npos ? 0 : std::strtol(token.c_str() + e + 1, nullptr, 10);
+  const double half_unit = 0.5 * std::pow(10.0, static_cast<double>(exponent - decimals));
+  const double rate = 1.0 / seconds;
+  const double whole = std::round(rate);
+  // The comparison itself rounds: allow a few units of double's roundoff of T.
+  const double slack = half_unit + 4 * 0x1p-53 * seconds;
+  if (whole >= 1 && std::abs(1.0 / whole - seconds) <= slack) return whole;
+  return rate;
+}
+
+bool has_utf8_bom(std::string_view text) {
+  return text.substr(0, 3) == "\xEF\xBB\xBF";
+}
+
+bool is_bvh_text(std::string_view text) {
+  size_t i = has_utf8_bom(text) ? 3 : 0;
+  while (i < text.size() &&
+         (text[i] == ' ' || text[i] == '\t' || text[i] == '\r' || text[i] == '\n'))
+    ++i;
+  return text.substr(i, 9) == "HIERARCHY";
+}
+
+bool is_bvh_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[256] = {};
+  in.read(head, sizeof head);
+  return is_bvh_text(std::string_view(head, static_cast<size_t>(in.gcount())));
+}
+
 BvhFrameCount validate_bvh(const std::string& path) {
-  const std::string text = read_whole_file(path);
+  // A UTF-8 byte order mark is no part of the text, and a CR alone ends a line as CRLF and LF do
+  // (assimp's tokenizer takes all three as white space); line numbers are the file's.
+  const std::string bytes = read_whole_file(path);
+  std::string text;
+  text.reserve(bytes.size());
+  for (size_t i = has_utf8_bom(bytes) ? 3 : 0; i < bytes.size(); ++i) {
+    const bool lone_cr = bytes[i] == '\r' && (i + 1 == bytes.size() || bytes[i + 1] != '\n');
+    text += lone_cr ? '\n' : bytes[i];
+  }
   return BvhValidator(path, text).run();
 }
 

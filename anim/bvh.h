@@ -4,10 +4,13 @@
 // a file reaches it only once its grammar and counts are known good: one ROOT, JOINT nesting up to
 // 1000 deep, OFFSET with 3 numbers, CHANNELS with 0 to 6 known channels, End Site, MOTION with
 // "Frames: N" (N >= 1) and "Frame Time: T" (T > 0), and at least N rows of exactly one finite
-// decimal number per channel. import_character (import.h) calls it for every BVH file.
+// decimal number per channel; joint names unique. A UTF-8 byte order mark and CR-only line ends
+// are accepted. Every reader that hands a file to assimp calls
+// it for every file that is BVH by content, whatever its name (import_character, import_mesh).
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace ovoid::anim {
 
@@ -16,7 +19,27 @@ namespace ovoid::anim {
 struct BvhFrameCount {
   int declared = 0;
   int rows = 0;
+  /// Frames per second, read from the Frame Time as written, in double (see frame_rate_of).
+  double fps = 0.0;
 };
+
+/// The frame rate a BVH "Frame Time: T" line means, T as written (token) and as read (seconds).
+/// A frame time is 1 / fps rounded to the digits it shows: 0.0333333 is 1/30 to seven decimals,
+/// and 1 / 0.0333333 = 30.00003 (or assimp's single-precision 29.999998) would put frame k at
+/// k × 0.0333333 s instead of k / 30. So when a whole rate n has a frame time 1 / n that rounds to
+/// the written digits (|1/n − T| no more than half a unit of T's last digit), the rate is n;
+/// otherwise it is 1 / T in double (29.97 fps stays 29.97...).
+double frame_rate_of(const std::string& token, double seconds);
+
+/// True when text begins with the UTF-8 byte order mark EF BB BF (assimp's BVH reader refuses it).
+bool has_utf8_bom(std::string_view text);
+
+/// True when text (the start of a file) is BVH by content, as assimp detects it: the keyword
+/// HIERARCHY after a byte order mark, if any, and any white space. The file's name does not matter
+/// (a BVH named clip.txt is BVH).
+bool is_bvh_text(std::string_view text);
+/// is_bvh_text on the first bytes of the file at path (false when it cannot be read).
+bool is_bvh_file(const std::string& path);
 
 /// Checks the BVH file at path and counts its frames. Throws InputError
 /// "FILE:LINE: field 'NAME': what is wrong" (fields: keywords, JOINT.OFFSET.x, JOINT.Xrotation,

@@ -65,8 +65,22 @@ Eigen::Quaterniond interpolate(const KeyTrack<Eigen::Quaterniond>& track, double
 
 }  // namespace
 
+// The last key must be a frame. A duration meant to be exactly n / rate often arrives a little
+// short or long: glTF stores key times in single precision (robot_expressive's Dance: 81 keys at
+// 24 fps end at 3.3333333f s, 79.999998 frames), and assimp's tick conversions round too. So the
+// frame position of the last key is rounded to the nearest frame when it lies within the rounding
+// those times can carry (kKeyTimeRelativeError of the magnitudes of the first and last key, in
+// frames at this rate, and never less than kMinFrameSnap); otherwise the frames are those that
+// start no later than the last key (floor), as before. Rounding up can only add a frame at the
+// last key's time, which samples the last key.
 double Clip::frames_at(double rate) const {
-  return std::floor(duration * rate + 1e-6) + 1;
+  const double position = duration * rate;
+  const double end = start + duration;
+  const double slack =
+      std::max(kMinFrameSnap, rate * kKeyTimeRelativeError * (std::abs(start) + std::abs(end)));
+  const double nearest = std::round(position);
+  const double whole = std::abs(position - nearest) <= slack ? nearest : std::floor(position);
+  return whole + 1;
 }
 
 int Clip::frame_count(double rate) const {

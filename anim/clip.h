@@ -22,6 +22,13 @@ namespace ovoid::anim {
 
 enum class Interpolation { Linear, Step };
 
+/// Relative error a key time may carry from the file and the importer: twice single precision's
+/// unit roundoff (2^-24), since glTF stores times as floats and assimp converts ticks once more.
+inline constexpr double kKeyTimeRelativeError = 0x1p-23;
+/// Least distance, in frames, within which the last key counts as on a frame: the double rounding
+/// of duration × rate (and what the frame count used before it accounted for single precision).
+inline constexpr double kMinFrameSnap = 1e-6;
+
 template <class Value>
 struct KeyTrack {
   std::vector<double> times;  ///< seconds, strictly increasing
@@ -47,7 +54,8 @@ struct Clip {
   double fps = 30.0;                  ///< the clip's own frame rate (frames per second)
   std::vector<std::string> warnings;  ///< from loading (row counts, interpolation modes)
 
-  /// Number of frames at `rate` frames per second covering [start, start + duration], as a
+  /// Number of frames at `rate` frames per second covering [start, start + duration], the last
+  /// key included when it lies within the rounding of key times of a frame (see clip.cpp), as a
   /// double (it may exceed int: a unit mistake in a rate or a key time).
   double frames_at(double rate) const;
   /// frames_at(rate), saturated at INT_MAX (check_scene refuses counts above 10^8).

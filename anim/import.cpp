@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -131,12 +132,15 @@ double implied_fps(const Clip& clip) {
   return 30.0;
 }
 
-Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton, bool is_bvh,
-                       const std::string& path) {
+/// bvh_fps: for a BVH, the frame rate read from its text (bvh.h, frame_rate_of). assimp's BVH
+/// keys are at ticks 0, 1, 2, ... (one tick a frame) with 1 / the single-precision frame time as
+/// ticks per second; the text's rate in double replaces it, so frame k is at k / fps exactly.
+Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton,
+                       std::optional<double> bvh_fps, const std::string& path) {
   Clip clip;
   clip.name = anim.mName.C_Str();
   clip.tracks.resize(skeleton.joints.size());
-  const double tps = anim.mTicksPerSecond > 0 ? anim.mTicksPerSecond : 25.0;
+  const double tps = bvh_fps ? *bvh_fps : anim.mTicksPerSecond > 0 ? anim.mTicksPerSecond : 25.0;
   double first = INFINITY, last = -INFINITY;
   for (unsigned c = 0; c < anim.mNumChannels; ++c) {
     const aiNodeAnim& ch = *anim.mChannels[c];
@@ -169,7 +173,7 @@ Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton, bool i
   if (!(first <= last)) first = last = 0.0;
   clip.start = first;
   clip.duration = last - first;
-  clip.fps = is_bvh ? tps : implied_fps(clip);
+  clip.fps = bvh_fps ? *bvh_fps : implied_fps(clip);
   return clip;
 }
 
@@ -356,11 +360,15 @@ void mark_bones(const aiScene& scene, const std::set<std::string>& skin_bones,
 }  // namespace
 
 Character import_character(const std::string& path) {
+  if (path.find('\0') != std::string::npos)
+    throw InputError(shown(path) + ": the path holds a NUL byte");
   if (!std::filesystem::is_regular_file(path)) throw InputError(path + ": no such file");
   Character character;
   character.path = path;
   const std::string ext = lower_extension(path);
-  character.is_bvh = ext == ".bvh";
+  // By content, as assimp detects it: a BVH under another name is read, validated and
+  // interpreted as a BVH (issue 17).
+  character.is_bvh = ext == ".bvh" || is_bvh_file(path);
   // BVH is checked before assimp reads it: assimp allocates what the header declares (Frames:
   // 10^9 with three rows is a bad_alloc or the whole memory) and reads values across row ends.
   BvhFrameCount bvh_count;
@@ -373,7 +381,14 @@ Character import_character(const std::string& path) {
 
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-  const aiScene* scene = importer.ReadFile(path, 0);
+  const aiScene* scene = nullptr;
+  if (character.is_bvh && has_utf8_bom(read_whole_file(path).substr(0, 3))) {
+    // assimp's BVH reader refuses the byte order mark: it reads the text without it.
+    const std::string text = read_whole_file(path).substr(3);
+    scene = importer.ReadFileFromMemory(text.data(), text.size(), 0, "bvh");
+  } else {
+    scene = importer.ReadFile(path, 0);
+  }
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path + ": cannot read (" + importer.GetErrorString() + ")");
   }
@@ -387,8 +402,9 @@ Character import_character(const std::string& path) {
   mark_bones(*scene, skin_bones, character);
 
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
-    character.clips.push_back(
-        convert_animation(*scene->mAnimations[a], character.skeleton, character.is_bvh, path));
+    character.clips.push_back(convert_animation(
+        *scene->mAnimations[a], character.skeleton,
+        character.is_bvh ? std::optional<double>(bvh_count.fps) : std::nullopt, path));
   }
   if (ext == ".gltf" || ext == ".glb") {
     // The file's own JSON is read leniently (assimp accepted the file): a key of an unexpected

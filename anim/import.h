@@ -13,10 +13,12 @@
 // the nodes that hold meshes (a rigid body per node).
 //
 // Quirks handled and reported as warnings in the clip:
-// - BVH: per-joint channel orders and mixed orders (assimp composes each joint's rotations in the
-//   order its CHANNELS line gives them), CRLF line endings, and a "Frames:" header below the
-//   number of motion rows (assimp keeps the header's count; the warning says so; fewer rows
-//   than declared are an error of validate_bvh).
+// - BVH, recognised by content (HIERARCHY first) whatever the file's name: per-joint channel
+//   orders and mixed orders (assimp composes each joint's rotations in the order its CHANNELS line
+//   gives them), CRLF or CR-only line endings, a UTF-8 byte order mark, the frame rate read from
+//   the text in double (anim/bvh.h, frame_rate_of: 0.0333333 is 30 fps), and a "Frames:" header
+//   below the number of motion rows (assimp keeps the header's count; the warning says so; fewer
+//   rows than declared are an error of validate_bvh).
 // - glTF: assimp 5.2 drops the samplers' interpolation mode. The file's own JSON is read again:
 //   STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
 //   linearly through assimp's values and a warning names them.

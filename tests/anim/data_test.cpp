@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <iostream>
 
+#include "anim/import.h"
 #include "anim/report.h"
 #include "anim/rig.h"
 #include "anim/scene.h"
@@ -91,4 +92,17 @@ TEST_CASE("a static multi-object file is checked as a one-frame scene of its obj
   CHECK(r.skipped.empty());  // no rest pose to excuse overlaps in a static file
   CHECK(r.pairs_considered == 21);
   std::cout << ovoid::anim::report_text(r, "jeep_psionic.3ds", 0.0);
+}
+
+// Regression (issue 11, defect 3): 81 keys over 3.333 s at 24 fps were checked as 80 frames.
+TEST_CASE("robot_expressive's Dance is checked with all of its 81 keys", "[anim][clip][data]") {
+  const ovoid::anim::Character robot =
+      ovoid::anim::import_character(ovoid::test::shared_data("robot_expressive.glb"));
+  const ovoid::anim::Clip dance = ovoid::anim::select_clip(robot, "Dance");
+  size_t keys = 0;
+  for (const ovoid::anim::JointTrack& t : dance.tracks)
+    keys = std::max({keys, t.translation.times.size(), t.rotation.times.size()});
+  CAPTURE(dance.duration, dance.fps);
+  CHECK(keys == 81);
+  CHECK(dance.frame_count() == 81);
 }

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "anim/bvh.h"
 #include "anim/clip.h"
 #include "anim/import.h"
 #include "anim/skeleton.h"
@@ -173,4 +174,51 @@ TEST_CASE("parents come before their children in the flattened skeleton", "[anim
   CHECK(c.is_bone[*c.skeleton.find_joint("Root")]);
   CHECK(c.is_end_site[*c.skeleton.find_joint("EndSite_Child")]);
   CHECK_FALSE(c.is_bone[*c.skeleton.find_joint("EndSite_Child")]);
+}
+
+// Regression (issue 11, defect 3): frames_at was floor(duration × rate + 1e-6) + 1, and a
+// duration that single precision leaves a few ulps short of n / rate dropped the last key
+// (robot_expressive's Dance: 3.3333333f s at 24 fps is 79.999998 frames, so 80 frames, not 81).
+TEST_CASE("the last key is a frame when single precision leaves its time a little short",
+          "[anim][clip]") {
+  ovoid::anim::Clip clip;
+  SECTION("80 frame intervals at 24 fps, the duration in single precision") {
+    clip.duration = static_cast<float>(80.0 / 24.0);
+    CHECK(clip.frame_count(24) == 81);
+  }
+  SECTION("the same far from time zero") {
+    clip.start = static_cast<float>(1000.0);
+    clip.duration = static_cast<float>(1000.0 + 80.0 / 24.0) - clip.start;
+    CHECK(clip.frame_count(24) == 81);
+  }
+  SECTION("a duration between frames keeps the frames that start before its end") {
+    clip.duration = 0.99;  // 29.7 frame intervals at 30 fps
+    CHECK(clip.frame_count(30) == 30);
+    clip.duration = 1.0;
+    CHECK(clip.frame_count(30) == 31);
+  }
+}
+
+// Regression (issue 11): the JSON fps of a BVH with "Frame Time: 0.0333333" was 29.999998
+// (assimp's 1 / float(T)). The frame time is 1/30 to the seven decimals written, so the rate is
+// 30 and frame k is at k / 30 s; a frame time that no whole rate rounds to keeps 1 / T.
+TEST_CASE("a BVH frame time reads as the whole rate its digits round", "[anim][bvh]") {
+  const auto with_time = [](const std::string& time) {
+    std::string text = chain_bvh("ZXY", "0 0 0 0 0 0 0 0 0", 3);
+    text.replace(text.find("Frame Time: 0.5"), 15, "Frame Time: " + time);
+    return text;
+  };
+  const Character thirty =
+      ovoid::anim::import_character(write_temp("thirty.bvh", with_time("0.0333333")));
+  CHECK(thirty.clips.at(0).fps == 30.0);
+  CHECK(thirty.clips.at(0).frame_count() == 3);
+  const std::vector<double>& times =
+      thirty.clips.at(0).tracks.at(*thirty.skeleton.find_joint("Root")).rotation.times;
+  REQUIRE(times.size() == 3);
+  CHECK(times[2] == 2.0 / 30.0);
+  CHECK(ovoid::anim::frame_rate_of("0.0083333", 0.0083333) == 120.0);
+  CHECK(ovoid::anim::frame_rate_of(".041667", .041667) == 24.0);
+  CHECK(ovoid::anim::frame_rate_of("3.33333e-2", 3.33333e-2) == 30.0);
+  CHECK(ovoid::anim::frame_rate_of("0.0333667", 0.0333667) == 1 / 0.0333667);
+  CHECK(ovoid::anim::frame_rate_of("0.5", 0.5) == 2.0);
 }
