@@ -10,6 +10,7 @@ add_library(ovoid_anim STATIC
   mesh_import.cpp
   mesh_validate.cpp
   bvh.cpp
+  obj_mesh.cpp
 )
 add_library(ovoid::anim ALIAS ovoid_anim)
 target_include_directories(ovoid_anim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

@@ -14,8 +14,11 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "anim/bvh.h"
 #include "anim/mesh_validate.h"
+#include "anim/obj_mesh.h"
 #include "core/error.h"
+#include "core/text.h"
 
 namespace ovoid::anim {
 
@@ -41,6 +44,27 @@ class MeshBuilder {
  public:
   explicit MeshBuilder(std::string name) { mesh_.name = std::move(name); }
 
+  /// The index of p among the welded vertices (added when new).
+  int add_vertex(const Eigen::Vector3d& p) {
+    const Key key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
+    const auto [it, inserted] = index_.try_emplace(key, static_cast<int>(mesh_.vertices.size()));
+    if (inserted) {
+      mesh_.vertices.push_back(p);
+    } else {
+      ++mesh_.corners_welded;
+    }
+    return it->second;
+  }
+
+  /// Adds the triangle of welded vertices t unless welding made it degenerate.
+  void add_triangle(const ovoid::Triangle& t) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
+      ++mesh_.degenerate_dropped;
+      return;
+    }
+    mesh_.triangles.push_back(t);
+  }
+
   void add(const std::string& path, const aiMesh& source, const Eigen::Matrix4d& transform) {
     std::vector<int> remap(source.mNumVertices);
     for (unsigned i = 0; i < source.mNumVertices; ++i) {
@@ -52,25 +76,41 @@ class MeshBuilder {
           << ": coordinate is not finite (got " << v.x << ' ' << v.y << ' ' << v.z << ")";
         throw InputError(s.str());
       }
-      const Key key{p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
-      const auto [it, inserted] = index_.try_emplace(key, static_cast<int>(mesh_.vertices.size()));
-      if (inserted) {
-        mesh_.vertices.push_back(p);
-      } else {
-        ++mesh_.corners_welded;
-      }
-      remap[i] = it->second;
+      remap[i] = add_vertex(p);
     }
     for (unsigned f = 0; f < source.mNumFaces; ++f) {
       const aiFace& face = source.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines
-      const ovoid::Triangle t{remap[face.mIndices[0]], remap[face.mIndices[1]],
-                              remap[face.mIndices[2]]};
-      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) {
-        ++mesh_.degenerate_dropped;
-        continue;
+      // assimp passes a format's indices on as the file gives them (a PLY face "3 0 1 999999" on
+      // four vertices): each must be a vertex of this mesh.
+      for (unsigned k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= source.mNumVertices) {
+          throw InputError(path + ": mesh '" + source.mName.C_Str() + "' face " +
+                           std::to_string(f) + ": vertex index " +
+                           std::to_string(face.mIndices[k]) + " is not a vertex (the mesh has " +
+                           std::to_string(source.mNumVertices) + ")");
+        }
       }
-      mesh_.triangles.push_back(t);
+      add_triangle({remap[face.mIndices[0]], remap[face.mIndices[1]], remap[face.mIndices[2]]});
+    }
+  }
+
+  /// An OBJ file's vertices as written and its faces, triangulated as fans.
+  void add(const std::string& path, const ObjMesh& source) {
+    std::vector<int> remap(source.vertices.size());
+    for (size_t i = 0; i < source.vertices.size(); ++i) {
+      if (!source.vertices[i].allFinite()) {
+        std::ostringstream s;
+        const Eigen::Vector3d& v = source.vertices[i];
+        s << path << ": vertex " << i + 1 << ": coordinate is not finite (got " << v.x() << ' '
+          << v.y() << ' ' << v.z() << ")";
+        throw InputError(s.str());
+      }
+      remap[i] = add_vertex(source.vertices[i]);
+    }
+    for (const std::vector<int>& face : source.faces) {
+      for (size_t k = 2; k < face.size(); ++k)
+        add_triangle({remap[face[0]], remap[face[k - 1]], remap[face[k]]});
     }
   }
 
@@ -88,8 +128,10 @@ Eigen::Matrix4d to_eigen(const aiMatrix4x4& m) {
   return e;
 }
 
-// Reads the scene; the Importer owns it, so the caller keeps the Importer alive.
-const aiScene& read_scene(Assimp::Importer& importer, const std::string& path) {
+// What every reader checks first: a regular, non-empty file that the pre-checks accept.
+void check_readable(const std::string& path) {
+  if (path.find('\0') != std::string::npos)
+    throw InputError(shown(path) + ": the path holds a NUL byte");
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError(path + ": cannot open the file (no such file)");
@@ -97,6 +139,14 @@ const aiScene& read_scene(Assimp::Importer& importer, const std::string& path) {
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throw InputError(path + ": cannot read the mesh: the file is empty");
   prevalidate_mesh_file(path);
+  // A BVH (by content, whatever its name) goes to assimp only once validated, as in
+  // import_character.
+  if (is_bvh_file(path)) validate_bvh(path);
+}
+
+// Reads the scene; the Importer owns it, so the caller keeps the Importer alive.
+const aiScene& read_scene(Assimp::Importer& importer, const std::string& path) {
+  check_readable(path);
   // Read first, then triangulate: given the step directly, ReadFile fails a file of points or
   // lines with "No meshes remaining", whereas this loader reports "no triangles" itself. Points
   // and lines stay in the scene and are skipped face by face.
@@ -124,6 +174,15 @@ void require_triangles(const std::string& path, size_t triangles) {
 }  // namespace
 
 ImportedMesh import_mesh(const std::string& path) {
+  if (lower_extension(path) == ".obj") {
+    // OBJ in double, as written (obj_mesh.h), after the same checks as every file.
+    check_readable(path);
+    MeshBuilder builder(std::filesystem::path(path).filename().string());
+    builder.add(path, read_obj(path));
+    ImportedMesh mesh = builder.take();
+    require_triangles(path, mesh.triangles.size());
+    return mesh;
+  }
   Assimp::Importer importer;
   const aiScene& scene = read_scene(importer, path);
   MeshBuilder builder(std::filesystem::path(path).filename().string());

@@ -7,13 +7,18 @@
 // Vertices are welded by exact equality of their placed coordinates (assimp splits them per face
 // corner wherever normals or texture coordinates differ), and triangles that welding makes
 // degenerate (two equal corners) are dropped. Vertices no triangle uses are kept where assimp
-// keeps them (its OBJ reader drops them), so the fits enclose every vertex the file's meshes hold.
+// keeps them, so the fits enclose every vertex the file's meshes hold.
+//
+// OBJ is read by import_mesh in double from the text (anim/obj_mesh.h), not through assimp's
+// single precision: the vertices are those the file writes, every "v" line of it, and polygons
+// become triangle fans. (import_mesh_parts still reads OBJ through assimp, in single precision.)
 //
 // Errors (InputError, the message begins with the path): unreadable or unparsable file (assimp's
-// message), PLY/OFF headers declaring more than the file holds (prevalidate_mesh_file,
-// anim/mesh_validate.h), no
+// message), PLY/OFF/OBJ headers, counts and indices the file does not back
+// (prevalidate_mesh_file, anim/mesh_validate.h), a face index past its mesh's vertices, no
 // triangles, a non-finite vertex ("mesh 'NAME' vertex K: coordinate is not finite (got X Y Z)", K
-// counting assimp's vertices of that mesh, which split the file's per corner).
+// counting assimp's vertices of that mesh, which split the file's per corner; for OBJ "vertex K",
+// the K-th "v" line).
 #pragma once
 
 #include <Eigen/Core>

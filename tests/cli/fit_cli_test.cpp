@@ -3,11 +3,14 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 
 #include "anim/mesh_import.h"
@@ -68,7 +71,96 @@ void check_json(const nlohmann::json& doc, const std::vector<Eigen::Vector3d>& v
   }
 }
 
+/// The "v" lines of an OBJ text read here in double (strtod): the vertices as the file writes
+/// them, independent of ovoid's readers.
+std::vector<Eigen::Vector3d> obj_vertices_as_written(const std::string& text) {
+  std::vector<Eigen::Vector3d> vertices;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    std::string key, x, y, z;
+    if (words >> key >> x >> y >> z && key == "v") {
+      vertices.emplace_back(std::strtod(x.c_str(), nullptr), std::strtod(y.c_str(), nullptr),
+                            std::strtod(z.c_str(), nullptr));
+    }
+  }
+  return vertices;
+}
+
+/// (x − c)ᵀ R D⁻² Rᵀ (x − c) for an ellipsoid as the JSON writes it, in double, with
+/// R = P(q) / |q|² (core/ellipsoid.h's definition; no code shared with core/).
+double written_level(const nlohmann::json& m, const Eigen::Vector3d& x) {
+  const double w = m["rotation"][0], a = m["rotation"][1], b = m["rotation"][2],
+               c = m["rotation"][3];
+  const double n = w * w + a * a + b * b + c * c;
+  Eigen::Matrix3d p;
+  p << w * w + a * a - b * b - c * c, 2 * (a * b - w * c), 2 * (a * c + w * b), 2 * (a * b + w * c),
+      w * w - a * a + b * b - c * c, 2 * (b * c - w * a), 2 * (a * c - w * b), 2 * (b * c + w * a),
+      w * w - a * a - b * b + c * c;
+  const Eigen::Vector3d d = x - Eigen::Vector3d(m["center"][0], m["center"][1], m["center"][2]);
+  const Eigen::Vector3d y = p.transpose() * d / n;
+  double level = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double r = m["radii"][i];
+    level += (y(i) / r) * (y(i) / r);
+  }
+  return level;
+}
+
+/// Every method of `ovoid fit --json - MESH` holds every vertex as the OBJ text writes it, in
+/// double and exactly, with the ellipsoid read back from the JSON.
+void check_holds_as_written(const fs::path& mesh) {
+  const std::vector<Eigen::Vector3d> vertices = obj_vertices_as_written(slurp(mesh));
+  REQUIRE(vertices.size() >= 4);
+  const Run r = run_ovoid("fit --json - " + mesh.string());
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc.at("methods").size() == 6);
+  for (const nlohmann::json& m : doc.at("methods")) {
+    CAPTURE(mesh.filename().string(), m.at("method").get<std::string>());
+    double worst = 0;
+    for (const Eigen::Vector3d& v : vertices) worst = std::max(worst, written_level(m, v));
+    CAPTURE(worst - 1);
+    CHECK(worst <= 1);
+    CHECK(ovoid::test::count_outside_exactly(ellipsoid_from(m), vertices) == 0);
+  }
+}
+
 }  // namespace
+
+// Regression (issue 11, defect 2): assimp reads OBJ coordinates in single precision with an
+// approximate parser, and the fits held those float vertices with a relative margin of 1e-9, far
+// below float's 6e-8: the vertices as the file writes them came out at levels up to 1 + 2.9e-8
+// (spot_cow, weighted). The mesh here has 17-digit coordinates that no float represents.
+TEST_CASE("every ellipsoid as the JSON writes it holds every vertex as the OBJ writes it",
+          "[cli][fit]") {
+  const unsigned seed = 20261218;
+  CAPTURE(seed);
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal;
+  std::string text;
+  char line[128];
+  const int n = 300;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3d p(normal(random), normal(random), normal(random));
+    p = p.normalized().cwiseProduct(Eigen::Vector3d(3.1, 1.7, 0.9)) +
+        Eigen::Vector3d(12.3, -4.5, 0.7);
+    std::snprintf(line, sizeof line, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+    text += line;
+  }
+  for (int i = 1; i + 2 <= n; ++i) {
+    text +=
+        "f " + std::to_string(i) + " " + std::to_string(i + 1) + " " + std::to_string(i + 2) + "\n";
+  }
+  check_holds_as_written(write_file("seventeen_digits.obj", text));
+}
+
+TEST_CASE("every ellipsoid as written holds the shared meshes' vertices as written",
+          "[cli][fit][data]") {
+  const std::string file = GENERATE(as<std::string>{}, "skull_lowres.obj", "spot_cow_lowres.obj");
+  check_holds_as_written(ovoid::test::shared_data(file));
+}
 
 TEST_CASE("fit prints one row per method with volumes as ratios to the MVEE", "[cli][fit]") {
   const fs::path mesh = write_file("mesh.obj", kMesh);
