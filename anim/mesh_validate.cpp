@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -42,30 +43,41 @@ long long header_count(const std::string& path, int line, const std::string& fie
   return *count;
 }
 
-/// PLY: the element counts of the header against what follows it. assimp reserves and loops over
-/// the declared counts (an ASCII header declaring 10^8 vertices over three lines runs for minutes).
-void prevalidate_ply(const std::string& path, const std::string& text) {
-  if (text.compare(0, 3, "ply") != 0 && text.compare(0, 3, "PLY") != 0) return;  // assimp says so
+struct PlyProperty {
+  std::string name;
+  bool list = false;
+};
+
+struct PlyElement {
+  std::string name;
+  long long count = 0;
+  int line = 0;
+  long long min_bytes = 0;  // per item, binary: the scalar properties and the list counts
+  std::vector<PlyProperty> properties;
+};
+
+struct PlyHeader {
+  std::string format;
+  std::vector<PlyElement> elements;
+  size_t data = std::string::npos;  // offset of the first byte after end_header
+  int lines = 0;                    // lines of the header, end_header included
+};
+
+int ply_type_size(const std::string& path, int line, const std::string& type) {
+  static const std::pair<const char*, int> kSizes[] = {
+      {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
+      {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
+      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  for (const auto& [name, size] : kSizes)
+    if (type == name) return size;
+  header_error(path, line, "property", "unknown type '" + shown(type) + "'");
+}
+
+PlyHeader read_ply_header(const std::string& path, const std::string& text) {
   std::istringstream in(text);
-  std::string line, format;
-  int number = 0;
-  struct Element {
-    std::string name;
-    long long count;
-    int line;
-    long long min_bytes;  // per item, binary: the scalar properties and the list counts
-  };
-  std::vector<Element> elements;
-  auto size_of = [&](const std::string& type) -> int {
-    static const std::pair<const char*, int> kSizes[] = {
-        {"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},  {"short", 2}, {"ushort", 2},
-        {"int16", 2}, {"uint16", 2},  {"int", 4},    {"uint", 4},   {"int32", 4}, {"uint32", 4},
-        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
-    for (const auto& [name, size] : kSizes)
-      if (type == name) return size;
-    header_error(path, number, "property", "unknown type '" + type + "'");
-  };
-  size_t data = std::string::npos;
+  std::string line;
+  PlyHeader header;
+  int& number = header.lines;
   while (std::getline(in, line)) {
     ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -73,31 +85,41 @@ void prevalidate_ply(const std::string& path, const std::string& text) {
     std::string word;
     words >> word;
     if (word == "format") {
-      words >> format;
+      words >> header.format;
     } else if (word == "element") {
       std::string name, count;
       words >> name >> count;
-      elements.push_back({name, header_count(path, number, "element " + name, count), number, 0});
-    } else if (word == "property" && !elements.empty()) {
-      std::string type;
+      header.elements.push_back(
+          {name, header_count(path, number, "element " + name, count), number, 0, {}});
+    } else if (word == "property" && !header.elements.empty()) {
+      std::string type, name;
       words >> type;
+      PlyElement& e = header.elements.back();
       if (type == "list") {
-        std::string count_type;
-        words >> count_type;
-        elements.back().min_bytes += size_of(count_type);
+        std::string count_type, value_type;
+        words >> count_type >> value_type >> name;
+        e.min_bytes += ply_type_size(path, number, count_type);
+        ply_type_size(path, number, value_type);
+        e.properties.push_back({name, true});
       } else {
-        elements.back().min_bytes += size_of(type);
+        words >> name;
+        e.min_bytes += ply_type_size(path, number, type);
+        e.properties.push_back({name, false});
       }
     } else if (word == "end_header") {
-      data = static_cast<size_t>(in.tellg() < 0 ? text.size() : static_cast<size_t>(in.tellg()));
-      break;
+      header.data = in.tellg() < 0 ? text.size() : static_cast<size_t>(in.tellg());
+      return header;
     }
   }
-  if (data == std::string::npos) header_error(path, number, "end_header", "missing (truncated?)");
-  if (format == "ascii") {
-    const long long lines = count_data_lines(text, data);
+  header_error(path, number, "end_header", "missing (truncated?)");
+}
+
+/// The element counts against what follows the header: data lines (ASCII) or bytes (binary).
+void check_ply_counts(const std::string& path, const std::string& text, const PlyHeader& header) {
+  if (header.format == "ascii") {
+    const long long lines = count_data_lines(text, header.data);
     long long needed = 0;
-    for (const Element& e : elements) {
+    for (const PlyElement& e : header.elements) {
       needed += e.count;
       if (needed > lines) {
         header_error(path, e.line, "element " + e.name,
@@ -105,17 +127,109 @@ void prevalidate_ply(const std::string& path, const std::string& text) {
                          std::to_string(lines) + " data lines follow end_header (truncated?)");
       }
     }
-  } else {
-    const long long bytes = static_cast<long long>(text.size() - data);
-    long long needed = 0;
-    for (const Element& e : elements) {
-      if (e.min_bytes > 0 && e.count > (bytes - needed) / e.min_bytes) {
-        header_error(path, e.line, "element " + e.name,
-                     "the header declares " + std::to_string(e.count) + " items of at least " +
-                         std::to_string(e.min_bytes) + " bytes but only " + std::to_string(bytes) +
-                         " bytes follow end_header (truncated?)");
+    return;
+  }
+  const long long bytes = static_cast<long long>(text.size() - header.data);
+  long long needed = 0;
+  for (const PlyElement& e : header.elements) {
+    if (e.min_bytes > 0 && e.count > (bytes - needed) / e.min_bytes) {
+      header_error(path, e.line, "element " + e.name,
+                   "the header declares " + std::to_string(e.count) + " items of at least " +
+                       std::to_string(e.min_bytes) + " bytes but only " + std::to_string(bytes) +
+                       " bytes follow end_header (truncated?)");
+    }
+    needed += e.count * e.min_bytes;
+  }
+}
+
+/// ASCII data, one item a line: every list count is a whole number no larger than the values its
+/// line holds (assimp reserves what it says: 4e9 is a bad_alloc), and every face's vertex indices
+/// name a vertex of the file (assimp passes them on unchecked: a segfault, or a read past the
+/// array that answers).
+void check_ply_ascii_data(const std::string& path, const std::string& text,
+                          const PlyHeader& header) {
+  long long vertices = 0;
+  for (const PlyElement& e : header.elements)
+    if (e.name == "vertex") vertices = e.count;
+  std::istringstream in(text.substr(header.data));
+  std::string line;
+  int number = header.lines;
+  for (const PlyElement& e : header.elements) {
+    for (long long item = 0; item < e.count && std::getline(in, line);) {
+      ++number;
+      std::istringstream words(line);
+      std::vector<std::string> tokens{std::istream_iterator<std::string>(words), {}};
+      if (tokens.empty()) continue;
+      size_t next = 0;
+      for (const PlyProperty& p : e.properties) {
+        if (next >= tokens.size()) break;  // too few values: assimp's own message
+        if (!p.list) {
+          ++next;
+          continue;
+        }
+        const std::string field = e.name + " " + std::to_string(item) + "." + p.name;
+        const std::optional<long long> n = parse_count(tokens[next]);
+        if (!n || *n > static_cast<long long>(tokens.size() - next - 1)) {
+          header_error(path, number, field,
+                       "the list count " + in_quotes(tokens[next]) +
+                           " is not the number of values " + "that follow it on the line (" +
+                           std::to_string(tokens.size() - next - 1) + ")");
+        }
+        const bool indices =
+            e.name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+        for (long long k = 1; indices && k <= *n; ++k) {
+          const std::optional<long long> index = parse_count(tokens[next + k]);
+          if (!index || *index >= vertices) {
+            header_error(path, number, field,
+                         "not the index of a vertex (got " + in_quotes(tokens[next + k]) +
+                             ", the file has " + std::to_string(vertices) + " vertices)");
+          }
+        }
+        next += 1 + static_cast<size_t>(*n);
       }
-      needed += e.count * e.min_bytes;
+      ++item;
+    }
+  }
+}
+
+/// PLY: the element counts of the header against what follows it (assimp reserves and loops
+/// over the declared counts: an ASCII header declaring 10^8 vertices over three lines runs for
+/// minutes), and, for ASCII, the list counts and face indices of the data.
+void prevalidate_ply(const std::string& path, const std::string& text) {
+  if (text.compare(0, 3, "ply") != 0 && text.compare(0, 3, "PLY") != 0) return;  // assimp says so
+  const PlyHeader header = read_ply_header(path, text);
+  check_ply_counts(path, text, header);
+  if (header.format == "ascii") check_ply_ascii_data(path, text, header);
+}
+
+/// OFF faces ("n i1 ... in", after the vertex lines): n a whole number no larger than the values
+/// on its line, each index that of a vertex (assimp accepts 99 or 99999999 on four vertices).
+/// `in` stands after the counts line, which is line `number`.
+void check_off_faces(const std::string& path, std::istream& in, int number, long long vertices,
+                     long long faces) {
+  std::string line;
+  for (long long item = 0; item < vertices + faces && std::getline(in, line);) {
+    ++number;
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::vector<std::string> tokens{std::istream_iterator<std::string>(words), {}};
+    if (tokens.empty()) continue;
+    if (item++ < vertices) continue;
+    const std::string field = "face " + std::to_string(item - vertices - 1);
+    const std::optional<long long> n = parse_count(tokens[0]);
+    if (!n || *n > static_cast<long long>(tokens.size() - 1)) {
+      header_error(path, number, field,
+                   "the corner count " + in_quotes(tokens[0]) +
+                       " is not the number of indices that follow it on the line (" +
+                       std::to_string(tokens.size() - 1) + ")");
+    }
+    for (long long k = 1; k <= *n; ++k) {
+      const std::optional<long long> index = parse_count(tokens[k]);
+      if (!index || *index >= vertices) {
+        header_error(path, number, field,
+                     "not the index of a vertex (got " + in_quotes(tokens[k]) + ", the file has " +
+                         std::to_string(vertices) + " vertices)");
+      }
     }
   }
 }
@@ -152,6 +266,7 @@ void prevalidate_off(const std::string& path, const std::string& text) {
                      std::to_string(faces) + " faces but only " + std::to_string(lines) +
                      " lines follow (truncated?)");
   }
+  check_off_faces(path, in, number, vertices, faces);
 }
 
 /// OBJ: vertex lines ("v x y z ...") hold three numbers, and face lines ("f a b c ...",

@@ -46,8 +46,8 @@ inline std::string shown(std::string_view token) {
   return token.size() > kShownTokenLength ? s + "..." : s;
 }
 
-/// shown(token) between single quotes.
-inline std::string quoted(std::string_view token) {
+/// shown(token) between single quotes (not "quoted": std::quoted would win by ADL).
+inline std::string in_quotes(std::string_view token) {
   return "'" + shown(token) + "'";
 }
 

@@ -37,6 +37,11 @@ target_link_libraries(fit_cli_tests PRIVATE ovoid_anim nlohmann_json::nlohmann_j
 target_compile_definitions(fit_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                                  OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(fit_cli_tests ovoid)
+ovoid_test(input_cli_tests cli/input_cli_test.cpp)
+target_link_libraries(input_cli_tests PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(input_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
+                                                   OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(input_cli_tests ovoid)
 # --- end fit ---
 
 ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp cli/render_clip_cli_test.cpp
