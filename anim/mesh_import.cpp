@@ -102,8 +102,8 @@ class MeshBuilder {
       if (!source.vertices[i].allFinite()) {
         std::ostringstream s;
         const Eigen::Vector3d& v = source.vertices[i];
-        s << path << ": vertex " << i + 1 << ": coordinate is not finite (got " << v.x() << ' '
-          << v.y() << ' ' << v.z() << ")";
+        s << path << ": vertex " << i << ": coordinate is not finite (got " << v.x() << ' ' << v.y()
+          << ' ' << v.z() << ")";
         throw InputError(s.str());
       }
       remap[i] = add_vertex(source.vertices[i]);

@@ -18,7 +18,7 @@
 // (prevalidate_mesh_file, anim/mesh_validate.h), a face index past its mesh's vertices, no
 // triangles, a non-finite vertex ("mesh 'NAME' vertex K: coordinate is not finite (got X Y Z)", K
 // counting assimp's vertices of that mesh, which split the file's per corner; for OBJ "vertex K",
-// the K-th "v" line).
+// the file's "v" lines counted from 0).
 #pragma once
 
 #include <Eigen/Core>
