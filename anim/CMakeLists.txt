@@ -13,6 +13,9 @@ add_library(ovoid_anim STATIC
   check.cpp
   report.cpp
   mesh_import.cpp
+  mesh_validate.cpp
+  bvh.cpp
+  obj_mesh.cpp
 )
 add_library(ovoid::anim ALIAS ovoid_anim)
 target_include_directories(ovoid_anim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

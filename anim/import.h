@@ -13,15 +13,18 @@
 // the nodes that hold meshes (a rigid body per node).
 //
 // Quirks handled and reported as warnings in the clip:
-// - BVH: per-joint channel orders and mixed orders (assimp composes each joint's rotations in the
-//   order its CHANNELS line gives them), CRLF line endings, and a "Frames:" header below the
-//   number of motion rows (assimp keeps the header's count; the warning says so; fewer rows
-//   than declared are an error of validate_bvh).
+// - BVH, recognised by content (HIERARCHY first) whatever the file's name: per-joint channel
+//   orders and mixed orders (assimp composes each joint's rotations in the order its CHANNELS line
+//   gives them), CRLF or CR-only line endings, a UTF-8 byte order mark, the frame rate read from
+//   the text in double (anim/bvh.h, frame_rate_of: 0.0333333 is 30 fps), and a "Frames:" header
+//   below the number of motion rows (assimp keeps the header's count; the warning says so; fewer
+//   rows than declared are an error of validate_bvh).
 // - glTF: assimp 5.2 drops the samplers' interpolation mode. The file's own JSON is read again:
 //   STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
 //   linearly through assimp's values and a warning names them.
 // Errors (missing file, unreadable content, no joints) throw InputError naming the file; BVH
-// files are pre-validated (validate_bvh) so that assimp only ever reads a well-formed one.
+// files are pre-validated (validate_bvh, anim/bvh.h) so that assimp only ever reads a well-formed
+// one.
 #pragma once
 
 #include <string>
@@ -59,19 +62,5 @@ Character import_character(const std::string& path);
 /// The clip named `name` (or the first clip when name is empty); a one-frame rest-pose clip when
 /// the file has no animation and name is empty. Throws InputError naming the missing clip.
 Clip select_clip(const Character& character, const std::string& name);
-
-/// The (frames declared, motion rows present) of a BVH text; rows counts non-empty lines after
-/// "Frame Time:".
-struct BvhFrameCount {
-  int declared = 0;
-  int rows = 0;
-};
-/// Checks a BVH file before assimp reads it, and counts its frames: the hierarchy's grammar (one
-/// ROOT, JOINT nesting up to 1000 deep, OFFSET with 3 numbers, CHANNELS with 0 to 6 known
-/// channels, End Site), MOTION with "Frames: N" (N >= 1) and "Frame Time: T" (T > 0), and
-/// at least N rows of exactly one finite decimal number per channel. Throws InputError
-/// "FILE:LINE: field 'NAME': what is wrong" (fields: keywords, JOINT.OFFSET.x,
-/// JOINT.Xrotation, "frame K", Frames, Frame Time).
-BvhFrameCount validate_bvh(const std::string& path);
 
 }  // namespace ovoid::anim

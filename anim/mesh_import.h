@@ -7,12 +7,18 @@
 // Vertices are welded by exact equality of their placed coordinates (assimp splits them per face
 // corner wherever normals or texture coordinates differ), and triangles that welding makes
 // degenerate (two equal corners) are dropped. Vertices no triangle uses are kept where assimp
-// keeps them (its OBJ reader drops them), so the fits enclose every vertex the file's meshes hold.
+// keeps them, so the fits enclose every vertex the file's meshes hold.
+//
+// OBJ is read by import_mesh in double from the text (anim/obj_mesh.h), not through assimp's
+// single precision: the vertices are those the file writes, every "v" line of it, and polygons
+// become triangle fans. (import_mesh_parts still reads OBJ through assimp, in single precision.)
 //
 // Errors (InputError, the message begins with the path): unreadable or unparsable file (assimp's
-// message), PLY/OFF headers declaring more than the file holds (prevalidate_mesh_file), no
+// message), PLY/OFF/OBJ headers, counts and indices the file does not back
+// (prevalidate_mesh_file, anim/mesh_validate.h), a face index past its mesh's vertices, no
 // triangles, a non-finite vertex ("mesh 'NAME' vertex K: coordinate is not finite (got X Y Z)", K
-// counting assimp's vertices of that mesh, which split the file's per corner).
+// counting assimp's vertices of that mesh, which split the file's per corner; for OBJ "vertex K",
+// the file's "v" lines counted from 0).
 #pragma once
 
 #include <Eigen/Core>
@@ -33,12 +39,6 @@ struct ImportedMesh {
   int corners_welded = 0;      ///< vertices removed by welding
   int degenerate_dropped = 0;  ///< triangles dropped because welding merged two of their corners
 };
-
-/// Checks what assimp would allocate or loop over before it reads the file: a PLY header's element
-/// counts against the data lines (ASCII) or bytes (binary) after end_header, an OFF header's
-/// vertex and face counts against the lines after it. Other extensions: nothing. Throws
-/// InputError "FILE:LINE: field 'element vertex': ...". import_mesh and import_character call it.
-void prevalidate_mesh_file(const std::string& path);
 
 /// Every mesh of the file, merged into one (welded across meshes too).
 ImportedMesh import_mesh(const std::string& path);
