@@ -1,6 +1,8 @@
 # Skeletons, clips, rigs, scenes and the frame loop (issue 5), and mesh import for fitting (issue 4).
 add_library(ovoid_anim STATIC
   skeleton.cpp
+  body_model.cpp
+  pair_policy.cpp
   clip.cpp
   import.cpp
   rig.cpp

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "anim/body_model.h"
 #include "core/error.h"
 #include "core/fit.h"
 
@@ -350,9 +351,12 @@ Rig build_fitted_rig(const Character& character, double weight_threshold) {
   return rig;
 }
 
-Rig build_rig(const Character& character, RigKind kind, double weight_threshold) {
-  if (kind == RigKind::Segments || (kind == RigKind::Auto && character.skin.empty())) {
-    return build_segment_rig(character);
+Rig build_rig(const Character& character, RigKind kind, double weight_threshold,
+              const BodyMeasurements& body) {
+  if (kind == RigKind::Segments) return build_segment_rig(character);
+  if (kind == RigKind::Body || (kind == RigKind::Auto && character.skin.empty())) {
+    // A skeleton that is not human gets the segment rig and a warning that says so.
+    return build_body_model(character, body).rig;
   }
   if (character.skin.empty()) {
     throw InputError(character.path +

@@ -24,26 +24,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "anim/import.h"
 #include "core/ellipsoid.h"
 
 namespace ovoid::anim {
-
-/// One ellipsoid in the frame of `joint` (file units, before the joint's world transform).
-struct RigEllipsoid {
-  std::string name;  ///< the bone name, or BONE#k for a bone's k-th extra ellipsoid
-  int joint = -1;
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d radii = Eigen::Vector3d::Ones();
-};
-
-struct Rig {
-  std::vector<RigEllipsoid> ellipsoids;
-  std::vector<std::string> warnings;  ///< bones left without an ellipsoid, and why
-};
 
 /// The body parts of the proportion table.
 enum class BodyPart {
@@ -66,6 +53,35 @@ enum class BodyPart {
   Eye,
   Other
 };
+/// One ellipsoid in the frame of `joint` (file units, before the joint's world transform).
+struct RigEllipsoid {
+  std::string name;  ///< the bone name, or BONE#k for a bone's k-th extra ellipsoid
+  int joint = -1;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d radii = Eigen::Vector3d::Ones();
+  /// What it models when the rig says so (the body model's thorax, abdomen and pelvis sit on
+  /// spine bones); Other: what the joint's name says (body_part), as for every other rig.
+  BodyPart part = BodyPart::Other;
+};
+
+struct Rig {
+  std::vector<RigEllipsoid> ellipsoids;
+  std::vector<std::string> warnings;  ///< bones left without an ellipsoid, and why
+  bool body_model = false;            ///< made by build_body_model (anim/body_model.h)
+};
+
+/// Measurements that override the body model's defaults (scene key characters[i].body,
+/// docs/anim.md). Radii stay in the file's units.
+struct BodyMeasurements {
+  double height = 0.0;       ///< stature in file units; 0: estimated from the skeleton
+  double girth_scale = 1.0;  ///< multiplies every cross-section radius
+  /// Per body part (to_string names: "thigh", "upper-arm", "chest", ...): multiplies its radii.
+  std::vector<std::pair<std::string, double>> part_girth_scale;
+  /// Per bone name: multiplies the cross-section radii of that bone's ellipsoids.
+  std::vector<std::pair<std::string, double>> bone_girth_scale;
+};
+
 const char* to_string(BodyPart part);
 
 /// The body part a joint's name denotes (its child's name disambiguates "Shoulder": the clavicle
@@ -108,14 +124,19 @@ Rig build_fitted_rig(const Character& character,
 
 /// Which rig build_rig makes.
 enum class RigKind {
-  Auto,      ///< fitted when the file has body vertices (a skin or rigid meshes), else segments
+  /// fitted when the file has body vertices (a skin or rigid meshes); else the body model when
+  /// the skeleton is human (is_human_skeleton, body_model.h); else segments
+  Auto,
   Segments,  ///< build_segment_rig
   Fitted,    ///< build_fitted_rig
+  Body,      ///< build_body_model (the segment rig and a warning when the skeleton is not human)
 };
 
-/// The rig of `kind` (Fitted on a character without body vertices throws InputError).
+/// The rig of `kind` (Fitted on a character without body vertices throws InputError);
+/// `body` is used by the body model only.
 Rig build_rig(const Character& character, RigKind kind,
-              double weight_threshold = kDefaultSkinWeightThreshold);
+              double weight_threshold = kDefaultSkinWeightThreshold,
+              const BodyMeasurements& body = {});
 
 /// The world ellipsoid of `e` for its joint's world transform.
 Ellipsoid world_ellipsoid(const Eigen::Affine3d& joint_world, const RigEllipsoid& e);

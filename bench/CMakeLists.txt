@@ -59,3 +59,9 @@ else()
   message(STATUS "bench: Google Benchmark not found, render_bench not built")
 endif()
 # --- end render benchmarks ---
+
+# --- body model measurement (issue 13) ---
+# Frames of real mocap with a collision, segment rig and every pair vs body model and pair policy.
+add_executable(ovoid_body_measure body_measure.cpp)
+target_link_libraries(ovoid_body_measure PRIVATE ovoid_anim ovoid_core ovoid_warnings)
+# --- end body model measurement ---

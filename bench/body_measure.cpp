@@ -1,0 +1,138 @@
+// Issue 13's measurement: on real mocap, how many frames of a clip still have a collision deeper
+// than the contact tolerance, for the generic segment rig with every pair checked except those
+// check_scene skipped before this issue (same bone, parent–child, rest-pose overlap: "before"),
+// and for the body model with the pair policy (anim/pair_policy.h) plus the rest-pose overlaps
+// ("after").
+//
+// Posing as check_scene does (anim/step.cpp): sample_into, forward_kinematics_similarity,
+// world_ellipsoid; each non-skipped pair of one character is classified (ovoid::classify,
+// certified) and, where it collides, contact() gives the depth (core/contact.h:
+// (1 - s)(σ_A(n) + σ_B(n)), exact for spheres). A frame has a collision when some pair is
+// deeper than the tolerance: 1 cm on a 1.75 m body, scaled by the body model's stature estimate
+// (issue 13; the same tolerance for both rigs).
+//
+// Usage: ovoid_body_measure [--tolerance-fraction F] [--pairs] CLIP.bvh...
+//   prints one Markdown row per clip: clip, frames, stature (file units), frames with a collision
+//   before / after (and %); --pairs lists the colliding pairs after, with their frame counts.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "anim/body_model.h"
+#include "anim/clip.h"
+#include "anim/import.h"
+#include "anim/pair_policy.h"
+#include "anim/rig.h"
+#include "core/broadphase.h"
+#include "core/classify.h"
+#include "core/contact.h"
+
+namespace {
+
+using namespace ovoid;
+using namespace ovoid::anim;
+
+struct Count {
+  int frames = 0;
+  int flagged = 0;
+  std::map<std::string, int> pairs;  // "a – b" -> frames deeper than the tolerance
+};
+
+std::vector<Ellipsoid> posed(const Character& c, const Rig& rig, const Pose& pose,
+                             std::vector<Similarity>& world) {
+  forward_kinematics_similarity(c.skeleton, pose, Similarity{}, world);
+  std::vector<Ellipsoid> out;
+  for (const RigEllipsoid& e : rig.ellipsoids) out.push_back(world_ellipsoid(world[e.joint], e));
+  return out;
+}
+
+/// skip[i * n + j]: the pair is never checked.
+std::vector<char> skipped_pairs(const Character& c, const Rig& rig, bool policy) {
+  const int n = static_cast<int>(rig.ellipsoids.size());
+  std::vector<char> skip(static_cast<size_t>(n) * n, 0);
+  std::vector<Similarity> world;
+  const std::vector<Ellipsoid> rest = posed(c, rig, rest_pose(c.skeleton), world);
+  const PairPolicy rules = pair_policy(c, rig);
+  // The "before" skips: same bone, parent–child in the carrier tree (pair_policy's two first
+  // rules are exactly check_scene's), and rest-pose overlaps (both).
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const PairRule r = rules.rule(i, j);
+      bool s = r == PairRule::SameBone || r == PairRule::ParentChild;
+      if (policy) s = r != PairRule::Checked;
+      if (!s) s = collides(classify(rest[i], rest[j]).relation);
+      skip[static_cast<size_t>(i) * n + j] = s;
+    }
+  }
+  return skip;
+}
+
+Count measure(const Character& c, const Clip& clip, const Rig& rig, const std::vector<char>& skip,
+              double tolerance) {
+  Count count;
+  const int n = static_cast<int>(rig.ellipsoids.size());
+  const int frames = clip.frame_count();
+  Pose pose;
+  std::vector<Similarity> world;
+  for (int k = 0; k < frames; ++k) {
+    sample_into(c.skeleton, clip, clip.start + k / clip.fps, pose);
+    const std::vector<Ellipsoid> e = posed(c, rig, pose, world);
+    bool flagged = false;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        if (skip[static_cast<size_t>(i) * n + j]) continue;
+        if (!boxes_overlap(e[i].aabb(), e[j].aabb())) continue;
+        if (!collides(classify(e[i], e[j]).relation)) continue;
+        if (contact(e[i], e[j]).depth <= tolerance) continue;
+        flagged = true;
+        ++count.pairs[rig.ellipsoids[i].name + " – " + rig.ellipsoids[j].name];
+      }
+    }
+    count.flagged += flagged;
+    ++count.frames;
+  }
+  return count;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double fraction = 0.01 / 1.75;
+  bool list_pairs = false;
+  std::vector<std::string> clips;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--tolerance-fraction" && i + 1 < argc) {
+      fraction = std::atof(argv[++i]);
+    } else if (a == "--pairs") {
+      list_pairs = true;
+    } else {
+      clips.push_back(a);
+    }
+  }
+  std::printf("| clip | frames | stature (file units) | tolerance | before | after |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  for (const std::string& path : clips) {
+    const Character c = import_character(path);
+    const Clip clip = select_clip(c, "");
+    const BodyModel body = build_body_model(c);
+    const double tolerance = fraction * body.height;
+    const Rig segments = build_segment_rig(c);
+    const Count before = measure(c, clip, segments, skipped_pairs(c, segments, false), tolerance);
+    const Count after = measure(c, clip, body.rig, skipped_pairs(c, body.rig, true), tolerance);
+    std::printf("| %s | %d | %.4g | %.3g | %d (%.1f %%) | %d (%.1f %%) |\n",
+                std::filesystem::path(path).filename().string().c_str(), before.frames, body.height,
+                tolerance, before.flagged, 100.0 * before.flagged / before.frames, after.flagged,
+                100.0 * after.flagged / after.frames);
+    if (list_pairs) {
+      for (const auto& [pair, frames] : after.pairs) {
+        std::printf("    after: %s: %d frames\n", pair.c_str(), frames);
+      }
+    }
+  }
+  return 0;
+}
