@@ -282,12 +282,25 @@ void add_torso(const Character& character, const Layout& l, double h, Builder& b
     }
     return best;
   };
-  (void)h;
-  b.add(chain[0], BodyPart::Pelvis, p, l.up, 0.21 * t, 0.099, 0.070, l.lateral);
+  // Lateral semi-axes: ANSUR's fractions of H, but never wider than the skeleton's own frame
+  // lets them be. A hanging arm's axis passes through the shoulder joint, a half-width s from the
+  // trunk's axis: the thorax, abdomen and pelvis end at s minus the radius of the arm's piece at
+  // their level (upper arm, proximal forearm, distal forearm), so arms at rest touch the trunk,
+  // as real ones do (BODY.md §4: bideltoid − chest breadth − biceps diameter ≈ 0). The pelvis
+  // ends at most one thigh half-width (.049 H) outside the hip joints (the trochanters).
+  const double s =
+      0.5 * (position(l, *l.left.upper_arm) - position(l, *l.right.upper_arm)).dot(l.lateral) / h;
+  const double hips =
+      0.5 * (position(l, *l.left.thigh) - position(l, *l.right.thigh)).dot(l.lateral) / h;
+  auto within = [](double ansur, double frame) { return std::clamp(frame, 0.5 * ansur, ansur); };
+  b.add(chain[0], BodyPart::Pelvis, p, l.up, 0.21 * t,
+        within(0.099, std::min(hips + 0.049, s - 0.021)), 0.070, l.lateral);
   const Eigen::Vector3d abdomen = p + 0.29 * t * l.up;
-  b.add(carrier(abdomen), BodyPart::Spine, abdomen, l.up, 0.17 * t, 0.093, 0.068, l.lateral);
+  b.add(carrier(abdomen), BodyPart::Spine, abdomen, l.up, 0.17 * t, within(0.093, s - 0.028), 0.068,
+        l.lateral);
   const Eigen::Vector3d thorax = p + (1.0 - 0.314) * t * l.up;
-  b.add(carrier(thorax), BodyPart::Chest, thorax, l.up, 0.314 * t, 0.082, 0.072, l.lateral);
+  b.add(carrier(thorax), BodyPart::Chest, thorax, l.up, 0.314 * t, within(0.082, s - 0.032), 0.072,
+        l.lateral);
 }
 
 void add_head_and_neck(const Character& character, const Layout& l, double h, Builder& b) {
@@ -365,7 +378,14 @@ void add_arm(const Character& character, const Layout& l, const Side& s, double 
 void add_leg(const Layout& l, const Side& s, double h, Builder& b) {
   if (s.thigh && s.shin) {
     const Eigen::Vector3d knee = position(l, *s.shin);
-    b.limb(*s.thigh, BodyPart::Thigh, knee, 0.0, 0.5, kHalfAxial, 0.049, 0.064);
+    // Two thighs side by side fit between the hip joints with 20 % to spare (u: the inner thighs
+    // touch and compress; a full-width medial side makes every stride a collision).
+    double hips = 0.049;
+    if (l.left.thigh && l.right.thigh) {
+      hips = 0.5 * (position(l, *l.left.thigh) - position(l, *l.right.thigh)).dot(l.lateral) / h;
+    }
+    b.limb(*s.thigh, BodyPart::Thigh, knee, 0.0, 0.5, kHalfAxial,
+           std::clamp(0.8 * hips, 0.5 * 0.049, 0.049), 0.064);
     b.limb(*s.thigh, BodyPart::Thigh, knee, 0.5, 1.0, kHalfAxial, 0.040, 0.044);
   }
   if (!s.shin || !s.foot) return;
@@ -386,7 +406,7 @@ void add_leg(const Layout& l, const Side& s, double h, Builder& b) {
   forward.normalize();
   const Eigen::Vector3d heel = ankle + (*ball - ankle).dot(l.up) * l.up - 0.038 * h * forward;
   b.add(*s.foot, BodyPart::Foot, 0.5 * (heel + *ball), *ball - heel, 0.55 * (*ball - heel).norm(),
-        0.029, 0.020, l.lateral);
+        0.025, 0.020, l.lateral);
   if (s.toe) {
     std::optional<Eigen::Vector3d> tip = farthest_descendant(l, *s.toe);
     if (!tip) tip = *ball + 0.04 * h * forward;

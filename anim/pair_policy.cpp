@@ -112,6 +112,30 @@ PairPolicy pair_policy(const Character& character, const Rig& rig) {
   const double near = kSiblingJointFraction * character_size(character);
   std::vector<BodyPart> part(n);
   for (int i = 0; i < n; ++i) part[i] = ellipsoid_part(skeleton, rig.ellipsoids[i]);
+  // The hand of a digit: its topmost ancestor in the run of hand joints above it (CMU's
+  // LFingers hangs from lhand, LThumb from LeftWrist: both are LeftWrist's).
+  std::vector<BodyPart> joint_part(skeleton.joints.size(), BodyPart::Other);
+  for (int j = 0; j < skeleton.size(); ++j) {
+    std::string child;
+    for (const Joint& k : skeleton.joints) {
+      if (k.parent == j) {
+        child = k.name;
+        break;
+      }
+    }
+    joint_part[j] = body_part(skeleton.joints[j].name, child);
+  }
+  auto hand_of = [&](int joint) {
+    int hand = -1;
+    for (int p = skeleton.joints[joint].parent; p >= 0; p = skeleton.joints[p].parent) {
+      if (joint_part[p] == BodyPart::Hand) {
+        hand = p;
+      } else if (hand >= 0 || !is_digit(joint_part[p])) {
+        break;
+      }
+    }
+    return hand;
+  };
 
   for (int i = 0; i < n; ++i) {
     policy.rules[static_cast<size_t>(i) * n + i] = PairRule::SameBone;
@@ -122,8 +146,9 @@ PairPolicy pair_policy(const Character& character, const Rig& rig) {
         rule = PairRule::SameBone;
       } else if (up[a] == b || up[b] == a) {
         rule = PairRule::ParentChild;
-      } else if (up[a] >= 0 && up[a] == up[b] &&
-                 ((is_digit(part[i]) && is_digit(part[k])) ||
+      } else if ((is_digit(part[i]) && is_digit(part[k]) && hand_of(a) >= 0 &&
+                  hand_of(a) == hand_of(b)) ||
+                 (up[a] >= 0 && up[a] == up[b] &&
                   (world[a].translation() - world[b].translation()).norm() <= near)) {
         rule = PairRule::Siblings;
       } else if (in_joint_neighbourhood(part[i], part[k]) && links(a, b) <= 2) {

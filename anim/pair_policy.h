@@ -7,8 +7,9 @@
 //                   carrier tree: a joint's parent there is its nearest ancestor that carries an
 //                   ellipsoid, as check_scene has always done);
 //   siblings at one joint
-//                   the same carrier parent, and either both are digits of one hand (Finger or
-//                   Thumb: fingers and thumb of one hand) or their joints start within
+//                   both are digits (Finger or Thumb) of one hand (the topmost joint of the run
+//                   of hand joints above them is the same: fingers and thumb of one hand), or
+//                   they have the same carrier parent and their joints start within
 //                   kSiblingJointFraction of the character's size of each other (CMU's
 //                   LHipJoint/RHipJoint, two collars at one chest joint);
 //   joint neighbourhood

@@ -11,7 +11,7 @@
 // deeper than the tolerance: 1 cm on a 1.75 m body, scaled by the body model's stature estimate
 // (issue 13; the same tolerance for both rigs).
 //
-// Usage: ovoid_body_measure [--tolerance-fraction F] [--pairs] CLIP.bvh...
+// Usage: ovoid_body_measure [--tolerance-fraction F] [--girth-scale K] [--pairs] CLIP.bvh...
 //   prints one Markdown row per clip: clip, frames, stature (file units), frames with a collision
 //   before / after (and %); --pairs lists the colliding pairs after, with their frame counts.
 #include <cstdio>
@@ -103,11 +103,14 @@ Count measure(const Character& c, const Clip& clip, const Rig& rig, const std::v
 int main(int argc, char** argv) {
   double fraction = 0.01 / 1.75;
   bool list_pairs = false;
+  ovoid::anim::BodyMeasurements measurements;
   std::vector<std::string> clips;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--tolerance-fraction" && i + 1 < argc) {
       fraction = std::atof(argv[++i]);
+    } else if (a == "--girth-scale" && i + 1 < argc) {
+      measurements.girth_scale = std::atof(argv[++i]);
     } else if (a == "--pairs") {
       list_pairs = true;
     } else {
@@ -119,7 +122,7 @@ int main(int argc, char** argv) {
   for (const std::string& path : clips) {
     const Character c = import_character(path);
     const Clip clip = select_clip(c, "");
-    const BodyModel body = build_body_model(c);
+    const BodyModel body = build_body_model(c, measurements);
     const double tolerance = fraction * body.height;
     const Rig segments = build_segment_rig(c);
     const Count before = measure(c, clip, segments, skipped_pairs(c, segments, false), tolerance);

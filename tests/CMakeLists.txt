@@ -86,3 +86,7 @@ endif()
 ovoid_test(render_tests render/renderer_test.cpp render/image_test.cpp)
 target_link_libraries(render_tests PRIVATE ovoid_render)
 target_compile_definitions(render_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+
+# The body model and the pair rules (issue 13).
+ovoid_test(body_tests anim/body_model_test.cpp)
+target_link_libraries(body_tests PRIVATE ovoid_anim)

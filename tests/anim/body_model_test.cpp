@@ -1,0 +1,290 @@
+// The body model (anim/body_model.h) against published proportions, its units, and the human
+// rule; the pair rules (anim/pair_policy.h) on a synthetic human and on a CMU skeleton.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+
+#include "anim/body_model.h"
+#include "anim/pair_policy.h"
+#include "tests/support/shared_data.h"
+
+using namespace ovoid::anim;
+
+namespace {
+
+/// A T-pose human in centimetres (Mixamo names), 175 cm tall: joint offsets from Winter's
+/// segment fractions (BODY.md §1) of H = 175.
+Character synthetic_human() {
+  Character c;
+  c.path = "synthetic";
+  auto add = [&](const std::string& name, const std::string& parent, double x, double y, double z) {
+    Joint j;
+    j.name = name;
+    j.parent = parent.empty() ? -1 : *c.skeleton.find_joint(parent);
+    j.rest.translation = Eigen::Vector3d(x, y, z);
+    c.skeleton.joints.push_back(j);
+  };
+  add("Hips", "", 0, 92.75, 0);  // .530 H
+  add("Spine", "Hips", 0, 12, 0);
+  add("Chest", "Spine", 0, 18, 0);
+  add("Neck", "Chest", 0, 21, 0);
+  add("Head", "Neck", 0, 10, 0);
+  add("HeadTop_End", "Head", 0, 18, 0);
+  for (int s : {1, -1}) {
+    const std::string p = s > 0 ? "Left" : "Right";
+    add(p + "Shoulder", "Chest", s * 6, 18, 0);
+    add(p + "Arm", p + "Shoulder", s * 12, 0, 0);
+    add(p + "ForeArm", p + "Arm", s * 32.5, 0, 0);   // .186 H
+    add(p + "Hand", p + "ForeArm", s * 25.5, 0, 0);  // .146 H
+    add(p + "HandIndex1", p + "Hand", s * 10, 0, 2);
+    add(p + "HandIndex2", p + "HandIndex1", s * 8, 0, 0);
+    add(p + "HandThumb1", p + "Hand", s * 2, 0, 4);
+    add(p + "HandThumb2", p + "HandThumb1", s * 4, 0, 3);
+    add(p + "UpLeg", "Hips", s * 9, 0, 0);
+    add(p + "Leg", p + "UpLeg", 0, -42.9, 0);  // .245 H
+    add(p + "Foot", p + "Leg", 0, -43, 0);     // .246 H
+    add(p + "ToeBase", p + "Foot", 0, -5, 14);
+    add(p + "Toe_End", p + "ToeBase", 0, 0, 6);
+  }
+  const int n = c.skeleton.size();
+  c.is_bone.assign(n, 1);
+  c.is_end_site.assign(n, 0);
+  for (int j = 0; j < n; ++j) {
+    const std::string& name = c.skeleton.joints[j].name;
+    if (name.size() > 4 && name.compare(name.size() - 4, 4, "_End") == 0) {
+      c.is_bone[j] = 0;
+      c.is_end_site[j] = 1;
+    }
+  }
+  c.is_bvh = true;
+  return c;
+}
+
+int index_of(const Rig& rig, const std::string& name) {
+  for (size_t i = 0; i < rig.ellipsoids.size(); ++i) {
+    if (rig.ellipsoids[i].name == name) return static_cast<int>(i);
+  }
+  FAIL("no ellipsoid named " << name);
+  return -1;
+}
+
+int index_of_part(const Rig& rig, BodyPart part) {
+  for (size_t i = 0; i < rig.ellipsoids.size(); ++i) {
+    if (rig.ellipsoids[i].part == part) return static_cast<int>(i);
+  }
+  FAIL("no ellipsoid of part " << to_string(part));
+  return -1;
+}
+
+/// Ramanujan's perimeter of an ellipse with semi-axes a, b (relative error < 1e-4 here).
+double perimeter(double a, double b) {
+  return M_PI * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
+}
+
+}  // namespace
+
+TEST_CASE("the stature of a synthetic 175 cm human is estimated within 3 %", "[anim][body]") {
+  const StatureEstimate s = estimate_stature(synthetic_human());
+  CAPTURE(s.from_legs, s.from_arms, s.from_extent);
+  CHECK_THAT(s.from_legs, Catch::Matchers::WithinRel(175.0, 0.01));
+  CHECK_THAT(s.from_arms, Catch::Matchers::WithinRel(175.0, 0.01));
+  CHECK_THAT(s.height, Catch::Matchers::WithinRel(175.0, 0.03));
+}
+
+TEST_CASE("the body model scales with the skeleton's units", "[anim][body]") {
+  // Premise: every length of the model is a fraction of a skeleton length or of H, itself a
+  // skeleton length; multiplying the rest offsets by 100 (metres to centimetres) multiplies
+  // every radius and every centre (in its joint's frame) by 100 and changes no rotation.
+  const Character cm = synthetic_human();
+  Character m = cm;
+  for (Joint& j : m.skeleton.joints) j.rest.translation /= 100.0;
+  const BodyModel a = build_body_model(cm), b = build_body_model(m);
+  REQUIRE(a.rig.body_model);
+  REQUIRE(a.rig.ellipsoids.size() == b.rig.ellipsoids.size());
+  CHECK_THAT(a.height, Catch::Matchers::WithinRel(100.0 * b.height, 1e-12));
+  for (size_t i = 0; i < a.rig.ellipsoids.size(); ++i) {
+    const RigEllipsoid &p = a.rig.ellipsoids[i], &q = b.rig.ellipsoids[i];
+    CAPTURE(p.name);
+    CHECK((p.radii - 100.0 * q.radii).norm() <= 1e-9 * p.radii.norm());
+    CHECK((p.center - 100.0 * q.center).norm() <= 1e-9 * (1 + p.center.norm()));
+    CHECK(p.rotation.angularDistance(q.rotation) <= 1e-9);
+  }
+}
+
+TEST_CASE("the body model's girths lie in ANSUR II's 5th-95th percentile range",
+          "[anim][body][data]") {
+  // ANSUR II (Gordon 2014), men, p5-p95 of each girth or breadth divided by the men's mean
+  // stature 175.6 cm (BODY.md §2): the model's value / its own H must fall inside. The torso's
+  // breadths are fitted to the skeleton's own shoulder and hip joints, so only depths are checked.
+  const std::string name =
+      GENERATE(as<std::string>{}, "cmu_131_01_mj_start_walk_stop.bvh",
+               "cmu_01_01_forward_jumps.bvh", "boxing_toes.bvh", "cmu_60_10_salsa_lead_scaled.bvh");
+  CAPTURE(name);
+  const Character c = import_character(ovoid::test::shared_data(name));
+  const BodyModel model = build_body_model(c);
+  REQUIRE(model.human.human);
+  REQUIRE(model.rig.body_model);
+  const double h = model.height;
+  const double stature = 175.6;
+  auto in_range = [&](const char* what, double value, double p5, double p95) {
+    CAPTURE(what, value * stature, p5, p95);
+    CHECK(value >= p5 / stature);
+    CHECK(value <= p95 / stature);
+  };
+  int checked = 0;
+  for (const RigEllipsoid& e : model.rig.ellipsoids) {
+    const double wide = e.radii.y() / h, deep = e.radii.z() / h;  // the joints do not scale
+    CAPTURE(e.name);
+    if (e.part == BodyPart::Head) in_range("head breadth", 2 * wide, 14.6, 16.3), ++checked;
+    if (e.part == BodyPart::Head) in_range("head length", 2 * deep, 18.8, 21.1);
+    if (e.part == BodyPart::Chest) in_range("chest depth", 2 * deep, 21.1, 29.8), ++checked;
+    if (e.part == BodyPart::Spine) in_range("waist depth", 2 * deep, 18.8, 30.0);
+    if (e.part == BodyPart::Pelvis) in_range("buttock depth", 2 * deep, 20.4, 29.1);
+    if (e.part == BodyPart::UpperArm)
+      in_range("biceps circumference", perimeter(wide, deep), 30.3, 41.8), ++checked;
+    if (e.part == BodyPart::Thigh && e.name.find('#') == std::string::npos)
+      in_range("thigh circumference", perimeter(wide, deep), 53.2, 72.3), ++checked;
+    if (e.part == BodyPart::Shin && e.name.find('#') == std::string::npos)
+      in_range("calf circumference", perimeter(wide, deep), 34.6, 44.3), ++checked;
+    if (e.part == BodyPart::Neck) in_range("neck circumference", perimeter(wide, deep), 36.0, 44.3);
+  }
+  CHECK(checked >= 8);
+  // The stature itself: within ANSUR's p5 (women) to p95 (men) once converted to centimetres for
+  // the clips whose units are known (boxing: centimetres; the salsa pair: metres).
+  if (name == "boxing_toes.bvh") CHECK((h >= 152.5 && h <= 187.0));
+  if (name == "cmu_60_10_salsa_lead_scaled.bvh") CHECK((h >= 1.0 && h <= 1.87));
+}
+
+TEST_CASE("a skeleton without the human parts gets the segment rig and says so", "[anim][body]") {
+  Character c;
+  c.path = "robot";
+  for (int k = 0; k < 5; ++k) {
+    Joint j;
+    j.name = "Link" + std::to_string(k);
+    j.parent = k - 1;
+    j.rest.translation = Eigen::Vector3d(0, k == 0 ? 0 : 10, 0);
+    c.skeleton.joints.push_back(j);
+  }
+  c.is_bone.assign(5, 1);
+  c.is_end_site.assign(5, 0);
+  const BodyModel model = build_body_model(c);
+  CHECK_FALSE(model.human.human);
+  CHECK(model.human.parts_found == 0);
+  CHECK_FALSE(model.rig.body_model);
+  REQUIRE(model.rig.warnings.size() == 1);
+  CHECK(model.rig.warnings[0].find("not a human skeleton") != std::string::npos);
+  CHECK(model.rig.ellipsoids.size() == build_segment_rig(c).ellipsoids.size());
+  CHECK(build_rig(c, RigKind::Auto).warnings.size() == 1);
+}
+
+TEST_CASE("measurement overrides change the model's girths, not its lengths", "[anim][body]") {
+  const Character c = synthetic_human();
+  BodyMeasurements m;
+  m.girth_scale = 0.9;
+  m.part_girth_scale = {{"thigh", 1.2}};
+  m.bone_girth_scale = {{"Head", 0.5}};
+  const Rig base = build_body_model(c).rig, scaled = build_body_model(c, m).rig;
+  for (size_t i = 0; i < base.ellipsoids.size(); ++i) {
+    const RigEllipsoid &p = base.ellipsoids[i], &q = scaled.ellipsoids[i];
+    const double k = 0.9 * (p.part == BodyPart::Thigh ? 1.2 : 1.0) * (p.name == "Head" ? 0.5 : 1.0);
+    CAPTURE(p.name);
+    CHECK_THAT(q.radii.x(), Catch::Matchers::WithinRel(p.radii.x(), 1e-12));
+    CHECK_THAT(q.radii.y(), Catch::Matchers::WithinRel(k * p.radii.y(), 1e-12));
+  }
+  m = {};
+  m.height = 2 * build_body_model(c).height;
+  CHECK_THAT(build_body_model(c, m).rig.ellipsoids[index_of_part(base, BodyPart::Head)].radii.y(),
+             Catch::Matchers::WithinRel(
+                 2 * base.ellipsoids[index_of_part(base, BodyPart::Head)].radii.y(), 1e-12));
+}
+
+TEST_CASE("each pair rule on a synthetic human", "[anim][pairs]") {
+  const Character c = synthetic_human();
+  const Rig rig = build_body_model(c).rig;
+  const PairPolicy policy = pair_policy(c, rig);
+  auto rule = [&](int a, int b) { return policy.rule(a, b); };
+  auto named = [&](const std::string& a, const std::string& b) {
+    return rule(index_of(rig, a), index_of(rig, b));
+  };
+  const int pelvis = index_of_part(rig, BodyPart::Pelvis);
+  const int abdomen = index_of_part(rig, BodyPart::Spine);
+  const int thorax = index_of_part(rig, BodyPart::Chest);
+  CHECK(named("LeftForeArm", "LeftForeArm#1") == PairRule::SameBone);
+  CHECK(named("LeftArm", "LeftForeArm") == PairRule::ParentChild);
+  CHECK(named("LeftHand", "LeftHandThumb1") == PairRule::ParentChild);
+  CHECK(named("LeftHandIndex1", "LeftHandThumb1") == PairRule::Siblings);
+  CHECK(rule(pelvis, index_of(rig, "LeftUpLeg")) == PairRule::ParentChild);
+  CHECK(rule(abdomen, index_of(rig, "LeftUpLeg")) == PairRule::JointNeighbourhood);
+  CHECK(rule(thorax, index_of(rig, "LeftArm")) == PairRule::JointNeighbourhood);
+  CHECK(named("Neck", "LeftShoulder") == PairRule::JointNeighbourhood);
+  CHECK(named("LeftForeArm", "LeftHandIndex1") == PairRule::JointNeighbourhood);
+  // What a body can get wrong is checked.
+  CHECK(named("LeftUpLeg", "RightUpLeg") == PairRule::Checked);
+  CHECK(rule(thorax, index_of(rig, "LeftHand")) == PairRule::Checked);
+  CHECK(rule(pelvis, index_of(rig, "LeftHand")) == PairRule::Checked);
+  CHECK(named("LeftForeArm", "LeftUpLeg") == PairRule::Checked);
+  CHECK(named("LeftHand", "RightHand") == PairRule::Checked);
+  CHECK(named("Head", "LeftHand") == PairRule::Checked);
+  CHECK(named("LeftLeg", "RightLeg") == PairRule::Checked);
+  CHECK(rule(thorax, index_of(rig, "LeftUpLeg")) == PairRule::Checked);
+  CHECK(std::string(to_string(PairRule::JointNeighbourhood)) == "joint neighbourhood");
+  // Symmetric.
+  for (int i = 0; i < policy.size; ++i) {
+    for (int j = 0; j < policy.size; ++j) CHECK(policy.rule(i, j) == policy.rule(j, i));
+  }
+}
+
+TEST_CASE("each pair rule on the CMU skeleton's segment rig and body model",
+          "[anim][pairs][data]") {
+  const Character c =
+      import_character(ovoid::test::shared_data("cmu_131_01_mj_start_walk_stop.bvh"));
+  const Rig segments = build_segment_rig(c);
+  const PairPolicy s = pair_policy(c, segments);
+  auto seg = [&](const std::string& a, const std::string& b) {
+    return s.rule(index_of(segments, a), index_of(segments, b));
+  };
+  // The issue's noise: fingers and thumb of one hand, the two hip joints, pelvis vs thigh.
+  CHECK(seg("LFingers", "LThumb") == PairRule::Siblings);
+  CHECK(seg("LHipJoint", "RHipJoint") == PairRule::Siblings);
+  CHECK(seg("Hips", "LeftHip") == PairRule::JointNeighbourhood);
+  CHECK(seg("LeftCollar", "RightCollar") == PairRule::Siblings);
+  CHECK(seg("LeftHip", "RightHip") == PairRule::Checked);
+  CHECK(seg("Hips", "LFingers") == PairRule::Checked);
+  CHECK(seg("Head", "RightWrist") == PairRule::Checked);
+
+  const Rig body = build_body_model(c).rig;
+  REQUIRE(body.body_model);
+  const PairPolicy b = pair_policy(c, body);
+  auto bod = [&](const std::string& x, const std::string& y) {
+    return b.rule(index_of(body, x), index_of(body, y));
+  };
+  CHECK(bod("LFingers", "LThumb") == PairRule::Siblings);
+  CHECK(bod("Hips", "LeftHip") == PairRule::ParentChild);
+  CHECK(bod("LeftHip", "RightHip") == PairRule::Checked);
+  CHECK(bod("Hips", "LFingers") == PairRule::Checked);
+  CHECK(bod("Chest", "LeftShoulder") == PairRule::JointNeighbourhood);
+  CHECK(bod("LeftElbow", "LeftElbow#1") == PairRule::SameBone);
+}
+
+TEST_CASE("glob patterns match whole names", "[anim][pairs]") {
+  CHECK(matches("*Hand*", "LeftHand"));
+  CHECK(matches("*Hand*", "lead/RightHandThumb1"));
+  CHECK_FALSE(matches("*Hand*", "LeftArm"));
+  CHECK(matches("lead/*", "lead/Hips"));
+  CHECK_FALSE(matches("lead/*", "follow/Hips"));
+  CHECK_FALSE(matches("lead/*", "lead"));
+  CHECK(matches("?eft*", "LeftFoot"));
+  CHECK_FALSE(matches("?eft*", "eft"));
+  CHECK(matches("a*b*c", "aXbYbZc"));
+  CHECK_FALSE(matches("a*b*c", "aXbYbZ"));
+  CHECK(matches("", ""));
+  CHECK_FALSE(matches("", "a"));
+  CHECK(matches("*", ""));
+  CHECK(matches("LeftHand", "LeftHand"));
+  CHECK_FALSE(matches("LeftHand", "LeftHand#1"));
+  CHECK(pair_matches({"*Hand*", "*UpLeg"}, "LeftUpLeg", "RightHand"));
+  CHECK_FALSE(pair_matches({"*Hand*", "*UpLeg"}, "LeftUpLeg", "RightFoot"));
+  CHECK(pair_matches({"lead/*", ""}, "follow/Hips", "lead/Head"));
+  CHECK(is_pattern("*Hand"));
+  CHECK_FALSE(is_pattern("LeftHand"));
+}
