@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "anim/pair_policy.h"
 #include "core/error.h"
 
 namespace ovoid::anim {
@@ -186,6 +187,89 @@ void check_unique_names(const Scene& scene) {
   }
 }
 
+// --- body measurements and pair patterns (issue 13) ---
+/// characters[i].body: {"height": H, "girth_scale": k, "parts": {"thigh": k, ...},
+/// "bones": {"LeftUpLeg": k, ...}} (anim/rig.h BodyMeasurements; docs/anim.md).
+BodyMeasurements read_body(const Reader& r, const json& spec, const std::string& key) {
+  r.only_keys(spec, key, {"height", "girth_scale", "parts", "bones"});
+  BodyMeasurements m;
+  if (spec.contains("height")) m.height = r.positive(spec["height"], key + ".height");
+  if (spec.contains("girth_scale"))
+    m.girth_scale = r.positive(spec["girth_scale"], key + ".girth_scale");
+  for (const char* table : {"parts", "bones"}) {
+    if (!spec.contains(table)) continue;
+    const std::string k = key + "." + table;
+    if (!spec[table].is_object()) r.fail(k, "expected an object of scale factors");
+    for (auto it = spec[table].begin(); it != spec[table].end(); ++it) {
+      const double v = r.positive(it.value(), k + "." + it.key());
+      (std::string(table) == "parts" ? m.part_girth_scale : m.bone_girth_scale)
+          .emplace_back(it.key(), v);
+    }
+  }
+  return m;
+}
+
+/// The scene's "ignore" and "check" entries: [NAME, NAME] or [PATTERN, PATTERN] (glob with * and
+/// ?, pair_policy.h), or one PATTERN for every pair with an ellipsoid it matches. Each name or
+/// pattern must name an ellipsoid. They are expanded here into Scene::ignore: "ignore" adds the
+/// pairs it selects; "check" (an allow-list) adds every pair it does not select.
+void read_pair_selection(const Reader& r, const json& doc, Scene& scene) {
+  std::vector<std::string> names;
+  for (size_t c = 0; c < scene.characters.size(); ++c) {
+    for (size_t e = 0; e < scene.characters[c].rig.ellipsoids.size(); ++e) {
+      names.push_back(scene.ellipsoid_name(static_cast<int>(c), static_cast<int>(e)));
+    }
+  }
+  auto entries = [&](const char* key) {
+    std::vector<PairPattern> out;
+    if (!doc.contains(key)) return out;
+    const json& list = doc[key];
+    if (!list.is_array()) r.fail(key, "expected an array of [NAME, NAME] pairs or patterns");
+    for (size_t i = 0; i < list.size(); ++i) {
+      const std::string k = std::string(key) + "[" + std::to_string(i) + "]";
+      PairPattern p;
+      std::vector<std::pair<std::string, std::string>> parts;  // (text, key)
+      if (list[i].is_string()) {
+        p.first = r.text(list[i], k);
+        parts.emplace_back(p.first, k);
+      } else if (list[i].is_array() && list[i].size() == 2) {
+        p.first = r.text(list[i][0], k + "[0]");
+        p.second = r.text(list[i][1], k + "[1]");
+        parts.emplace_back(p.first, k + "[0]");
+        parts.emplace_back(p.second, k + "[1]");
+      } else {
+        r.fail(k, "expected [NAME, NAME] or a pattern");
+      }
+      for (const auto& [text, at] : parts) {
+        if (text.empty()) r.fail(at, "empty name");
+        const bool any = std::any_of(names.begin(), names.end(),
+                                     [&](const std::string& n) { return matches(text, n); });
+        if (!any) {
+          r.fail(at, (is_pattern(text) ? "no ellipsoid matches '" : "no ellipsoid named '") + text +
+                         "'");
+        }
+      }
+      out.push_back(p);
+    }
+    return out;
+  };
+  const std::vector<PairPattern> ignore = entries("ignore"), check = entries("check");
+  if (ignore.empty() && check.empty()) return;
+  for (size_t i = 0; i < names.size(); ++i) {
+    for (size_t j = i + 1; j < names.size(); ++j) {
+      auto selected = [&](const std::vector<PairPattern>& list) {
+        return std::any_of(list.begin(), list.end(), [&](const PairPattern& p) {
+          return pair_matches(p, names[i], names[j]);
+        });
+      };
+      if (selected(ignore) || (doc.contains("check") && !selected(check))) {
+        scene.ignore.push_back({names[i], names[j]});
+      }
+    }
+  }
+}
+// --- end body measurements and pair patterns ---
+
 }  // namespace
 
 Eigen::Affine3d SceneCharacter::placement() const {
@@ -225,7 +309,7 @@ Scene load_scene(const std::string& path) {
     throw InputError(path + ": not valid JSON (" + e.what() + ")");
   }
   const Reader r{path};
-  r.only_keys(doc, "", {"version", "units", "fps", "characters", "ignore", "camera"});
+  r.only_keys(doc, "", {"version", "units", "fps", "characters", "ignore", "check", "camera"});
   if (!doc.contains("version")) r.fail("version", "missing (write \"version\": 1)");
   if (!doc["version"].is_number_integer() || doc["version"] != 1) {  // no get<int>: 2^32 + 1
     r.fail("version", "only version 1 is known");
@@ -249,7 +333,7 @@ Scene load_scene(const std::string& path) {
     const json& spec = characters[i];
     r.only_keys(spec, k,
                 {"name", "clip", "animation", "scale", "placement", "generate_rig", "rig",
-                 "skin_weight_threshold", "ellipsoids", "extra_ellipsoids"});
+                 "skin_weight_threshold", "ellipsoids", "extra_ellipsoids", "body"});
     SceneCharacter c;
     if (!spec.contains("clip")) r.fail(k + ".clip", "missing");
     c.clip = r.text(spec["clip"], k + ".clip");
@@ -290,8 +374,11 @@ Scene load_scene(const std::string& path) {
         kind = RigKind::Segments;
       } else if (name == "fitted") {
         kind = RigKind::Fitted;
+      } else if (name == "body") {
+        kind = RigKind::Body;
       } else {
-        r.fail(k + ".rig", "expected \"auto\", \"segments\" or \"fitted\" (got \"" + name + "\")");
+        r.fail(k + ".rig",
+               "expected \"auto\", \"body\", \"segments\" or \"fitted\" (got \"" + name + "\")");
       }
     }
     double threshold = kDefaultSkinWeightThreshold;
@@ -301,7 +388,9 @@ Scene load_scene(const std::string& path) {
     }
     if (generate) {
       try {
-        c.rig = build_rig(c.character, kind, threshold);
+        const BodyMeasurements body =
+            spec.contains("body") ? read_body(r, spec["body"], k + ".body") : BodyMeasurements{};
+        c.rig = build_rig(c.character, kind, threshold, body);
       } catch (const InputError& e) {
         throw InputError(path + ": key '" + k + ".rig': " + e.what());
       }
@@ -313,27 +402,7 @@ Scene load_scene(const std::string& path) {
     scene.characters.push_back(std::move(c));
   }
   check_unique_names(scene);
-  if (doc.contains("ignore")) {
-    const json& ignore = doc["ignore"];
-    if (!ignore.is_array()) r.fail("ignore", "expected an array of [NAME, NAME] pairs");
-    std::set<std::string> known;
-    for (size_t c = 0; c < scene.characters.size(); ++c) {
-      for (size_t e = 0; e < scene.characters[c].rig.ellipsoids.size(); ++e) {
-        known.insert(scene.ellipsoid_name(static_cast<int>(c), static_cast<int>(e)));
-      }
-    }
-    for (size_t i = 0; i < ignore.size(); ++i) {
-      const std::string k = "ignore[" + std::to_string(i) + "]";
-      if (!ignore[i].is_array() || ignore[i].size() != 2) r.fail(k, "expected [NAME, NAME]");
-      std::array<std::string, 2> pair;
-      for (int j = 0; j < 2; ++j) {
-        const std::string kj = k + "[" + std::to_string(j) + "]";
-        pair[j] = r.text(ignore[i][j], kj);
-        if (!known.count(pair[j])) r.fail(kj, "no ellipsoid named '" + pair[j] + "'");
-      }
-      scene.ignore.push_back(pair);
-    }
-  }
+  read_pair_selection(r, doc, scene);
   return scene;
 }
 

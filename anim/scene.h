@@ -15,6 +15,14 @@
 //                                               ],
 //     "ignore": [ ["lead/LeftHand", "lead/LeftUpLeg"] ],
 //     "camera": { "preset": "front" } }
+// Issue 13 adds: characters[i].rig "body" (the body model, body_model.h; "auto" picks it for
+// human skeletons without a skin) and characters[i].body {"height": H (file units; default: the
+// stature estimated from the skeleton), "girth_scale": k (every cross-section), "parts":
+// {"thigh": k, ...} (body-part names of to_string(BodyPart)), "bones": {"LeftUpLeg": k, ...}};
+// per-bone radii stay the "ellipsoids" key's. "ignore" and the allow-list "check" take [NAME,
+// NAME] pairs, [PATTERN, PATTERN] pairs or one PATTERN (every pair with an ellipsoid it
+// matches), glob patterns with * and ? (pair_policy.h); they are expanded at load into
+// Scene::ignore (with "check", every pair it does not select is ignored).
 // Paths are relative to the scene file; offsets and radii are in the clip's units, in bone space
 // (the bone's joint frame). Bone and ellipsoid names are resolved once, here: a name that does
 // not exist is an error naming it and its key.

@@ -90,3 +90,4 @@ target_compile_definitions(render_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_
 # The body model and the pair rules (issue 13).
 ovoid_test(body_tests anim/body_model_test.cpp)
 target_link_libraries(body_tests PRIVATE ovoid_anim)
+target_compile_definitions(body_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

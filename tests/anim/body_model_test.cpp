@@ -2,10 +2,13 @@
 // rule; the pair rules (anim/pair_policy.h) on a synthetic human and on a CMU skeleton.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "anim/body_model.h"
 #include "anim/pair_policy.h"
+#include "anim/scene.h"
 #include "tests/support/shared_data.h"
 
 using namespace ovoid::anim;
@@ -287,4 +290,40 @@ TEST_CASE("glob patterns match whole names", "[anim][pairs]") {
   CHECK(pair_matches({"lead/*", ""}, "follow/Hips", "lead/Head"));
   CHECK(is_pattern("*Hand"));
   CHECK_FALSE(is_pattern("LeftHand"));
+}
+
+TEST_CASE("the scene's body measurements and pair patterns", "[anim][scene][data]") {
+  const std::string clip = ovoid::test::shared_data("cmu_131_01_mj_start_walk_stop.bvh");
+  const std::string dir = OVOID_TEST_TMP;
+  std::filesystem::create_directories(dir);
+  auto load = [&](const std::string& character, const std::string& rest) {
+    const std::string path = dir + "/body_scene.json";
+    std::ofstream(path) << "{\"version\": 1, \"characters\": [{\"name\": \"lead\", \"clip\": \""
+                        << clip << "\"" << character << "}]" << rest << "}";
+    return load_scene(path);
+  };
+  const Scene plain = load("", "");
+  REQUIRE(plain.characters[0].rig.body_model);  // auto: a human BVH gets the body model
+  const Scene thin = load(", \"rig\": \"body\", \"body\": {\"girth_scale\": 0.5}", "");
+  REQUIRE(thin.characters[0].rig.ellipsoids.size() == plain.characters[0].rig.ellipsoids.size());
+  for (size_t i = 0; i < thin.characters[0].rig.ellipsoids.size(); ++i) {
+    CHECK_THAT(
+        thin.characters[0].rig.ellipsoids[i].radii.z(),
+        Catch::Matchers::WithinRel(0.5 * plain.characters[0].rig.ellipsoids[i].radii.z(), 1e-12));
+  }
+  CHECK(load(", \"rig\": \"segments\"", "").characters[0].rig.body_model == false);
+  const Scene hands = load("", ", \"ignore\": [\"*Wrist*\", [\"Head\", \"?Fingers\"]]");
+  for (const auto& pair : hands.ignore) {
+    CAPTURE(pair[0], pair[1]);
+    const bool wrist = matches("*Wrist*", pair[0]) || matches("*Wrist*", pair[1]);
+    CHECK((wrist || pair[0] == "Head" || pair[1] == "Head"));
+  }
+  CHECK(hands.ignore.size() > 20);
+  const Scene only = load("", ", \"check\": [[\"*Wrist\", \"Hips\"]]");
+  const size_t n = only.characters[0].rig.ellipsoids.size();
+  CHECK(only.ignore.size() == n * (n - 1) / 2 - 2);  // LeftWrist–Hips and RightWrist–Hips left
+  CHECK_THROWS_WITH(load("", ", \"ignore\": [\"*Tail*\"]"),
+                    Catch::Matchers::Contains("'ignore[0]': no ellipsoid matches '*Tail*'"));
+  CHECK_THROWS_WITH(load(", \"body\": {\"height\": -1}", ""),
+                    Catch::Matchers::Contains("characters[0].body.height"));
 }
