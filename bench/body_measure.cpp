@@ -11,7 +11,8 @@
 // deeper than the tolerance: 1 cm on a 1.75 m body, scaled by the body model's stature estimate
 // (issue 13; the same tolerance for both rigs).
 //
-// Usage: ovoid_body_measure [--tolerance-fraction F] [--girth-scale K] [--pairs] CLIP.bvh...
+// Usage: ovoid_body_measure [--tolerance-fraction F] [--girth-scale K] [--part NAME=K]... [--pairs]
+// CLIP.bvh...
 //   prints one Markdown row per clip: clip, frames, stature (file units), frames with a collision
 //   before / after (and %); --pairs lists the colliding pairs after, with their frame counts.
 #include <cstdio>
@@ -39,7 +40,11 @@ using namespace ovoid::anim;
 struct Count {
   int frames = 0;
   int flagged = 0;
-  std::map<std::string, int> pairs;  // "a – b" -> frames deeper than the tolerance
+  struct Pair {
+    int frames = 0, first = -1, deepest = -1;
+    double depth = 0.0;  // the deepest, in tolerances
+  };
+  std::map<std::string, Pair> pairs;  // "a – b" -> frames deeper than the tolerance
 };
 
 std::vector<Ellipsoid> posed(const Character& c, const Rig& rig, const Pose& pose,
@@ -87,9 +92,12 @@ Count measure(const Character& c, const Clip& clip, const Rig& rig, const std::v
         if (skip[static_cast<size_t>(i) * n + j]) continue;
         if (!boxes_overlap(e[i].aabb(), e[j].aabb())) continue;
         if (!collides(classify(e[i], e[j]).relation)) continue;
-        if (contact(e[i], e[j]).depth <= tolerance) continue;
+        const double depth = contact(e[i], e[j]).depth;
+        if (depth <= tolerance) continue;
         flagged = true;
-        ++count.pairs[rig.ellipsoids[i].name + " – " + rig.ellipsoids[j].name];
+        Count::Pair& p = count.pairs[rig.ellipsoids[i].name + " – " + rig.ellipsoids[j].name];
+        if (p.frames++ == 0) p.first = k;
+        if (depth / tolerance > p.depth) p.depth = depth / tolerance, p.deepest = k;
       }
     }
     count.flagged += flagged;
@@ -111,6 +119,11 @@ int main(int argc, char** argv) {
       fraction = std::atof(argv[++i]);
     } else if (a == "--girth-scale" && i + 1 < argc) {
       measurements.girth_scale = std::atof(argv[++i]);
+    } else if (a == "--part" && i + 1 < argc) {  // NAME=K: one body part's girth scale
+      const std::string spec = argv[++i];
+      const size_t eq = spec.find('=');
+      measurements.part_girth_scale.emplace_back(spec.substr(0, eq),
+                                                 std::atof(spec.substr(eq + 1).c_str()));
     } else if (a == "--pairs") {
       list_pairs = true;
     } else {
@@ -132,8 +145,9 @@ int main(int argc, char** argv) {
                 tolerance, before.flagged, 100.0 * before.flagged / before.frames, after.flagged,
                 100.0 * after.flagged / after.frames);
     if (list_pairs) {
-      for (const auto& [pair, frames] : after.pairs) {
-        std::printf("    after: %s: %d frames\n", pair.c_str(), frames);
+      for (const auto& [pair, p] : after.pairs) {
+        std::printf("    after: %s: %d frames (first %d, deepest %d: %.1f tolerances)\n",
+                    pair.c_str(), p.frames, p.first, p.deepest, p.depth);
       }
     }
   }
