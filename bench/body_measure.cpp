@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,36 @@ namespace {
 using namespace ovoid;
 using namespace ovoid::anim;
 
+/// What a pair of parts is, for the breakdown: arm–trunk, arm–arm, arm–head, arm–leg, leg–leg,
+/// leg–trunk, other.
+std::string pair_class(BodyPart p, BodyPart q) {
+  auto group = [](BodyPart x) {
+    switch (x) {
+      case BodyPart::UpperArm:
+      case BodyPart::ForeArm:
+      case BodyPart::Hand:
+      case BodyPart::Finger:
+      case BodyPart::Thumb:
+        return 0;  // arm
+      case BodyPart::Thigh:
+      case BodyPart::Shin:
+      case BodyPart::Foot:
+      case BodyPart::Toe:
+        return 1;  // leg
+      case BodyPart::Head:
+      case BodyPart::Neck:
+      case BodyPart::Eye:
+        return 2;  // head
+      default:
+        return 3;  // trunk
+    }
+  };
+  static const char* names[] = {"arm", "leg", "head", "trunk"};
+  int a = group(p), b = group(q);
+  if (a > b) std::swap(a, b);
+  return std::string(names[a]) + "–" + names[b];
+}
+
 struct Count {
   int frames = 0;
   int flagged = 0;
@@ -44,7 +75,8 @@ struct Count {
     int frames = 0, first = -1, deepest = -1;
     double depth = 0.0;  // the deepest, in tolerances
   };
-  std::map<std::string, Pair> pairs;  // "a – b" -> frames deeper than the tolerance
+  std::map<std::string, Pair> pairs;   // "a – b" -> frames deeper than the tolerance
+  std::map<std::string, int> classes;  // body-part class -> frames with such a collision
 };
 
 std::vector<Ellipsoid> posed(const Character& c, const Rig& rig, const Pose& pose,
@@ -87,6 +119,7 @@ Count measure(const Character& c, const Clip& clip, const Rig& rig, const std::v
     sample_into(c.skeleton, clip, clip.start + k / clip.fps, pose);
     const std::vector<Ellipsoid> e = posed(c, rig, pose, world);
     bool flagged = false;
+    std::set<std::string> classes;
     for (int i = 0; i < n; ++i) {
       for (int j = i + 1; j < n; ++j) {
         if (skip[static_cast<size_t>(i) * n + j]) continue;
@@ -95,12 +128,15 @@ Count measure(const Character& c, const Clip& clip, const Rig& rig, const std::v
         const double depth = contact(e[i], e[j]).depth;
         if (depth <= tolerance) continue;
         flagged = true;
+        classes.insert(pair_class(ellipsoid_part(c.skeleton, rig.ellipsoids[i]),
+                                  ellipsoid_part(c.skeleton, rig.ellipsoids[j])));
         Count::Pair& p = count.pairs[rig.ellipsoids[i].name + " – " + rig.ellipsoids[j].name];
         if (p.frames++ == 0) p.first = k;
         if (depth / tolerance > p.depth) p.depth = depth / tolerance, p.deepest = k;
       }
     }
     count.flagged += flagged;
+    for (const std::string& x : classes) ++count.classes[x];
     ++count.frames;
   }
   return count;
@@ -144,6 +180,9 @@ int main(int argc, char** argv) {
                 std::filesystem::path(path).filename().string().c_str(), before.frames, body.height,
                 tolerance, before.flagged, 100.0 * before.flagged / before.frames, after.flagged,
                 100.0 * after.flagged / after.frames);
+    std::printf("    after, frames per class:");
+    for (const auto& [name, frames] : after.classes) std::printf(" %s %d;", name.c_str(), frames);
+    std::printf("\n");
     if (list_pairs) {
       for (const auto& [pair, p] : after.pairs) {
         std::printf("    after: %s: %d frames (first %d, deepest %d: %.1f tolerances)\n",

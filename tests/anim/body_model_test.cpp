@@ -4,11 +4,15 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 
 #include "anim/body_model.h"
 #include "anim/pair_policy.h"
 #include "anim/scene.h"
+#include "core/classify.h"
+#include "core/contact.h"
+#include "tests/support/arm_ik.h"
 #include "tests/support/shared_data.h"
 
 using namespace ovoid::anim;
@@ -326,4 +330,79 @@ TEST_CASE("the scene's body measurements and pair patterns", "[anim][scene][data
                     Catch::Matchers::Contains("'ignore[0]': no ellipsoid matches '*Tail*'"));
   CHECK_THROWS_WITH(load(", \"body\": {\"height\": -1}", ""),
                     Catch::Matchers::Contains("characters[0].body.height"));
+}
+
+TEST_CASE(
+    "a wrist driven into the torso by IK is a collision of that arm with the torso in every "
+    "injected frame",
+    "[anim][body][pairs][data]") {
+  // Premise: two-bone IK (tests/support/arm_ik.h) puts the left wrist joint at the thorax
+  // ellipsoid's centre, so the hand's and the distal forearm's ellipsoids lie half inside the
+  // thorax: far deeper than the contact tolerance (1 cm on 1.75 m of stature) whatever else the
+  // clip does. Every such frame must have a checked pair (pair_policy, and not overlapping in the
+  // rest pose) of a left-arm ellipsoid and a torso ellipsoid deeper than the tolerance.
+  struct Arm {
+    const char* clip;
+    const char* shoulder;
+    const char* elbow;
+    const char* wrist;
+  };
+  const Arm arm =
+      GENERATE(Arm{"cmu_131_01_mj_start_walk_stop.bvh", "LeftShoulder", "LeftElbow", "LeftWrist"},
+               Arm{"cmu_131_02_mj_start_walk_stop.bvh", "LeftShoulder", "LeftElbow", "LeftWrist"},
+               Arm{"cmu_01_01_forward_jumps.bvh", "LeftArm", "LeftForeArm", "LeftHand"},
+               Arm{"cmu_60_10_salsa_lead_scaled.bvh", "lShldr", "lForeArm", "lHand"},
+               Arm{"cmu_61_10_salsa_follow_scaled.bvh", "lShldr", "lForeArm", "lHand"},
+               Arm{"boxing_toes.bvh", "LeftShoulder", "LeftElbow", "LeftWrist"});
+  CAPTURE(arm.clip);
+  const Character c = import_character(ovoid::test::shared_data(arm.clip));
+  const Clip clip = select_clip(c, "");
+  const BodyModel model = build_body_model(c);
+  REQUIRE(model.rig.body_model);
+  const Rig& rig = model.rig;
+  const int n = static_cast<int>(rig.ellipsoids.size());
+  const PairPolicy policy = pair_policy(c, rig);
+  const int shoulder = *c.skeleton.find_joint(arm.shoulder);
+  const int elbow = *c.skeleton.find_joint(arm.elbow);
+  const int wrist = *c.skeleton.find_joint(arm.wrist);
+  const int thorax = index_of_part(rig, BodyPart::Chest);
+  const double tolerance = 0.01 / 1.75 * model.height;
+  auto posed = [&](const Pose& pose) {
+    std::vector<Similarity> w;
+    forward_kinematics_similarity(c.skeleton, pose, Similarity{}, w);
+    std::vector<ovoid::Ellipsoid> out;
+    for (const RigEllipsoid& e : rig.ellipsoids) out.push_back(world_ellipsoid(w[e.joint], e));
+    return out;
+  };
+  const std::vector<ovoid::Ellipsoid> rest = posed(rest_pose(c.skeleton));
+  auto torso = [&](int i) {
+    const BodyPart p = rig.ellipsoids[i].part;
+    return p == BodyPart::Chest || p == BodyPart::Spine || p == BodyPart::Pelvis;
+  };
+  auto left_arm = [&](int i) { return c.skeleton.is_ancestor(elbow, rig.ellipsoids[i].joint); };
+  int injected = 0, caught = 0;
+  const int frames = clip.frame_count();
+  for (int start : {frames / 4, frames / 2, 3 * frames / 4}) {
+    for (int k = start; k < start + 20 && k < frames; ++k) {
+      Pose pose;
+      sample_into(c.skeleton, clip, clip.start + k / clip.fps, pose);
+      ovoid::test::reach(c.skeleton, pose, shoulder, elbow, wrist, posed(pose)[thorax].center());
+      const std::vector<ovoid::Ellipsoid> e = posed(pose);
+      ++injected;
+      bool found = false;
+      for (int i = 0; i < n && !found; ++i) {
+        for (int j = 0; j < n && !found; ++j) {
+          if (!(left_arm(i) && torso(j)) || policy.rule(i, j) != PairRule::Checked) continue;
+          if (ovoid::collides(ovoid::classify(rest[i], rest[j]).relation)) continue;
+          found = ovoid::collides(ovoid::classify(e[i], e[j]).relation) &&
+                  ovoid::contact(e[i], e[j]).depth > tolerance;
+        }
+      }
+      CAPTURE(k);
+      CHECK(found);
+      caught += found;
+    }
+  }
+  std::cout << arm.clip << ": " << caught << " of " << injected << " injected frames caught\n";
+  CHECK(injected == 60);
 }
