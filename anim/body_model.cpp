@@ -1,7 +1,6 @@
 #include "anim/body_model.h"
 
 #include <algorithm>
-#include <array>
 #include <cctype>
 #include <cmath>
 #include <optional>

@@ -27,18 +27,25 @@
 //            level (length T, ≈ .288 H [W]): pelvis centred on P (lateral .099, front–back .070,
 //            vertical .21 T ≈ .061 H), abdomen (.093, .068, .17 T), thorax (.082, .072, .314 T:
 //            suprasternale to the 10th rib is .181 H of .288 H [A]); the pelvis rides the trunk's
-//            root bone, abdomen and thorax the spine bone below their centre;
+//            root bone, abdomen and thorax the spine bone below their centre. Their breadths are
+//            ANSUR's, but no wider than the skeleton's own frame allows: a hanging arm passes
+//            through the shoulder joint, so thorax / abdomen / pelvis end at the shoulder joints'
+//            half-width minus the upper arm's / proximal forearm's / distal forearm's radius
+//            (arms at rest touch the trunk, BODY.md §4), the pelvis also at most .049 H outside
+//            the hip joints; never below half of ANSUR's breadth;
 //   clavicle 1: r .025 H (u: the trapezius over the clavicle);
 //   arms     upper arm 1 (r .032 H, semi-axis 0.6 L: [A] flexed biceps, an upper bound); forearm 2
 //            (r .028 H and .021 H, each 0.35 L over its half: tapering to the wrist, .016 H);
 //   hand     palm 1 on the wrist bone (.025 H breadth, .012 H thick u, .030 H long) and fingers 1
 //            on the first finger bone or the hand (.022 H, .008 H u, .028 H), thumb 1 on a thumb
 //            bone (r .010 H u): hand length .110 H, breadth .050 H [A];
-//   legs     thigh 2 (proximal: lateral .049 H = hip breadth / 4 so that two thighs fit between
-//            the hips, front–back .064 H keeping the max girth; distal .040 / .044 H, lower-thigh
-//            circ. [A]); shank 2 (r .036 H calf, .026 H tapering to the ankle's .021 H);
+//   legs     thigh 2 (proximal: lateral .049 H = hip breadth / 4, at most 0.8 of the hip joints'
+//            half-distance so that two thighs side by side fit between the hip joints (u), front–
+//            back .064 H keeping the max girth; distal .040 / .044 H, lower-thigh circ. [A]);
+//            shank 2 (r .036 H calf, .026 H tapering to the ankle's .021 H);
 //   feet     foot 1 from the heel (.038 H behind the ankle at the ball's height, u) to the ball
-//            (the toe joint): lateral .029 H, thick .020 H [A §4]; toe 1 (.027 H, .012 H).
+//            (the toe joint): lateral .025 H (an ellipsoid is widest at its middle, the foot at
+//            the ball: [A] .029 H there), thick .020 H [A §4]; toe 1 (.027 H, .012 H).
 // Bones of no listed part (a prop, a tail) get the generic segment ellipsoid (rig.h); hip-side
 // bones (CMU's LHipJoint), zero-length joints and spine bones between the torso pieces get none.
 #pragma once

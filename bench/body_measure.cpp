@@ -9,7 +9,8 @@
 // certified) and, where it collides, contact() gives the depth (core/contact.h:
 // (1 - s)(σ_A(n) + σ_B(n)), exact for spheres). A frame has a collision when some pair is
 // deeper than the tolerance: 1 cm on a 1.75 m body, scaled by the body model's stature estimate
-// (issue 13; the same tolerance for both rigs).
+// (issue 13; the same tolerance for both rigs). "before, any touch" counts every colliding pair
+// (overlapping or touching, depth -1 as the bound: today's `ovoid check` default).
 //
 // Usage: ovoid_body_measure [--tolerance-fraction F] [--girth-scale K] [--part NAME=K]... [--pairs]
 // CLIP.bvh...
@@ -166,19 +167,24 @@ int main(int argc, char** argv) {
       clips.push_back(a);
     }
   }
-  std::printf("| clip | frames | stature (file units) | tolerance | before | after |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  std::printf(
+      "| clip | frames | stature (file units) | tolerance | before, any touch | before | after "
+      "|\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
   for (const std::string& path : clips) {
     const Character c = import_character(path);
     const Clip clip = select_clip(c, "");
     const BodyModel body = build_body_model(c, measurements);
     const double tolerance = fraction * body.height;
     const Rig segments = build_segment_rig(c);
-    const Count before = measure(c, clip, segments, skipped_pairs(c, segments, false), tolerance);
+    const std::vector<char> old_skips = skipped_pairs(c, segments, false);
+    const Count touch = measure(c, clip, segments, old_skips, -1.0);
+    const Count before = measure(c, clip, segments, old_skips, tolerance);
     const Count after = measure(c, clip, body.rig, skipped_pairs(c, body.rig, true), tolerance);
-    std::printf("| %s | %d | %.4g | %.3g | %d (%.1f %%) | %d (%.1f %%) |\n",
+    std::printf("| %s | %d | %.4g | %.3g | %d (%.1f %%) | %d (%.1f %%) | %d (%.1f %%) |\n",
                 std::filesystem::path(path).filename().string().c_str(), before.frames, body.height,
-                tolerance, before.flagged, 100.0 * before.flagged / before.frames, after.flagged,
+                tolerance, touch.flagged, 100.0 * touch.flagged / touch.frames, before.flagged,
+                100.0 * before.flagged / before.frames, after.flagged,
                 100.0 * after.flagged / after.frames);
     std::printf("    after, frames per class:");
     for (const auto& [name, frames] : after.classes) std::printf(" %s %d;", name.c_str(), frames);
