@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 
+#include "anim/limits.h"
 #include "anim/pair_policy.h"
 #include "core/error.h"
 
@@ -152,8 +153,9 @@ void apply_extras(const Reader& r, const json& extras, const std::string& key, S
     const size_t hash = e.name.find('#');
     if (hash != std::string::npos) ++count[e.name.substr(0, hash)];
   }
-  if (extras.size() > 2000) {  // check_scene's limit on a character's ellipsoids
-    r.fail(key, std::to_string(extras.size()) + " entries, more than a character may hold (2000)");
+  if (extras.size() > static_cast<size_t>(kMaxCharacterEllipsoids)) {
+    r.fail(key, std::to_string(extras.size()) + " entries, more than a character may hold (" +
+                    std::to_string(kMaxCharacterEllipsoids) + ")");
   }
   for (size_t i = 0; i < extras.size(); ++i) {
     const std::string k = key + "[" + std::to_string(i) + "]";
@@ -295,6 +297,62 @@ Scene scene_from_clip(const std::string& path) {
   c.rig = build_rig(c.character, RigKind::Auto);
   scene.characters.push_back(std::move(c));
   return scene;
+}
+
+std::vector<Scene> scenes_from_clip(const std::string& path, const std::string& animation) {
+  Scene base;
+  base.path = path;
+  SceneCharacter c;
+  c.name = fs::path(path).stem().string();
+  c.clip = path;
+  c.clip_path = path;
+  c.character = import_character(path);
+  c.rig = build_rig(c.character, RigKind::Auto);
+  const std::vector<int> picked = pick_animations(c.character, animation);
+  std::vector<Scene> scenes;
+  for (int index : picked) {
+    Scene scene = base;
+    SceneCharacter one = c;
+    one.clip_data = index < 0 ? select_clip(c.character, "") : c.character.clips[index];
+    one.animation = index < 0 ? "" : one.clip_data.name;
+    scene.characters.push_back(std::move(one));
+    scenes.push_back(std::move(scene));
+  }
+  return scenes;
+}
+
+std::vector<int> pick_animations(const Character& character, const std::string& animation) {
+  const int count = static_cast<int>(character.clips.size());
+  if (count == 0) {
+    if (animation.empty() || animation == "all") return {-1};
+    throw InputError(character.path + ": --animation '" + animation +
+                     "': the file has no animation (it is checked in its rest pose)");
+  }
+  std::vector<int> out;
+  if (animation.empty() || animation == "all") {
+    for (int i = 0; i < count; ++i) out.push_back(i);
+    return out;
+  }
+  for (int i = 0; i < count; ++i) {
+    if (character.clips[i].name == animation) return {i};
+  }
+  const bool digits = std::all_of(animation.begin(), animation.end(),
+                                  [](char ch) { return ch >= '0' && ch <= '9'; });
+  if (digits && animation.size() < 9 && std::stoi(animation) < count) return {std::stoi(animation)};
+  std::string known;
+  for (int i = 0; i < count; ++i)
+    known += (i ? ", " : "") + std::to_string(i) + " '" + character.clips[i].name + "'";
+  throw InputError(character.path + ": --animation '" + animation +
+                   "': no animation of that name or index (the file has " + known + ")");
+}
+
+int clip_keys(const Clip& clip) {
+  size_t keys = 0;
+  for (const JointTrack& t : clip.tracks) {
+    keys =
+        std::max({keys, t.translation.times.size(), t.rotation.times.size(), t.scale.times.size()});
+  }
+  return static_cast<int>(keys);
 }
 
 Scene load_scene(const std::string& path) {
