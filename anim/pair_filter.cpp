@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "anim/pair_policy.h"
 #include "core/classify.h"
 
 namespace ovoid::anim {
@@ -40,6 +41,10 @@ const char* to_string(SkipReason reason) {
       return "same bone";
     case SkipReason::ParentChild:
       return "parent-child";
+    case SkipReason::Siblings:
+      return "siblings at one joint";
+    case SkipReason::JointNeighbourhood:
+      return "joint neighbourhood";
     case SkipReason::RestOverlap:
       return "overlapping in the rest pose";
     case SkipReason::Ignored:
@@ -56,9 +61,13 @@ PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& el
       table_(static_cast<size_t>(n_) * n_, SkipReason::None) {
   std::vector<std::vector<int>> up;
   std::vector<char> animated;
+  // The human-body pair rules for bodies without a mesh (the body model, the segment rig, and
+  // their rigs spelled out in a scene); a skin decides its own (DESIGN.md, `ovoid check`).
+  std::vector<PairPolicy> body;
   for (const SceneCharacter& ch : scene.characters) {
     up.push_back(carrier_parents(ch));
     animated.push_back(is_animated(ch));
+    body.push_back(ch.character.skin.empty() ? pair_policy(ch.character, ch.rig) : PairPolicy{});
   }
   for (int i = 0; i < n_; ++i) {
     for (int j = i + 1; j < n_; ++j) {
@@ -72,6 +81,12 @@ PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& el
         continue;
       } else if (parent[p.joint] == q.joint || parent[q.joint] == p.joint) {
         reason = SkipReason::ParentChild;
+      } else if (const PairPolicy& rules = body[p.character];
+                 rules.size > 0 && rules.rule(p.ellipsoid, q.ellipsoid) == PairRule::Siblings) {
+        reason = SkipReason::Siblings;
+      } else if (rules.size > 0 &&
+                 rules.rule(p.ellipsoid, q.ellipsoid) == PairRule::JointNeighbourhood) {
+        reason = SkipReason::JointNeighbourhood;
       } else if (collides(classify(rest[i], rest[j]).relation)) {
         reason = SkipReason::RestOverlap;
       }

@@ -4,6 +4,10 @@
 //   - same bone: two ellipsoids of one bone never move apart;
 //   - parent-child: a bone and its nearest ancestor bone that carries an ellipsoid meet at their
 //     joint in every pose;
+//   - siblings at one joint, joint neighbourhood: for a character without body vertices (mocap:
+//     the body model or the segment rig, generated or spelled out in the scene), the
+//     human-body rules of anim/pair_policy.h (fingers and thumb of one hand, two bones starting
+//     at one joint; pairs across a joint that any real body overlaps, by its table);
 //   - overlapping in the rest pose: a pair of one character whose ellipsoids collide (certified
 //     classify) in the rest pose would be reported at every frame;
 //   - ignored by the scene: the scene file's `ignore` pairs.
@@ -21,7 +25,15 @@
 
 namespace ovoid::anim {
 
-enum class SkipReason : unsigned char { None, SameBone, ParentChild, RestOverlap, Ignored };
+enum class SkipReason : unsigned char {
+  None,
+  SameBone,
+  ParentChild,
+  Siblings,
+  JointNeighbourhood,
+  RestOverlap,
+  Ignored
+};
 
 /// The reason as the report words it ("same bone", "parent-child", ...; "" for None).
 const char* to_string(SkipReason reason);

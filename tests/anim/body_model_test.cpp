@@ -8,6 +8,7 @@
 #include <map>
 
 #include "anim/body_model.h"
+#include "anim/pair_filter.h"
 #include "anim/pair_policy.h"
 #include "anim/scene.h"
 #include "core/classify.h"
@@ -405,4 +406,23 @@ TEST_CASE(
   }
   std::cout << arm.clip << ": " << caught << " of " << injected << " injected frames caught\n";
   CHECK(injected == 60);
+}
+
+TEST_CASE("check's pair filter skips what the pair rules skip, with their reasons",
+          "[anim][pairs][data]") {
+  const Scene scene =
+      scene_from_clip(ovoid::test::shared_data("cmu_131_01_mj_start_walk_stop.bvh"));
+  REQUIRE(scene.characters[0].rig.body_model);
+  const PairFilter filter = scene_pair_filter(scene);
+  const Rig& rig = scene.characters[0].rig;
+  auto reason = [&](const std::string& a, const std::string& b) {
+    return std::string(to_string(filter.reason(index_of(rig, a), index_of(rig, b))));
+  };
+  CHECK(reason("LFingers", "LThumb") == "siblings at one joint");
+  CHECK(reason("Chest", "LeftShoulder") == "joint neighbourhood");
+  CHECK(reason("Hips", "LeftHip") == "parent-child");
+  CHECK(reason("LeftElbow", "LeftElbow#1") == "same bone");
+  CHECK(reason("Hips", "LFingers").empty());
+  CHECK(reason("LeftHip", "RightHip").empty());
+  CHECK(reason("Head", "RightWrist").empty());
 }
