@@ -426,3 +426,71 @@ TEST_CASE("check's pair filter skips what the pair rules skip, with their reason
   CHECK(reason("LeftHip", "RightHip").empty());
   CHECK(reason("Head", "RightWrist").empty());
 }
+
+TEST_CASE(
+    "a knee driven into the other knee is a collision of the two legs in every injected "
+    "frame",
+    "[anim][body][pairs][data]") {
+  // Premise: aiming the left thigh at the right knee (tests/support/arm_ik.h) puts the left knee
+  // joint on the right knee joint: both knees' ellipsoids (distal thigh, proximal shank, radii
+  // about .04 H) then overlap by about their diameters, far beyond the 1 cm-on-1.75 m tolerance.
+  struct Leg {
+    const char* clip;
+    const char* hip;
+    const char* knee;
+    const char* other_knee;
+  };
+  const Leg leg =
+      GENERATE(Leg{"cmu_131_01_mj_start_walk_stop.bvh", "LeftHip", "LeftKnee", "RightKnee"},
+               Leg{"cmu_01_01_forward_jumps.bvh", "LeftUpLeg", "LeftLeg", "RightLeg"},
+               Leg{"cmu_60_10_salsa_lead_scaled.bvh", "lThigh", "lShin", "rShin"},
+               Leg{"boxing_toes.bvh", "LeftHip", "LeftKnee", "RightKnee"});
+  CAPTURE(leg.clip);
+  const Character c = import_character(ovoid::test::shared_data(leg.clip));
+  const Clip clip = select_clip(c, "");
+  const BodyModel model = build_body_model(c);
+  const Rig& rig = model.rig;
+  const int n = static_cast<int>(rig.ellipsoids.size());
+  const PairPolicy policy = pair_policy(c, rig);
+  const int hip = *c.skeleton.find_joint(leg.hip), knee = *c.skeleton.find_joint(leg.knee);
+  const int other = *c.skeleton.find_joint(leg.other_knee);
+  const int other_hip = c.skeleton.joints[other].parent;
+  const double tolerance = 0.01 / 1.75 * model.height;
+  auto world = [&](const Pose& pose) {
+    std::vector<Similarity> w;
+    forward_kinematics_similarity(c.skeleton, pose, Similarity{}, w);
+    return w;
+  };
+  auto posed = [&](const Pose& pose) {
+    const std::vector<Similarity> w = world(pose);
+    std::vector<ovoid::Ellipsoid> out;
+    for (const RigEllipsoid& e : rig.ellipsoids) out.push_back(world_ellipsoid(w[e.joint], e));
+    return out;
+  };
+  const std::vector<ovoid::Ellipsoid> rest = posed(rest_pose(c.skeleton));
+  auto on = [&](int root, int i) { return c.skeleton.is_ancestor(root, rig.ellipsoids[i].joint); };
+  int caught = 0, injected = 0;
+  const int frames = clip.frame_count();
+  for (int start : {frames / 4, frames / 2, 3 * frames / 4}) {
+    for (int k = start; k < start + 20 && k < frames; ++k) {
+      Pose pose;
+      sample_into(c.skeleton, clip, clip.start + k / clip.fps, pose);
+      ovoid::test::aim(c.skeleton, pose, hip, knee, world(pose)[other].translation);
+      const std::vector<ovoid::Ellipsoid> e = posed(pose);
+      bool found = false;
+      for (int i = 0; i < n && !found; ++i) {
+        for (int j = 0; j < n && !found; ++j) {
+          if (!(on(hip, i) && on(other_hip, j)) || policy.rule(i, j) != PairRule::Checked) continue;
+          if (ovoid::collides(ovoid::classify(rest[i], rest[j]).relation)) continue;
+          found = ovoid::collides(ovoid::classify(e[i], e[j]).relation) &&
+                  ovoid::contact(e[i], e[j]).depth > tolerance;
+        }
+      }
+      CAPTURE(k);
+      CHECK(found);
+      caught += found;
+      ++injected;
+    }
+  }
+  std::cout << leg.clip << ": " << caught << " of " << injected << " injected knee frames caught\n";
+}

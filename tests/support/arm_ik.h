@@ -51,4 +51,20 @@ inline void reach(const anim::Skeleton& skeleton, anim::Pose& pose, int shoulder
   pose[elbow].rotation = (shoulder_world.conjugate() * elbow_world).normalized();
 }
 
+/// Turns `joint` (a minimal rotation of its world frame) so that its descendant `end` lands on
+/// the line from the joint through `target`, at its own distance: aims a thigh so that its knee
+/// meets the other knee. Precondition: uniform joint scales.
+inline void aim(const anim::Skeleton& skeleton, anim::Pose& pose, int joint, int end,
+                const Eigen::Vector3d& target) {
+  std::vector<anim::Similarity> w;
+  anim::forward_kinematics_similarity(skeleton, pose, anim::Similarity{}, w);
+  const Eigen::Vector3d at = w[joint].translation;
+  const Eigen::Quaterniond turn =
+      Eigen::Quaterniond::FromTwoVectors(w[end].translation - at, target - at);
+  const int parent = skeleton.joints[joint].parent;
+  const Eigen::Quaterniond parent_world =
+      parent >= 0 ? w[parent].rotation : Eigen::Quaterniond::Identity();
+  pose[joint].rotation = (parent_world.conjugate() * turn * w[joint].rotation).normalized();
+}
+
 }  // namespace ovoid::test
