@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <map>
 
+#include "anim/body_model.h"
+
 namespace ovoid::anim {
 
 std::optional<double> metres_per_unit(const std::string& units) {
@@ -44,14 +46,23 @@ Tolerance default_tolerance(const Scene& scene) {
                   scene.units.c_str());
     return {depth, text};
   }
+  // A human skeleton's stature is estimated from its own segments (body_model.h); anything else
+  // is measured by the extent of its rest-pose joints.
   double size = 0.0;
-  for (const SceneCharacter& c : scene.characters)
-    size = std::max(size, character_size(c.character) * c.scale);
+  bool stature = false;
+  for (const SceneCharacter& c : scene.characters) {
+    double s = character_size(c.character);
+    if (is_human_skeleton(c.character).human) {
+      const double h = estimate_stature(c.character).height;
+      if (h > 0) s = h, stature = true;
+    }
+    size = std::max(size, s * c.scale);
+  }
   const double depth = kContactDepthFraction * size;
   std::snprintf(text, sizeof text,
-                "units unknown: 1 cm on a 1.75 m body, 1/175 of the character's size of %.6g "
+                "units unknown: 1 cm on a 1.75 m body, 1/175 of the character's %s of %.6g "
                 "file units",
-                size);
+                stature ? "estimated stature" : "size", size);
   return {depth, text};
 }
 

@@ -45,3 +45,9 @@ add_executable(render_bench render_bench.cpp)
 target_link_libraries(render_bench PRIVATE ovoid_render ovoid_cli benchmark::benchmark ovoid_warnings)
 target_compile_definitions(render_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --- end render benchmarks ---
+
+# --- body model measurement (issue 13) ---
+# Frames of real mocap with a collision, segment rig and every pair vs body model and pair policy.
+add_executable(ovoid_body_measure body_measure.cpp)
+target_link_libraries(ovoid_body_measure PRIVATE ovoid_anim ovoid_core ovoid_warnings)
+# --- end body model measurement ---

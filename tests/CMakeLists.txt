@@ -99,3 +99,8 @@ ovoid_test(render_tests render/renderer_test.cpp render/image_test.cpp
   render/shared_library_test.cpp)
 target_link_libraries(render_tests PRIVATE ovoid_render)
 target_compile_definitions(render_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+
+# The body model and the pair rules (issue 13).
+ovoid_test(body_tests anim/body_model_test.cpp)
+target_link_libraries(body_tests PRIVATE ovoid_anim)
+target_compile_definitions(body_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -1,0 +1,200 @@
+// Issue 13's measurement: on real mocap, how many frames of a clip still have a collision deeper
+// than the contact tolerance, for the generic segment rig with every pair checked except those
+// check_scene skipped before this issue (same bone, parent–child, rest-pose overlap: "before"),
+// and for the body model with the pair policy (anim/pair_policy.h) plus the rest-pose overlaps
+// ("after").
+//
+// Posing as check_scene does (anim/step.cpp): sample_into, forward_kinematics_similarity,
+// world_ellipsoid; each non-skipped pair of one character is classified (ovoid::classify,
+// certified) and, where it collides, contact() gives the depth (core/contact.h:
+// (1 - s)(σ_A(n) + σ_B(n)), exact for spheres). A frame has a collision when some pair is
+// deeper than the tolerance: 1 cm on a 1.75 m body, scaled by the body model's stature estimate
+// (issue 13; the same tolerance for both rigs). "before, any touch" counts every colliding pair
+// (overlapping or touching, depth -1 as the bound: today's `ovoid check` default).
+//
+// Usage: ovoid_body_measure [--tolerance-fraction F] [--girth-scale K] [--part NAME=K]... [--pairs]
+// CLIP.bvh...
+//   prints one Markdown row per clip: clip, frames, stature (file units), frames with a collision
+//   before / after (and %); --pairs lists the colliding pairs after, with their frame counts.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "anim/body_model.h"
+#include "anim/clip.h"
+#include "anim/import.h"
+#include "anim/pair_policy.h"
+#include "anim/rig.h"
+#include "core/broadphase.h"
+#include "core/classify.h"
+#include "core/contact.h"
+
+namespace {
+
+using namespace ovoid;
+using namespace ovoid::anim;
+
+/// What a pair of parts is, for the breakdown: arm–trunk, arm–arm, arm–head, arm–leg, leg–leg,
+/// leg–trunk, other.
+std::string pair_class(BodyPart p, BodyPart q) {
+  auto group = [](BodyPart x) {
+    switch (x) {
+      case BodyPart::UpperArm:
+      case BodyPart::ForeArm:
+      case BodyPart::Hand:
+      case BodyPart::Finger:
+      case BodyPart::Thumb:
+        return 0;  // arm
+      case BodyPart::Thigh:
+      case BodyPart::Shin:
+      case BodyPart::Foot:
+      case BodyPart::Toe:
+        return 1;  // leg
+      case BodyPart::Head:
+      case BodyPart::Neck:
+      case BodyPart::Eye:
+        return 2;  // head
+      default:
+        return 3;  // trunk
+    }
+  };
+  static const char* names[] = {"arm", "leg", "head", "trunk"};
+  int a = group(p), b = group(q);
+  if (a > b) std::swap(a, b);
+  return std::string(names[a]) + "–" + names[b];
+}
+
+struct Count {
+  int frames = 0;
+  int flagged = 0;
+  struct Pair {
+    int frames = 0, first = -1, deepest = -1;
+    double depth = 0.0;  // the deepest, in tolerances
+  };
+  std::map<std::string, Pair> pairs;   // "a – b" -> frames deeper than the tolerance
+  std::map<std::string, int> classes;  // body-part class -> frames with such a collision
+};
+
+std::vector<Ellipsoid> posed(const Character& c, const Rig& rig, const Pose& pose,
+                             std::vector<Similarity>& world) {
+  forward_kinematics_similarity(c.skeleton, pose, Similarity{}, world);
+  std::vector<Ellipsoid> out;
+  for (const RigEllipsoid& e : rig.ellipsoids) out.push_back(world_ellipsoid(world[e.joint], e));
+  return out;
+}
+
+/// skip[i * n + j]: the pair is never checked.
+std::vector<char> skipped_pairs(const Character& c, const Rig& rig, bool policy) {
+  const int n = static_cast<int>(rig.ellipsoids.size());
+  std::vector<char> skip(static_cast<size_t>(n) * n, 0);
+  std::vector<Similarity> world;
+  const std::vector<Ellipsoid> rest = posed(c, rig, rest_pose(c.skeleton), world);
+  const PairPolicy rules = pair_policy(c, rig);
+  // The "before" skips: same bone, parent–child in the carrier tree (pair_policy's two first
+  // rules are exactly check_scene's), and rest-pose overlaps (both).
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + 1; j < n; ++j) {
+      const PairRule r = rules.rule(i, j);
+      bool s = r == PairRule::SameBone || r == PairRule::ParentChild;
+      if (policy) s = r != PairRule::Checked;
+      if (!s) s = collides(classify(rest[i], rest[j]).relation);
+      skip[static_cast<size_t>(i) * n + j] = s;
+    }
+  }
+  return skip;
+}
+
+Count measure(const Character& c, const Clip& clip, const Rig& rig, const std::vector<char>& skip,
+              double tolerance) {
+  Count count;
+  const int n = static_cast<int>(rig.ellipsoids.size());
+  const int frames = clip.frame_count();
+  Pose pose;
+  std::vector<Similarity> world;
+  for (int k = 0; k < frames; ++k) {
+    sample_into(c.skeleton, clip, clip.start + k / clip.fps, pose);
+    const std::vector<Ellipsoid> e = posed(c, rig, pose, world);
+    bool flagged = false;
+    std::set<std::string> classes;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        if (skip[static_cast<size_t>(i) * n + j]) continue;
+        if (!boxes_overlap(e[i].aabb(), e[j].aabb())) continue;
+        if (!collides(classify(e[i], e[j]).relation)) continue;
+        const double depth = contact(e[i], e[j]).depth;
+        if (depth <= tolerance) continue;
+        flagged = true;
+        classes.insert(pair_class(ellipsoid_part(c.skeleton, rig.ellipsoids[i]),
+                                  ellipsoid_part(c.skeleton, rig.ellipsoids[j])));
+        Count::Pair& p = count.pairs[rig.ellipsoids[i].name + " – " + rig.ellipsoids[j].name];
+        if (p.frames++ == 0) p.first = k;
+        if (depth / tolerance > p.depth) p.depth = depth / tolerance, p.deepest = k;
+      }
+    }
+    count.flagged += flagged;
+    for (const std::string& x : classes) ++count.classes[x];
+    ++count.frames;
+  }
+  return count;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double fraction = 0.01 / 1.75;
+  bool list_pairs = false;
+  ovoid::anim::BodyMeasurements measurements;
+  std::vector<std::string> clips;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--tolerance-fraction" && i + 1 < argc) {
+      fraction = std::atof(argv[++i]);
+    } else if (a == "--girth-scale" && i + 1 < argc) {
+      measurements.girth_scale = std::atof(argv[++i]);
+    } else if (a == "--part" && i + 1 < argc) {  // NAME=K: one body part's girth scale
+      const std::string spec = argv[++i];
+      const size_t eq = spec.find('=');
+      measurements.part_girth_scale.emplace_back(spec.substr(0, eq),
+                                                 std::atof(spec.substr(eq + 1).c_str()));
+    } else if (a == "--pairs") {
+      list_pairs = true;
+    } else {
+      clips.push_back(a);
+    }
+  }
+  std::printf(
+      "| clip | frames | stature (file units) | tolerance | before, any touch | before | after "
+      "|\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  for (const std::string& path : clips) {
+    const Character c = import_character(path);
+    const Clip clip = select_clip(c, "");
+    const BodyModel body = build_body_model(c, measurements);
+    const double tolerance = fraction * body.height;
+    const Rig segments = build_segment_rig(c);
+    const std::vector<char> old_skips = skipped_pairs(c, segments, false);
+    const Count touch = measure(c, clip, segments, old_skips, -1.0);
+    const Count before = measure(c, clip, segments, old_skips, tolerance);
+    const Count after = measure(c, clip, body.rig, skipped_pairs(c, body.rig, true), tolerance);
+    std::printf("| %s | %d | %.4g | %.3g | %d (%.1f %%) | %d (%.1f %%) | %d (%.1f %%) |\n",
+                std::filesystem::path(path).filename().string().c_str(), before.frames, body.height,
+                tolerance, touch.flagged, 100.0 * touch.flagged / touch.frames, before.flagged,
+                100.0 * before.flagged / before.frames, after.flagged,
+                100.0 * after.flagged / after.frames);
+    std::printf("    after, frames per class:");
+    for (const auto& [name, frames] : after.classes) std::printf(" %s %d;", name.c_str(), frames);
+    std::printf("\n");
+    if (list_pairs) {
+      for (const auto& [pair, p] : after.pairs) {
+        std::printf("    after: %s: %d frames (first %d, deepest %d: %.1f tolerances)\n",
+                    pair.c_str(), p.frames, p.first, p.deepest, p.depth);
+      }
+    }
+  }
+  return 0;
+}
