@@ -10,6 +10,7 @@ packages=(
   catch2 libbenchmark-dev
   libfcl-dev libccd-dev
   libassimp-dev nlohmann-json3-dev libqhull-dev
+  libcgal-dev
   libosmesa6-dev libegl-dev libgl1-mesa-dri libepoxy-dev libgl-dev libstb-dev
   gnuplot-nox
   clang-format

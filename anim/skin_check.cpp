@@ -1,0 +1,86 @@
+#include "anim/skin_check.h"
+
+#include <algorithm>
+
+#include "core/classify.h"
+
+namespace ovoid::anim {
+
+SkinChecker prepare_skin_checker(const Character& character, const Rig& rig, Skin skin,
+                                 bool animated) {
+  SkinChecker c;
+  c.skin = std::move(skin);
+  const Skin& s = c.skin;
+  const Skeleton& skeleton = character.skeleton;
+  c.bounds = region_ellipsoids(s, skeleton, rig);
+  const std::vector<Eigen::Vector3d> rest = rest_positions(s, skeleton);
+  const int n = static_cast<int>(s.regions.size());
+  for (int r = 0; r < n; ++r) c.trees.push_back(build_region_tree(s, r, rest));
+  // The nearest ancestor joint that has a region, per region.
+  std::vector<int> up(n, -1);
+  for (int r = 0; r < n; ++r) {
+    for (int p = skeleton.joints[s.regions[r].joint].parent; p >= 0;
+         p = skeleton.joints[p].parent) {
+      if (s.region_of_joint[p] >= 0) {
+        up[r] = s.region_of_joint[p];
+        break;
+      }
+    }
+  }
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      const std::vector<int>& adj = s.regions[a].adjacent;
+      std::string reason;
+      if (animated && (up[a] == b || up[b] == a)) {
+        reason = "parent-child";
+      } else if (std::binary_search(adj.begin(), adj.end(), b)) {
+        reason = "mesh-adjacent";
+      } else if (animated && intersect_regions(c.trees[a], c.trees[b], s, rest, true).intersects) {
+        reason = "intersecting in the rest pose";
+      }
+      if (reason.empty()) {
+        c.pairs.push_back({a, b});
+      } else {
+        c.skipped.push_back({a, b, reason});
+      }
+    }
+  }
+  c.refitted_at.assign(n, -1);
+  return c;
+}
+
+SkinFrameResult check_skin_frame(SkinChecker& c, const std::vector<Eigen::Affine3d>& joint_world,
+                                 bool with_depth) {
+  SkinFrameResult result;
+  ++c.serial;
+  deform(c.skin, joint_world, c.positions);
+  c.world.clear();
+  for (size_t r = 0; r < c.skin.regions.size(); ++r) {
+    const RegionBound bound =
+        bound_region(world_ellipsoid(joint_world[c.bounds[r].joint], c.bounds[r]),
+                     c.skin.regions[r], c.positions);
+    result.stats.grown += bound.grow > 1 ? 1 : 0;
+    c.world.push_back(bound.ellipsoid);
+  }
+  for (const auto& [a, b] : c.pairs) {
+    ++result.stats.pairs;
+    if (classify(c.world[a], c.world[b]).relation == Relation::Separated) {
+      ++result.stats.culled;
+      continue;
+    }
+    ++result.stats.confirmed;
+    for (int r : {a, b}) {
+      if (c.refitted_at[r] != c.serial) {
+        refit(c.trees[r], c.skin, c.positions);
+        c.refitted_at[r] = c.serial;
+      }
+    }
+    const SkinPairResult pair =
+        intersect_regions(c.trees[a], c.trees[b], c.skin, c.positions, !with_depth);
+    result.stats.triangle_tests += pair.triangle_tests;
+    if (pair.intersects) result.hits.push_back({a, b, pair.contact, pair.depth});
+  }
+  return result;
+}
+
+}  // namespace ovoid::anim

@@ -1,0 +1,313 @@
+#include "anim/skin_tree.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+namespace ovoid::anim {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+Kernel::Point_3 point(const Eigen::Vector3d& p) {
+  return {p.x(), p.y(), p.z()};
+}
+
+Kernel::Triangle_3 triangle(const Skin& skin, const std::vector<Eigen::Vector3d>& x, int t) {
+  const std::array<int, 3>& f = skin.triangles[t];
+  return {point(x[f[0]]), point(x[f[1]]), point(x[f[2]])};
+}
+
+Eigen::AlignedBox3d triangle_box(const Skin& skin, const std::vector<Eigen::Vector3d>& x, int t) {
+  const std::array<int, 3>& f = skin.triangles[t];
+  Eigen::AlignedBox3d box(x[f[0]]);
+  box.extend(x[f[1]]);
+  box.extend(x[f[2]]);
+  return box;
+}
+
+bool share_vertex(const std::array<int, 3>& s, const std::array<int, 3>& t) {
+  for (int i : s)
+    for (int j : t)
+      if (i == j) return true;
+  return false;
+}
+
+/// Collinear corners (a triangle collapsed by the pose): exact (CGAL::collinear), after a cheap
+/// certificate of the common case. The double cross product n of the rounded edges differs from
+/// the exact one by at most ~8u |ab| |ac| per component, so |n|^2 > 1e-24 |ab|^2 |ac|^2 proves
+/// n != 0 (1e-12 is far above 8u = 9e-16).
+bool degenerate(const Skin& skin, const std::vector<Eigen::Vector3d>& x, int t) {
+  const std::array<int, 3>& f = skin.triangles[t];
+  const Eigen::Vector3d ab = x[f[1]] - x[f[0]], ac = x[f[2]] - x[f[0]];
+  if (ab.cross(ac).squaredNorm() > 1e-24 * ab.squaredNorm() * ac.squaredNorm()) return false;
+  return CGAL::collinear(point(x[f[0]]), point(x[f[1]]), point(x[f[2]]));
+}
+
+int build_node(RegionTree& tree, const std::vector<Eigen::Vector3d>& centroid, int begin, int end) {
+  const int index = static_cast<int>(tree.nodes.size());
+  tree.nodes.emplace_back();
+  if (end - begin <= kTreeLeafSize) {
+    tree.nodes[index].begin = begin;
+    tree.nodes[index].end = end;
+    return index;
+  }
+  Eigen::AlignedBox3d box;
+  for (int k = begin; k < end; ++k) box.extend(centroid[tree.triangles[k]]);
+  int axis = 0;
+  box.sizes().maxCoeff(&axis);
+  const int mid = begin + (end - begin) / 2;
+  std::nth_element(tree.triangles.begin() + begin, tree.triangles.begin() + mid,
+                   tree.triangles.begin() + end, [&](int s, int t) {
+                     return centroid[s](axis) < centroid[t](axis) ||
+                            (centroid[s](axis) == centroid[t](axis) && s < t);
+                   });
+  const int left = build_node(tree, centroid, begin, mid);
+  const int right = build_node(tree, centroid, mid, end);
+  tree.nodes[index].left = left;
+  tree.nodes[index].right = right;
+  return index;
+}
+
+/// Ericson, Real-Time Collision Detection, §5.1.5 ClosestPtPointTriangle (Voronoi regions).
+Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+  const double denom = 1 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+/// A point of the intersection of two triangles known to intersect (an estimate in double: the
+/// midpoint of the overlap of the two triangles' chords on the line of their planes, Möller, "A
+/// fast triangle-triangle intersection test", J. Graphics Tools 2(2), 1997, §2; for coplanar or
+/// nearly coplanar pairs, the midpoint of their closest corners).
+Eigen::Vector3d meeting_point(const std::array<Eigen::Vector3d, 3>& s,
+                              const std::array<Eigen::Vector3d, 3>& t) {
+  const Eigen::Vector3d ns = (s[1] - s[0]).cross(s[2] - s[0]);
+  const Eigen::Vector3d nt = (t[1] - t[0]).cross(t[2] - t[0]);
+  const Eigen::Vector3d line = ns.cross(nt);
+  // The chord of triangle u on the plane (n, o): its corners' crossings, as line parameters.
+  auto chord = [&](const std::array<Eigen::Vector3d, 3>& u, const Eigen::Vector3d& n,
+                   const Eigen::Vector3d& o, double& lo, double& hi) {
+    lo = INFINITY, hi = -INFINITY;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d &p = u[k], &q = u[(k + 1) % 3];
+      const double dp = n.dot(p - o), dq = n.dot(q - o);
+      if ((dp > 0 && dq > 0) || (dp < 0 && dq < 0)) continue;
+      const Eigen::Vector3d x = dp == dq ? p : Eigen::Vector3d(p + (dp / (dp - dq)) * (q - p));
+      lo = std::min(lo, line.dot(x));
+      hi = std::max(hi, line.dot(x));
+    }
+  };
+  if (line.squaredNorm() > 1e-12 * ns.squaredNorm() * nt.squaredNorm()) {
+    double s_lo, s_hi, t_lo, t_hi;
+    chord(s, nt, t[0], s_lo, s_hi);
+    chord(t, ns, s[0], t_lo, t_hi);
+    const double lo = std::max(s_lo, t_lo), hi = std::min(s_hi, t_hi);
+    if (std::isfinite(lo) && std::isfinite(hi)) {
+      // The point of the line at parameter (lo + hi) / 2: the line through a point of both planes.
+      const double mid = 0.5 * (lo + hi);
+      // A point on both planes: solve for x with ns·x = ns·s0, nt·x = nt·t0, line·x = mid.
+      Eigen::Matrix3d m;
+      m.row(0) = ns.transpose();
+      m.row(1) = nt.transpose();
+      m.row(2) = line.transpose();
+      const Eigen::Vector3d rhs(ns.dot(s[0]), nt.dot(t[0]), mid);
+      const Eigen::Vector3d x = m.partialPivLu().solve(rhs);
+      if (x.allFinite()) return x;
+    }
+  }
+  double best = INFINITY;
+  Eigen::Vector3d point = s[0];
+  for (const Eigen::Vector3d& p : s) {
+    for (const Eigen::Vector3d& q : t) {
+      if ((p - q).squaredNorm() < best) best = (p - q).squaredNorm(), point = 0.5 * (p + q);
+    }
+  }
+  return point;
+}
+
+/// The depth of `a` behind `b`'s surface, flooded from `seeds` (see skin_tree.h).
+double depth_behind(const RegionTree& a, const RegionTree& b, const Skin& skin,
+                    const std::vector<Eigen::Vector3d>& x, const std::vector<int>& seeds) {
+  std::vector<char> seen(a.vertices.size(), 0);
+  std::vector<int> queue;
+  auto local = [&](int v) {
+    return static_cast<int>(std::lower_bound(a.vertices.begin(), a.vertices.end(), v) -
+                            a.vertices.begin());
+  };
+  for (int v : seeds) {
+    const int i = local(v);
+    if (!seen[i]) seen[i] = 1, queue.push_back(i);
+  }
+  double depth = 0;
+  for (size_t head = 0; head < queue.size(); ++head) {
+    const int i = queue[head];
+    const Eigen::Vector3d& p = x[a.vertices[i]];
+    const ClosestOnRegion c = closest_on_region(b, skin, x, p);
+    if (!((p - c.point).dot(c.normal) < 0)) continue;  // not behind: the flood stops here
+    depth = std::max(depth, std::sqrt(c.squared_distance));
+    for (int k = a.neighbour_begin[i]; k < a.neighbour_begin[i + 1]; ++k) {
+      const int j = local(a.neighbours[k]);
+      if (!seen[j]) seen[j] = 1, queue.push_back(j);
+    }
+  }
+  return depth;
+}
+
+}  // namespace
+
+RegionTree build_region_tree(const Skin& skin, int region,
+                             const std::vector<Eigen::Vector3d>& positions) {
+  const SkinRegion& r = skin.regions[region];
+  RegionTree tree;
+  tree.region = region;
+  tree.triangles = r.triangles;
+  tree.vertices = r.vertices;
+  std::vector<std::set<int>> neighbours(r.vertices.size());
+  auto local = [&](int v) {
+    return std::lower_bound(r.vertices.begin(), r.vertices.end(), v) - r.vertices.begin();
+  };
+  for (int t : r.triangles) {
+    const std::array<int, 3>& f = skin.triangles[t];
+    for (int k = 0; k < 3; ++k) {
+      neighbours[local(f[k])].insert(f[(k + 1) % 3]);
+      neighbours[local(f[k])].insert(f[(k + 2) % 3]);
+    }
+  }
+  tree.neighbour_begin.push_back(0);
+  for (const std::set<int>& n : neighbours) {
+    tree.neighbours.insert(tree.neighbours.end(), n.begin(), n.end());
+    tree.neighbour_begin.push_back(static_cast<int>(tree.neighbours.size()));
+  }
+  if (r.triangles.empty()) return tree;
+  std::vector<Eigen::Vector3d> centroid(skin.triangles.size(), Eigen::Vector3d::Zero());
+  for (int t : r.triangles) {
+    const std::array<int, 3>& f = skin.triangles[t];
+    centroid[t] = (positions[f[0]] + positions[f[1]] + positions[f[2]]) / 3.0;
+  }
+  build_node(tree, centroid, 0, static_cast<int>(tree.triangles.size()));
+  refit(tree, skin, positions);
+  return tree;
+}
+
+void refit(RegionTree& tree, const Skin& skin, const std::vector<Eigen::Vector3d>& positions) {
+  for (int n = static_cast<int>(tree.nodes.size()); n-- > 0;) {
+    RegionTree::Node& node = tree.nodes[n];
+    if (node.left < 0) {
+      node.box.setEmpty();
+      for (int k = node.begin; k < node.end; ++k) {
+        for (int v : skin.triangles[tree.triangles[k]]) node.box.extend(positions[v]);
+      }
+    } else {
+      node.box = tree.nodes[node.left].box.merged(tree.nodes[node.right].box);
+    }
+  }
+}
+
+SkinPairResult intersect_regions(const RegionTree& a, const RegionTree& b, const Skin& skin,
+                                 const std::vector<Eigen::Vector3d>& positions, bool first_only) {
+  SkinPairResult result;
+  if (a.nodes.empty() || b.nodes.empty()) return result;
+  std::vector<int> seeds_a, seeds_b;
+  std::vector<std::pair<int, int>> stack = {{0, 0}};
+  while (!stack.empty()) {
+    const auto [na, nb] = stack.back();
+    stack.pop_back();
+    const RegionTree::Node &p = a.nodes[na], &q = b.nodes[nb];
+    if (!p.box.intersects(q.box)) continue;
+    const bool leaf_a = p.left < 0, leaf_b = q.left < 0;
+    if (!leaf_a && (leaf_b || p.box.sizes().sum() >= q.box.sizes().sum())) {
+      stack.push_back({p.right, nb});
+      stack.push_back({p.left, nb});
+      continue;
+    }
+    if (!leaf_b) {
+      stack.push_back({na, q.right});
+      stack.push_back({na, q.left});
+      continue;
+    }
+    for (int i = p.begin; i < p.end; ++i) {
+      const int s = a.triangles[i];
+      const Eigen::AlignedBox3d box_s = triangle_box(skin, positions, s);
+      if (!box_s.intersects(q.box)) continue;
+      bool degenerate_s = false, checked_s = false;
+      for (int j = q.begin; j < q.end; ++j) {
+        const int t = b.triangles[j];
+        if (share_vertex(skin.triangles[s], skin.triangles[t])) continue;
+        if (!box_s.intersects(triangle_box(skin, positions, t))) continue;
+        if (!checked_s) degenerate_s = degenerate(skin, positions, s), checked_s = true;
+        if (degenerate_s) break;
+        if (degenerate(skin, positions, t)) continue;
+        ++result.triangle_tests;
+        const Kernel::Triangle_3 ts = triangle(skin, positions, s),
+                                 tt = triangle(skin, positions, t);
+        if (!CGAL::do_intersect(ts, tt)) continue;
+        if (!result.intersects) {
+          result.intersects = true;
+          const std::array<int, 3>&fs = skin.triangles[s], &ft = skin.triangles[t];
+          result.contact = meeting_point({positions[fs[0]], positions[fs[1]], positions[fs[2]]},
+                                         {positions[ft[0]], positions[ft[1]], positions[ft[2]]});
+        }
+        ++result.intersecting_pairs;
+        if (first_only) return result;
+        for (int v : skin.triangles[s]) seeds_a.push_back(v);
+        for (int v : skin.triangles[t]) seeds_b.push_back(v);
+      }
+    }
+  }
+  if (result.intersects) {
+    result.depth = std::max(depth_behind(a, b, skin, positions, seeds_a),
+                            depth_behind(b, a, skin, positions, seeds_b));
+  }
+  return result;
+}
+
+ClosestOnRegion closest_on_region(const RegionTree& tree, const Skin& skin,
+                                  const std::vector<Eigen::Vector3d>& positions,
+                                  const Eigen::Vector3d& x) {
+  ClosestOnRegion best{x, Eigen::Vector3d::Zero(), INFINITY};
+  std::vector<int> stack = {0};
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    const RegionTree::Node& node = tree.nodes[n];
+    if (node.box.squaredExteriorDistance(x) >= best.squared_distance) continue;
+    if (node.left >= 0) {
+      // Nearer child last, so it is visited first and prunes the other.
+      const double dl = tree.nodes[node.left].box.squaredExteriorDistance(x);
+      const double dr = tree.nodes[node.right].box.squaredExteriorDistance(x);
+      stack.push_back(dl < dr ? node.right : node.left);
+      stack.push_back(dl < dr ? node.left : node.right);
+      continue;
+    }
+    for (int k = node.begin; k < node.end; ++k) {
+      const std::array<int, 3>& f = skin.triangles[tree.triangles[k]];
+      const Eigen::Vector3d &p = positions[f[0]], &q = positions[f[1]], &r = positions[f[2]];
+      const Eigen::Vector3d c = closest_on_triangle(x, p, q, r);
+      const double d = (x - c).squaredNorm();
+      if (d < best.squared_distance) best = {c, (q - p).cross(r - p), d};
+    }
+  }
+  return best;
+}
+
+}  // namespace ovoid::anim
