@@ -86,3 +86,8 @@ endif()
 ovoid_test(render_tests render/renderer_test.cpp render/image_test.cpp)
 target_link_libraries(render_tests PRIVATE ovoid_render)
 target_compile_definitions(render_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+
+# --- skin (issue 12): the skin layer on analytic shapes, and on the shared characters ---
+ovoid_test(skin_tests anim/skin_test.cpp anim/skin_data_test.cpp)
+target_link_libraries(skin_tests PRIVATE ovoid_testkit_skin ovoid_skin ovoid_anim PkgConfig::GMPXX)
+# --- end skin ---

@@ -1,0 +1,142 @@
+// The skin layer on the shared skinned characters (../shared/data; skipped when absent): the
+// certified bound at every frame, and the checker's pairs against the brute force.
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <iostream>
+
+#include "anim/rig.h"
+#include "anim/skin.h"
+#include "anim/skin_check.h"
+#include "testkit/skin_brute_force.h"
+#include "tests/support/exact_enclosure.h"
+#include "tests/support/shared_data.h"
+
+namespace {
+
+struct Loaded {
+  ovoid::anim::Character character;
+  ovoid::anim::Rig rig;
+  ovoid::anim::SkinChecker checker;
+};
+
+Loaded load(const std::string& name) {
+  const std::string path = ovoid::test::shared_data(name);
+  Loaded l;
+  l.character = ovoid::anim::import_character(path);
+  l.rig = ovoid::anim::build_rig(l.character, ovoid::anim::RigKind::Auto);
+  l.checker = ovoid::anim::prepare_skin_checker(l.character, l.rig,
+                                                ovoid::anim::import_skin(path, l.character));
+  return l;
+}
+
+/// Joint world transforms of frame k of a clip at its own rate.
+std::vector<Eigen::Affine3d> frame_pose(const ovoid::anim::Character& c,
+                                        const ovoid::anim::Clip& clip, int k) {
+  const double t = clip.start + k / clip.fps;
+  return ovoid::anim::forward_kinematics(c.skeleton, ovoid::anim::sample(c.skeleton, clip, t));
+}
+
+}  // namespace
+
+TEST_CASE("the shared characters' skins load: welded, all influences, regions",
+          "[anim][skin][data]") {
+  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  CAPTURE(name);
+  const Loaded l = load(name);
+  const ovoid::anim::Skin& skin = l.checker.skin;
+  std::cout << name << ": " << skin.vertex_count() << " vertices, " << skin.triangles.size()
+            << " triangles, " << skin.regions.size() << " regions, " << l.checker.pairs.size()
+            << " pairs checked, " << l.checker.skipped.size() << " skipped, "
+            << l.character.clips.size() << " animations\n";
+  for (const std::string& w : skin.warnings) std::cout << "  warning: " << w << "\n";
+  CHECK(skin.triangles.size() > 1000);
+  CHECK(!skin.regions.empty());
+  CHECK(!l.checker.pairs.empty());
+}
+
+TEST_CASE(
+    "every deformed vertex is inside its region's certified ellipsoid at every frame of "
+    "every shared skinned clip (exact)",
+    "[anim][skin][data]") {
+  // Premise: bound_region's growth is certified (skin_bound.h). Checked here by rational
+  // arithmetic (tests/support/exact_enclosure.h), which shares no code with core/. A vertex whose
+  // double level is below 0.5 is inside without the exact test: the level's relative error is at
+  // most 256 u r_max / r_min (core/enclose.h), below 1e-9 for every aspect bound_region allows.
+  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  CAPTURE(name);
+  Loaded l = load(name);
+  long exact = 0, vertices = 0, grown = 0, frames = 0;
+  for (const ovoid::anim::Clip& clip : l.character.clips) {
+    for (int k = 0; k < clip.frame_count(); ++k) {
+      ++frames;
+      const ovoid::anim::SkinFrameResult f =
+          ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
+      grown += f.stats.grown;
+      for (size_t r = 0; r < l.checker.skin.regions.size(); ++r) {
+        const ovoid::Ellipsoid& e = l.checker.world[r];
+        const ovoid::test::ExactEllipsoid exact_e(e);
+        int outside = 0;
+        for (int v : l.checker.skin.regions[r].vertices) {
+          ++vertices;
+          const Eigen::Vector3d& x = l.checker.positions[v];
+          if (e.level(x) < 0.5) continue;
+          ++exact;
+          outside += exact_e.contains(x) ? 0 : 1;
+        }
+        CAPTURE(clip.name, k, r);
+        REQUIRE(outside == 0);
+      }
+    }
+  }
+  std::cout << name << ": " << frames << " frames, " << vertices << " region vertices (" << exact
+            << " tested exactly), " << grown << " region ellipsoids grown\n";
+  CHECK(grown > 0);  // the bind-pose fits alone do not bound the deformed skin
+}
+
+TEST_CASE(
+    "the checker's skin pairs are the brute force's on every animation of the shared "
+    "characters",
+    "[anim][skin][data]") {
+  // The brute force tests every triangle pair of every checked region pair with its own exact
+  // triangle test (testkit/skin_brute_force.h); the checker culls by certified ellipsoids and
+  // trees. Frames: every `step`-th of each animation (the brute force costs ~0.1–1 s a frame).
+  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  const int step = name == "cesium_man.glb" ? 1 : 10;
+  CAPTURE(name, step);
+  Loaded l = load(name);
+  // The pairs never checked, by their definitions.
+  const ovoid::test::BruteForceSkin pairs =
+      ovoid::test::brute_force_pairs(l.character, l.checker.skin);
+  CHECK(pairs.checked == l.checker.pairs);
+  REQUIRE(pairs.skipped.size() == l.checker.skipped.size());
+  for (size_t k = 0; k < pairs.skipped.size(); ++k) {
+    CHECK(pairs.skipped[k].first.first == l.checker.skipped[k].a);
+    CHECK(pairs.skipped[k].first.second == l.checker.skipped[k].b);
+    CHECK(pairs.skipped[k].second == l.checker.skipped[k].reason);
+  }
+  long frames = 0, pair_frames = 0;
+  double checker_s = 0, brute_s = 0;
+  for (const ovoid::anim::Clip& clip : l.character.clips) {
+    for (int k = 0; k < clip.frame_count(); k += step) {
+      ++frames;
+      const auto t0 = std::chrono::steady_clock::now();
+      const ovoid::anim::SkinFrameResult f =
+          ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
+      const auto t1 = std::chrono::steady_clock::now();
+      std::vector<std::pair<int, int>> got;
+      for (const ovoid::anim::SkinHit& h : f.hits) got.push_back({h.a, h.b});
+      const std::vector<std::pair<int, int>> brute =
+          ovoid::test::brute_force_hits(l.checker.skin, l.checker.positions, pairs.checked);
+      const auto t2 = std::chrono::steady_clock::now();
+      checker_s += std::chrono::duration<double>(t1 - t0).count();
+      brute_s += std::chrono::duration<double>(t2 - t1).count();
+      CAPTURE(clip.name, k);
+      CHECK(got == brute);
+      pair_frames += static_cast<long>(brute.size());
+    }
+  }
+  std::cout << name << ": " << frames << " frames (every " << step << "th), " << pair_frames
+            << " intersecting pair-frames; checker " << 1e3 * checker_s / frames
+            << " ms/frame, brute force " << 1e3 * brute_s / frames << " ms/frame\n";
+  CHECK(pair_frames > 0);
+}
