@@ -59,3 +59,15 @@ else()
   message(STATUS "bench: Google Benchmark not found, render_bench not built")
 endif()
 # --- end render benchmarks ---
+
+# --- skin benchmarks (issue 12) ---
+# Per-frame time of the skin layer (deform, certified bound, trees, exact triangles) beside the
+# brute force and the ellipsoid-only answer: build/bench/skin_bench
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(skin_bench skin_bench.cpp)
+  target_link_libraries(skin_bench PRIVATE ovoid_skin ovoid_testkit_skin benchmark::benchmark
+                                           ovoid_warnings)
+  target_compile_definitions(skin_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+# --- end skin benchmarks ---
