@@ -6,6 +6,22 @@
 
 namespace ovoid::anim {
 
+std::vector<int> hand_roots(const Skeleton& skeleton) {
+  const std::vector<std::vector<int>> children = skeleton.children();
+  std::vector<int> root(skeleton.size(), -1);
+  for (int j = 0; j < skeleton.size(); ++j) {
+    const std::string child =
+        children[j].empty() ? std::string() : skeleton.joints[children[j].front()].name;
+    const BodyPart part = body_part(skeleton.joints[j].name, child);
+    if (part != BodyPart::Hand && part != BodyPart::Finger && part != BodyPart::Thumb) continue;
+    const int parent = skeleton.joints[j].parent;
+    // Parents come first; the chain's top hangs on a non-hand joint (the forearm), which names
+    // the hand: a rig whose palm segments each hang on the forearm (robot_expressive) is one hand.
+    root[j] = parent < 0 ? j : root[parent] >= 0 ? root[parent] : parent;
+  }
+  return root;
+}
+
 SkinChecker prepare_skin_checker(const Character& character, const Rig& rig, Skin skin,
                                  bool animated) {
   SkinChecker c;
@@ -27,14 +43,18 @@ SkinChecker prepare_skin_checker(const Character& character, const Rig& rig, Ski
       }
     }
   }
+  const std::vector<int> hand = hand_roots(skeleton);
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
+      const int ha = hand[s.regions[a].joint], hb = hand[s.regions[b].joint];
       const std::vector<int>& adj = s.regions[a].adjacent;
       std::string reason;
       if (animated && (up[a] == b || up[b] == a)) {
         reason = "parent-child";
       } else if (std::binary_search(adj.begin(), adj.end(), b)) {
         reason = "mesh-adjacent";
+      } else if (ha >= 0 && ha == hb) {
+        reason = "fingers of one hand";
       } else if (animated && intersect_regions(c.trees[a], c.trees[b], s, rest, true).intersects) {
         reason = "intersecting in the rest pose";
       }

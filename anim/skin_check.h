@@ -7,9 +7,11 @@
 //   - a tree per region (skin_tree.h) on the rest pose;
 //   - the pairs never checked, each with its reason: "parent-child" (one region's joint is the
 //     nearest ancestor joint with a region of the other's), "mesh-adjacent" (the regions share a
-//     vertex: a joint's faces), "intersecting in the rest pose" (their triangles intersect in the
-//     skeleton's rest pose, decided on the skin by intersect_regions — a rest-pose ellipsoid
-//     overlap is no reason). Every other pair of regions is checked at every frame.
+//     vertex: a joint's faces), "fingers of one hand" (both joints in one hand's subtree: see
+//     hand_roots; fingers and palm segments touch each other in every grip, as the issue and
+//     ../shared/DESIGN.md leave them out), "intersecting in the rest pose" (their triangles
+//     intersect in the skeleton's rest pose, decided on the skin by intersect_regions — a rest-pose
+//     ellipsoid overlap is no reason). Every other pair of regions is checked at every frame.
 // Per frame (check_skin_frame):
 //   1. deform the skin (linear blend skinning, skin.h);
 //   2. place each region's ellipsoid with its joint's world transform and grow it until it holds
@@ -36,8 +38,14 @@ namespace ovoid::anim {
 
 struct SkinSkippedPair {
   int a = -1, b = -1;  ///< region indices, a < b
-  std::string reason;  ///< "parent-child", "mesh-adjacent", "intersecting in the rest pose"
+  std::string reason;  ///< "parent-child", "mesh-adjacent", "fingers of one hand",
+                       ///< "intersecting in the rest pose"
 };
+
+/// Per joint: the joint that the unbroken chain of hand parts (body_part Hand, Finger or Thumb,
+/// rig.h) holding it hangs on (the forearm; the chain's top itself for a root), or -1 when the
+/// joint is not a hand part. Two joints with the same non-negative value are parts of one hand.
+std::vector<int> hand_roots(const Skeleton& skeleton);
 
 struct SkinChecker {
   Skin skin;

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <set>
 
+#include "anim/rig.h"
+
 namespace ovoid::test {
 namespace {
 
@@ -127,6 +129,7 @@ BruteForceSkin brute_force_pairs(const anim::Character& character, const anim::S
   std::vector<int> region_of(skeleton.size(), -1);
   for (int r = 0; r < n; ++r) region_of[skin.regions[r].joint] = r;
   const std::vector<Eigen::Vector3d> rest = anim::rest_positions(skin, skeleton);
+  const std::vector<std::vector<int>> children = skeleton.children();
   BruteForceSkin out;
   for (int a = 0; a < n; ++a) {
     for (int b = a + 1; b < n; ++b) {
@@ -139,11 +142,29 @@ BruteForceSkin brute_force_pairs(const anim::Character& character, const anim::S
       bool adjacent = false;
       for (const std::set<int>& joints : region_joints_of_vertex)
         adjacent = adjacent || (joints.count(ja) && joints.count(jb));
+      // Parts of one hand: both joints reach one hand joint through hand parts only.
+      auto hand_of = [&](int j) {
+        int top = -1;
+        for (int k = j; k >= 0; k = skeleton.joints[k].parent) {
+          const std::vector<std::vector<int>>& ch = children;
+          const anim::BodyPart part =
+              anim::body_part(skeleton.joints[k].name,
+                              ch[k].empty() ? std::string() : skeleton.joints[ch[k][0]].name);
+          if (part != anim::BodyPart::Hand && part != anim::BodyPart::Finger &&
+              part != anim::BodyPart::Thumb)
+            break;
+          top = k;
+        }
+        // The hand is named by the joint its hand parts hang on (the forearm).
+        return top < 0 || skeleton.joints[top].parent < 0 ? top : skeleton.joints[top].parent;
+      };
       std::string reason;
       if (nearest_region_ancestor(ja) == jb || nearest_region_ancestor(jb) == ja) {
         reason = "parent-child";
       } else if (adjacent) {
         reason = "mesh-adjacent";
+      } else if (hand_of(ja) >= 0 && hand_of(ja) == hand_of(jb)) {
+        reason = "fingers of one hand";
       } else if (regions_intersect_brute_force(skin, rest, a, b)) {
         reason = "intersecting in the rest pose";
       }

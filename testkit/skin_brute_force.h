@@ -35,8 +35,8 @@ bool regions_intersect_brute_force(const anim::Skin& skin,
 
 struct BruteForceSkin {
   std::vector<std::pair<int, int>> checked;  ///< region pairs a < b never skipped
-  /// Skipped pairs with the checker's reason words ("parent-child", "mesh-adjacent",
-  /// "intersecting in the rest pose"), computed here from their definitions.
+  /// Skipped pairs with the checker's reason words ("parent-child", "mesh-adjacent", "fingers of
+  /// one hand", "intersecting in the rest pose"), computed here from their definitions.
   std::vector<std::pair<std::pair<int, int>, std::string>> skipped;
 };
 

@@ -3,10 +3,14 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <iostream>
+#include <set>
+#include <tuple>
 
 #include "anim/rig.h"
+#include "anim/scene.h"
 #include "anim/skin.h"
 #include "anim/skin_check.h"
+#include "anim/step.h"
 #include "testkit/skin_brute_force.h"
 #include "tests/support/exact_enclosure.h"
 #include "tests/support/shared_data.h"
@@ -139,4 +143,53 @@ TEST_CASE(
             << " intersecting pair-frames; checker " << 1e3 * checker_s / frames
             << " ms/frame, brute force " << 1e3 * brute_s / frames << " ms/frame\n";
   CHECK(pair_frames > 0);
+}
+
+TEST_CASE("report: precision and recall of the ellipsoid-only answer against the skin's",
+          "[anim][skin][data]") {
+  // Not a property: the measurement of issue 12's table, printed. Today's answer is check_scene's
+  // colliding ellipsoid pairs per sampled frame (its own skip rules); the skin's is
+  // check_skin_frame's intersecting region pairs (the skin's skip rules), both by bone name.
+  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  CAPTURE(name);
+  Loaded l = load(name);
+  ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(ovoid::test::shared_data(name));
+  std::cout << name << "\n  animation | frames | ellipsoid pair-frames | skin pair-frames | both"
+            << " | precision | recall\n";
+  for (const ovoid::anim::Clip& clip : l.character.clips) {
+    scene.characters[0].clip_data = clip;
+    scene.fps = clip.fps;
+    using Key = std::tuple<int, std::string, std::string>;
+    std::set<Key> flagged, skin;
+    ovoid::anim::CheckOptions options;
+    std::vector<std::string> names;
+    options.observe_contacts = [&](int frame,
+                                   const std::vector<ovoid::anim::FrameContact>& contacts) {
+      for (const ovoid::anim::FrameContact& c : contacts)
+        flagged.insert({frame, names[c.a], names[c.b]});
+    };
+    for (const ovoid::anim::RigEllipsoid& e : scene.characters[0].rig.ellipsoids)
+      names.push_back(e.name);
+    const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, options);
+    REQUIRE(r.names == names);
+    for (int k = 0; k < r.frames; ++k) {
+      const ovoid::anim::SkinFrameResult f =
+          ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
+      for (const ovoid::anim::SkinHit& h : f.hits) {
+        std::string a = l.character.skeleton.joints[l.checker.skin.regions[h.a].joint].name;
+        std::string b = l.character.skeleton.joints[l.checker.skin.regions[h.b].joint].name;
+        if (b < a) std::swap(a, b);
+        skin.insert({k, a, b});
+      }
+    }
+    long both = 0;
+    for (const Key& k : flagged) both += skin.count(k);
+    std::cout << "  " << clip.name << " | " << r.frames << " | " << flagged.size() << " | "
+              << skin.size() << " | " << both << " | "
+              << (flagged.empty() ? std::string("-")
+                                  : std::to_string(double(both) / flagged.size()))
+              << " | "
+              << (skin.empty() ? std::string("-") : std::to_string(double(both) / skin.size()))
+              << "\n";
+  }
 }
