@@ -5,6 +5,10 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.h"
 
 #include "anim/skin_bound.h"
 #include "anim/skin_check.h"
@@ -268,4 +272,33 @@ TEST_CASE("the brute force's triangle test agrees with CGAL's on random and touc
   INFO("seed 7: " << hits << " of " << tested << " intersect");
   CHECK(hits > tested / 10);
   CHECK(hits < 9 * tested / 10);
+}
+
+TEST_CASE("a skin that names a missing node is a clean error naming the file", "[anim][skin]") {
+  // A DirectX .x file whose mesh's SkinWeights name the frame "Ghost", which the file lacks
+  // (assimp keeps the name; import_character finds no bone and warns; import_skin refuses).
+  std::filesystem::create_directories(OVOID_TEST_TMP);
+  const std::string path = std::string(OVOID_TEST_TMP) + "/skin_missing_node.x";
+  std::ofstream(path) << R"(xof 0303txt 0032
+Frame Root {
+  FrameTransformMatrix { 1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0;; }
+  Frame Bone {
+    FrameTransformMatrix { 1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0;; }
+  }
+  Mesh Body {
+    3; 0.0;0.0;0.0;, 1.0;0.0;0.0;, 0.0;1.0;0.0;;
+    1; 3;0,1,2;;
+    XSkinMeshHeader { 1; 1; 1; }
+    SkinWeights {
+      "Ghost"; 3; 0, 1, 2; 1.0, 1.0, 1.0;
+      1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0,0.0,0.0,0.0,0.0,1.0;;
+    }
+  }
+}
+)";
+  const ovoid::anim::Character character = ovoid::anim::import_character(path);
+  CHECK_THROWS_AS(ovoid::anim::import_skin(path, character), ovoid::InputError);
+  CHECK_THROWS_WITH(
+      ovoid::anim::import_skin(path, character),
+      Catch::Matchers::Contains(path) && Catch::Matchers::Contains("names the node 'Ghost'"));
 }
