@@ -193,3 +193,27 @@ TEST_CASE("report: precision and recall of the ellipsoid-only answer against the
               << "\n";
   }
 }
+
+TEST_CASE("static multi-object files are confirmed on their triangles as the brute force says",
+          "[anim][skin][data]") {
+  // A file without animation is checked as it stands (its one frame is its rest pose): only
+  // mesh-adjacent parts are skipped, and every other pair of parts is decided on the triangles.
+  const std::string name =
+      GENERATE(as<std::string>{}, "jeep_psionic.3ds", "fels_rock.3ds", "bcn_epileptic.x");
+  CAPTURE(name);
+  const std::string path = ovoid::test::shared_data(name);
+  const ovoid::anim::Character character = ovoid::anim::import_character(path);
+  const ovoid::anim::Rig rig = ovoid::anim::build_rig(character, ovoid::anim::RigKind::Auto);
+  const bool animated = !character.clips.empty();
+  ovoid::anim::SkinChecker checker = ovoid::anim::prepare_skin_checker(
+      character, rig, ovoid::anim::import_skin(path, character), animated);
+  const ovoid::anim::SkinFrameResult f = ovoid::anim::check_skin_frame(
+      checker, ovoid::anim::forward_kinematics(character.skeleton,
+                                               ovoid::anim::rest_pose(character.skeleton)));
+  std::vector<std::pair<int, int>> got;
+  for (const ovoid::anim::SkinHit& h : f.hits) got.push_back({h.a, h.b});
+  CHECK(got == ovoid::test::brute_force_hits(checker.skin, checker.positions, checker.pairs));
+  std::cout << name << ": " << checker.skin.triangles.size() << " triangles, "
+            << checker.skin.regions.size() << " parts, " << checker.pairs.size()
+            << " pairs checked, " << got.size() << " intersecting in the file's pose\n";
+}
