@@ -1,7 +1,9 @@
 // The skin layer on the shared skinned characters (../shared/data; skipped when absent): the
 // certified bound at every frame, and the checker's pairs against the brute force.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <cstdlib>
 #include <iostream>
 #include <set>
 #include <tuple>
@@ -10,7 +12,13 @@
 #include "anim/scene.h"
 #include "anim/skin.h"
 #include "anim/skin_check.h"
+// check_scene's header: anim/step.h until the frame-loop stages land (main renames it
+// anim/check.h); either builds, so that merging main needs no edit here.
+#if __has_include("anim/check.h")
+#include "anim/check.h"
+#else
 #include "anim/step.h"
+#endif
 #include "testkit/skin_brute_force.h"
 #include "tests/support/exact_enclosure.h"
 #include "tests/support/shared_data.h"
@@ -103,9 +111,14 @@ TEST_CASE(
     "[anim][skin][data]") {
   // The brute force tests every triangle pair of every checked region pair with its own exact
   // triangle test (testkit/skin_brute_force.h); the checker culls by certified ellipsoids and
-  // trees. Frames: every `step`-th of each animation (the brute force costs ~0.1–1 s a frame).
+  // trees. Frames: every frame of Cesium Man, every 10th of the robot's 14 animations (the brute
+  // force costs ~0.3–0.6 s a frame on the build machine).
   const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
-  const int step = name == "cesium_man.glb" ? 1 : 10;
+  // OVOID_SKIN_BRUTE_STEP=1 checks every frame of every animation (a few minutes).
+  const char* step_env = std::getenv("OVOID_SKIN_BRUTE_STEP");
+  const int step = step_env != nullptr        ? std::max(1, std::atoi(step_env))
+                   : name == "cesium_man.glb" ? 1
+                                              : 10;
   CAPTURE(name, step);
   Loaded l = load(name);
   // The pairs never checked, by their definitions.
