@@ -145,12 +145,20 @@ void BM_EllipsoidsOnly(benchmark::State& state, const std::string& which) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_SkinFrame, robot, std::string("robot"), true)->Unit(benchmark::kMicrosecond);
+// Whole cycles of the frames (robot: 480 frames in 14 animations; Cesium Man: 48), so that the
+// per-frame counters are the clips' averages.
+BENCHMARK_CAPTURE(BM_SkinFrame, robot, std::string("robot"), true)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(4 * 480);
 BENCHMARK_CAPTURE(BM_SkinFrame, robot30k, std::string("robot30k"), true)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_SkinFrame, cesium, std::string("cesium"), true)->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(2 * 480);
+BENCHMARK_CAPTURE(BM_SkinFrame, cesium, std::string("cesium"), true)
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(40 * 48);
 BENCHMARK_CAPTURE(BM_SkinFrame, robot30k_no_depth, std::string("robot30k"), false)
-    ->Unit(benchmark::kMicrosecond);
+    ->Unit(benchmark::kMicrosecond)
+    ->Iterations(2 * 480);
 BENCHMARK_CAPTURE(BM_SkinStages, robot, std::string("robot"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_SkinStages, robot30k, std::string("robot30k"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_EllipsoidsOnly, robot, std::string("robot"))->Unit(benchmark::kMicrosecond);
