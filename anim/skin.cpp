@@ -185,6 +185,13 @@ Skin build_skin(const std::string& path, const std::vector<BindSlot>& slots,
 }
 
 Skin import_skin(const std::string& path, const Character& character) {
+  if (character.is_bvh) {  // a BVH has no mesh (assimp's generated stick figure is not one)
+    Skin none;
+    none.path = path;
+    none.influence_begin = {0};
+    none.region_of_joint.assign(character.skeleton.size(), -1);
+    return none;
+  }
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate);
   if (scene == nullptr || scene->mRootNode == nullptr) {

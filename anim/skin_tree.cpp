@@ -38,8 +38,10 @@ bool share_vertex(const std::array<int, 3>& s, const std::array<int, 3>& t) {
 
 /// Collinear corners (a triangle collapsed by the pose): exact (CGAL::collinear), after a cheap
 /// certificate of the common case. The double cross product n of the rounded edges differs from
-/// the exact one by at most ~8u |ab| |ac| per component, so |n|^2 > 1e-24 |ab|^2 |ac|^2 proves
-/// n != 0 (1e-12 is far above 8u = 9e-16).
+/// the exact one by less than 24u |ab| |ac| in norm (each edge rounded once, u relative; each
+/// product and the difference once more; the norms of the rounded edges within 2u of exact), so
+/// |n|^2 > 1e-24 |ab|^2 |ac|^2, i.e. |n| > 1e-12 |ab| |ac| >> 24u |ab| |ac| = 2.7e-15 |ab| |ac|,
+/// proves the exact cross product non-zero.
 bool degenerate(const Skin& skin, const std::vector<Eigen::Vector3d>& x, int t) {
   const std::array<int, 3>& f = skin.triangles[t];
   const Eigen::Vector3d ab = x[f[1]] - x[f[0]], ac = x[f[2]] - x[f[0]];
