@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <map>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -60,6 +62,10 @@ TEST_CASE("the shared characters' skins load: welded, all influences, regions",
             << " triangles, " << skin.regions.size() << " regions, " << l.checker.pairs.size()
             << " pairs checked, " << l.checker.skipped.size() << " skipped, "
             << l.character.clips.size() << " animations\n";
+  std::map<std::string, int> reasons;
+  for (const ovoid::anim::SkinSkippedPair& p : l.checker.skipped) ++reasons[p.reason];
+  for (const auto& [reason, count] : reasons)
+    std::cout << "  skipped, " << reason << ": " << count << "\n";
   for (const std::string& w : skin.warnings) std::cout << "  warning: " << w << "\n";
   CHECK(skin.triangles.size() > 1000);
   CHECK(!skin.regions.empty());
@@ -229,4 +235,43 @@ TEST_CASE("static multi-object files are confirmed on their triangles as the bru
   std::cout << name << ": " << checker.skin.triangles.size() << " triangles, "
             << checker.skin.regions.size() << " parts, " << checker.pairs.size()
             << " pairs checked, " << got.size() << " intersecting in the file's pose\n";
+}
+
+TEST_CASE(
+    "the checker's skin pairs are the brute force's in random poses of the shared "
+    "characters",
+    "[anim][skin][data]") {
+  // Random poses cross the skin far more than the clips do (limbs through the body), so this
+  // exercises deep and grazing crossings alike: every joint's rest rotation composed with a
+  // random rotation of up to 70° about a random axis (std::mt19937, seed printed).
+  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  const unsigned seed = 2024;
+  CAPTURE(name, seed);
+  Loaded l = load(name);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  const int poses = 12;
+  int with_hits = 0;
+  long pair_frames = 0;
+  for (int k = 0; k < poses; ++k) {
+    ovoid::anim::Pose pose = ovoid::anim::rest_pose(l.character.skeleton);
+    for (ovoid::anim::LocalTransform& t : pose) {
+      Eigen::Vector3d axis(uniform(rng), uniform(rng), uniform(rng));
+      const double angle = 1.22 * uniform(rng);
+      if (axis.norm() > 1e-3)
+        t.rotation = t.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+    }
+    const ovoid::anim::SkinFrameResult f = ovoid::anim::check_skin_frame(
+        l.checker, ovoid::anim::forward_kinematics(l.character.skeleton, pose), false);
+    std::vector<std::pair<int, int>> got;
+    for (const ovoid::anim::SkinHit& h : f.hits) got.push_back({h.a, h.b});
+    CAPTURE(k);
+    CHECK(got ==
+          ovoid::test::brute_force_hits(l.checker.skin, l.checker.positions, l.checker.pairs));
+    with_hits += !got.empty();
+    pair_frames += static_cast<long>(got.size());
+  }
+  std::cout << name << ": seed " << seed << ", " << with_hits << " of " << poses
+            << " random poses cross the skin (" << pair_frames << " pairs)\n";
+  CHECK(with_hits > 0);
 }
