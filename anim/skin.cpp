@@ -131,8 +131,18 @@ Skin build_skin(const std::string& path, const std::vector<BindSlot>& slots,
     }
   }
 
-  // Dominant joints: the largest total weight per joint (slots of one joint add up).
   const int nv = skin.vertex_count();
+  skin.vertex_triangle_begin.assign(nv + 1, 0);
+  for (const std::array<int, 3>& t : skin.triangles)
+    for (int v : t) ++skin.vertex_triangle_begin[v + 1];
+  for (int v = 0; v < nv; ++v) skin.vertex_triangle_begin[v + 1] += skin.vertex_triangle_begin[v];
+  skin.vertex_triangles.resize(skin.vertex_triangle_begin[nv]);
+  {
+    std::vector<int> fill(skin.vertex_triangle_begin.begin(), skin.vertex_triangle_begin.end() - 1);
+    for (int f = 0; f < static_cast<int>(skin.triangles.size()); ++f)
+      for (int v : skin.triangles[f]) skin.vertex_triangles[fill[v]++] = f;
+  }
+  // Dominant joints: the largest total weight per joint (slots of one joint add up).
   skin.dominant_joint.assign(nv, -1);
   for (int v = 0; v < nv; ++v) {
     std::map<int, double> per_joint;
@@ -189,6 +199,7 @@ Skin import_skin(const std::string& path, const Character& character) {
     Skin none;
     none.path = path;
     none.influence_begin = {0};
+    none.vertex_triangle_begin = {0};
     none.region_of_joint.assign(character.skeleton.size(), -1);
     return none;
   }

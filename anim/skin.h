@@ -82,10 +82,12 @@ struct Skin {
   std::vector<SkinInfluence> influences;
   std::vector<BindSlot> bind_slots;
   std::vector<std::array<int, 3>> triangles;  ///< counter-clockwise seen from outside (glTF)
-  std::vector<int> dominant_joint;            ///< per vertex
-  std::vector<SkinRegion> regions;            ///< ascending joint
-  std::vector<int> region_of_joint;           ///< per skeleton joint: region index or -1
-  std::vector<std::string> warnings;          ///< weights, degenerate triangles, morph targets
+  /// Triangles around vertex v: vertex_triangles[vertex_triangle_begin[v] .. [v + 1]).
+  std::vector<int> vertex_triangle_begin, vertex_triangles;
+  std::vector<int> dominant_joint;    ///< per vertex
+  std::vector<SkinRegion> regions;    ///< ascending joint
+  std::vector<int> region_of_joint;   ///< per skeleton joint: region index or -1
+  std::vector<std::string> warnings;  ///< weights, degenerate triangles, morph targets
 
   int vertex_count() const { return static_cast<int>(bind_positions.size()); }
 };

@@ -74,27 +74,79 @@ int build_node(RegionTree& tree, const std::vector<Eigen::Vector3d>& centroid, i
   return index;
 }
 
-/// Ericson, Real-Time Collision Detection, §5.1.5 ClosestPtPointTriangle (Voronoi regions).
-Eigen::Vector3d closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
-                                    const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+/// The feature of a triangle (corners 0, 1, 2) that holds a closest point.
+enum class Feature { Vertex0, Vertex1, Vertex2, Edge01, Edge02, Edge12, Face };
+
+struct ClosestOnTriangle {
+  Eigen::Vector3d point;
+  Feature feature;
+};
+
+/// Ericson, Real-Time Collision Detection, §5.1.5 ClosestPtPointTriangle (Voronoi regions), with
+/// the region that decided.
+ClosestOnTriangle closest_on_triangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+                                      const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return a;
+  if (d1 <= 0 && d2 <= 0) return {a, Feature::Vertex0};
   const Eigen::Vector3d bp = p - b;
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return b;
+  if (d3 >= 0 && d4 <= d3) return {b, Feature::Vertex1};
   const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + (d1 / (d1 - d3)) * ab;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return {a + (d1 / (d1 - d3)) * ab, Feature::Edge01};
   const Eigen::Vector3d cp = p - c;
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return c;
+  if (d6 >= 0 && d5 <= d6) return {c, Feature::Vertex2};
   const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + (d2 / (d2 - d6)) * ac;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return {a + (d2 / (d2 - d6)) * ac, Feature::Edge02};
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+    return {b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b), Feature::Edge12};
   const double denom = 1 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  return {a + ab * (vb * denom) + ac * (vc * denom), Feature::Face};
+}
+
+Eigen::Vector3d unit_normal(const Skin& skin, const std::vector<Eigen::Vector3d>& x, int t) {
+  const std::array<int, 3>& f = skin.triangles[t];
+  const Eigen::Vector3d n = (x[f[1]] - x[f[0]]).cross(x[f[2]] - x[f[0]]);
+  const double length = n.norm();
+  return length > 0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
+}
+
+/// The angle-weighted pseudo-normal of a triangle's feature (Bærentzen & Aanæs, "Signed distance
+/// computation using the angle weighted pseudonormal", IEEE TVCG 11(3), 2005, §3): the face
+/// normal inside the face; the sum of the normals of the (whole skin's) triangles on an edge; the
+/// sum over the triangles around a vertex of their normals weighted by their angles there. The
+/// sign of (x - p)·N is then right at edges and vertices too, where a single face's normal can
+/// mis-sign points near a sharp edge (the paper's Theorem 1 needs a closed, manifold skin).
+Eigen::Vector3d pseudo_normal(const Skin& skin, const std::vector<Eigen::Vector3d>& x, int t,
+                              Feature feature) {
+  const std::array<int, 3>& f = skin.triangles[t];
+  if (feature == Feature::Face) return unit_normal(skin, x, t);
+  auto around = [&](int v, auto&& visit) {
+    for (int k = skin.vertex_triangle_begin[v]; k < skin.vertex_triangle_begin[v + 1]; ++k)
+      visit(skin.vertex_triangles[k]);
+  };
+  if (feature == Feature::Edge01 || feature == Feature::Edge02 || feature == Feature::Edge12) {
+    const int i = feature == Feature::Edge12 ? f[1] : f[0];
+    const int j = feature == Feature::Edge01 ? f[1] : f[2];
+    Eigen::Vector3d n = Eigen::Vector3d::Zero();
+    around(i, [&](int s) {
+      const std::array<int, 3>& g = skin.triangles[s];
+      if (g[0] == j || g[1] == j || g[2] == j) n += unit_normal(skin, x, s);
+    });
+    return n;
+  }
+  const int v = f[feature == Feature::Vertex0 ? 0 : feature == Feature::Vertex1 ? 1 : 2];
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  around(v, [&](int s) {
+    const std::array<int, 3>& g = skin.triangles[s];
+    const int k = g[0] == v ? 0 : g[1] == v ? 1 : 2;
+    const Eigen::Vector3d e1 = x[g[(k + 1) % 3]] - x[v], e2 = x[g[(k + 2) % 3]] - x[v];
+    const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
+    n += angle * unit_normal(skin, x, s);
+  });
+  return n;
 }
 
 /// A point of the intersection of two triangles known to intersect (an estimate in double: the
@@ -287,6 +339,8 @@ ClosestOnRegion closest_on_region(const RegionTree& tree, const Skin& skin,
                                   const std::vector<Eigen::Vector3d>& positions,
                                   const Eigen::Vector3d& x) {
   ClosestOnRegion best{x, Eigen::Vector3d::Zero(), INFINITY};
+  int best_triangle = tree.triangles.front();
+  Feature best_feature = Feature::Face;
   std::vector<int> stack = {0};
   while (!stack.empty()) {
     const int n = stack.back();
@@ -304,11 +358,16 @@ ClosestOnRegion closest_on_region(const RegionTree& tree, const Skin& skin,
     for (int k = node.begin; k < node.end; ++k) {
       const std::array<int, 3>& f = skin.triangles[tree.triangles[k]];
       const Eigen::Vector3d &p = positions[f[0]], &q = positions[f[1]], &r = positions[f[2]];
-      const Eigen::Vector3d c = closest_on_triangle(x, p, q, r);
-      const double d = (x - c).squaredNorm();
-      if (d < best.squared_distance) best = {c, (q - p).cross(r - p), d};
+      const ClosestOnTriangle c = closest_on_triangle(x, p, q, r);
+      const double d = (x - c.point).squaredNorm();
+      if (d < best.squared_distance) {
+        best = {c.point, Eigen::Vector3d::Zero(), d};
+        best_triangle = tree.triangles[k];
+        best_feature = c.feature;
+      }
     }
   }
+  best.normal = pseudo_normal(skin, positions, best_triangle, best_feature);
   return best;
 }
 

@@ -18,8 +18,11 @@
 // Depth (file units; a documented estimate, not an exact penetration depth): from every vertex
 // of A's intersecting triangles, flood A's vertices (through A's edges) that lie behind B's
 // surface — behind means (x - p)·n < 0 for p the closest point of B's triangles to x (Ericson
-// §5.1.5) and n the normal of the triangle holding p, oriented by its winding (counter-clockwise
-// seen from outside, glTF 2.0 §3.7.2.1); the depth of A in B is the largest |x - p| over the
+// §5.1.5) and n the angle-weighted pseudo-normal there (Bærentzen & Aanæs, IEEE TVCG 11(3), 2005:
+// the face's normal inside a face, the sum of its faces' normals on an edge, their angle-weighted
+// sum at a vertex, over the whole skin's triangles), the normals oriented by the triangles'
+// winding (counter-clockwise seen from outside, glTF 2.0 §3.7.2.1); the depth of A in B is the
+// largest |x - p| over the
 // flooded vertices. The same from B into A; depth is the larger of the two. For two spheres of
 // radius r whose centres are d < 2r apart it is 2r - d up to the meshes' sagitta (tested). It is
 // zero for a crossing of two surfaces whose vertices all stay outside (grazing contact), and it
@@ -75,9 +78,9 @@ SkinPairResult intersect_regions(const RegionTree& a, const RegionTree& b, const
                                  const std::vector<Eigen::Vector3d>& positions,
                                  bool first_only = false);
 
-/// The closest point of the tree's triangles to x and the winding normal (not normalised) of the
-/// triangle that holds it (Ericson §5.1.5 per triangle, boxes pruning). Precondition: the tree
-/// has triangles.
+/// The closest point of the tree's triangles to x and the angle-weighted pseudo-normal there
+/// (not normalised; see above), by Ericson §5.1.5 per triangle with box pruning. Precondition:
+/// the tree has triangles.
 struct ClosestOnRegion {
   Eigen::Vector3d point;
   Eigen::Vector3d normal;
