@@ -54,7 +54,8 @@ std::vector<Eigen::Affine3d> frame_pose(const ovoid::anim::Character& c,
 
 TEST_CASE("the shared characters' skins load: welded, all influences, regions",
           "[anim][skin][data]") {
-  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
   CAPTURE(name);
   const Loaded l = load(name);
   const ovoid::anim::Skin& skin = l.checker.skin;
@@ -80,7 +81,8 @@ TEST_CASE(
   // arithmetic (tests/support/exact_enclosure.h), which shares no code with core/. A vertex whose
   // double level is below 0.5 is inside without the exact test: the level's relative error is at
   // most 256 u r_max / r_min (core/enclose.h), below 1e-9 for every aspect bound_region allows.
-  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
   CAPTURE(name);
   Loaded l = load(name);
   long exact = 0, vertices = 0, grown = 0, frames = 0;
@@ -119,12 +121,14 @@ TEST_CASE(
   // triangle test (testkit/skin_brute_force.h); the checker culls by certified ellipsoids and
   // trees. Frames: every frame of Cesium Man, every 10th of the robot's 14 animations (the brute
   // force costs ~0.3–0.6 s a frame on the build machine).
-  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
   // OVOID_SKIN_BRUTE_STEP=1 checks every frame of every animation (a few minutes).
   const char* step_env = std::getenv("OVOID_SKIN_BRUTE_STEP");
-  const int step = step_env != nullptr        ? std::max(1, std::atoi(step_env))
-                   : name == "cesium_man.glb" ? 1
-                                              : 10;
+  const int step = step_env != nullptr         ? std::max(1, std::atoi(step_env))
+                   : name == "cesium_man.glb"  ? 1
+                   : name == "bcn_epileptic.x" ? 20
+                                               : 10;
   CAPTURE(name, step);
   Loaded l = load(name);
   // The pairs never checked, by their definitions.
@@ -244,7 +248,8 @@ TEST_CASE(
   // Random poses cross the skin far more than the clips do (limbs through the body), so this
   // exercises deep and grazing crossings alike: every joint's rest rotation composed with a
   // random rotation of up to 70° about a random axis (std::mt19937, seed printed).
-  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
   const unsigned seed = 2024;
   CAPTURE(name, seed);
   Loaded l = load(name);
