@@ -173,7 +173,8 @@ TEST_CASE("report: precision and recall of the ellipsoid-only answer against the
   // Not a property: the measurement of issue 12's table, printed. Today's answer is check_scene's
   // colliding ellipsoid pairs per sampled frame (its own skip rules); the skin's is
   // check_skin_frame's intersecting region pairs (the skin's skip rules), both by bone name.
-  const std::string name = GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb");
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
   CAPTURE(name);
   Loaded l = load(name);
   ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(ovoid::test::shared_data(name));
