@@ -10,11 +10,12 @@ packages=(
   catch2 libbenchmark-dev
   libfcl-dev libccd-dev
   libassimp-dev nlohmann-json3-dev libqhull-dev
-  libcgal-dev
   libosmesa6-dev libegl-dev libgl1-mesa-dri libepoxy-dev libgl-dev libstb-dev
   gnuplot-nox
   clang-format
 )
+# the skin layer (anim/skin_tree.cpp, testkit/skin_brute_force.cpp): CGAL's exact predicates
+packages+=(libcgal-dev)
 
 missing=()
 for p in "${packages[@]}"; do
