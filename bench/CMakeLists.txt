@@ -51,3 +51,11 @@ target_compile_definitions(render_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOUR
 add_executable(ovoid_body_measure body_measure.cpp)
 target_link_libraries(ovoid_body_measure PRIVATE ovoid_anim ovoid_core ovoid_warnings)
 # --- end body model measurement ---
+# --- skin benchmarks (issue 12) ---
+# Per-frame time of the skin layer (deform, certified bound, trees, exact triangles) beside the
+# brute force and the ellipsoid-only answer: build/bench/skin_bench
+add_executable(skin_bench skin_bench.cpp)
+target_link_libraries(skin_bench PRIVATE ovoid_skin ovoid_testkit_skin benchmark::benchmark
+                                           ovoid_warnings)
+target_compile_definitions(skin_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# --- end skin benchmarks ---

@@ -27,6 +27,8 @@ packages=(
   # readelf / ld for inspecting the binaries (also pulled in by build-essential)
   binutils
 )
+# the skin layer (anim/skin_tree.cpp, testkit/skin_brute_force.cpp): CGAL's exact predicates
+packages+=(libcgal-dev)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,283 @@
+// The skin layer on the shared skinned characters (../shared/data; skipped when absent): the
+// certified bound at every frame, and the checker's pairs against the brute force.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <random>
+#include <set>
+#include <tuple>
+
+#include "anim/rig.h"
+#include "anim/scene.h"
+#include "anim/skin.h"
+#include "anim/skin_check.h"
+// check_scene's header: anim/step.h until the frame-loop stages land (main renames it
+// anim/check.h); either builds, so that merging main needs no edit here.
+#if __has_include("anim/check.h")
+#include "anim/check.h"
+#else
+#include "anim/step.h"
+#endif
+#include "testkit/skin_brute_force.h"
+#include "tests/support/exact_enclosure.h"
+#include "tests/support/shared_data.h"
+
+namespace {
+
+struct Loaded {
+  ovoid::anim::Character character;
+  ovoid::anim::Rig rig;
+  ovoid::anim::SkinChecker checker;
+};
+
+Loaded load(const std::string& name) {
+  const std::string path = ovoid::test::shared_data(name);
+  Loaded l;
+  l.character = ovoid::anim::import_character(path);
+  l.rig = ovoid::anim::build_rig(l.character, ovoid::anim::RigKind::Auto);
+  l.checker = ovoid::anim::prepare_skin_checker(l.character, l.rig,
+                                                ovoid::anim::import_skin(path, l.character));
+  return l;
+}
+
+/// Joint world transforms of frame k of a clip at its own rate.
+std::vector<Eigen::Affine3d> frame_pose(const ovoid::anim::Character& c,
+                                        const ovoid::anim::Clip& clip, int k) {
+  const double t = clip.start + k / clip.fps;
+  return ovoid::anim::forward_kinematics(c.skeleton, ovoid::anim::sample(c.skeleton, clip, t));
+}
+
+}  // namespace
+
+TEST_CASE("the shared characters' skins load: welded, all influences, regions",
+          "[anim][skin][data]") {
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
+  CAPTURE(name);
+  const Loaded l = load(name);
+  const ovoid::anim::Skin& skin = l.checker.skin;
+  std::cout << name << ": " << skin.vertex_count() << " vertices, " << skin.triangles.size()
+            << " triangles, " << skin.regions.size() << " regions, " << l.checker.pairs.size()
+            << " pairs checked, " << l.checker.skipped.size() << " skipped, "
+            << l.character.clips.size() << " animations\n";
+  std::map<std::string, int> reasons;
+  for (const ovoid::anim::SkinSkippedPair& p : l.checker.skipped) ++reasons[p.reason];
+  for (const auto& [reason, count] : reasons)
+    std::cout << "  skipped, " << reason << ": " << count << "\n";
+  for (const std::string& w : skin.warnings) std::cout << "  warning: " << w << "\n";
+  CHECK(skin.triangles.size() > 1000);
+  CHECK(!skin.regions.empty());
+  CHECK(!l.checker.pairs.empty());
+}
+
+TEST_CASE(
+    "every deformed vertex is inside its region's certified ellipsoid at every frame of "
+    "every shared skinned clip (exact)",
+    "[anim][skin][data]") {
+  // Premise: bound_region's growth is certified (skin_bound.h). Checked here by rational
+  // arithmetic (tests/support/exact_enclosure.h), which shares no code with core/. A vertex whose
+  // double level is below 0.5 is inside without the exact test: the level's relative error is at
+  // most 256 u r_max / r_min (core/enclose.h), below 1e-9 for every aspect bound_region allows.
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
+  CAPTURE(name);
+  Loaded l = load(name);
+  long exact = 0, vertices = 0, grown = 0, frames = 0;
+  for (const ovoid::anim::Clip& clip : l.character.clips) {
+    for (int k = 0; k < clip.frame_count(); ++k) {
+      ++frames;
+      const ovoid::anim::SkinFrameResult f =
+          ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
+      grown += f.stats.grown;
+      for (size_t r = 0; r < l.checker.skin.regions.size(); ++r) {
+        const ovoid::Ellipsoid& e = l.checker.world[r];
+        const ovoid::test::ExactEllipsoid exact_e(e);
+        int outside = 0;
+        for (int v : l.checker.skin.regions[r].vertices) {
+          ++vertices;
+          const Eigen::Vector3d& x = l.checker.positions[v];
+          if (e.level(x) < 0.5) continue;
+          ++exact;
+          outside += exact_e.contains(x) ? 0 : 1;
+        }
+        CAPTURE(clip.name, k, r);
+        REQUIRE(outside == 0);
+      }
+    }
+  }
+  std::cout << name << ": " << frames << " frames, " << vertices << " region vertices (" << exact
+            << " tested exactly), " << grown << " region ellipsoids grown\n";
+  CHECK(grown > 0);  // the bind-pose fits alone do not bound the deformed skin
+}
+
+TEST_CASE(
+    "the checker's skin pairs are the brute force's on every animation of the shared "
+    "characters",
+    "[anim][skin][data]") {
+  // The brute force tests every triangle pair of every checked region pair with its own exact
+  // triangle test (testkit/skin_brute_force.h); the checker culls by certified ellipsoids and
+  // trees. Frames: every frame of Cesium Man, every 10th of the robot's 14 animations (the brute
+  // force costs ~0.3–0.6 s a frame on the build machine).
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
+  // OVOID_SKIN_BRUTE_STEP=1 checks every frame of every animation (a few minutes).
+  const char* step_env = std::getenv("OVOID_SKIN_BRUTE_STEP");
+  const int step = step_env != nullptr         ? std::max(1, std::atoi(step_env))
+                   : name == "cesium_man.glb"  ? 1
+                   : name == "bcn_epileptic.x" ? 20
+                                               : 10;
+  CAPTURE(name, step);
+  Loaded l = load(name);
+  // The pairs never checked, by their definitions.
+  const ovoid::test::BruteForceSkin pairs =
+      ovoid::test::brute_force_pairs(l.character, l.checker.skin);
+  CHECK(pairs.checked == l.checker.pairs);
+  REQUIRE(pairs.skipped.size() == l.checker.skipped.size());
+  for (size_t k = 0; k < pairs.skipped.size(); ++k) {
+    CHECK(pairs.skipped[k].first.first == l.checker.skipped[k].a);
+    CHECK(pairs.skipped[k].first.second == l.checker.skipped[k].b);
+    CHECK(pairs.skipped[k].second == l.checker.skipped[k].reason);
+  }
+  long frames = 0, pair_frames = 0;
+  double checker_s = 0, brute_s = 0;
+  for (const ovoid::anim::Clip& clip : l.character.clips) {
+    for (int k = 0; k < clip.frame_count(); k += step) {
+      ++frames;
+      const auto t0 = std::chrono::steady_clock::now();
+      const ovoid::anim::SkinFrameResult f =
+          ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
+      const auto t1 = std::chrono::steady_clock::now();
+      std::vector<std::pair<int, int>> got;
+      for (const ovoid::anim::SkinHit& h : f.hits) got.push_back({h.a, h.b});
+      const std::vector<std::pair<int, int>> brute =
+          ovoid::test::brute_force_hits(l.checker.skin, l.checker.positions, pairs.checked);
+      const auto t2 = std::chrono::steady_clock::now();
+      checker_s += std::chrono::duration<double>(t1 - t0).count();
+      brute_s += std::chrono::duration<double>(t2 - t1).count();
+      CAPTURE(clip.name, k);
+      CHECK(got == brute);
+      pair_frames += static_cast<long>(brute.size());
+    }
+  }
+  std::cout << name << ": " << frames << " frames (every " << step << "th), " << pair_frames
+            << " intersecting pair-frames; checker " << 1e3 * checker_s / frames
+            << " ms/frame, brute force " << 1e3 * brute_s / frames << " ms/frame\n";
+  CHECK(pair_frames > 0);
+}
+
+TEST_CASE("report: precision and recall of the ellipsoid-only answer against the skin's",
+          "[anim][skin][data]") {
+  // Not a property: the measurement of issue 12's table, printed. Today's answer is check_scene's
+  // colliding ellipsoid pairs per sampled frame (its own skip rules); the skin's is
+  // check_skin_frame's intersecting region pairs (the skin's skip rules), both by bone name.
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
+  CAPTURE(name);
+  Loaded l = load(name);
+  ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(ovoid::test::shared_data(name));
+  std::cout << name << "\n  animation | frames | ellipsoid pair-frames | skin pair-frames | both"
+            << " | precision | recall\n";
+  for (const ovoid::anim::Clip& clip : l.character.clips) {
+    scene.characters[0].clip_data = clip;
+    scene.fps = clip.fps;
+    using Key = std::tuple<int, std::string, std::string>;
+    std::set<Key> flagged, skin;
+    ovoid::anim::CheckOptions options;
+    std::vector<std::string> names;
+    options.observe_contacts = [&](int frame,
+                                   const std::vector<ovoid::anim::FrameContact>& contacts) {
+      for (const ovoid::anim::FrameContact& c : contacts)
+        flagged.insert({frame, names[c.a], names[c.b]});
+    };
+    for (const ovoid::anim::RigEllipsoid& e : scene.characters[0].rig.ellipsoids)
+      names.push_back(e.name);
+    const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, options);
+    REQUIRE(r.names == names);
+    for (int k = 0; k < r.frames; ++k) {
+      const ovoid::anim::SkinFrameResult f =
+          ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
+      for (const ovoid::anim::SkinHit& h : f.hits) {
+        std::string a = l.character.skeleton.joints[l.checker.skin.regions[h.a].joint].name;
+        std::string b = l.character.skeleton.joints[l.checker.skin.regions[h.b].joint].name;
+        if (b < a) std::swap(a, b);
+        skin.insert({k, a, b});
+      }
+    }
+    long both = 0;
+    for (const Key& k : flagged) both += skin.count(k);
+    std::cout << "  " << clip.name << " | " << r.frames << " | " << flagged.size() << " | "
+              << skin.size() << " | " << both << " | "
+              << (flagged.empty() ? std::string("-")
+                                  : std::to_string(double(both) / flagged.size()))
+              << " | "
+              << (skin.empty() ? std::string("-") : std::to_string(double(both) / skin.size()))
+              << "\n";
+  }
+}
+
+TEST_CASE("static multi-object files are confirmed on their triangles as the brute force says",
+          "[anim][skin][data]") {
+  // A file without animation is checked as it stands (its one frame is its rest pose): only
+  // mesh-adjacent parts are skipped, and every other pair of parts is decided on the triangles.
+  const std::string name =
+      GENERATE(as<std::string>{}, "jeep_psionic.3ds", "fels_rock.3ds", "bcn_epileptic.x");
+  CAPTURE(name);
+  const std::string path = ovoid::test::shared_data(name);
+  const ovoid::anim::Character character = ovoid::anim::import_character(path);
+  const ovoid::anim::Rig rig = ovoid::anim::build_rig(character, ovoid::anim::RigKind::Auto);
+  const bool animated = !character.clips.empty();
+  ovoid::anim::SkinChecker checker = ovoid::anim::prepare_skin_checker(
+      character, rig, ovoid::anim::import_skin(path, character), animated);
+  const ovoid::anim::SkinFrameResult f = ovoid::anim::check_skin_frame(
+      checker, ovoid::anim::forward_kinematics(character.skeleton,
+                                               ovoid::anim::rest_pose(character.skeleton)));
+  std::vector<std::pair<int, int>> got;
+  for (const ovoid::anim::SkinHit& h : f.hits) got.push_back({h.a, h.b});
+  CHECK(got == ovoid::test::brute_force_hits(checker.skin, checker.positions, checker.pairs));
+  std::cout << name << ": " << checker.skin.triangles.size() << " triangles, "
+            << checker.skin.regions.size() << " parts, " << checker.pairs.size()
+            << " pairs checked, " << got.size() << " intersecting in the file's pose\n";
+}
+
+TEST_CASE(
+    "the checker's skin pairs are the brute force's in random poses of the shared "
+    "characters",
+    "[anim][skin][data]") {
+  // Random poses cross the skin far more than the clips do (limbs through the body), so this
+  // exercises deep and grazing crossings alike: every joint's rest rotation composed with a
+  // random rotation of up to 70° about a random axis (std::mt19937, seed printed).
+  const std::string name =
+      GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
+  const unsigned seed = 2024;
+  CAPTURE(name, seed);
+  Loaded l = load(name);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  const int poses = 12;
+  int with_hits = 0;
+  long pair_frames = 0;
+  for (int k = 0; k < poses; ++k) {
+    ovoid::anim::Pose pose = ovoid::anim::rest_pose(l.character.skeleton);
+    for (ovoid::anim::LocalTransform& t : pose) {
+      Eigen::Vector3d axis(uniform(rng), uniform(rng), uniform(rng));
+      const double angle = 1.22 * uniform(rng);
+      if (axis.norm() > 1e-3)
+        t.rotation = t.rotation * Eigen::Quaterniond(Eigen::AngleAxisd(angle, axis.normalized()));
+    }
+    const ovoid::anim::SkinFrameResult f = ovoid::anim::check_skin_frame(
+        l.checker, ovoid::anim::forward_kinematics(l.character.skeleton, pose), false);
+    std::vector<std::pair<int, int>> got;
+    for (const ovoid::anim::SkinHit& h : f.hits) got.push_back({h.a, h.b});
+    CAPTURE(k);
+    CHECK(got ==
+          ovoid::test::brute_force_hits(l.checker.skin, l.checker.positions, l.checker.pairs));
+    with_hits += !got.empty();
+    pair_frames += static_cast<long>(got.size());
+  }
+  std::cout << name << ": seed " << seed << ", " << with_hits << " of " << poses
+            << " random poses cross the skin (" << pair_frames << " pairs)\n";
+  CHECK(with_hits > 0);
+}
