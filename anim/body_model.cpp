@@ -455,8 +455,8 @@ BodyModel build_body_model(const Character& character, const BodyMeasurements& m
   if (!model.human.human || !(model.height > 0)) {
     model.rig = build_segment_rig(character);
     model.rig.warnings.push_back(
-        "not a human skeleton (" + std::to_string(model.human.parts_found) +
-        " of " + std::to_string(kHumanParts) + " human parts; missing: " + model.human.missing +
+        "not a human skeleton (" + std::to_string(model.human.parts_found) + " of " +
+        std::to_string(kHumanParts) + " human parts; missing: " + model.human.missing +
         "): the generic segment rig, sized by the skeleton's extent, not a body");
     return model;
   }

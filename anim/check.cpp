@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "anim/limits.h"
+#include "anim/skin_stage.h"
 #include "core/broadphase.h"
 #include "core/error.h"
 
@@ -62,14 +63,15 @@ int check_clip_frames(const Scene& scene, double fps) {
   return frames;
 }
 
-CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
-  const auto start_clock = std::chrono::steady_clock::now();
+namespace {
+
+/// The result's header: names, rate, range, warnings, tolerance.
+CheckResult begin_result(const Scene& scene, const CheckOptions& options,
+                         const std::vector<std::string>& names) {
   CheckResult result;
   result.units = scene.units;
-  if (!scene.characters.empty()) result.animation = scene.characters.front().clip_data.name;
-  ScenePoser poser(scene);
-  result.names = poser.names();
-  const NameOrder order(result.names);
+  result.names = names;
+  result.animation = scene.characters.front().clip_data.name;
   result.fps = check_frame_rate(scene, options.fps);
   result.start_time = scene.characters.front().clip_data.start;
   result.clip_frames = check_clip_frames(scene, result.fps);
@@ -79,7 +81,6 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     for (const auto* list : {&c.character.warnings, &c.clip_data.warnings, &c.rig.warnings})
       result.warnings.insert(result.warnings.end(), list->begin(), list->end());
   }
-
   if (options.tolerance >= 0) {
     result.tolerance = options.tolerance;
     result.tolerance_origin = "--tolerance";
@@ -88,42 +89,80 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     result.tolerance = d.depth;
     result.tolerance_origin = d.origin;
   }
+  return result;
+}
 
-  poser.pose_rest();
-  const PairFilter filter(scene, poser.ellipsoids(), poser.world(), result.names);
-  result.skipped = filter.skipped();
-  result.pairs_considered = filter.checked_pairs();
+/// The stages of one check and what they accumulate over its frames.
+struct FrameLoop {
+  FrameLoop(const Scene& scene, const CheckOptions& options, CheckResult& result, ScenePoser& poser,
+            SkinStage& skin, const PairFilter& filter)
+      : options(options),
+        result(result),
+        poser(poser),
+        skin(skin),
+        filter(filter),
+        order(result.names),
+        n(result.names.size()),
+        narrow(poser.ellipsoids().size() * poser.ellipsoids().size(), options.clearance),
+        collisions(n * n),
+        contacts(n * n),
+        near_misses(n * n),
+        tunnels(poser.ellipsoids().size()) {
+    (void)scene;
+  }
 
-  const size_t n = result.names.size();
-  NarrowPhase narrow(n * n, options.clearance);
-  PairSummaries collisions(n * n), contacts(n * n), near_misses(n * n);
-  TunnelWatch tunnels(n);
-  SweepAndPrune sweep;
-  std::vector<Aabb> boxes;
-  std::vector<FrameContact> frame_contacts;
-  for (int k = result.first_frame; k <= result.last_frame; ++k) {
-    poser.pose_frame(k, result.fps, static_cast<bool>(options.observe));
+  size_t slot(int a, int b) const {
+    return static_cast<size_t>(std::min(a, b)) * n + static_cast<size_t>(std::max(a, b));
+  }
+
+  /// A meeting pair (a before b by name) of frame k: a collision deeper than the tolerance, else
+  /// a contact.
+  void meet(int k, int a, int b, Relation relation, const Contact& c, bool on_skin) {
+    const bool deep = relation == Relation::Overlapping && c.depth > result.tolerance;
+    PairSummaries& list = deep ? collisions : contacts;
+    if (on_skin) {
+      list.add_skin(slot(a, b), a, b, k, c.depth, c.point);
+    } else {
+      list.add(slot(a, b), a, b, k, c);
+    }
+    frame_contacts.push_back({a, b, relation, c, deep});
+  }
+
+  void ellipsoid_pairs(int k) {
     const std::vector<Ellipsoid>& world = poser.world();
-    tunnels.observe(k, world);
-    if (options.observe) options.observe(k, poser.joints(), world);
     boxes_of(world, 0.5 * options.clearance, boxes);
     const std::vector<BoxPair>& candidates = sweep.update(boxes);
     result.stats.candidate_pairs += static_cast<long>(candidates.size());
-    frame_contacts.clear();
     for (const BoxPair& pair : candidates) {
-      const size_t slot = filter.slot(pair.a, pair.b);
       if (!filter.checked(pair.a, pair.b)) continue;
       const auto [a, b] = order.ordered(pair.a, pair.b);
-      const PairAnswer& answer = narrow.answer(slot, k, a, b, world, poser.changed(), result.stats);
+      const PairAnswer& answer =
+          narrow.answer(filter.slot(pair.a, pair.b), k, a, b, world, poser.changed(), result.stats);
       if (answer.colliding()) {
-        const bool deep =
-            answer.relation == Relation::Overlapping && answer.contact.depth > result.tolerance;
-        (deep ? collisions : contacts).add(slot, a, b, k, answer.contact);
-        frame_contacts.push_back({a, b, answer.relation, answer.contact, deep});
+        meet(k, a, b, answer.relation, answer.contact, false);
       } else if (answer.near) {
-        near_misses.add(slot, a, b, k, answer.contact);
+        near_misses.add(slot(a, b), a, b, k, answer.contact);
       }
     }
+  }
+
+  void skin_pairs(int k) {
+    for (const SkinPairHit& h : skin.check_frame(poser.joints(), result.stats.skin)) {
+      const auto [a, b] = order.ordered(h.a, h.b);
+      Contact c{};
+      c.depth = h.depth;
+      c.point = h.point;
+      meet(k, a, b, Relation::Overlapping, c, true);
+    }
+  }
+
+  void frame(int k) {
+    poser.pose_frame(k, result.fps, options.observe || skin.any());
+    tunnels.observe(k, poser.world());
+    if (options.observe) options.observe(k, poser.joints(), poser.world());
+    frame_contacts.clear();
+    ellipsoid_pairs(k);
+    if (skin.any()) skin_pairs(k);
     if (options.observe_contacts) {
       std::sort(frame_contacts.begin(), frame_contacts.end(),
                 [&](const FrameContact& x, const FrameContact& y) {
@@ -131,16 +170,55 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
                 });
       options.observe_contacts(k, frame_contacts);
     }
-    if (options.progress && (k - result.first_frame + 1) % options.progress_every == 0) {
-      options.progress(k - result.first_frame + 1, result.frames);
-    }
   }
 
-  result.collisions = collisions.sorted(order);
-  result.contacts = contacts.sorted(order);
-  result.near_misses = near_misses.sorted(order);
+  const CheckOptions& options;
+  CheckResult& result;
+  ScenePoser& poser;
+  SkinStage& skin;
+  const PairFilter& filter;
+  const NameOrder order;
+  const size_t n;
+  NarrowPhase narrow;
+  PairSummaries collisions, contacts, near_misses;
+  TunnelWatch tunnels;
+  SweepAndPrune sweep;
+  std::vector<Aabb> boxes;
+  std::vector<FrameContact> frame_contacts;
+};
+
+}  // namespace
+
+CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
+  const auto start_clock = std::chrono::steady_clock::now();
+  ScenePoser poser(scene);
+  std::vector<std::string> names = poser.names();
+  SkinStage skin(scene, names, options.proxies);
+  CheckResult result = begin_result(scene, options, names);
+  for (std::string& w : skin.warnings()) result.warnings.push_back(std::move(w));
+
+  poser.pose_rest();
+  const PairFilter filter(scene, poser.ellipsoids(), poser.world(), result.names, skin.on_skin());
+  result.skipped = filter.skipped();
+  for (const SkippedPair& s : skin.skipped()) result.skipped.push_back(s);
+  const NameOrder order(result.names);
+  std::sort(result.skipped.begin(), result.skipped.end(),
+            [&](const SkippedPair& x, const SkippedPair& y) {
+              return order.pair_less(x.a, x.b, y.a, y.b);
+            });
+  result.pairs_considered = filter.checked_pairs() + skin.checked_pairs();
+
+  FrameLoop loop(scene, options, result, poser, skin, filter);
+  for (int k = result.first_frame; k <= result.last_frame; ++k) {
+    loop.frame(k);
+    if (options.progress && (k - result.first_frame + 1) % options.progress_every == 0)
+      options.progress(k - result.first_frame + 1, result.frames);
+  }
+  result.collisions = loop.collisions.sorted(order);
+  result.contacts = loop.contacts.sorted(order);
+  result.near_misses = loop.near_misses.sorted(order);
   for (PairSummary& p : result.near_misses) p.max_depth = -p.max_depth;  // the gap, file units
-  for (std::string& w : tunnels.warnings(result.names, scene.units))
+  for (std::string& w : loop.tunnels.warnings(poser.names(), scene.units))
     result.warnings.push_back(std::move(w));
   result.stats.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_clock).count();

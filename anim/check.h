@@ -43,6 +43,8 @@ struct CheckOptions {
   int last_frame = -1;     ///< inclusive; -1 = the last frame of the longest clip
   double fps = 0.0;        ///< 0: the scene's fps, else the first clip's own rate
   double clearance = 0.0;  ///< file units; > 0 enables near-miss reporting
+  /// Answer every pair on the ellipsoids, also for characters with a skin (skin_stage.h).
+  bool proxies = false;
   /// File units: a penetration deeper than this is a collision, a shallower one or a touch a
   /// contact. < 0: the scene's default (tolerance.h).
   double tolerance = -1.0;

@@ -17,6 +17,7 @@
 #include <array>
 #include <vector>
 
+#include "anim/skin_stage.h"
 #include "core/classify.h"
 #include "core/contact.h"
 #include "core/ellipsoid.h"
@@ -31,6 +32,7 @@ struct CheckStats {
   long contacts = 0;                             ///< contact-function calls
   std::array<long, kDeciderCount> decided_by{};  ///< classify calls per deciding level
   double seconds = 0.0;                          ///< wall time of the loop (posing to summaries)
+  SkinStats skin;                                ///< the skin stage's counters (skin_stage.h)
 };
 
 /// One pair's answer at one frame.

@@ -49,6 +49,8 @@ const char* to_string(SkipReason reason) {
       return "overlapping in the rest pose";
     case SkipReason::Ignored:
       return "ignored by the scene";
+    case SkipReason::OnSkin:
+      return "decided on the skin";
     case SkipReason::None:
       break;
   }
@@ -56,7 +58,8 @@ const char* to_string(SkipReason reason) {
 }
 
 PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
-                       const std::vector<Ellipsoid>& rest, const std::vector<std::string>& names)
+                       const std::vector<Ellipsoid>& rest, const std::vector<std::string>& names,
+                       const std::vector<char>& on_skin)
     : n_(static_cast<int>(ellipsoids.size())),
       table_(static_cast<size_t>(n_) * n_, SkipReason::None) {
   std::vector<std::vector<int>> up;
@@ -75,7 +78,15 @@ PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& el
       if (p.character != q.character) continue;
       const std::vector<int>& parent = up[p.character];
       SkipReason& reason = table_[slot(i, j)];
-      if (p.joint == q.joint) {
+      const SceneCharacter& ch = scene.characters[p.character];
+      const auto& rig = ch.rig.ellipsoids;
+      auto is_bone_ellipsoid = [&](const SceneEllipsoid& e) {
+        return rig[e.ellipsoid].name == ch.character.skeleton.joints[e.joint].name;
+      };
+      if (!on_skin.empty() && on_skin[p.character] && p.joint != q.joint && is_bone_ellipsoid(p) &&
+          is_bone_ellipsoid(q)) {
+        reason = SkipReason::OnSkin;
+      } else if (p.joint == q.joint) {
         reason = SkipReason::SameBone;
       } else if (!animated[p.character]) {
         continue;
@@ -106,6 +117,7 @@ PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& el
         ++checked_;
         continue;
       }
+      if (r == SkipReason::OnSkin) continue;
       const auto [a, b] = order.ordered(i, j);
       skipped_.push_back({a, b, to_string(r)});
     }

@@ -32,7 +32,8 @@ enum class SkipReason : unsigned char {
   Siblings,
   JointNeighbourhood,
   RestOverlap,
-  Ignored
+  Ignored,
+  OnSkin  ///< a skin character's own bone pair: the skin stage decides it
 };
 
 /// The reason as the report words it ("same bone", "parent-child", ...; "" for None).
@@ -47,8 +48,12 @@ class PairFilter {
  public:
   /// Decides every pair of `ellipsoids` (scene order) of `scene`, whose rest-pose world
   /// ellipsoids are `rest` (ScenePoser::pose_rest) and report names `names`.
+  /// `on_skin` (per character, may be empty): characters whose own bone pairs are decided on
+  /// the skin (skin_stage.h) — those pairs of their bones' ellipsoids are left to the skin stage:
+  /// neither checked here nor listed (SkipReason::OnSkin).
   PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
-             const std::vector<Ellipsoid>& rest, const std::vector<std::string>& names);
+             const std::vector<Ellipsoid>& rest, const std::vector<std::string>& names,
+             const std::vector<char>& on_skin = {});
 
   int size() const { return n_; }
   SkipReason reason(int i, int j) const { return table_[slot(i, j)]; }

@@ -85,11 +85,11 @@ json pairs_json(const CheckResult& r, const std::vector<PairSummary>& pairs) {
                    {"frames", p.frames},
                    {"deepest_frame", p.deepest_frame},
                    {"deepest_time", r.time_of(p.deepest_frame)},
-                   {"min_scale", p.min_scale},
+                   {"min_scale", p.skin ? json() : json(p.min_scale)},
                    {"max_depth", p.max_depth},
                    {"contact_point", vec(p.point)},
-                   {"normal", vec(p.normal)},
-                   {"level", "ellipsoids"}});
+                   {"normal", p.skin ? json() : vec(p.normal)},
+                   {"level", p.skin ? "skin" : "ellipsoids"}});
   }
   return out;
 }
@@ -179,8 +179,8 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
     for (const PairSummary& p : r.collisions) {
       out << "  " << pad(r.names[p.a], wa) << pad(r.names[p.b], wb)
           << pad(intervals_text(p, false, r), wf) << pad(intervals_text(p, true, r), ws)
-          << pad(std::to_string(p.deepest_frame), 7) << pad(fixed(p.min_scale, 4), 8)
-          << fixed(p.max_depth, 4) << "\n";
+          << pad(std::to_string(p.deepest_frame), 7)
+          << pad(p.skin ? "skin" : fixed(p.min_scale, 4), 8) << fixed(p.max_depth, 4) << "\n";
     }
   }
   if (!r.contacts.empty()) {

@@ -22,14 +22,38 @@ void PairSummary::add(int k, const Contact& c) {
   }
 }
 
-void PairSummaries::add(size_t slot, int a, int b, int k, const Contact& c) {
+void PairSummary::add_skin(int k, double d, const Eigen::Vector3d& p) {
+  if (!intervals.empty() && intervals.back().second == k - 1) {
+    intervals.back().second = k;
+  } else {
+    intervals.push_back({k, k});
+  }
+  ++frames;
+  skin = true;
+  if (deepest_frame < 0 || d > max_depth) {
+    deepest_frame = k;
+    max_depth = d;
+    point = p;
+  }
+}
+
+PairSummary& PairSummaries::entry(size_t slot, int a, int b) {
   if (index_[slot] < 0) {
     index_[slot] = static_cast<int>(list_.size());
     list_.emplace_back();
     list_.back().a = a;
     list_.back().b = b;
   }
-  list_[index_[slot]].add(k, c);
+  return list_[index_[slot]];
+}
+
+void PairSummaries::add(size_t slot, int a, int b, int k, const Contact& c) {
+  entry(slot, a, b).add(k, c);
+}
+
+void PairSummaries::add_skin(size_t slot, int a, int b, int k, double depth,
+                             const Eigen::Vector3d& point) {
+  entry(slot, a, b).add_skin(k, depth, point);
 }
 
 std::vector<PairSummary> PairSummaries::sorted(const NameOrder& order) const {

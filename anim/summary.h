@@ -28,9 +28,12 @@ struct PairSummary {
   double max_depth = 0.0;  ///< collisions: depth there, file units; near misses: the gap
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< contact point there, world, file units
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< from a towards b
+  bool skin = false;  ///< decided on the deformed skin (no scale s; deepest = largest depth)
 
   /// Adds frame k (> every frame added before) with the pair's contact there.
   void add(int k, const Contact& c);
+  /// Adds frame k of a skin pair: its depth (file units) and a point of the crossing.
+  void add_skin(int k, double depth, const Eigen::Vector3d& point);
 };
 
 /// One PairSummary per pair that was ever added, indexed by pair slot.
@@ -39,10 +42,13 @@ class PairSummaries {
   explicit PairSummaries(size_t pairs) : index_(pairs, -1) {}
   /// Adds frame k for pair (a, b), a before b by name, whose index is `slot`.
   void add(size_t slot, int a, int b, int k, const Contact& c);
+  /// The same for a skin pair (PairSummary::add_skin).
+  void add_skin(size_t slot, int a, int b, int k, double depth, const Eigen::Vector3d& point);
   /// The summaries sorted by names (NameOrder).
   std::vector<PairSummary> sorted(const NameOrder& order) const;
 
  private:
+  PairSummary& entry(size_t slot, int a, int b);
   std::vector<int> index_;
   std::vector<PairSummary> list_;
 };

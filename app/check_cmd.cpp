@@ -136,7 +136,8 @@ void print_stats(const anim::CheckResult& result) {
 int run_check(const Args& args) {
   ArgParser parser(
       "check",
-      "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--frames A:B] [--fps F] "
+      "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--frames A:B] "
+      "[--fps F] "
       "[--tolerance D] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]",
       "Steps through a clip (BVH, glTF/.glb, FBX, .dae, .x, .ase) or a scene file (.json) and\n"
       "reports the pairs of body ellipsoids that interpenetrate: collisions (deeper than the\n"
@@ -148,6 +149,9 @@ int run_check(const Args& args) {
   parser.option("--json", "PATH", "write the JSON report ('-' for stdout)");
   parser.option("--animation", "NAME|INDEX|all",
                 "which animation of a clip file to check (default: all, each reported)");
+  parser.flag("--proxies",
+              "answer on the ellipsoids only, also for characters with a skin (fast; level "
+              "'ellipsoids')");
   parser.flag("--list", "list the file's animations (index, name, duration, keys) and exit");
   parser.option("--frames", "A:B", "check frames A to B only (0-based, inclusive)");
   parser.option("--fps", "F",
@@ -175,6 +179,7 @@ int run_check(const Args& args) {
     options.fps = parse_number("--fps", parser.value("--fps"));
     if (!(options.fps > 0)) throw UsageError("--fps: must be > 0");
   }
+  options.proxies = parser.has("--proxies");
   if (parser.has("--tolerance")) {
     options.tolerance = parse_number("--tolerance", parser.value("--tolerance"));
     if (!(options.tolerance >= 0)) throw UsageError("--tolerance: must be >= 0");

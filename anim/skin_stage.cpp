@@ -1,0 +1,122 @@
+#include "anim/skin_stage.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+#include "anim/skin.h"
+#include "anim/skin_check.h"
+
+namespace ovoid::anim {
+
+struct SkinStage::Character {
+  int index = -1;  // the scene character
+  SkinChecker checker;
+  std::vector<int> name_of;   // per region: index into the check's names
+  std::vector<char> ignored;  // per checked pair (checker.pairs order): ignored by the scene
+  std::vector<SkippedPair> skipped;
+};
+
+namespace {
+
+bool animated(const SceneCharacter& ch) {
+  for (const JointTrack& t : ch.clip_data.tracks) {
+    if (!t.translation.empty() || !t.rotation.empty() || !t.scale.empty()) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+SkinStage::SkinStage(const Scene& scene, std::vector<std::string>& names, bool proxies)
+    : on_skin_(scene.characters.size(), 0) {
+  if (proxies) return;
+  std::map<std::string, int> index_of;
+  for (int i = 0; i < static_cast<int>(names.size()); ++i) index_of[names[i]] = i;
+  std::set<std::pair<std::string, std::string>> ignore;
+  for (const std::array<std::string, 2>& p : scene.ignore) ignore.insert(std::minmax(p[0], p[1]));
+  for (int c = 0; c < static_cast<int>(scene.characters.size()); ++c) {
+    const SceneCharacter& ch = scene.characters[c];
+    if (ch.character.skin.empty() || ch.clip_path.empty()) continue;
+    Skin skin = import_skin(ch.clip_path, ch.character);
+    if (skin.regions.empty()) continue;
+    Character sc;
+    sc.index = c;
+    sc.checker = prepare_skin_checker(ch.character, ch.rig, std::move(skin), animated(ch));
+    const std::string prefix = scene.characters.size() == 1 ? "" : ch.name + "/";
+    for (const SkinRegion& r : sc.checker.skin.regions) {
+      const std::string name = prefix + ch.character.skeleton.joints[r.joint].name;
+      auto it = index_of.find(name);
+      if (it == index_of.end()) {
+        it = index_of.emplace(name, static_cast<int>(names.size())).first;
+        names.push_back(name);
+      }
+      sc.name_of.push_back(it->second);
+    }
+    auto by_names = [&](int a, int b) {
+      const int x = sc.name_of[a], y = sc.name_of[b];
+      return names[x] < names[y] ? std::make_pair(x, y) : std::make_pair(y, x);
+    };
+    for (const SkinSkippedPair& s : sc.checker.skipped) {
+      const auto [a, b] = by_names(s.a, s.b);
+      sc.skipped.push_back({a, b, s.reason});
+    }
+    for (const auto& [ra, rb] : sc.checker.pairs) {
+      const auto [a, b] = by_names(ra, rb);
+      const bool ig = ignore.count({names[a], names[b]}) > 0;
+      sc.ignored.push_back(ig);
+      if (ig) sc.skipped.push_back({a, b, to_string(SkipReason::Ignored)});
+    }
+    on_skin_[c] = 1;
+    characters_.push_back(std::move(sc));
+  }
+}
+
+SkinStage::~SkinStage() = default;
+SkinStage::SkinStage(SkinStage&&) noexcept = default;
+
+bool SkinStage::any() const {
+  return !characters_.empty();
+}
+
+std::vector<SkippedPair> SkinStage::skipped() const {
+  std::vector<SkippedPair> out;
+  for (const Character& c : characters_) out.insert(out.end(), c.skipped.begin(), c.skipped.end());
+  return out;
+}
+
+long SkinStage::checked_pairs() const {
+  long n = 0;
+  for (const Character& c : characters_)
+    n += static_cast<long>(std::count(c.ignored.begin(), c.ignored.end(), 0));
+  return n;
+}
+
+const std::vector<SkinPairHit>& SkinStage::check_frame(
+    const std::vector<std::vector<Eigen::Affine3d>>& joints, SkinStats& stats) {
+  hits_.clear();
+  for (Character& c : characters_) {
+    const SkinFrameResult frame = check_skin_frame(c.checker, joints[c.index]);
+    stats.region_pairs += frame.stats.pairs;
+    stats.culled += frame.stats.culled;
+    stats.confirmed += frame.stats.confirmed;
+    stats.triangle_tests += frame.stats.triangle_tests;
+    for (const SkinHit& h : frame.hits) {
+      const auto pair = std::find(c.checker.pairs.begin(), c.checker.pairs.end(),
+                                  std::make_pair(std::min(h.a, h.b), std::max(h.a, h.b)));
+      if (pair != c.checker.pairs.end() && c.ignored[pair - c.checker.pairs.begin()]) continue;
+      int a = c.name_of[h.a], b = c.name_of[h.b];
+      hits_.push_back({a, b, h.depth, h.contact});
+    }
+  }
+  return hits_;
+}
+
+std::vector<std::string> SkinStage::warnings() const {
+  std::vector<std::string> out;
+  for (const Character& c : characters_)
+    out.insert(out.end(), c.checker.skin.warnings.begin(), c.checker.skin.warnings.end());
+  return out;
+}
+
+}  // namespace ovoid::anim
