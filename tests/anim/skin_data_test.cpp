@@ -10,17 +10,11 @@
 #include <set>
 #include <tuple>
 
+#include "anim/check.h"
 #include "anim/rig.h"
 #include "anim/scene.h"
 #include "anim/skin.h"
 #include "anim/skin_check.h"
-// check_scene's header: anim/step.h until the frame-loop stages land (main renames it
-// anim/check.h); either builds, so that merging main needs no edit here.
-#if __has_include("anim/check.h")
-#include "anim/check.h"
-#else
-#include "anim/step.h"
-#endif
 #include "testkit/skin_brute_force.h"
 #include "tests/support/exact_enclosure.h"
 #include "tests/support/shared_data.h"
@@ -280,4 +274,39 @@ TEST_CASE(
   std::cout << name << ": seed " << seed << ", " << with_hits << " of " << poses
             << " random poses cross the skin (" << pair_frames << " pairs)\n";
   CHECK(with_hits > 0);
+}
+
+TEST_CASE("ovoid check's report on a skinned character is the brute force's, frame by frame",
+          "[anim][skin][data]") {
+  // The product path end to end — scene_from_clip, the pair filter, the frame loop with its skin
+  // stage, the summaries — against the brute force on the same deformed skin: every pair-frame
+  // the report lists (collisions and contacts together) and no other.
+  const std::string path = ovoid::test::shared_data("cesium_man.glb");
+  const ovoid::anim::Scene scene = ovoid::anim::scenes_from_clip(path, "").front();
+  const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, {});
+  std::set<std::tuple<int, std::string, std::string>> reported;
+  for (const auto* list : {&r.collisions, &r.contacts}) {
+    for (const ovoid::anim::PairSummary& p : *list) {
+      CHECK(p.skin);
+      for (const auto& [first, last] : p.intervals)
+        for (int k = first; k <= last; ++k) reported.insert({k, r.names[p.a], r.names[p.b]});
+    }
+  }
+  Loaded l = load("cesium_man.glb");
+  const ovoid::test::BruteForceSkin pairs =
+      ovoid::test::brute_force_pairs(l.character, l.checker.skin);
+  const ovoid::anim::Clip& clip = scene.characters.front().clip_data;
+  std::set<std::tuple<int, std::string, std::string>> brute;
+  for (int k = r.first_frame; k <= r.last_frame; ++k) {
+    ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
+    for (const auto& [a, b] :
+         ovoid::test::brute_force_hits(l.checker.skin, l.checker.positions, pairs.checked)) {
+      const auto& joints = l.character.skeleton.joints;
+      const std::string x = joints[l.checker.skin.regions[a].joint].name,
+                        y = joints[l.checker.skin.regions[b].joint].name;
+      brute.insert({k, std::min(x, y), std::max(x, y)});
+    }
+  }
+  CHECK(reported.size() > 0);
+  CHECK(reported == brute);
 }
