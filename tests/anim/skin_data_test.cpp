@@ -164,33 +164,47 @@ TEST_CASE(
 
 TEST_CASE("report: precision and recall of the ellipsoid-only answer against the skin's",
           "[anim][skin][data]") {
-  // Not a property: the measurement of issue 12's table, printed. Today's answer is check_scene's
-  // colliding ellipsoid pairs per sampled frame (its own skip rules); the skin's is
-  // check_skin_frame's intersecting region pairs (the skin's skip rules), both by bone name.
+  // The measurement of issue 12's table, printed: per animation, the pair-frames that the
+  // ellipsoid-only answer (check_scene with proxies) and the default check (the skin stage) flag,
+  // against the skin's own answer (check_skin_frame's intersecting region pairs), by bone name.
+  // The property asserted: the default check's answer is the skin's (precision = recall = 1).
   const std::string name =
       GENERATE(as<std::string>{}, "cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x");
   CAPTURE(name);
   Loaded l = load(name);
   ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(ovoid::test::shared_data(name));
-  std::cout << name << "\n  animation | frames | ellipsoid pair-frames | skin pair-frames | both"
-            << " | precision | recall\n";
+  std::cout << name << "\n  animation | frames | skin pair-frames | ellipsoids: flagged | precision"
+            << " | recall | check: flagged | precision | recall\n";
+  using Key = std::tuple<int, std::string, std::string>;
+  auto ratio = [](long part, size_t whole) {
+    return whole == 0 ? std::string("-") : std::to_string(double(part) / whole).substr(0, 4);
+  };
   for (const ovoid::anim::Clip& clip : l.character.clips) {
+    CAPTURE(clip.name);
     scene.characters[0].clip_data = clip;
     scene.fps = clip.fps;
-    using Key = std::tuple<int, std::string, std::string>;
-    std::set<Key> flagged, skin;
-    ovoid::anim::CheckOptions options;
-    std::vector<std::string> names;
-    options.observe_contacts = [&](int frame,
-                                   const std::vector<ovoid::anim::FrameContact>& contacts) {
-      for (const ovoid::anim::FrameContact& c : contacts)
-        flagged.insert({frame, names[c.a], names[c.b]});
+    auto flagged_by = [&](bool proxies, int& frames) {
+      std::set<Key> flagged;
+      ovoid::anim::CheckOptions options;
+      options.proxies = proxies;
+      std::vector<std::string> names;
+      options.observe_contacts = [&](int frame,
+                                     const std::vector<ovoid::anim::FrameContact>& contacts) {
+        for (const ovoid::anim::FrameContact& c : contacts)
+          flagged.insert({frame, names[c.a], names[c.b]});
+      };
+      names = ovoid::anim::scene_ellipsoid_names(scene);
+      // The skin stage may name regions without an ellipsoid after the ellipsoids.
+      const ovoid::anim::CheckResult probe = ovoid::anim::check_scene(scene, {});
+      names = probe.names;
+      const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, options);
+      frames = r.frames;
+      return flagged;
     };
-    for (const ovoid::anim::RigEllipsoid& e : scene.characters[0].rig.ellipsoids)
-      names.push_back(e.name);
-    const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, options);
-    REQUIRE(r.names == names);
-    for (int k = 0; k < r.frames; ++k) {
+    int frames = 0;
+    const std::set<Key> ellipsoids = flagged_by(true, frames), check = flagged_by(false, frames);
+    std::set<Key> skin;
+    for (int k = 0; k < frames; ++k) {
       const ovoid::anim::SkinFrameResult f =
           ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
       for (const ovoid::anim::SkinHit& h : f.hits) {
@@ -200,15 +214,14 @@ TEST_CASE("report: precision and recall of the ellipsoid-only answer against the
         skin.insert({k, a, b});
       }
     }
-    long both = 0;
-    for (const Key& k : flagged) both += skin.count(k);
-    std::cout << "  " << clip.name << " | " << r.frames << " | " << flagged.size() << " | "
-              << skin.size() << " | " << both << " | "
-              << (flagged.empty() ? std::string("-")
-                                  : std::to_string(double(both) / flagged.size()))
-              << " | "
-              << (skin.empty() ? std::string("-") : std::to_string(double(both) / skin.size()))
-              << "\n";
+    long e_both = 0, c_both = 0;
+    for (const Key& k : ellipsoids) e_both += skin.count(k);
+    for (const Key& k : check) c_both += skin.count(k);
+    std::cout << "  " << clip.name << " | " << frames << " | " << skin.size() << " | "
+              << ellipsoids.size() << " | " << ratio(e_both, ellipsoids.size()) << " | "
+              << ratio(e_both, skin.size()) << " | " << check.size() << " | "
+              << ratio(c_both, check.size()) << " | " << ratio(c_both, skin.size()) << "\n";
+    CHECK(check == skin);
   }
 }
 
