@@ -24,14 +24,13 @@ namespace {
 
 double parse_number(const std::string& option, const std::string& text) {
   const std::optional<double> value = parse_finite(text);
-  if (!value) throw UsageError(option + ": expected a number (got '" + text + "')");
+  if (!value) throw option_error(option, "expected a number", text);
   return *value;
 }
 
 int parse_frame(const std::string& text) {
   const std::optional<long> value = parse_integer(text, 0, std::numeric_limits<int>::max());
-  if (!value)
-    throw UsageError("--frames: expected A:B with frame numbers >= 0 (got '" + text + "')");
+  if (!value) throw option_error("--frames", "expected A:B with frame numbers >= 0", text);
   return static_cast<int>(*value);
 }
 
@@ -169,30 +168,33 @@ int run_check(const Args& args) {
   if (parser.has("--frames")) {
     const std::string range = parser.value("--frames");
     const size_t colon = range.find(':');
-    if (colon == std::string::npos)
-      throw UsageError("--frames: expected A:B (got '" + range + "')");
+    if (colon == std::string::npos) throw option_error("--frames", "expected A:B", range);
     options.first_frame = parse_frame(range.substr(0, colon));
     options.last_frame = parse_frame(range.substr(colon + 1));
-    if (options.last_frame < options.first_frame) throw UsageError("--frames: B must be >= A");
+    if (options.last_frame < options.first_frame)
+      throw option_error("--frames", "B must be >= A", parser.value("--frames"));
   }
   if (parser.has("--fps")) {
     options.fps = parse_number("--fps", parser.value("--fps"));
-    if (!(options.fps > 0)) throw UsageError("--fps: must be > 0");
+    if (!(options.fps > 0)) throw option_error("--fps", "must be > 0", parser.value("--fps"));
   }
   options.proxies = parser.has("--proxies");
   if (parser.has("--tolerance")) {
     options.tolerance = parse_number("--tolerance", parser.value("--tolerance"));
-    if (!(options.tolerance >= 0)) throw UsageError("--tolerance: must be >= 0");
+    if (!(options.tolerance >= 0))
+      throw option_error("--tolerance", "must be >= 0", parser.value("--tolerance"));
   }
   if (parser.has("--clearance")) {
     options.clearance = parse_number("--clearance", parser.value("--clearance"));
-    if (!(options.clearance > 0)) throw UsageError("--clearance: must be > 0");
+    if (!(options.clearance > 0))
+      throw option_error("--clearance", "must be > 0", parser.value("--clearance"));
   }
   const std::string path = parser.positionals().front();
   const bool is_scene = lower_extension(path) == ".json";
   if (is_scene && parser.has("--animation")) {
-    throw UsageError("--animation: " + path +
-                     " is a scene file: name each character's animation in it ('animation')");
+    throw option_error("--animation", path +
+                                          " is a scene file: name each character's animation in it "
+                                          "('animation')");
   }
   if (parser.has("--list")) {
     std::cout << list_animations(path, is_scene);
@@ -204,9 +206,9 @@ int run_check(const Args& args) {
   const bool dump_joints = parser.has("--dump-joints"),
              dump_ellipsoids = parser.has("--dump-ellipsoids");
   if ((dump_joints || dump_ellipsoids) && scenes.size() > 1) {
-    throw UsageError(std::string(dump_joints ? "--dump-joints" : "--dump-ellipsoids") + ": " +
-                     path + " has " + std::to_string(scenes.size()) +
-                     " animations: choose one with --animation");
+    throw option_error(dump_joints ? "--dump-joints" : "--dump-ellipsoids",
+                       path + " has " + std::to_string(scenes.size()) +
+                           " animations: choose one with --animation");
   }
   // Outputs are opened before anything is computed or printed: one that cannot be written is an
   // error while stdout is still empty.
