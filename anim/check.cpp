@@ -162,7 +162,10 @@ struct FrameLoop {
     if (options.observe) options.observe(k, poser.joints(), poser.world());
     frame_contacts.clear();
     ellipsoid_pairs(k);
-    if (skin.any()) skin_pairs(k);
+    if (skin.any()) {
+      skin_pairs(k);
+      if (options.observe_skin) options.observe_skin(k, skin.views());
+    }
     if (options.observe_contacts) {
       std::sort(frame_contacts.begin(), frame_contacts.end(),
                 [&](const FrameContact& x, const FrameContact& y) {

@@ -22,6 +22,7 @@
 #include "anim/narrow.h"
 #include "anim/pair_filter.h"
 #include "anim/scene.h"
+#include "anim/skin_stage.h"
 #include "anim/summary.h"
 #include "anim/tolerance.h"
 #include "core/classify.h"
@@ -62,6 +63,11 @@ struct CheckOptions {
   /// with `collision`) or CheckResult::contacts contain the frame (for `ovoid render`, which
   /// draws what check reports). May be empty.
   std::function<void(int, const std::vector<FrameContact>&)> observe_contacts;
+  /// Called once per frame after the skin stage (before observe_contacts) with every character
+  /// answered on its skin: its deformed skin and each vertex's region name (for `ovoid render`,
+  /// which draws the skin). Not called with `proxies` or without a skinned character. May be
+  /// empty.
+  std::function<void(int, const std::vector<SkinFrameView>&)> observe_skin;
 };
 
 struct CheckResult {

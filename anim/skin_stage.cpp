@@ -12,8 +12,9 @@ namespace ovoid::anim {
 struct SkinStage::Character {
   int index = -1;  // the scene character
   SkinChecker checker;
-  std::vector<int> name_of;   // per region: index into the check's names
-  std::vector<char> ignored;  // per checked pair (checker.pairs order): ignored by the scene
+  std::vector<int> name_of;       // per region: index into the check's names
+  std::vector<int> vertex_names;  // per vertex: name_of its dominant joint's region, or -1
+  std::vector<char> ignored;      // per checked pair (checker.pairs order): ignored by the scene
   std::vector<SkippedPair> skipped;
 };
 
@@ -52,6 +53,14 @@ SkinStage::SkinStage(const Scene& scene, std::vector<std::string>& names, bool p
         names.push_back(name);
       }
       sc.name_of.push_back(it->second);
+    }
+    const Skin& sk = sc.checker.skin;
+    sc.vertex_names.assign(sk.dominant_joint.size(), -1);
+    for (std::size_t v = 0; v < sk.dominant_joint.size(); ++v) {
+      const int j = sk.dominant_joint[v];
+      const int r =
+          j >= 0 && j < static_cast<int>(sk.region_of_joint.size()) ? sk.region_of_joint[j] : -1;
+      if (r >= 0) sc.vertex_names[v] = sc.name_of[r];
     }
     auto by_names = [&](int a, int b) {
       const int x = sc.name_of[a], y = sc.name_of[b];
@@ -110,6 +119,13 @@ const std::vector<SkinPairHit>& SkinStage::check_frame(
     }
   }
   return hits_;
+}
+
+std::vector<SkinFrameView> SkinStage::views() const {
+  std::vector<SkinFrameView> out;
+  for (const Character& c : characters_)
+    out.push_back({c.index, &c.checker.positions, &c.checker.skin.triangles, &c.vertex_names});
+  return out;
 }
 
 std::vector<std::string> SkinStage::warnings() const {

@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,6 +44,17 @@ struct SkinPairHit {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< world, file units
 };
 
+/// One skinned character's deformed skin at a frame, as the skin stage checked it (for drawing:
+/// `ovoid render`). Pointers into the stage, valid during the observer's call only.
+struct SkinFrameView {
+  int character = -1;                                          ///< index into Scene::characters
+  const std::vector<Eigen::Vector3d>* positions = nullptr;     ///< world, file units, per vertex
+  const std::vector<std::array<int, 3>>* triangles = nullptr;  ///< into positions
+  /// Per vertex: the check's name index of its dominant bone's region (-1: in no triangle). A
+  /// triangle is on the regions of its vertices' names (one, or two or three across a joint).
+  const std::vector<int>* vertex_names = nullptr;
+};
+
 class SkinStage {
  public:
   /// Prepares the checkers (reads each skinned file's meshes again); appends the names of
@@ -62,6 +74,8 @@ class SkinStage {
   const std::vector<SkinPairHit>& check_frame(
       const std::vector<std::vector<Eigen::Affine3d>>& joints, SkinStats& stats);
   std::vector<std::string> warnings() const;
+  /// Every character's skin as the last check_frame left it.
+  std::vector<SkinFrameView> views() const;
 
  private:
   struct Character;

@@ -1,6 +1,7 @@
 #include "app/render_clip.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -72,6 +73,18 @@ ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones, do
     }
     run.frames.push_back(std::move(f));
   };
+  options.observe_skin = [&](int frame, const std::vector<anim::SkinFrameView>& skins) {
+    if (frame < first || frame > last) return;
+    std::vector<ClipSkin>& out = run.frames.back().skins;
+    for (const anim::SkinFrameView& v : skins) {
+      ClipSkin s;
+      s.positions = *v.positions;
+      s.vertex_names = *v.vertex_names;
+      s.triangles.reserve(v.triangles->size());
+      for (const std::array<int, 3>& t : *v.triangles) s.triangles.emplace_back(t[0], t[1], t[2]);
+      out.push_back(std::move(s));
+    }
+  };
   options.observe_contacts = [&](int frame, const std::vector<anim::FrameContact>& contacts) {
     if (frame < first || frame > last) return;
     run.frames.back().contacts = contacts;
@@ -80,9 +93,24 @@ ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones, do
   return run;
 }
 
+namespace {
+
+int rank(render::ContactState s) {
+  return s == render::ContactState::Colliding ? 2 : s == render::ContactState::Touching ? 1 : 0;
+}
+
+}  // namespace
+
 render::Scene frame_scene_of(const ClipFrame& f, const std::vector<char>& shown, bool bones,
-                             const render::Camera& camera, double marker_length) {
-  std::vector<render::ContactState> state(f.world.size(), render::ContactState::Free);
+                             const render::Camera& camera, double marker_length, bool ellipsoids) {
+  // Name indices: the ellipsoids', then regions without an ellipsoid (appended by the check).
+  std::size_t names = std::max(f.world.size(), shown.size());
+  for (const anim::FrameContact& c : f.contacts)
+    names = std::max(names, static_cast<std::size_t>(std::max(c.a, c.b)) + 1);
+  for (const ClipSkin& s : f.skins) {
+    for (int n : s.vertex_names) names = std::max(names, static_cast<std::size_t>(n + 1));
+  }
+  std::vector<render::ContactState> state(names, render::ContactState::Free);
   for (const anim::FrameContact& c : f.contacts) {
     // Red: a collision (deeper than the check's tolerance); amber: a contact.
     const render::ContactState s =
@@ -92,10 +120,39 @@ render::Scene frame_scene_of(const ClipFrame& f, const std::vector<char>& shown,
     }
   }
   render::Scene scene;
+  std::vector<char> on_skin(names, 0);
+  for (const ClipSkin& s : f.skins) {
+    // One mesh per state over the same vertices: neutral, amber, red.
+    std::array<render::TriangleMesh, 3> by_state;
+    const render::Color colors[3] = {render::kMeshColor,
+                                     render::state_color(render::ContactState::Touching),
+                                     render::state_color(render::ContactState::Colliding)};
+    for (int k = 0; k < 3; ++k) {
+      by_state[k].color = colors[k];
+      by_state[k].opacity = bones ? kBonesOpacity : 1.0f;
+    }
+    for (int n : s.vertex_names) {
+      if (n >= 0) on_skin[n] = 1;
+    }
+    for (const Eigen::Vector3i& t : s.triangles) {
+      int worst = 0;
+      for (int k = 0; k < 3; ++k) {
+        const int n = s.vertex_names[t(k)];
+        if (n >= 0) worst = std::max(worst, rank(state[n]));
+      }
+      by_state[worst].triangles.push_back(t);
+    }
+    for (render::TriangleMesh& m : by_state) {
+      if (m.triangles.empty()) continue;
+      m.vertices = s.positions;
+      scene.meshes.push_back(std::move(m));
+    }
+  }
   for (std::size_t i = 0; i < f.world.size(); ++i) {
-    if (!shown[i]) continue;
+    if (!shown[i] || (on_skin[i] && !ellipsoids)) continue;
+    const float opacity = on_skin[i] ? kSkinEllipsoidOpacity : bones ? kBonesOpacity : 1.0f;
     scene.ellipsoids.push_back(
-        render::shape_of(f.world[i], render::state_color(state[i]), bones ? kBonesOpacity : 1.0f));
+        render::shape_of(f.world[i], render::state_color(state[i]), opacity));
   }
   for (const anim::FrameContact& c : f.contacts) {
     if (!shown[c.a] || !shown[c.b]) continue;

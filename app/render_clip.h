@@ -13,8 +13,8 @@
 #include <optional>
 #include <vector>
 
-#include "anim/scene.h"
 #include "anim/check.h"
+#include "anim/scene.h"
 #include "core/ellipsoid.h"
 #include "render/camera.h"
 #include "render/scene.h"
@@ -25,12 +25,22 @@ inline constexpr float kBonesOpacity = 0.45f;  ///< ellipsoids with bones, so th
 inline constexpr render::Color kBoneColor{0.15f, 0.15f, 0.15f};
 inline constexpr double kMarkerFraction = 0.08;
 
+inline constexpr float kSkinEllipsoidOpacity = 0.3f;  ///< ellipsoids over a skin (--ellipsoids)
+
+/// A skinned character's deformed skin at a frame (anim::SkinFrameView, copied).
+struct ClipSkin {
+  std::vector<Eigen::Vector3d> positions;  ///< world, file units
+  std::vector<Eigen::Vector3i> triangles;  ///< into positions
+  std::vector<int> vertex_names;           ///< per vertex: its region's name index, or -1
+};
+
 /// What the check said about one drawn frame, and what to draw.
 struct ClipFrame {
   int frame;
   std::vector<Ellipsoid> world;              ///< in the order of CheckResult::names
   std::vector<anim::FrameContact> contacts;  ///< the frame's colliding pairs
   std::vector<render::LineSegment> bones;    ///< with --bones
+  std::vector<ClipSkin> skins;               ///< characters answered on their skin
 };
 
 struct ClipRun {
@@ -54,10 +64,14 @@ render::Camera clip_camera(const anim::Scene& scene,
                            const std::optional<render::CameraPreset>& preset, const Aabb& bounds,
                            double aspect);
 
-/// The scene of one frame: the ellipsoids whose `shown` entry is non-zero (one per name), the
-/// contact markers of the colliding pairs with both ellipsoids shown (arrows of marker_length,
-/// world units), with `bones` the bones and translucent ellipsoids; `camera` set.
+/// The scene of one frame: each skin (ClipFrame::skins) shaded, a triangle red when one of its
+/// vertices' regions is in a collision that frame, else amber when one is in a contact, else
+/// neutral (render::kMeshColor); the ellipsoids whose `shown` entry is non-zero (one per name),
+/// except those of a skin's regions, which are drawn only with `ellipsoids` (translucent); the
+/// contact markers of the colliding pairs with both names shown (arrows of marker_length, world
+/// units); with `bones` the bones, translucent ellipsoids and skins; `camera` set.
 render::Scene frame_scene_of(const ClipFrame& frame, const std::vector<char>& shown, bool bones,
-                             const render::Camera& camera, double marker_length);
+                             const render::Camera& camera, double marker_length,
+                             bool ellipsoids = false);
 
 }  // namespace ovoid::cli

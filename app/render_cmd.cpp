@@ -11,9 +11,11 @@
 //   call and the same certified per-frame answers as `ovoid check`) over all its frames, and each
 //   frame asked for becomes frame-NNNNN.png: every ellipsoid in the colour of its state in that
 //   frame (colliding if in an overlapping pair, touching if only in touching pairs, else free),
-//   the contact point and normal of each colliding pair, optionally the bones. One camera for the
-//   whole run, framing the box of every ellipsoid over the whole clip, so a sequence does not
-//   jitter. The colliding frames among those drawn are also tiled into contact-sheet.png.
+//   the contact point and normal of each colliding pair, optionally the bones. A character that
+//   check answers on its skin is drawn as its deformed skin instead, shaded, the triangles of its
+//   regions red in a collision, amber in a contact, else neutral; its ellipsoids only with
+//   --ellipsoids (translucent). One camera for the whole run, framing the box of every ellipsoid
+//   over the whole clip, so a sequence does not jitter. The colliding frames among those drawn are also tiled into contact-sheet.png.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -176,6 +178,7 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
                 std::ostream& out) {
   const FrameRange range = read_frame_range(parser);
   const bool bones = parser.has("--bones");
+  const bool ellipsoids = parser.has("--ellipsoids");
   const std::string out_dir = parser.value("--out");
   double fps_option = 0;
   if (parser.has("--fps")) {
@@ -242,8 +245,9 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
     number.insert(0, width - std::min(width, number.size()), '0');
     const std::string path = out_dir + "/frame-" + number + ".png";
     const auto t0 = std::chrono::steady_clock::now();
-    const render::Image image = renderer.render(
-        frame_scene_of(f, shown, bones, camera, run.marker_length), draw.width, draw.height);
+    const render::Image image =
+        renderer.render(frame_scene_of(f, shown, bones, camera, run.marker_length, ellipsoids),
+                        draw.width, draw.height);
     const auto t1 = std::chrono::steady_clock::now();
     render::write_png(path, image);
     draw_seconds += std::chrono::duration<double>(t1 - t0).count();
@@ -320,7 +324,7 @@ int run_render_to(const Args& args, std::ostream& out) {
   ArgParser parser(
       "render",
       "INPUT --out DIR [--frame N | --all | --frames A:B] [--size WxH] [--camera NAME] "
-      "[--fps F] [--bones] [--only NAMES] [--json PATH]",
+      "[--fps F] [--bones] [--ellipsoids] [--only NAMES] [--json PATH]",
       "Draws INPUT as PNG images into DIR. INPUT is either\n"
       "- a pair CSV as read by 'ovoid classify' (header " +
           pairs_csv_header() +
@@ -333,8 +337,11 @@ int run_render_to(const Args& args, std::ostream& out) {
           "  in check): frame-NNNNN.png per frame, every ellipsoid coloured by its state in\n"
           "  that frame as 'ovoid check' reports it (red colliding, amber touching, blue free),\n"
           "  the contact points and normals of the colliding pairs, one camera framing the\n"
-          "  whole clip; and contact-sheet.png, the colliding frames among those drawn as\n"
-          "  thumbnails (at most 24, evenly spaced), row by row in frame order.\n"
+          "  whole clip (a skinned character is drawn as its deformed skin, the triangles of\n"
+          "  its colliding regions red, of touching ones amber, the rest grey; --ellipsoids\n"
+          "  adds its ellipsoids, translucent); and contact-sheet.png, the colliding frames\n"
+          "  among those drawn as thumbnails (at most 24, evenly spaced), row by row in frame\n"
+          "  order.\n"
           "Prints 'FILE STATE' per image on stdout. The whole input is validated before\n"
           "anything is drawn.");
   parser.option("--out", "DIR", "output folder (created; required)");
@@ -343,6 +350,7 @@ int run_render_to(const Args& args, std::ostream& out) {
   parser.option("--frames", "A:B", "clip: draw frames A to B (0-based, inclusive)");
   parser.option("--fps", "F", "clip: sample at F frames per second, as 'ovoid check --fps'");
   parser.flag("--bones", "clip: also draw the bones as lines (ellipsoids translucent)");
+  parser.flag("--ellipsoids", "clip: also draw a skinned character's ellipsoids (translucent)");
   parser.option("--only", "NAMES",
                 "clip: draw only these ellipsoids (comma-separated, as named by check)");
   parser.option("--json", "PATH", "also write the list of images as JSON ('-' for stdout)");
@@ -355,7 +363,8 @@ int run_render_to(const Args& args, std::ostream& out) {
 
   std::vector<NamedScene> scenes;
   if (ends_with(input, ".csv") || input == "-") {
-    for (const char* clip_only : {"--frame", "--all", "--frames", "--fps", "--bones", "--only"}) {
+    for (const char* clip_only :
+         {"--frame", "--all", "--frames", "--fps", "--bones", "--ellipsoids", "--only"}) {
       if (parser.has(clip_only))
         throw UsageError(std::string("option '") + clip_only + "': only for a clip or scene");
     }

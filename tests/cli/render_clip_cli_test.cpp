@@ -18,6 +18,7 @@
 #include "render/camera.h"
 #include "render/image.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/shared_data.h"
 
 namespace {
 
@@ -61,6 +62,9 @@ long count(const ovoid::render::Image& image, bool (*test)(const Pixel&)) {
 bool reddish(const Pixel& p) {
   // Red, not amber: green and blue stay together (shading and white highlights keep them equal).
   return p[0] > p[1] + 60 && p[0] > p[2] + 60 && std::abs(int(p[1]) - int(p[2])) < 30;
+}
+bool amberish(const Pixel& p) {
+  return p[0] > p[2] + 60 && p[1] > p[2] + 40;
 }
 bool bluish(const Pixel& p) {
   return p[2] > p[0] + 30 && p[2] > p[1];
@@ -368,4 +372,89 @@ TEST_CASE("render --fps samples the clip as check --fps does", "[cli][render][cl
   CHECK(negative.exit_code == 2);
   CHECK(negative.err.find("option '--fps'") != std::string::npos);
   CHECK_FALSE(fs::exists(temp_dir() / "fps-bad"));
+}
+
+// --- skinned characters: the deformed skin, coloured by the skin's answer ------------------------
+
+namespace {
+
+/// The frames of a check report's intervals in `list` ("collisions" or "contacts").
+std::set<int> frames_in(const nlohmann::json& report, const char* list) {
+  std::set<int> frames;
+  for (const nlohmann::json& c : report[list])
+    for (const nlohmann::json& i : c["intervals"])
+      for (int f = i[0]; f <= i[1].get<int>(); ++f) frames.insert(f);
+  return frames;
+}
+
+/// Bluer than the neutral skin, which is redder than blue: a blue ellipsoid over it, translucent.
+bool bluer(const Pixel& p) {
+  return p[2] > p[0] + 8;
+}
+
+std::string frame_file(int frame) {
+  char file[32];
+  std::snprintf(file, sizeof file, "frame-%05d.png", frame);
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("render draws a skinned character as its skin, red where check reports a skin collision",
+          "[cli][render][clip][skin][data]") {
+  const std::string man = ovoid::test::shared_data("cesium_man.glb");
+  const Run c = run_ovoid("check '" + man + "' --json -");
+  REQUIRE(c.exit_code == 1);
+  const nlohmann::json check = nlohmann::json::parse(c.out);
+  REQUIRE(!check["collisions"].empty());
+  // The deepest skin collision of the clip.
+  nlohmann::json deepest = check["collisions"][0];
+  for (const nlohmann::json& p : check["collisions"]) {
+    CHECK(p["level"] == "skin");
+    if (p["max_depth"].get<double>() > deepest["max_depth"].get<double>()) deepest = p;
+  }
+  const int frame = deepest["deepest_frame"];
+  CAPTURE(frame, deepest.dump());
+
+  const fs::path skin = fresh_dir("skin-collision");
+  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(frame) + " --out " +
+                    skin.string() + " --size 240x180")
+              .exit_code == 0);
+  const ovoid::render::Image image = ovoid::render::read_png((skin / frame_file(frame)).string());
+  CHECK(count(image, drawn) > 2000);  // the skin is drawn, not a few ellipsoids' outlines
+  CHECK(count(image, reddish) > 20);  // the colliding regions' triangles
+  CHECK(count(image, bluer) == 0);    // no ellipsoid without --ellipsoids
+
+  // --ellipsoids adds the regions' ellipsoids, translucent: the free ones blue over the skin.
+  const fs::path with = fresh_dir("skin-ellipsoids");
+  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(frame) + " --ellipsoids" +
+                    " --out " + with.string() + " --size 240x180")
+              .exit_code == 0);
+  const ovoid::render::Image both = ovoid::render::read_png((with / frame_file(frame)).string());
+  CHECK(count(both, bluer) > 500);
+  CHECK(count(both, reddish) > 20);
+}
+
+TEST_CASE("render of a skin frame with no collision and no contact has no red or amber pixel",
+          "[cli][render][clip][skin][data]") {
+  const std::string man = ovoid::test::shared_data("cesium_man.glb");
+  const Run c = run_ovoid("check '" + man + "' --json -");
+  const nlohmann::json check = nlohmann::json::parse(c.out);
+  const std::set<int> collisions = frames_in(check, "collisions"),
+                      contacts = frames_in(check, "contacts");
+  int clean = -1;
+  for (int f = 0; f < check["frames"].get<int>() && clean < 0; ++f) {
+    if (!collisions.count(f) && !contacts.count(f)) clean = f;
+  }
+  REQUIRE(clean >= 0);
+  CAPTURE(clean);
+  const fs::path out = fresh_dir("skin-clean"), json = temp_dir() / "skin-clean.json";
+  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(clean) + " --out " +
+                    out.string() + " --size 240x180 --json " + json.string())
+              .exit_code == 0);
+  CHECK(nlohmann::json::parse(slurp(json))["images"][0]["state"] == "free");
+  const ovoid::render::Image image = ovoid::render::read_png((out / frame_file(clean)).string());
+  CHECK(count(image, drawn) > 2000);
+  CHECK(count(image, reddish) == 0);
+  CHECK(count(image, amberish) == 0);
 }
