@@ -150,6 +150,7 @@ struct FrameLoop {
     for (const SkinPairHit& h : skin.check_frame(poser.joints(), result.stats.skin)) {
       const auto [a, b] = order.ordered(h.a, h.b);
       Contact c{};
+      c.normal = c.plane.normal = Eigen::Vector3d::Zero();  // the skin gives no normal
       c.depth = h.depth;
       c.point = h.point;
       meet(k, a, b, Relation::Overlapping, c, true);

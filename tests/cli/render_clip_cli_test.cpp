@@ -1,7 +1,8 @@
 // `ovoid render CLIP|SCENE` as a user runs it, on the shipped demo clips: a drawn frame agrees
 // with `ovoid check` (read back from the PNG: the limbs drawn red are exactly those check reports
 // colliding in that frame), the camera does not depend on the frames asked for, the contact sheet
-// tiles the colliding frames, and bad input exits 2 before anything is written.
+// tiles the colliding frames, and bad input exits 2 before anything is written. A skinned character
+// is drawn as its skin, coloured per triangle by the skin's answer (shared data: cesium_man.glb).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include <sstream>
 
 #include "anim/scene.h"
+#include "app/render_clip.h"
 #include "render/camera.h"
 #include "render/image.h"
 #include "tests/support/cli_run.h"
@@ -457,4 +459,56 @@ TEST_CASE("render of a skin frame with no collision and no contact has no red or
   CHECK(count(image, drawn) > 2000);
   CHECK(count(image, reddish) == 0);
   CHECK(count(image, amberish) == 0);
+}
+
+TEST_CASE("render colours a skin per triangle by its regions' states, the worse across regions",
+          "[cli][render][clip][skin]") {
+  using ovoid::render::ContactState;
+  // Names 0..4: 0-1 collide, 2-3 touch, 4 is free.
+  ovoid::cli::ClipFrame f{0, {}, {}, {}, {}};
+  ovoid::Contact zero{};
+  zero.point = zero.normal = zero.plane.normal = Eigen::Vector3d::Zero();
+  ovoid::anim::FrameContact collide, touch;
+  collide.contact = touch.contact = zero;
+  collide.a = 0, collide.b = 1, collide.collision = true;
+  touch.a = 2, touch.b = 3, touch.collision = false;
+  f.contacts = {collide, touch};
+  ovoid::cli::ClipSkin skin;
+  for (int i = 0; i < 7; ++i) skin.positions.emplace_back(i, i % 2, 0.5 * i);
+  skin.vertex_names = {0, 1, 2, 3, 4, 4, 4};
+  skin.triangles = {{0, 4, 5}, {2, 4, 5}, {4, 5, 6}, {0, 2, 4}, {3, 5, 6}, {1, 3, 6}};
+  f.skins.push_back(skin);
+  for (int i = 0; i < 5; ++i)
+    f.world.emplace_back(Eigen::Vector3d(i, 0, 0), Eigen::Quaterniond::Identity(),
+                         Eigen::Vector3d(1, 1, 1));
+  const std::vector<char> shown(5, 1);
+  const ovoid::render::Camera camera{{0, 0, 10}, {0, 0, 0}, {0, 1, 0}, 30};
+
+  auto same = [](ovoid::render::Color x, ovoid::render::Color y) {
+    return x.r == y.r && x.g == y.g && x.b == y.b;
+  };
+  const ovoid::render::Scene plain = ovoid::cli::frame_scene_of(f, shown, false, camera, 0.1);
+  REQUIRE(plain.meshes.size() == 3);
+  const ovoid::render::Color expected[3] = {ovoid::render::kMeshColor,
+                                            ovoid::render::state_color(ContactState::Touching),
+                                            ovoid::render::state_color(ContactState::Colliding)};
+  const std::size_t triangles[3] = {1, 2, 3};  // neutral {4,5,6}; amber {2,4,5} {3,5,6};
+                                               // red {0,4,5} {0,2,4} {1,3,6}
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    CHECK(same(plain.meshes[k].color, expected[k]));
+    CHECK(plain.meshes[k].triangles.size() == triangles[k]);
+    CHECK(plain.meshes[k].vertices.size() == skin.positions.size());
+    CHECK(plain.meshes[k].opacity == 1.0f);
+  }
+  CHECK(plain.ellipsoids.empty());  // the skin's regions' ellipsoids only on request
+
+  const ovoid::render::Scene both = ovoid::cli::frame_scene_of(f, shown, false, camera, 0.1, true);
+  CHECK(both.meshes.size() == 3);
+  REQUIRE(both.ellipsoids.size() == 5);
+  for (const ovoid::render::EllipsoidShape& e : both.ellipsoids)
+    CHECK(e.opacity == ovoid::cli::kSkinEllipsoidOpacity);
+  CHECK(same(both.ellipsoids[0].color, ovoid::render::state_color(ContactState::Colliding)));
+  CHECK(same(both.ellipsoids[2].color, ovoid::render::state_color(ContactState::Touching)));
+  CHECK(same(both.ellipsoids[4].color, ovoid::render::state_color(ContactState::Free)));
 }
