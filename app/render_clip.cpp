@@ -59,7 +59,7 @@ ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones, do
     run.bounds.max = run.bounds.max.cwiseMax(box.max);
     if (frame == 0) run.marker_length = kMarkerFraction * (box.max - box.min).norm();
     if (frame < first || frame > last) return;
-    ClipFrame f{frame, world, {}, {}};
+    ClipFrame f{frame, world, {}, {}, {}};
     if (bones) {
       for (std::size_t c = 0; c < joints.size(); ++c) {
         const anim::Skeleton& skeleton = scene.characters[c].character.skeleton;
@@ -74,6 +74,12 @@ ClipRun check_clip(const anim::Scene& scene, int first, int last, bool bones, do
     run.frames.push_back(std::move(f));
   };
   options.observe_skin = [&](int frame, const std::vector<anim::SkinFrameView>& skins) {
+    for (const anim::SkinFrameView& v : skins) {  // the framing holds the skin too
+      for (const Eigen::Vector3d& p : *v.positions) {
+        run.bounds.min = run.bounds.min.cwiseMin(p);
+        run.bounds.max = run.bounds.max.cwiseMax(p);
+      }
+    }
     if (frame < first || frame > last) return;
     std::vector<ClipSkin>& out = run.frames.back().skins;
     for (const anim::SkinFrameView& v : skins) {

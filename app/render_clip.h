@@ -6,8 +6,10 @@
 // frame (anim::FrameContact) and optionally the bones; frame_scene_of turns one into a
 // render::Scene: each ellipsoid in the colour of its state in the frame (colliding if it is in an
 // overlapping pair, touching if only in touching pairs, else free), the contact point and normal
-// of each colliding pair. clip_camera is the one camera of a run, framing the box of every
-// ellipsoid over the whole clip, so that a sequence of frames does not jitter.
+// of each colliding pair; a character answered on its skin is drawn as its deformed skin
+// (ClipFrame::skins), each triangle in the worse state of its vertices' regions. clip_camera is
+// the one camera of a run, framing the box of every ellipsoid (and skin) over the whole clip, so
+// that a sequence of frames does not jitter.
 #pragma once
 
 #include <optional>
@@ -46,7 +48,7 @@ struct ClipFrame {
 struct ClipRun {
   anim::CheckResult result;
   std::vector<ClipFrame> frames;
-  Aabb bounds;  ///< every ellipsoid over every frame of the clip
+  Aabb bounds;  ///< every ellipsoid and every skin vertex over every frame of the clip
   /// Contact arrows' length: kMarkerFraction × the diagonal of frame 0's box of ellipsoids (the
   /// characters' size, not the ground they cover; the same in every frame).
   double marker_length = 0;
