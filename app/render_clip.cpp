@@ -142,11 +142,14 @@ render::Scene frame_scene_of(const ClipFrame& f, const std::vector<char>& shown,
     }
     for (const Eigen::Vector3i& t : s.triangles) {
       int worst = 0;
+      bool on_shown = false;  // --only: the triangles on a shown region
       for (int k = 0; k < 3; ++k) {
         const int n = s.vertex_names[t(k)];
-        if (n >= 0) worst = std::max(worst, rank(state[n]));
+        if (n < 0) continue;
+        worst = std::max(worst, rank(state[n]));
+        on_shown = on_shown || (static_cast<std::size_t>(n) < shown.size() && shown[n]);
       }
-      by_state[worst].triangles.push_back(t);
+      if (on_shown) by_state[worst].triangles.push_back(t);
     }
     for (render::TriangleMesh& m : by_state) {
       if (m.triangles.empty()) continue;

@@ -68,7 +68,8 @@ render::Camera clip_camera(const anim::Scene& scene,
 
 /// The scene of one frame: each skin (ClipFrame::skins) shaded, a triangle red when one of its
 /// vertices' regions is in a collision that frame, else amber when one is in a contact, else
-/// neutral (render::kMeshColor); the ellipsoids whose `shown` entry is non-zero (one per name),
+/// neutral (render::kMeshColor), only the triangles with a vertex on a region whose `shown` entry
+/// is non-zero; the ellipsoids whose `shown` entry is non-zero (one per name),
 /// except those of a skin's regions, which are drawn only with `ellipsoids` (translucent); the
 /// contact markers of the colliding pairs with both names shown (arrows of marker_length, world
 /// units); with `bones` the bones, translucent ellipsoids and skins; `camera` set.

@@ -511,4 +511,12 @@ TEST_CASE("render colours a skin per triangle by its regions' states, the worse 
   CHECK(same(both.ellipsoids[0].color, ovoid::render::state_color(ContactState::Colliding)));
   CHECK(same(both.ellipsoids[2].color, ovoid::render::state_color(ContactState::Touching)));
   CHECK(same(both.ellipsoids[4].color, ovoid::render::state_color(ContactState::Free)));
+
+  // --only 0: the triangles on region 0, both red.
+  std::vector<char> only(5, 0);
+  only[0] = 1;
+  const ovoid::render::Scene one = ovoid::cli::frame_scene_of(f, only, false, camera, 0.1);
+  REQUIRE(one.meshes.size() == 1);
+  CHECK(same(one.meshes[0].color, ovoid::render::state_color(ContactState::Colliding)));
+  CHECK(one.meshes[0].triangles.size() == 2);
 }
