@@ -323,3 +323,49 @@ TEST_CASE("ovoid check's report on a skinned character is the brute force's, fra
   CHECK(reported.size() > 0);
   CHECK(reported == brute);
 }
+
+TEST_CASE("check's observe_skin gives every frame's deformed skin and each vertex's region name",
+          "[anim][skin][data]") {
+  // What `ovoid render` draws: the skin the skin stage checked, named as the report names it.
+  const std::string path = ovoid::test::shared_data("cesium_man.glb");
+  const ovoid::anim::Scene scene = ovoid::anim::scenes_from_clip(path, "").front();
+  Loaded l = load("cesium_man.glb");
+  const ovoid::anim::Clip& clip = scene.characters.front().clip_data;
+  std::vector<std::string> names;  // the result's, known after the check: checked at the end
+  std::vector<int> observed;
+  std::vector<std::vector<int>> vertex_names;
+  double worst = 0;
+  ovoid::anim::CheckOptions options;
+  options.observe_skin = [&](int k, const std::vector<ovoid::anim::SkinFrameView>& views) {
+    observed.push_back(k);
+    REQUIRE(views.size() == 1);
+    const ovoid::anim::SkinFrameView& v = views.front();
+    CHECK(v.character == 0);
+    REQUIRE(v.positions->size() == l.checker.skin.bind_positions.size());
+    CHECK(*v.triangles == l.checker.skin.triangles);
+    vertex_names.push_back(*v.vertex_names);
+    ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
+    for (std::size_t i = 0; i < v.positions->size(); ++i)
+      worst = std::max(worst, ((*v.positions)[i] - l.checker.positions[i]).norm());
+  };
+  const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, options);
+  names = r.names;
+  CHECK(static_cast<int>(observed.size()) == r.frames);
+  CHECK(worst < 1e-9);
+  const auto& joints = l.character.skeleton.joints;
+  long wrong = 0;
+  for (const std::vector<int>& vn : vertex_names) {
+    for (const std::array<int, 3>& t : l.checker.skin.triangles) {
+      for (int v : t) {
+        wrong += vn[v] < 0 || vn[v] >= static_cast<int>(names.size()) ||
+                 names[vn[v]] != joints[l.checker.skin.dominant_joint[v]].name;
+      }
+    }
+  }
+  CHECK(wrong == 0);
+  // --proxies answers on the ellipsoids: no skin to observe.
+  options.proxies = true;
+  observed.clear();
+  ovoid::anim::check_scene(scene, options);
+  CHECK(observed.empty());
+}
