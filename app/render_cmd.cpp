@@ -15,7 +15,8 @@
 //   check answers on its skin is drawn as its deformed skin instead, shaded, the triangles of its
 //   regions red in a collision, amber in a contact, else neutral; its ellipsoids only with
 //   --ellipsoids (translucent). One camera for the whole run, framing the box of every ellipsoid
-//   over the whole clip, so a sequence does not jitter. The colliding frames among those drawn are also tiled into contact-sheet.png.
+//   over the whole clip, so a sequence does not jitter. The colliding frames among those drawn
+//   are also tiled into contact-sheet.png.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
