@@ -150,6 +150,7 @@ struct FrameLoop {
     for (const SkinPairHit& h : skin.check_frame(poser.joints(), result.stats.skin)) {
       const auto [a, b] = order.ordered(h.a, h.b);
       Contact c{};
+      c.normal = c.plane.normal = Eigen::Vector3d::Zero();  // the skin gives no normal
       c.depth = h.depth;
       c.point = h.point;
       meet(k, a, b, Relation::Overlapping, c, true);
@@ -162,7 +163,10 @@ struct FrameLoop {
     if (options.observe) options.observe(k, poser.joints(), poser.world());
     frame_contacts.clear();
     ellipsoid_pairs(k);
-    if (skin.any()) skin_pairs(k);
+    if (skin.any()) {
+      skin_pairs(k);
+      if (options.observe_skin) options.observe_skin(k, skin.views());
+    }
     if (options.observe_contacts) {
       std::sort(frame_contacts.begin(), frame_contacts.end(),
                 [&](const FrameContact& x, const FrameContact& y) {

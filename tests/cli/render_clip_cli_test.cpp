@@ -1,7 +1,8 @@
 // `ovoid render CLIP|SCENE` as a user runs it, on the shipped demo clips: a drawn frame agrees
 // with `ovoid check` (read back from the PNG: the limbs drawn red are exactly those check reports
 // colliding in that frame), the camera does not depend on the frames asked for, the contact sheet
-// tiles the colliding frames, and bad input exits 2 before anything is written.
+// tiles the colliding frames, and bad input exits 2 before anything is written. A skinned character
+// is drawn as its skin, coloured per triangle by the skin's answer (shared data: cesium_man.glb).
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,9 +16,11 @@
 #include <sstream>
 
 #include "anim/scene.h"
+#include "app/render_clip.h"
 #include "render/camera.h"
 #include "render/image.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/shared_data.h"
 
 namespace {
 
@@ -61,6 +64,9 @@ long count(const ovoid::render::Image& image, bool (*test)(const Pixel&)) {
 bool reddish(const Pixel& p) {
   // Red, not amber: green and blue stay together (shading and white highlights keep them equal).
   return p[0] > p[1] + 60 && p[0] > p[2] + 60 && std::abs(int(p[1]) - int(p[2])) < 30;
+}
+bool amberish(const Pixel& p) {
+  return p[0] > p[2] + 60 && p[1] > p[2] + 40;
 }
 bool bluish(const Pixel& p) {
   return p[2] > p[0] + 30 && p[2] > p[1];
@@ -368,4 +374,149 @@ TEST_CASE("render --fps samples the clip as check --fps does", "[cli][render][cl
   CHECK(negative.exit_code == 2);
   CHECK(negative.err.find("option '--fps'") != std::string::npos);
   CHECK_FALSE(fs::exists(temp_dir() / "fps-bad"));
+}
+
+// --- skinned characters: the deformed skin, coloured by the skin's answer ------------------------
+
+namespace {
+
+/// The frames of a check report's intervals in `list` ("collisions" or "contacts").
+std::set<int> frames_in(const nlohmann::json& report, const char* list) {
+  std::set<int> frames;
+  for (const nlohmann::json& c : report[list])
+    for (const nlohmann::json& i : c["intervals"])
+      for (int f = i[0]; f <= i[1].get<int>(); ++f) frames.insert(f);
+  return frames;
+}
+
+/// Bluer than the neutral skin, which is redder than blue: a blue ellipsoid over it, translucent.
+bool bluer(const Pixel& p) {
+  return p[2] > p[0] + 8;
+}
+
+std::string frame_file(int frame) {
+  char file[32];
+  std::snprintf(file, sizeof file, "frame-%05d.png", frame);
+  return file;
+}
+
+}  // namespace
+
+TEST_CASE("render draws a skinned character as its skin, red where check reports a skin collision",
+          "[cli][render][clip][skin][data]") {
+  const std::string man = ovoid::test::shared_data("cesium_man.glb");
+  const Run c = run_ovoid("check '" + man + "' --json -");
+  REQUIRE(c.exit_code == 1);
+  const nlohmann::json check = nlohmann::json::parse(c.out);
+  REQUIRE(!check["collisions"].empty());
+  // The deepest skin collision of the clip.
+  nlohmann::json deepest = check["collisions"][0];
+  for (const nlohmann::json& p : check["collisions"]) {
+    CHECK(p["level"] == "skin");
+    if (p["max_depth"].get<double>() > deepest["max_depth"].get<double>()) deepest = p;
+  }
+  const int frame = deepest["deepest_frame"];
+  CAPTURE(frame, deepest.dump());
+
+  const fs::path skin = fresh_dir("skin-collision");
+  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(frame) + " --out " +
+                    skin.string() + " --size 240x180")
+              .exit_code == 0);
+  const ovoid::render::Image image = ovoid::render::read_png((skin / frame_file(frame)).string());
+  CHECK(count(image, drawn) > 2000);  // the skin is drawn, not a few ellipsoids' outlines
+  CHECK(count(image, reddish) > 20);  // the colliding regions' triangles
+  CHECK(count(image, bluer) == 0);    // no ellipsoid without --ellipsoids
+
+  // --ellipsoids adds the regions' ellipsoids, translucent: the free ones blue over the skin.
+  const fs::path with = fresh_dir("skin-ellipsoids");
+  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(frame) + " --ellipsoids" +
+                    " --out " + with.string() + " --size 240x180")
+              .exit_code == 0);
+  const ovoid::render::Image both = ovoid::render::read_png((with / frame_file(frame)).string());
+  CHECK(count(both, bluer) > 500);
+  CHECK(count(both, reddish) > 20);
+}
+
+TEST_CASE("render of a skin frame with no collision and no contact has no red or amber pixel",
+          "[cli][render][clip][skin][data]") {
+  const std::string man = ovoid::test::shared_data("cesium_man.glb");
+  const Run c = run_ovoid("check '" + man + "' --json -");
+  const nlohmann::json check = nlohmann::json::parse(c.out);
+  const std::set<int> collisions = frames_in(check, "collisions"),
+                      contacts = frames_in(check, "contacts");
+  int clean = -1;
+  for (int f = 0; f < check["frames"].get<int>() && clean < 0; ++f) {
+    if (!collisions.count(f) && !contacts.count(f)) clean = f;
+  }
+  REQUIRE(clean >= 0);
+  CAPTURE(clean);
+  const fs::path out = fresh_dir("skin-clean"), json = temp_dir() / "skin-clean.json";
+  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(clean) + " --out " +
+                    out.string() + " --size 240x180 --json " + json.string())
+              .exit_code == 0);
+  CHECK(nlohmann::json::parse(slurp(json))["images"][0]["state"] == "free");
+  const ovoid::render::Image image = ovoid::render::read_png((out / frame_file(clean)).string());
+  CHECK(count(image, drawn) > 2000);
+  CHECK(count(image, reddish) == 0);
+  CHECK(count(image, amberish) == 0);
+}
+
+TEST_CASE("render colours a skin per triangle by its regions' states, the worse across regions",
+          "[cli][render][clip][skin]") {
+  using ovoid::render::ContactState;
+  // Names 0..4: 0-1 collide, 2-3 touch, 4 is free.
+  ovoid::cli::ClipFrame f{0, {}, {}, {}, {}};
+  ovoid::Contact zero{};
+  zero.point = zero.normal = zero.plane.normal = Eigen::Vector3d::Zero();
+  ovoid::anim::FrameContact collide, touch;
+  collide.contact = touch.contact = zero;
+  collide.a = 0, collide.b = 1, collide.collision = true;
+  touch.a = 2, touch.b = 3, touch.collision = false;
+  f.contacts = {collide, touch};
+  ovoid::cli::ClipSkin skin;
+  for (int i = 0; i < 7; ++i) skin.positions.emplace_back(i, i % 2, 0.5 * i);
+  skin.vertex_names = {0, 1, 2, 3, 4, 4, 4};
+  skin.triangles = {{0, 4, 5}, {2, 4, 5}, {4, 5, 6}, {0, 2, 4}, {3, 5, 6}, {1, 3, 6}};
+  f.skins.push_back(skin);
+  for (int i = 0; i < 5; ++i)
+    f.world.emplace_back(Eigen::Vector3d(i, 0, 0), Eigen::Quaterniond::Identity(),
+                         Eigen::Vector3d(1, 1, 1));
+  const std::vector<char> shown(5, 1);
+  const ovoid::render::Camera camera{{0, 0, 10}, {0, 0, 0}, {0, 1, 0}, 30};
+
+  auto same = [](ovoid::render::Color x, ovoid::render::Color y) {
+    return x.r == y.r && x.g == y.g && x.b == y.b;
+  };
+  const ovoid::render::Scene plain = ovoid::cli::frame_scene_of(f, shown, false, camera, 0.1);
+  REQUIRE(plain.meshes.size() == 3);
+  const ovoid::render::Color expected[3] = {ovoid::render::kMeshColor,
+                                            ovoid::render::state_color(ContactState::Touching),
+                                            ovoid::render::state_color(ContactState::Colliding)};
+  const std::size_t triangles[3] = {1, 2, 3};  // neutral {4,5,6}; amber {2,4,5} {3,5,6};
+                                               // red {0,4,5} {0,2,4} {1,3,6}
+  for (int k = 0; k < 3; ++k) {
+    CAPTURE(k);
+    CHECK(same(plain.meshes[k].color, expected[k]));
+    CHECK(plain.meshes[k].triangles.size() == triangles[k]);
+    CHECK(plain.meshes[k].vertices.size() == skin.positions.size());
+    CHECK(plain.meshes[k].opacity == 1.0f);
+  }
+  CHECK(plain.ellipsoids.empty());  // the skin's regions' ellipsoids only on request
+
+  const ovoid::render::Scene both = ovoid::cli::frame_scene_of(f, shown, false, camera, 0.1, true);
+  CHECK(both.meshes.size() == 3);
+  REQUIRE(both.ellipsoids.size() == 5);
+  for (const ovoid::render::EllipsoidShape& e : both.ellipsoids)
+    CHECK(e.opacity == ovoid::cli::kSkinEllipsoidOpacity);
+  CHECK(same(both.ellipsoids[0].color, ovoid::render::state_color(ContactState::Colliding)));
+  CHECK(same(both.ellipsoids[2].color, ovoid::render::state_color(ContactState::Touching)));
+  CHECK(same(both.ellipsoids[4].color, ovoid::render::state_color(ContactState::Free)));
+
+  // --only 0: the triangles on region 0, both red.
+  std::vector<char> only(5, 0);
+  only[0] = 1;
+  const ovoid::render::Scene one = ovoid::cli::frame_scene_of(f, only, false, camera, 0.1);
+  REQUIRE(one.meshes.size() == 1);
+  CHECK(same(one.meshes[0].color, ovoid::render::state_color(ContactState::Colliding)));
+  CHECK(one.meshes[0].triangles.size() == 2);
 }
