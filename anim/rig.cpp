@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 
 #include "anim/body_model.h"
 #include "core/error.h"
@@ -188,13 +189,13 @@ double character_size(const Character& character) {
   return size > 0 ? size : 1.0;
 }
 
-Rig build_segment_rig(const Character& character) {
-  const Skeleton& skeleton = character.skeleton;
-  const std::vector<Eigen::Affine3d> world = forward_kinematics(skeleton, rest_pose(skeleton));
-  const std::vector<std::vector<int>> children = skeleton.children();
-  const double size = character_size(character);
+namespace {
 
-  // Left-right direction of the character in the rest pose (world frame).
+/// Left-right direction of the character in the rest pose (world frame): from the mean of its
+/// right-side bones to that of its left, or +x when the sides are missing or coincide.
+Eigen::Vector3d lateral_direction(const Character& character,
+                                  const std::vector<Eigen::Affine3d>& world, double size) {
+  const Skeleton& skeleton = character.skeleton;
   Eigen::Vector3d left = Eigen::Vector3d::Zero(), right = Eigen::Vector3d::Zero();
   int n_left = 0, n_right = 0;
   for (int j = 0; j < skeleton.size(); ++j) {
@@ -208,100 +209,147 @@ Rig build_segment_rig(const Character& character) {
     const Eigen::Vector3d d = left / n_left - right / n_right;
     if (d.norm() > kMinSegmentFraction * size) lateral = d.normalized();
   }
+  return lateral;
+}
+
+/// The ends of joint j's segment, in the joint's frame, and the name of its longest child.
+struct SegmentEnds {
+  std::vector<Eigen::Vector3d> ends;
+  std::string child_name;
+};
+
+/// Segment ends in the joint's frame: its child joints at a non-zero distance, looking through
+/// children that sit on the joint itself (CMU's Chest2 → lowerneck / collars, LeftWrist →
+/// lhand are zero offsets: the segment goes on to their own children).
+SegmentEnds segment_ends(const Character& character, const std::vector<Eigen::Affine3d>& world,
+                         const std::vector<std::vector<int>>& children, double size, int j) {
+  SegmentEnds out;
+  double longest = 0.0;
+  const Eigen::Affine3d to_joint = world[j].inverse();
+  std::vector<int> pending(children[j].begin(), children[j].end());
+  while (!pending.empty()) {
+    const int c = pending.back();
+    pending.pop_back();
+    // Any child joint ends a segment: bones, end sites, and un-animated joints of a node
+    // hierarchy (3ds Max Biped fingers and neck); helpers and mesh-only nodes do not.
+    if (!character.is_bone[c] && !character.is_end_site[c] && !is_segment_joint(character, c)) {
+      continue;
+    }
+    const double world_length = (world[c].translation() - world[j].translation()).norm();
+    if (world_length <= kMinSegmentFraction * size) {
+      pending.insert(pending.end(), children[c].begin(), children[c].end());
+      continue;
+    }
+    out.ends.push_back(to_joint * world[c].translation());
+    if (world_length > longest) {
+      longest = world_length, out.child_name = character.skeleton.joints[c].name;
+    }
+  }
+  return out;
+}
+
+/// The segment: centre, unit axis and half length, in the joint's frame.
+struct Segment {
+  Eigen::Vector3d center, axis;
+  double half_length;
+};
+
+/// A leaf bone of a skin: continue its parent's direction by half the incoming segment. None for
+/// a character without a skin, a root, a bone under a non-bone, or a zero incoming offset.
+std::optional<Segment> leaf_segment(const Character& character, int j) {
+  const Skeleton& skeleton = character.skeleton;
+  const LocalTransform& rest = skeleton.joints[j].rest;
+  const int parent = skeleton.joints[j].parent;
+  if (character.skin.empty() || parent < 0 || !character.is_bone[parent] ||
+      rest.translation.norm() <= 0) {
+    return std::nullopt;
+  }
+  const Eigen::Vector3d end =
+      0.5 * (rest.rotation.conjugate() * rest.translation).cwiseQuotient(rest.scale);
+  return Segment{0.5 * end, end.normalized(), 0.5 * end.norm()};
+}
+
+/// The segment from the joint to its (non-empty) ends.
+Segment segment_to_ends(const std::vector<Eigen::Vector3d>& ends) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero(), far = ends.front();
+  for (const Eigen::Vector3d& e : ends) {
+    mean += e;
+    if (e.norm() > far.norm()) far = e;
+  }
+  mean /= static_cast<double>(ends.size());
+  if (ends.size() == 1 || mean.norm() >= 0.5 * far.norm()) {
+    return Segment{0.5 * mean, mean.normalized(), 0.5 * mean.norm()};
+  }
+  // Ends spread around the joint (a pelvis between hips and spine): centre on the centroid
+  // of the joint and its ends, the axis towards the end farthest from it, long enough to
+  // reach every end's projection.
+  Segment s;
+  s.center = mean * (static_cast<double>(ends.size()) / (ends.size() + 1));
+  Eigen::Vector3d farthest = ends.front() - s.center;
+  for (const Eigen::Vector3d& e : ends) {
+    if ((e - s.center).norm() > farthest.norm()) farthest = e - s.center;
+  }
+  s.axis = farthest.normalized();
+  s.half_length = std::abs(s.center.dot(s.axis));
+  for (const Eigen::Vector3d& e : ends)
+    s.half_length = std::max(s.half_length, std::abs((e - s.center).dot(s.axis)));
+  return s;
+}
+
+/// The ellipsoid around joint j's segment: long axis along the segment, the wide cross axis along
+/// the character's lateral direction, cross radii from the body part. None when the joint frame
+/// is degenerate.
+std::optional<RigEllipsoid> segment_ellipsoid(const Character& character,
+                                              const Eigen::Affine3d& joint_world, int j,
+                                              const Segment& segment, const std::string& child_name,
+                                              const Eigen::Vector3d& lateral, double size) {
+  const std::string& name = character.skeleton.joints[j].name;
+  const BodyPart part = body_part(name, child_name);
+  // The joint frame may scale: convert world-sized radii into joint units.
+  const Eigen::Matrix3d linear = joint_world.linear();
+  const double joint_scale = std::cbrt(std::abs(linear.determinant()));
+  if (!(joint_scale > 0)) return std::nullopt;
+  const Eigen::Vector2d cross = cross_radii_fraction(part) * size / joint_scale;
+  const Eigen::Vector3d& axis = segment.axis;
+  // The wide cross axis along the lateral direction, in the joint's frame.
+  Eigen::Vector3d wide = linear.inverse() * lateral;
+  wide -= wide.dot(axis) * axis;
+  if (wide.norm() < 1e-6) {
+    wide = axis.unitOrthogonal();
+  }
+  wide.normalize();
+  const Eigen::Vector3d deep = axis.cross(wide);
+  Eigen::Matrix3d frame;
+  frame << axis, wide, deep;
+  RigEllipsoid e;
+  e.name = name;
+  e.joint = j;
+  e.center = segment.center;
+  e.rotation = Eigen::Quaterniond(frame).normalized();
+  e.radii = Eigen::Vector3d(segment.half_length + kSegmentMarginFraction * cross.maxCoeff(),
+                            cross(0), cross(1));
+  return e;
+}
+
+}  // namespace
+
+Rig build_segment_rig(const Character& character) {
+  const Skeleton& skeleton = character.skeleton;
+  const std::vector<Eigen::Affine3d> world = forward_kinematics(skeleton, rest_pose(skeleton));
+  const std::vector<std::vector<int>> children = skeleton.children();
+  const double size = character_size(character);
+  const Eigen::Vector3d lateral = lateral_direction(character, world, size);
 
   Rig rig;
   for (int j = 0; j < skeleton.size(); ++j) {
     if (!character.is_bone[j]) continue;
-    // Segment ends in the joint's frame: its child joints at a non-zero distance, looking through
-    // children that sit on the joint itself (CMU's Chest2 → lowerneck / collars, LeftWrist →
-    // lhand are zero offsets: the segment goes on to their own children).
-    std::vector<Eigen::Vector3d> ends;
-    std::string child_name;
-    double longest = 0.0;
-    const Eigen::Affine3d to_joint = world[j].inverse();
-    std::vector<int> pending(children[j].begin(), children[j].end());
-    while (!pending.empty()) {
-      const int c = pending.back();
-      pending.pop_back();
-      // Any child joint ends a segment: bones, end sites, and un-animated joints of a node
-      // hierarchy (3ds Max Biped fingers and neck); helpers and mesh-only nodes do not.
-      if (!character.is_bone[c] && !character.is_end_site[c] && !is_segment_joint(character, c)) {
-        continue;
-      }
-      const double world_length = (world[c].translation() - world[j].translation()).norm();
-      if (world_length <= kMinSegmentFraction * size) {
-        pending.insert(pending.end(), children[c].begin(), children[c].end());
-        continue;
-      }
-      ends.push_back(to_joint * world[c].translation());
-      if (world_length > longest) longest = world_length, child_name = skeleton.joints[c].name;
-    }
-    // The segment: centre, unit axis and half length, in the joint's frame.
-    Eigen::Vector3d center, axis;
-    double half_length;
-    if (ends.empty()) {
-      // A leaf bone of a skin: continue its parent's direction by half the incoming segment.
-      const LocalTransform& rest = skeleton.joints[j].rest;
-      const int parent = skeleton.joints[j].parent;
-      if (character.skin.empty() || parent < 0 || !character.is_bone[parent] ||
-          rest.translation.norm() <= 0) {
-        continue;
-      }
-      const Eigen::Vector3d end =
-          0.5 * (rest.rotation.conjugate() * rest.translation).cwiseQuotient(rest.scale);
-      center = 0.5 * end;
-      axis = end.normalized();
-      half_length = 0.5 * end.norm();
-    } else {
-      Eigen::Vector3d mean = Eigen::Vector3d::Zero(), far = ends.front();
-      for (const Eigen::Vector3d& e : ends) {
-        mean += e;
-        if (e.norm() > far.norm()) far = e;
-      }
-      mean /= static_cast<double>(ends.size());
-      if (ends.size() == 1 || mean.norm() >= 0.5 * far.norm()) {
-        center = 0.5 * mean;
-        axis = mean.normalized();
-        half_length = 0.5 * mean.norm();
-      } else {
-        // Ends spread around the joint (a pelvis between hips and spine): centre on the centroid
-        // of the joint and its ends, the axis towards the end farthest from it, long enough to
-        // reach every end's projection.
-        center = mean * (static_cast<double>(ends.size()) / (ends.size() + 1));
-        Eigen::Vector3d farthest = ends.front() - center;
-        for (const Eigen::Vector3d& e : ends) {
-          if ((e - center).norm() > farthest.norm()) farthest = e - center;
-        }
-        axis = farthest.normalized();
-        half_length = std::abs(center.dot(axis));
-        for (const Eigen::Vector3d& e : ends)
-          half_length = std::max(half_length, std::abs((e - center).dot(axis)));
-      }
-    }
-    const BodyPart part = body_part(skeleton.joints[j].name, child_name);
-    // The joint frame may scale: convert world-sized radii into joint units.
-    const Eigen::Matrix3d linear = world[j].linear();
-    const double joint_scale = std::cbrt(std::abs(linear.determinant()));
-    if (!(joint_scale > 0)) continue;
-    const Eigen::Vector2d cross = cross_radii_fraction(part) * size / joint_scale;
-    // The wide cross axis along the lateral direction, in the joint's frame.
-    Eigen::Vector3d wide = linear.inverse() * lateral;
-    wide -= wide.dot(axis) * axis;
-    if (wide.norm() < 1e-6) {
-      wide = axis.unitOrthogonal();
-    }
-    wide.normalize();
-    const Eigen::Vector3d deep = axis.cross(wide);
-    Eigen::Matrix3d frame;
-    frame << axis, wide, deep;
-    RigEllipsoid e;
-    e.name = skeleton.joints[j].name;
-    e.joint = j;
-    e.center = center;
-    e.rotation = Eigen::Quaterniond(frame).normalized();
-    e.radii = Eigen::Vector3d(half_length + kSegmentMarginFraction * cross.maxCoeff(), cross(0),
-                              cross(1));
-    rig.ellipsoids.push_back(e);
+    const SegmentEnds ends = segment_ends(character, world, children, size, j);
+    const std::optional<Segment> segment =
+        ends.ends.empty() ? leaf_segment(character, j) : segment_to_ends(ends.ends);
+    if (!segment) continue;
+    const std::optional<RigEllipsoid> e =
+        segment_ellipsoid(character, world[j], j, *segment, ends.child_name, lateral, size);
+    if (e) rig.ellipsoids.push_back(*e);
   }
   return rig;
 }
