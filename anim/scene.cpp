@@ -321,6 +321,120 @@ void read_pair_selection(const Reader& r, const json& doc, Scene& scene) {
 }
 // --- end body measurements and pair patterns ---
 
+/// The parsed JSON document at `path`.
+json read_json_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return json::parse(text.str());
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
+    throw InputError(path + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+/// The scene's top-level settings (version, units, fps, camera), before its characters.
+Scene read_scene_settings(const Reader& r, const json& doc) {
+  r.only_keys(doc, "", {"version", "units", "fps", "characters", "ignore", "check", "camera"});
+  if (!doc.contains("version")) r.fail("version", "missing (write \"version\": 1)");
+  if (!doc["version"].is_number_integer() || doc["version"] != 1) {  // no get<int>: 2^32 + 1
+    r.fail("version", "only version 1 is known");
+  }
+  Scene scene;
+  scene.path = r.file;
+  if (doc.contains("units")) scene.units = r.text(doc["units"], "units");
+  if (doc.contains("fps")) scene.fps = r.positive(doc["fps"], "fps");
+  if (doc.contains("camera")) scene.camera = read_camera(r, doc["camera"]);
+  return scene;
+}
+
+/// A character's clip, name (unique among `names`, which it joins), animation, scale and
+/// placement; the clip path is relative to the scene's `folder`.
+SceneCharacter read_character_spec(const Reader& r, const json& spec, const std::string& k,
+                                   const fs::path& folder, std::set<std::string>& names) {
+  r.only_keys(spec, k,
+              {"name", "clip", "animation", "scale", "placement", "generate_rig", "rig",
+               "skin_weight_threshold", "ellipsoids", "extra_ellipsoids", "body"});
+  SceneCharacter c;
+  if (!spec.contains("clip")) r.fail(k + ".clip", "missing");
+  c.clip = r.text(spec["clip"], k + ".clip");
+  c.clip_path = fs::path(c.clip).is_absolute() ? c.clip : (folder / c.clip).string();
+  c.name =
+      spec.contains("name") ? r.text(spec["name"], k + ".name") : fs::path(c.clip).stem().string();
+  if (c.name.empty() || c.name.find('/') != std::string::npos) {
+    r.fail(k + ".name", "must be non-empty and without '/'");
+  }
+  if (!names.insert(c.name).second)
+    r.fail(k + ".name", "two characters are named '" + c.name + "'");
+  if (spec.contains("animation")) c.animation = r.text(spec["animation"], k + ".animation");
+  if (spec.contains("scale")) c.scale = r.positive(spec["scale"], k + ".scale");
+  if (spec.contains("placement")) {
+    const json& p = spec["placement"];
+    r.only_keys(p, k + ".placement", {"translation", "rotation"});
+    if (p.contains("translation"))
+      c.translation = r.vec3(p["translation"], k + ".placement.translation");
+    if (p.contains("rotation")) c.rotation = r.quaternion(p["rotation"], k + ".placement.rotation");
+  }
+  return c;
+}
+
+/// characters[i].generate_rig: true unless given.
+bool read_generate_rig(const Reader& r, const json& spec, const std::string& k) {
+  if (!spec.contains("generate_rig")) return true;
+  if (!spec["generate_rig"].is_boolean()) r.fail(k + ".generate_rig", "expected true or false");
+  return spec["generate_rig"].get<bool>();
+}
+
+/// characters[i].rig: "auto" unless given.
+RigKind read_rig_kind(const Reader& r, const json& spec, const std::string& k) {
+  if (!spec.contains("rig")) return RigKind::Auto;
+  const std::string name = r.text(spec["rig"], k + ".rig");
+  if (name == "auto") return RigKind::Auto;
+  if (name == "segments") return RigKind::Segments;
+  if (name == "fitted") return RigKind::Fitted;
+  if (name == "body") return RigKind::Body;
+  r.fail(k + ".rig",
+         "expected \"auto\", \"body\", \"segments\" or \"fitted\" (got \"" + name + "\")");
+}
+
+/// characters[i].skin_weight_threshold, in (0, 1]; kDefaultSkinWeightThreshold unless given.
+double read_skin_weight_threshold(const Reader& r, const json& spec, const std::string& k) {
+  if (!spec.contains("skin_weight_threshold")) return kDefaultSkinWeightThreshold;
+  const double threshold = r.positive(spec["skin_weight_threshold"], k + ".skin_weight_threshold");
+  if (threshold > 1) r.fail(k + ".skin_weight_threshold", "must be in (0, 1]");
+  return threshold;
+}
+
+/// The character at key `k`, its clip loaded and its rig built and edited. Errors from the clip
+/// and the rig builder are re-thrown under this key.
+SceneCharacter read_character(const Reader& r, const json& spec, const std::string& k,
+                              const fs::path& folder, std::set<std::string>& names) {
+  SceneCharacter c = read_character_spec(r, spec, k, folder, names);
+  const bool generate = read_generate_rig(r, spec, k);
+  try {
+    load_character_data(c);
+  } catch (const InputError& e) {
+    throw InputError(r.file + ": key '" + k + ".clip': " + e.what());
+  }
+  const RigKind kind = read_rig_kind(r, spec, k);
+  const double threshold = read_skin_weight_threshold(r, spec, k);
+  if (generate) {
+    try {
+      const BodyMeasurements body =
+          spec.contains("body") ? read_body(r, spec["body"], k + ".body") : BodyMeasurements{};
+      c.rig = build_rig(c.character, kind, threshold, body);
+    } catch (const InputError& e) {
+      throw InputError(r.file + ": key '" + k + ".rig': " + e.what());
+    }
+  }
+  if (spec.contains("ellipsoids")) apply_ellipsoids(r, spec["ellipsoids"], k + ".ellipsoids", c);
+  if (spec.contains("extra_ellipsoids")) {
+    apply_extras(r, spec["extra_ellipsoids"], k + ".extra_ellipsoids", c);
+  }
+  return c;
+}
+
 }  // namespace
 
 Eigen::Affine3d SceneCharacter::placement() const {
@@ -410,27 +524,9 @@ int clip_keys(const Clip& clip) {
 }
 
 Scene load_scene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open");
-  std::stringstream text;
-  text << in.rdbuf();
-  json doc;
-  try {
-    doc = json::parse(text.str());
-  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
-    throw InputError(path + ": not valid JSON (" + e.what() + ")");
-  }
+  const json doc = read_json_file(path);
   const Reader r{path};
-  r.only_keys(doc, "", {"version", "units", "fps", "characters", "ignore", "check", "camera"});
-  if (!doc.contains("version")) r.fail("version", "missing (write \"version\": 1)");
-  if (!doc["version"].is_number_integer() || doc["version"] != 1) {  // no get<int>: 2^32 + 1
-    r.fail("version", "only version 1 is known");
-  }
-  Scene scene;
-  scene.path = path;
-  if (doc.contains("units")) scene.units = r.text(doc["units"], "units");
-  if (doc.contains("fps")) scene.fps = r.positive(doc["fps"], "fps");
-  if (doc.contains("camera")) scene.camera = read_camera(r, doc["camera"]);
+  Scene scene = read_scene_settings(r, doc);
   if (!doc.contains("characters")) r.fail("characters", "missing");
   const json& characters = doc["characters"];
   if (!characters.is_array() || characters.empty())
@@ -439,76 +535,7 @@ Scene load_scene(const std::string& path) {
   std::set<std::string> names;
   for (size_t i = 0; i < characters.size(); ++i) {
     const std::string k = "characters[" + std::to_string(i) + "]";
-    const json& spec = characters[i];
-    r.only_keys(spec, k,
-                {"name", "clip", "animation", "scale", "placement", "generate_rig", "rig",
-                 "skin_weight_threshold", "ellipsoids", "extra_ellipsoids", "body"});
-    SceneCharacter c;
-    if (!spec.contains("clip")) r.fail(k + ".clip", "missing");
-    c.clip = r.text(spec["clip"], k + ".clip");
-    c.clip_path = fs::path(c.clip).is_absolute() ? c.clip : (folder / c.clip).string();
-    c.name = spec.contains("name") ? r.text(spec["name"], k + ".name")
-                                   : fs::path(c.clip).stem().string();
-    if (c.name.empty() || c.name.find('/') != std::string::npos) {
-      r.fail(k + ".name", "must be non-empty and without '/'");
-    }
-    if (!names.insert(c.name).second)
-      r.fail(k + ".name", "two characters are named '" + c.name + "'");
-    if (spec.contains("animation")) c.animation = r.text(spec["animation"], k + ".animation");
-    if (spec.contains("scale")) c.scale = r.positive(spec["scale"], k + ".scale");
-    if (spec.contains("placement")) {
-      const json& p = spec["placement"];
-      r.only_keys(p, k + ".placement", {"translation", "rotation"});
-      if (p.contains("translation"))
-        c.translation = r.vec3(p["translation"], k + ".placement.translation");
-      if (p.contains("rotation"))
-        c.rotation = r.quaternion(p["rotation"], k + ".placement.rotation");
-    }
-    bool generate = true;
-    if (spec.contains("generate_rig")) {
-      if (!spec["generate_rig"].is_boolean()) r.fail(k + ".generate_rig", "expected true or false");
-      generate = spec["generate_rig"].get<bool>();
-    }
-    try {
-      load_character_data(c);
-    } catch (const InputError& e) {
-      throw InputError(path + ": key '" + k + ".clip': " + e.what());
-    }
-    RigKind kind = RigKind::Auto;
-    if (spec.contains("rig")) {
-      const std::string name = r.text(spec["rig"], k + ".rig");
-      if (name == "auto") {
-        kind = RigKind::Auto;
-      } else if (name == "segments") {
-        kind = RigKind::Segments;
-      } else if (name == "fitted") {
-        kind = RigKind::Fitted;
-      } else if (name == "body") {
-        kind = RigKind::Body;
-      } else {
-        r.fail(k + ".rig",
-               "expected \"auto\", \"body\", \"segments\" or \"fitted\" (got \"" + name + "\")");
-      }
-    }
-    double threshold = kDefaultSkinWeightThreshold;
-    if (spec.contains("skin_weight_threshold")) {
-      threshold = r.positive(spec["skin_weight_threshold"], k + ".skin_weight_threshold");
-      if (threshold > 1) r.fail(k + ".skin_weight_threshold", "must be in (0, 1]");
-    }
-    if (generate) {
-      try {
-        const BodyMeasurements body =
-            spec.contains("body") ? read_body(r, spec["body"], k + ".body") : BodyMeasurements{};
-        c.rig = build_rig(c.character, kind, threshold, body);
-      } catch (const InputError& e) {
-        throw InputError(path + ": key '" + k + ".rig': " + e.what());
-      }
-    }
-    if (spec.contains("ellipsoids")) apply_ellipsoids(r, spec["ellipsoids"], k + ".ellipsoids", c);
-    if (spec.contains("extra_ellipsoids")) {
-      apply_extras(r, spec["extra_ellipsoids"], k + ".extra_ellipsoids", c);
-    }
-    scene.characters.push_back(std::move(c));
+    scene.characters.push_back(read_character(r, characters[i], k, folder, names));
   }
   check_unique_names(scene);
   read_pair_selection(r, doc, scene);
