@@ -78,14 +78,10 @@ BodyPart ellipsoid_part(const Skeleton& skeleton, const RigEllipsoid& e) {
   return body_part(skeleton.joints[e.joint].name, child);
 }
 
-PairPolicy pair_policy(const Character& character, const Rig& rig) {
-  const Skeleton& skeleton = character.skeleton;
-  const int n = static_cast<int>(rig.ellipsoids.size());
-  PairPolicy policy;
-  policy.size = n;
-  policy.rules.assign(static_cast<size_t>(n) * n, PairRule::Checked);
+namespace {
 
-  // The carrier tree: each joint's nearest proper ancestor that carries an ellipsoid.
+/// The carrier tree: each joint's nearest proper ancestor that carries an ellipsoid (-1: none).
+std::vector<int> carrier_parents(const Skeleton& skeleton, const Rig& rig) {
   std::vector<char> carries(skeleton.joints.size(), 0);
   for (const RigEllipsoid& e : rig.ellipsoids) carries[e.joint] = 1;
   std::vector<int> up(skeleton.joints.size(), -1);
@@ -97,23 +93,23 @@ PairPolicy pair_policy(const Character& character, const Rig& rig) {
       }
     }
   }
-  // Links between two carriers: up to the common carrier ancestor.
-  auto links = [&](int a, int b) {
-    std::vector<int> path_a;
-    for (int x = a; x >= 0; x = up[x]) path_a.push_back(x);
-    int steps_b = 0;
-    for (int y = b; y >= 0; y = up[y], ++steps_b) {
-      const auto it = std::find(path_a.begin(), path_a.end(), y);
-      if (it != path_a.end()) return static_cast<int>(it - path_a.begin()) + steps_b;
-    }
-    return 1 << 20;  // different roots
-  };
-  const std::vector<Eigen::Affine3d> world = forward_kinematics(skeleton, rest_pose(skeleton));
-  const double near = kSiblingJointFraction * character_size(character);
-  std::vector<BodyPart> part(n);
-  for (int i = 0; i < n; ++i) part[i] = ellipsoid_part(skeleton, rig.ellipsoids[i]);
-  // The hand of a digit: its topmost ancestor in the run of hand joints above it (CMU's
-  // LFingers hangs from lhand, LThumb from LeftWrist: both are LeftWrist's).
+  return up;
+}
+
+/// Links between two carriers: up to the common carrier ancestor.
+int carrier_links(const std::vector<int>& up, int a, int b) {
+  std::vector<int> path_a;
+  for (int x = a; x >= 0; x = up[x]) path_a.push_back(x);
+  int steps_b = 0;
+  for (int y = b; y >= 0; y = up[y], ++steps_b) {
+    const auto it = std::find(path_a.begin(), path_a.end(), y);
+    if (it != path_a.end()) return static_cast<int>(it - path_a.begin()) + steps_b;
+  }
+  return 1 << 20;  // different roots
+}
+
+/// The body part of every joint, named with its first child.
+std::vector<BodyPart> joint_parts(const Skeleton& skeleton) {
   std::vector<BodyPart> joint_part(skeleton.joints.size(), BodyPart::Other);
   for (int j = 0; j < skeleton.size(); ++j) {
     std::string child;
@@ -125,35 +121,73 @@ PairPolicy pair_policy(const Character& character, const Rig& rig) {
     }
     joint_part[j] = body_part(skeleton.joints[j].name, child);
   }
-  auto hand_of = [&](int joint) {
-    int hand = -1;
-    for (int p = skeleton.joints[joint].parent; p >= 0; p = skeleton.joints[p].parent) {
-      if (joint_part[p] == BodyPart::Hand) {
-        hand = p;
-      } else if (hand >= 0 || !is_digit(joint_part[p])) {
-        break;
-      }
+  return joint_part;
+}
+
+/// The hand of a digit: its topmost ancestor in the run of hand joints above it (CMU's
+/// LFingers hangs from lhand, LThumb from LeftWrist: both are LeftWrist's). -1: none.
+int hand_of(const Skeleton& skeleton, const std::vector<BodyPart>& joint_part, int joint) {
+  int hand = -1;
+  for (int p = skeleton.joints[joint].parent; p >= 0; p = skeleton.joints[p].parent) {
+    if (joint_part[p] == BodyPart::Hand) {
+      hand = p;
+    } else if (hand >= 0 || !is_digit(joint_part[p])) {
+      break;
     }
-    return hand;
-  };
+  }
+  return hand;
+}
+
+/// What the rule of a pair of ellipsoids depends on, computed once per rig.
+struct PairRuleInputs {
+  std::vector<int> up;                 // carrier_parents
+  std::vector<Eigen::Affine3d> world;  // the rest pose
+  double near;                         // siblings at most this far apart share a joint
+  std::vector<BodyPart> part;          // of each ellipsoid
+  std::vector<BodyPart> joint_part;    // of each joint
+};
+
+/// The rule of ellipsoids i and k (i != k): the first of same bone, parent-child, siblings at
+/// one joint and joint neighbourhood that applies, else checked.
+PairRule pair_rule(const Skeleton& skeleton, const Rig& rig, const PairRuleInputs& in, int i,
+                   int k) {
+  const std::vector<int>& up = in.up;
+  const int a = rig.ellipsoids[i].joint, b = rig.ellipsoids[k].joint;
+  if (a == b) return PairRule::SameBone;
+  if (up[a] == b || up[b] == a) return PairRule::ParentChild;
+  if ((is_digit(in.part[i]) && is_digit(in.part[k]) && hand_of(skeleton, in.joint_part, a) >= 0 &&
+       hand_of(skeleton, in.joint_part, a) == hand_of(skeleton, in.joint_part, b)) ||
+      (up[a] >= 0 && up[a] == up[b] &&
+       (in.world[a].translation() - in.world[b].translation()).norm() <= in.near)) {
+    return PairRule::Siblings;
+  }
+  if (in_joint_neighbourhood(in.part[i], in.part[k]) && carrier_links(up, a, b) <= 2) {
+    return PairRule::JointNeighbourhood;
+  }
+  return PairRule::Checked;
+}
+
+}  // namespace
+
+PairPolicy pair_policy(const Character& character, const Rig& rig) {
+  const Skeleton& skeleton = character.skeleton;
+  const int n = static_cast<int>(rig.ellipsoids.size());
+  PairPolicy policy;
+  policy.size = n;
+  policy.rules.assign(static_cast<size_t>(n) * n, PairRule::Checked);
+
+  PairRuleInputs in;
+  in.up = carrier_parents(skeleton, rig);
+  in.world = forward_kinematics(skeleton, rest_pose(skeleton));
+  in.near = kSiblingJointFraction * character_size(character);
+  in.part.resize(n);
+  for (int i = 0; i < n; ++i) in.part[i] = ellipsoid_part(skeleton, rig.ellipsoids[i]);
+  in.joint_part = joint_parts(skeleton);
 
   for (int i = 0; i < n; ++i) {
     policy.rules[static_cast<size_t>(i) * n + i] = PairRule::SameBone;
     for (int k = i + 1; k < n; ++k) {
-      const int a = rig.ellipsoids[i].joint, b = rig.ellipsoids[k].joint;
-      PairRule rule = PairRule::Checked;
-      if (a == b) {
-        rule = PairRule::SameBone;
-      } else if (up[a] == b || up[b] == a) {
-        rule = PairRule::ParentChild;
-      } else if ((is_digit(part[i]) && is_digit(part[k]) && hand_of(a) >= 0 &&
-                  hand_of(a) == hand_of(b)) ||
-                 (up[a] >= 0 && up[a] == up[b] &&
-                  (world[a].translation() - world[b].translation()).norm() <= near)) {
-        rule = PairRule::Siblings;
-      } else if (in_joint_neighbourhood(part[i], part[k]) && links(a, b) <= 2) {
-        rule = PairRule::JointNeighbourhood;
-      }
+      const PairRule rule = pair_rule(skeleton, rig, in, i, k);
       policy.rules[static_cast<size_t>(i) * n + k] = rule;
       policy.rules[static_cast<size_t>(k) * n + i] = rule;
     }
