@@ -149,9 +149,11 @@ json report_json(const CheckResult& r, const std::string& path, double clearance
   return doc;
 }
 
-std::string report_text(const CheckResult& r, const std::string& path, double clearance) {
-  const std::string units = r.units.empty() ? "file units" : r.units;
-  std::ostringstream out;
+namespace {
+
+/// The summary line: the clip, the frames and their times, the counts, the tolerance.
+void write_summary(std::ostream& out, const CheckResult& r, const std::string& path,
+                   const std::string& units) {
   out << "ovoid check: " << path;
   if (!r.animation.empty()) out << " animation '" << r.animation << "'";
   out << ": frames " << r.first_frame << ":" << r.last_frame << " (" << r.frames << " at " << r.fps
@@ -159,65 +161,82 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
       << " s), " << r.names.size() << " ellipsoids, " << r.pairs_considered << " pairs checked, "
       << r.skipped.size() << " skipped; tolerance " << fixed(r.tolerance, 4) << " " << units << " ("
       << r.tolerance_origin << ")\n";
+}
+
+/// The colliding pairs as a table with columns as wide as their widest entry, or that there are
+/// none.
+void write_collisions(std::ostream& out, const CheckResult& r, const std::string& units) {
   if (r.collisions.empty()) {
     out << (r.contacts.empty() ? "no interpenetration\n"
                                : "no collision (nothing deeper than the tolerance)\n");
-  } else {
-    const int frames = colliding_frames(r);
-    out << r.collisions.size()
-        << (r.collisions.size() == 1 ? " colliding pair in " : " colliding pairs in ") << frames
-        << (frames == 1 ? " frame:\n" : " frames:\n");
-    size_t wa = 1, wb = 1, wf = 6, ws = 7;
-    for (const PairSummary& p : r.collisions) {
-      wa = std::max(wa, r.names[p.a].size());
-      wb = std::max(wb, r.names[p.b].size());
-      wf = std::max(wf, intervals_text(p, false, r).size());
-      ws = std::max(ws, intervals_text(p, true, r).size());
-    }
-    out << "  " << pad("a", wa) << pad("b", wb) << pad("frames", wf) << pad("seconds", ws)
-        << pad("deepest", 7) << pad("min s", 8) << "depth (" << units << ")\n";
-    for (const PairSummary& p : r.collisions) {
-      out << "  " << pad(r.names[p.a], wa) << pad(r.names[p.b], wb)
-          << pad(intervals_text(p, false, r), wf) << pad(intervals_text(p, true, r), ws)
-          << pad(std::to_string(p.deepest_frame), 7)
-          << pad(p.skin ? "skin" : fixed(p.min_scale, 4), 8) << fixed(p.max_depth, 4) << "\n";
-    }
+    return;
   }
-  if (!r.contacts.empty()) {
-    out << r.contacts.size() << (r.contacts.size() == 1 ? " pair" : " pairs")
-        << " in contact (touching, or at most " << fixed(r.tolerance, 4) << " " << units
-        << " deep):";
-    const size_t shown = std::min<size_t>(r.contacts.size(), kTextContacts);
-    for (size_t i = 0; i < shown; ++i) {
-      const PairSummary& p = r.contacts[i];
-      out << (i ? ", " : " ") << r.names[p.a] << "-" << r.names[p.b] << " (" << p.frames
-          << (p.frames == 1 ? " frame)" : " frames)");
-    }
-    if (r.contacts.size() > shown) out << ", +" << r.contacts.size() - shown << " more";
-    out << "\n";
+  const int frames = colliding_frames(r);
+  out << r.collisions.size()
+      << (r.collisions.size() == 1 ? " colliding pair in " : " colliding pairs in ") << frames
+      << (frames == 1 ? " frame:\n" : " frames:\n");
+  size_t wa = 1, wb = 1, wf = 6, ws = 7;
+  for (const PairSummary& p : r.collisions) {
+    wa = std::max(wa, r.names[p.a].size());
+    wb = std::max(wb, r.names[p.b].size());
+    wf = std::max(wf, intervals_text(p, false, r).size());
+    ws = std::max(ws, intervals_text(p, true, r).size());
   }
-  if (clearance > 0) {
-    out << r.near_misses.size() << (r.near_misses.size() == 1 ? " near miss" : " near misses")
-        << " (closer than " << clearance << " " << units << ")";
-    out << (r.near_misses.empty() ? "\n" : ":\n");
-    for (const PairSummary& p : r.near_misses) {
-      out << "  " << r.names[p.a] << "  " << r.names[p.b] << "  frames "
-          << intervals_text(p, false, r) << "  closest at " << p.deepest_frame << " (gap about "
-          << fixed(p.max_depth, 4) << " " << units << ")\n";
-    }
+  out << "  " << pad("a", wa) << pad("b", wb) << pad("frames", wf) << pad("seconds", ws)
+      << pad("deepest", 7) << pad("min s", 8) << "depth (" << units << ")\n";
+  for (const PairSummary& p : r.collisions) {
+    out << "  " << pad(r.names[p.a], wa) << pad(r.names[p.b], wb)
+        << pad(intervals_text(p, false, r), wf) << pad(intervals_text(p, true, r), ws)
+        << pad(std::to_string(p.deepest_frame), 7)
+        << pad(p.skin ? "skin" : fixed(p.min_scale, 4), 8) << fixed(p.max_depth, 4) << "\n";
   }
-  if (!r.skipped.empty()) {
-    std::map<std::string, int> by_reason;
-    for (const SkippedPair& s : r.skipped) ++by_reason[s.reason];
-    out << "skipped pairs:";
-    const char* sep = " ";
-    for (const auto& [reason, count] : by_reason) {
-      out << sep << count << " " << reason;
-      sep = ", ";
-    }
-    out << " (listed in the JSON report)\n";
+}
+
+/// The first kTextContacts pairs in contact, on one line.
+void write_contacts(std::ostream& out, const CheckResult& r, const std::string& units) {
+  if (r.contacts.empty()) return;
+  out << r.contacts.size() << (r.contacts.size() == 1 ? " pair" : " pairs")
+      << " in contact (touching, or at most " << fixed(r.tolerance, 4) << " " << units << " deep):";
+  const size_t shown = std::min<size_t>(r.contacts.size(), kTextContacts);
+  for (size_t i = 0; i < shown; ++i) {
+    const PairSummary& p = r.contacts[i];
+    out << (i ? ", " : " ") << r.names[p.a] << "-" << r.names[p.b] << " (" << p.frames
+        << (p.frames == 1 ? " frame)" : " frames)");
   }
-  // The text shows the load warnings and the first few tunnelling ones; the JSON has them all.
+  if (r.contacts.size() > shown) out << ", +" << r.contacts.size() - shown << " more";
+  out << "\n";
+}
+
+/// The pairs closer than the clearance, one a line (only when a clearance was asked for).
+void write_near_misses(std::ostream& out, const CheckResult& r, double clearance,
+                       const std::string& units) {
+  if (!(clearance > 0)) return;
+  out << r.near_misses.size() << (r.near_misses.size() == 1 ? " near miss" : " near misses")
+      << " (closer than " << clearance << " " << units << ")";
+  out << (r.near_misses.empty() ? "\n" : ":\n");
+  for (const PairSummary& p : r.near_misses) {
+    out << "  " << r.names[p.a] << "  " << r.names[p.b] << "  frames "
+        << intervals_text(p, false, r) << "  closest at " << p.deepest_frame << " (gap about "
+        << fixed(p.max_depth, 4) << " " << units << ")\n";
+  }
+}
+
+/// The skipped pairs counted by reason (the JSON lists them).
+void write_skipped(std::ostream& out, const CheckResult& r) {
+  if (r.skipped.empty()) return;
+  std::map<std::string, int> by_reason;
+  for (const SkippedPair& s : r.skipped) ++by_reason[s.reason];
+  out << "skipped pairs:";
+  const char* sep = " ";
+  for (const auto& [reason, count] : by_reason) {
+    out << sep << count << " " << reason;
+    sep = ", ";
+  }
+  out << " (listed in the JSON report)\n";
+}
+
+/// The text shows the load warnings and the first few tunnelling ones; the JSON has them all.
+void write_warnings(std::ostream& out, const CheckResult& r) {
   int tunnelling = 0;
   for (const std::string& w : r.warnings) {
     const bool tunnel = w.rfind("possible tunnelling", 0) == 0;
@@ -228,6 +247,19 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
     out << "warning: possible tunnelling of " << tunnelling - kTextTunnellingWarnings
         << " more ellipsoids (listed in the JSON report)\n";
   }
+}
+
+}  // namespace
+
+std::string report_text(const CheckResult& r, const std::string& path, double clearance) {
+  const std::string units = r.units.empty() ? "file units" : r.units;
+  std::ostringstream out;
+  write_summary(out, r, path, units);
+  write_collisions(out, r, units);
+  write_contacts(out, r, units);
+  write_near_misses(out, r, clearance, units);
+  write_skipped(out, r);
+  write_warnings(out, r);
   return out.str();
 }
 
