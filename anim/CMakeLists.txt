@@ -22,6 +22,7 @@ add_library(ovoid_anim STATIC
   report.cpp
   mesh_import.cpp
   mesh_validate.cpp
+  gltf_validate.cpp
   bvh.cpp
   obj_mesh.cpp
 )

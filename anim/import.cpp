@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "anim/bvh.h"
+#include "anim/gltf_validate.h"
 #include "anim/mesh_validate.h"
 #include "core/error.h"
 #include "core/text.h"
@@ -374,6 +375,9 @@ Character import_character(const std::string& path) {
   BvhFrameCount bvh_count;
   if (character.is_bvh) bvh_count = validate_bvh(path);
   prevalidate_mesh_file(path);
+  // glTF / GLB: chunk lengths, external URIs (inside the asset's folder), indices, key times and
+  // the hierarchy's depth, before assimp reads (issue 17).
+  prevalidate_gltf_file(path);
   // assimp 5.2's format detection reads uninitialised memory on an empty file (valgrind).
   std::error_code size_error;
   if (std::filesystem::file_size(path, size_error) == 0 && !size_error)

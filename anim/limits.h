@@ -19,4 +19,9 @@ inline constexpr int kMaxSceneEllipsoids = 10000;
 /// Ellipsoids on one character (generated, fitted and extra ones together).
 inline constexpr int kMaxCharacterEllipsoids = 2000;
 
+/// Levels of a glTF node hierarchy (a root is level 1). assimp 5.2 and ovoid's skeleton reader
+/// recurse once per level: a 100,000-node chain was a segfault (issue 17). The BVH reader's limit
+/// is the same (anim/bvh.cpp).
+inline constexpr long long kMaxGltfNodeDepth = 1000;
+
 }  // namespace ovoid::anim

@@ -15,6 +15,7 @@
 #include <unordered_map>
 
 #include "anim/bvh.h"
+#include "anim/gltf_validate.h"
 #include "anim/mesh_validate.h"
 #include "anim/obj_mesh.h"
 #include "core/error.h"
@@ -139,6 +140,7 @@ void check_readable(const std::string& path) {
   if (std::filesystem::file_size(path, ec) == 0 && !ec)
     throw InputError(path + ": cannot read the mesh: the file is empty");
   prevalidate_mesh_file(path);
+  prevalidate_gltf_file(path);
   // A BVH (by content, whatever its name) goes to assimp only once validated, as in
   // import_character.
   if (is_bvh_file(path)) validate_bvh(path);

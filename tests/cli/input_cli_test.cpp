@@ -5,7 +5,10 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -65,6 +68,82 @@ nlohmann::json comparable(const std::string& out) {
   return doc;
 }
 
+std::string base64(const std::string& bytes) {
+  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t v = static_cast<uint8_t>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<uint8_t>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) v |= static_cast<uint8_t>(bytes[i + 2]);
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
+  }
+  return out;
+}
+
+/// The buffer of animated_gltf: key times, then one translation (3 floats) per key.
+std::string key_bytes(const std::vector<float>& times) {
+  std::string bytes(times.size() * 16, '\0');
+  std::memcpy(bytes.data(), times.data(), times.size() * 4);
+  for (size_t k = 0; k < times.size(); ++k) {
+    const float t[3] = {0.0f, 1.0f + 0.1f * static_cast<float>(k), 0.0f};
+    std::memcpy(bytes.data() + times.size() * 4 + k * 12, t, 12);
+  }
+  return bytes;
+}
+
+/// A three-node glTF (a chain "root", "arm", "hand"), "root" and "arm" translated by the animation
+/// "wave" at the key times given; the buffer a data: URI (GLB: no URI, the BIN chunk).
+nlohmann::json animated_gltf(const std::vector<float>& times, bool glb = false) {
+  const std::string bytes = key_bytes(times);
+  const size_t n = times.size();
+  nlohmann::json buffer = {{"byteLength", bytes.size()}};
+  if (!glb) buffer["uri"] = "data:application/octet-stream;base64," + base64(bytes);
+  return {{"asset", {{"version", "2.0"}}},
+          {"scene", 0},
+          {"scenes", {{{"nodes", {0}}}}},
+          {"nodes",
+           {{{"name", "root"}, {"children", {1}}},
+            {{"name", "arm"}, {"children", {2}}, {"translation", {0, 1, 0}}},
+            {{"name", "hand"}, {"translation", {0, 1, 0}}}}},
+          {"buffers", {buffer}},
+          {"bufferViews",
+           {{{"buffer", 0}, {"byteLength", 4 * n}},
+            {{"buffer", 0}, {"byteOffset", 4 * n}, {"byteLength", 12 * n}}}},
+          {"accessors",
+           {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "SCALAR"}},
+            {{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}}}},
+          {"animations",
+           {{{"name", "wave"},
+             {"channels",
+              {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
+               {{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}}},
+             {"samplers", {{{"input", 0}, {"output", 1}, {"interpolation", "LINEAR"}}}}}}}};
+}
+
+std::string le32(uint32_t v) {
+  std::string s(4, '\0');
+  std::memcpy(s.data(), &v, 4);
+  return s;
+}
+
+/// A GLB of doc and bin (glTF 2.0 §4.4), each chunk padded to 4 bytes.
+std::string glb(const nlohmann::json& doc, std::string bin) {
+  std::string text = doc.dump();
+  while (text.size() % 4) text += ' ';
+  while (bin.size() % 4) bin += '\0';
+  const std::string body = le32(static_cast<uint32_t>(text.size())) + "JSON" + text +
+                           le32(static_cast<uint32_t>(bin.size())) + std::string("BIN\0", 4) + bin;
+  return "glTF" + le32(2) + le32(static_cast<uint32_t>(12 + body.size())) + body;
+}
+
+void passes(const std::string& arguments) {
+  const Run r = run_ovoid(arguments);
+  CAPTURE(arguments, r.err);
+  CHECK(r.exit_code == 0);
+}
 }  // namespace
 
 // A face indexing a vertex that does not exist: assimp passes the index on, and ovoid's mesh
@@ -130,4 +209,116 @@ TEST_CASE("a BVH with a UTF-8 byte order mark or CR-only line ends reads as its 
   REQUIRE(!want.is_null());
   CHECK(report("bo.bvh", "\xEF\xBB\xBF" + lf) == want);
   CHECK(report("cr.bvh", cr) == want);
+}
+
+// A buffer "uri": "/etc/passwd" or "../../../../etc/passwd" was read as animation data (exit 0).
+// External URIs resolve inside the asset's folder, to regular files; data: URIs are checked.
+TEST_CASE("glTF external URIs must stay inside the asset's folder", "[cli][input][gltf]") {
+  const fs::path folder = temp_dir() / "asset";
+  fs::create_directories(folder / "sub");
+  const std::string bytes = key_bytes({0.0f, 0.5f});
+  std::ofstream(folder / "keys.bin", std::ios::binary) << bytes;
+  const auto with_uri = [&](const std::string& name, const std::string& uri) {
+    nlohmann::json doc = animated_gltf({0.0f, 0.5f});
+    doc["buffers"][0]["uri"] = uri;
+    return write_file("asset/" + name, doc.dump()).string();
+  };
+  passes("check " + with_uri("inside.gltf", "keys.bin"));
+  passes("check " + with_uri("inside_dot.gltf", "sub/../keys.bin"));
+  fails("check " + with_uri("abs.gltf", "/etc/passwd"),
+        {"abs.gltf: buffers[0].uri", "'/etc/passwd' is an absolute path"});
+  fails("check " + with_uri("up.gltf", "../../../../etc/passwd"),
+        {"up.gltf: buffers[0].uri", "points outside the asset's folder"});
+  fails("check " + with_uri("up_pct.gltf", "%2e%2e/%2e%2e/%2e%2e/%2e%2e/etc/passwd"),
+        {"up_pct.gltf: buffers[0].uri", "outside the asset's folder"});
+  // assimp reads a glTF under any name: the same checks, by content.
+  fails("check " + with_uri("up.txt", "../../../../etc/passwd"),
+        {"up.txt: buffers[0].uri", "points outside the asset's folder"});
+  fails("check " + with_uri("up", "../../../../etc/passwd"),
+        {"up: buffers[0].uri", "points outside the asset's folder"});
+  fails("check " + with_uri("scheme.gltf", "file:///etc/passwd"),
+        {"scheme.gltf: buffers[0].uri", "URI scheme"});
+  fails("check " + with_uri("dir.gltf", "sub"), {"dir.gltf: buffers[0].uri", "not a regular file"});
+  std::error_code ec;
+  fs::remove(folder / "passwd", ec);
+  fs::create_symlink("/etc/passwd", folder / "passwd");
+  fails("check " + with_uri("link.gltf", "passwd"),
+        {"link.gltf: buffers[0].uri", "resolves outside the asset's folder"});
+  nlohmann::json image = animated_gltf({0.0f, 0.5f});
+  image["images"] = {{{"uri", "/dev/zero"}}};
+  fails("check " + write_file("asset/image.gltf", image.dump()).string(),
+        {"image.gltf: images[0].uri", "absolute path"});
+  // data: URIs: base64, the payload's length that of the buffer.
+  nlohmann::json short_data = animated_gltf({0.0f, 0.5f});
+  short_data["buffers"][0]["byteLength"] = 64;
+  fails("check " + write_file("asset/short.gltf", short_data.dump()).string(),
+        {"short.gltf: buffers[0].uri", "holds 32 bytes but byteLength is 64"});
+  fails("check " + with_uri("b64.gltf", "data:application/octet-stream;base64,A*AA"),
+        {"b64.gltf: buffers[0].uri", "not valid base64"});
+}
+
+// A 1,288-byte .glb whose JSON chunk claimed 0x7ffffff0 bytes took 12 s and 2.1 GB before "No
+// suitable reader found". The header and chunks are checked against the file first.
+TEST_CASE("GLB header and chunk lengths are checked against the file", "[cli][input][gltf]") {
+  const std::vector<float> times = {0.0f, 0.5f};
+  const std::string good = glb(animated_gltf(times, true), key_bytes(times));
+  passes("check " + write_file("good.glb", good).string());
+  std::string huge = good;
+  const std::string claim = le32(0x7ffffff0);
+  huge.replace(12, 4, claim);
+  fails("check " + write_file("huge.glb", huge).string(),
+        {"huge.glb: GLB chunk 0", "length 2147483632 runs past the end of the file"});
+  std::string length = good;
+  length.replace(8, 4, le32(0x7ffffff0));
+  fails("check " + write_file("length.glb", length).string(),
+        {"length.glb: GLB header", "is not the file size"});
+  std::string version = good;
+  version.replace(4, 4, le32(1));
+  fails("check " + write_file("v1.glb", version).string(), {"v1.glb: GLB header", "version 1"});
+  std::string odd = good;
+  odd.replace(12, 4, le32(static_cast<uint32_t>(good.size() - 20 - 1)));
+  fails("check " + write_file("odd.glb", odd).string(),
+        {"odd.glb: GLB chunk 0", "not a multiple of 4"});
+  // A GLB under another name is read as a GLB (assimp detects it by its magic).
+  fails("check " + write_file("huge.bin", huge).string(), {"huge.bin: GLB chunk 0"});
+}
+
+// Decreasing key times, an out-of-range sampler, "MAGIC" interpolation and children [-1] were
+// accepted; a 100,000-node chain crashed assimp's recursion.
+TEST_CASE("glTF animations and nodes must be valid", "[cli][input][gltf]") {
+  passes("check " + write_file("ok.gltf", animated_gltf({0.0f, 0.5f, 1.0f}).dump()).string());
+  fails("check " + write_file("equal.gltf", animated_gltf({0.0f, 0.5f, 0.5f}).dump()).string(),
+        {"equal.gltf: animations[0] 'wave': channels[0]", "input accessors[0]",
+         "key time 2 (0.500000 s) is not after key time 1", "strictly increasing"});
+  fails("check " + write_file("down.gltf", animated_gltf({0.0f, 1.0f, 0.5f}).dump()).string(),
+        {"down.gltf: animations[0] 'wave': channels[0]", "key time 2"});
+  nlohmann::json sampler = animated_gltf({0.0f, 0.5f});
+  sampler["animations"][0]["channels"][0]["sampler"] = 5;
+  fails("check " + write_file("sampler.gltf", sampler.dump()).string(),
+        {"sampler.gltf: animations[0] 'wave': channels[0].sampler",
+         "5 is not an index of animations[0].samplers (1 entries)"});
+  nlohmann::json magic = animated_gltf({0.0f, 0.5f});
+  magic["animations"][0]["samplers"][0]["interpolation"] = "MAGIC";
+  fails("check " + write_file("magic.gltf", magic.dump()).string(),
+        {"magic.gltf: animations[0] 'wave': samplers[0].interpolation",
+         "'MAGIC' is not LINEAR, STEP or CUBICSPLINE"});
+  nlohmann::json minus = animated_gltf({0.0f, 0.5f});
+  minus["nodes"][0]["children"] = {-1};
+  fails("check " + write_file("minus.gltf", minus.dump()).string(),
+        {"minus.gltf: nodes[0].children[0]", "-1 is not an index of nodes (3 entries)"});
+  nlohmann::json past = animated_gltf({0.0f, 0.5f});
+  past["nodes"][0]["children"] = {7};
+  fails("check " + write_file("past.gltf", past.dump()).string(),
+        {"past.gltf: nodes[0].children[0]", "7 is not an index of nodes"});
+  nlohmann::json cycle = animated_gltf({0.0f, 0.5f});
+  cycle["nodes"][1]["children"] = {0};
+  fails("check " + write_file("cycle.gltf", cycle.dump()).string(),
+        {"cycle.gltf: nodes[", "cycle"});
+  nlohmann::json chain = animated_gltf({0.0f, 0.5f});
+  for (int i = 1; i < 100000; ++i) {
+    chain["nodes"][i] = {{"name", "n" + std::to_string(i)}};
+    if (i + 1 < 100000) chain["nodes"][i]["children"] = {i + 1};
+  }
+  fails("check " + write_file("chain.gltf", chain.dump()).string(),
+        {"chain.gltf: nodes[", "nested deeper than 1000 levels"});
 }
