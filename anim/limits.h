@@ -19,6 +19,11 @@ inline constexpr int kMaxSceneEllipsoids = 10000;
 /// Ellipsoids on one character (generated, fitted and extra ones together).
 inline constexpr int kMaxCharacterEllipsoids = 2000;
 
+/// Frames one `ovoid render` draws (one PNG each, and every drawn frame's poses held until the
+/// contact sheet is made): `render --all --fps 1e8` on a 0.5 s clip was 3.8 GB in 16 s, then
+/// std::bad_alloc (issue 17). Use --frames A:B for a part of a longer run.
+inline constexpr long long kMaxRenderFrames = 10000;
+
 /// Levels of a glTF node hierarchy (a root is level 1). assimp 5.2 and ovoid's skeleton reader
 /// recurse once per level: a 100,000-node chain was a segfault (issue 17). The BVH reader's limit
 /// is the same (anim/bvh.cpp).

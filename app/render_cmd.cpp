@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "anim/check.h"
+#include "anim/limits.h"
 #include "anim/scene.h"
 #include "app/commands.h"
 #include "app/render_clip.h"
@@ -197,6 +198,16 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
     throw UsageError("option '" + range.option + "': frame " + std::to_string(last) +
                      " is beyond the clip (frames 0:" + std::to_string(clip_frames - 1) + ", " +
                      std::to_string(clip_frames) + " at " + fps_text.str() + " fps)");
+  }
+  const long long drawn = static_cast<long long>(last) - range.first + 1;
+  if (drawn > anim::kMaxRenderFrames) {
+    std::ostringstream fps_text;
+    fps_text << fps;
+    throw UsageError(
+        "option '" + range.option + "': " + std::to_string(drawn) + " frames to draw (frames " +
+        std::to_string(range.first) + ":" + std::to_string(last) + " at " + fps_text.str() +
+        " fps), more than ovoid render draws (" + std::to_string(anim::kMaxRenderFrames) +
+        "); lower --fps or choose fewer frames with --frames A:B");
   }
   ClipRun run = check_clip(scene, range.first, last, bones, fps_option);
   const anim::CheckResult& result = run.result;

@@ -322,3 +322,17 @@ TEST_CASE("glTF animations and nodes must be valid", "[cli][input][gltf]") {
   fails("check " + write_file("chain.gltf", chain.dump()).string(),
         {"chain.gltf: nodes[", "nested deeper than 1000 levels"});
 }
+
+// `render --all --fps 1e8` on a 0.5 s clip: 5*10^7 frames (under check's 10^8 cap), 3.8 GB in
+// 16 s, then std::bad_alloc. render draws at most anim::kMaxRenderFrames (10,000) frames.
+TEST_CASE("ovoid render draws at most 10,000 frames", "[cli][input][render]") {
+  const std::string clip = write_file("render.bvh", two_joint_bvh("Arm")).string();
+  const std::string out = (temp_dir() / "render_out").string();
+  fails("render " + clip + " --out " + out + " --all --fps 1e8",
+        {"option '--all': 50000001 frames to draw (frames 0:50000000 at 1e+08 fps)",
+         "more than ovoid render draws (10000)", "--frames A:B"});
+  CHECK(!fs::exists(out));
+  fails("render " + clip + " --out " + out + " --frames 0:10000 --fps 1e8",
+        {"option '--frames': 10001 frames to draw"});
+  passes("render " + clip + " --out " + out + " --all --fps 4");
+}
