@@ -36,6 +36,7 @@ add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(anim)
+add_subdirectory(view)
 add_subdirectory(app)
 
 if(OVOID_BUILD_TESTS OR OVOID_BUILD_BENCH OR OVOID_BUILD_FUZZ)

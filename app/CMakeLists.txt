@@ -9,13 +9,12 @@ add_library(ovoid_cli STATIC
   rig_cmd.cpp
   fit_cmd.cpp
   render_options.cpp
-  render_clip.cpp
   render_pair.cpp
   render_cmd.cpp
   figures_cmd.cpp
   figures_mesh.cpp
 )
-target_link_libraries(ovoid_cli PUBLIC ovoid_io ovoid_core ovoid_anim ovoid_render PRIVATE ovoid_warnings)
+target_link_libraries(ovoid_cli PUBLIC ovoid_io ovoid_core ovoid_anim ovoid_render ovoid_view PRIVATE ovoid_warnings)
 target_compile_definitions(ovoid_cli PRIVATE OVOID_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(ovoid_cli PRIVATE nlohmann_json::nlohmann_json)
 # The generated head (assets/meshes) stands in for the shared skull in `ovoid figures`.

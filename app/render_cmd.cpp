@@ -33,7 +33,6 @@
 #include "anim/limits.h"
 #include "anim/scene.h"
 #include "app/commands.h"
-#include "app/render_clip.h"
 #include "app/render_options.h"
 #include "app/render_pair.h"
 #include "core/error.h"
@@ -42,9 +41,16 @@
 #include "io/pairs_csv.h"
 #include "render/camera.h"
 #include "render/image.h"
+#include "view/clip_view.h"
 
 namespace ovoid::cli {
 namespace {
+
+using view::check_clip;
+using view::clip_camera;
+using view::ClipFrame;
+using view::ClipRun;
+using view::frame_scene_of;
 
 /// One image to draw: its file name (without folder), the scene, and what stdout says about it.
 struct NamedScene {

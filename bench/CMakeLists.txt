@@ -42,7 +42,7 @@ target_compile_definitions(check_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURC
 # --- render benchmarks ---
 # Frame times of the headless renderer (issue 6): build/bench/render_bench
 add_executable(render_bench render_bench.cpp)
-target_link_libraries(render_bench PRIVATE ovoid_render ovoid_cli benchmark::benchmark ovoid_warnings)
+target_link_libraries(render_bench PRIVATE ovoid_render ovoid_view benchmark::benchmark ovoid_warnings)
 target_compile_definitions(render_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --- end render benchmarks ---
 

@@ -4,7 +4,7 @@
 // Scenes (render/stock_scenes.h, shared with the tests and figures): 60 random ellipsoids, and a
 // torus mesh of 20,000 triangles under 4 translucent ellipsoids. Wall-clock time (UseRealTime):
 // llvmpipe rasterises on its own threads, so the calling thread's CPU time would undercount.
-// A real clip as `ovoid render CLIP --all` draws it (app/render_clip.h: the same check, scenes and
+// A real clip as `ovoid render CLIP --all` draws it (view/clip_view.h: the same check, scenes and
 // camera): CMU 131_01 from ../shared/data (OVOID_SHARED_DATA overrides), 31 ellipsoids, its first
 // 300 frames; skipped with a message when absent. Each iteration draws the next of the 300 frames
 // (posed and checked once, before timing), 300 iterations a repetition; the PNG encoding of every
@@ -25,11 +25,11 @@
 #include <memory>
 
 #include "anim/scene.h"
-#include "app/render_clip.h"
 #include "core/ellipsoid.h"
 #include "render/camera.h"
 #include "render/renderer.h"
 #include "render/stock_scenes.h"
+#include "view/clip_view.h"
 
 namespace {
 
@@ -116,12 +116,12 @@ const std::vector<Scene>& clip_scenes() {
     const std::filesystem::path file = dir / kClipFile;
     if (!std::filesystem::exists(file)) return out;
     const ovoid::anim::Scene scene = ovoid::anim::load_scene_or_clip(file.string());
-    const ovoid::cli::ClipRun run = ovoid::cli::check_clip(scene, 0, kClipFrames - 1, false);
-    const ovoid::render::Camera camera = ovoid::cli::clip_camera(
+    const ovoid::view::ClipRun run = ovoid::view::check_clip(scene, 0, kClipFrames - 1, false);
+    const ovoid::render::Camera camera = ovoid::view::clip_camera(
         scene, std::nullopt, run.bounds, static_cast<double>(kWidth) / kHeight);
     const std::vector<char> shown(run.result.names.size(), 1);
-    for (const ovoid::cli::ClipFrame& f : run.frames)
-      out.push_back(ovoid::cli::frame_scene_of(f, shown, false, camera, run.marker_length));
+    for (const ovoid::view::ClipFrame& f : run.frames)
+      out.push_back(ovoid::view::frame_scene_of(f, shown, false, camera, run.marker_length));
     return out;
   }();
   return scenes;

@@ -16,11 +16,11 @@
 #include <sstream>
 
 #include "anim/scene.h"
-#include "app/render_clip.h"
 #include "render/camera.h"
 #include "render/image.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/shared_data.h"
+#include "view/clip_view.h"
 
 namespace {
 
@@ -465,7 +465,7 @@ TEST_CASE("render colours a skin per triangle by its regions' states, the worse 
           "[cli][render][clip][skin]") {
   using ovoid::render::ContactState;
   // Names 0..4: 0-1 collide, 2-3 touch, 4 is free.
-  ovoid::cli::ClipFrame f{0, {}, {}, {}, {}};
+  ovoid::view::ClipFrame f{0, {}, {}, {}, {}};
   ovoid::Contact zero{};
   zero.point = zero.normal = zero.plane.normal = Eigen::Vector3d::Zero();
   ovoid::anim::FrameContact collide, touch;
@@ -473,7 +473,7 @@ TEST_CASE("render colours a skin per triangle by its regions' states, the worse 
   collide.a = 0, collide.b = 1, collide.collision = true;
   touch.a = 2, touch.b = 3, touch.collision = false;
   f.contacts = {collide, touch};
-  ovoid::cli::ClipSkin skin;
+  ovoid::view::ClipSkin skin;
   for (int i = 0; i < 7; ++i) skin.positions.emplace_back(i, i % 2, 0.5 * i);
   skin.vertex_names = {0, 1, 2, 3, 4, 4, 4};
   skin.triangles = {{0, 4, 5}, {2, 4, 5}, {4, 5, 6}, {0, 2, 4}, {3, 5, 6}, {1, 3, 6}};
@@ -487,7 +487,7 @@ TEST_CASE("render colours a skin per triangle by its regions' states, the worse 
   auto same = [](ovoid::render::Color x, ovoid::render::Color y) {
     return x.r == y.r && x.g == y.g && x.b == y.b;
   };
-  const ovoid::render::Scene plain = ovoid::cli::frame_scene_of(f, shown, false, camera, 0.1);
+  const ovoid::render::Scene plain = ovoid::view::frame_scene_of(f, shown, false, camera, 0.1);
   REQUIRE(plain.meshes.size() == 3);
   const ovoid::render::Color expected[3] = {ovoid::render::kMeshColor,
                                             ovoid::render::state_color(ContactState::Touching),
@@ -503,11 +503,11 @@ TEST_CASE("render colours a skin per triangle by its regions' states, the worse 
   }
   CHECK(plain.ellipsoids.empty());  // the skin's regions' ellipsoids only on request
 
-  const ovoid::render::Scene both = ovoid::cli::frame_scene_of(f, shown, false, camera, 0.1, true);
+  const ovoid::render::Scene both = ovoid::view::frame_scene_of(f, shown, false, camera, 0.1, true);
   CHECK(both.meshes.size() == 3);
   REQUIRE(both.ellipsoids.size() == 5);
   for (const ovoid::render::EllipsoidShape& e : both.ellipsoids)
-    CHECK(e.opacity == ovoid::cli::kSkinEllipsoidOpacity);
+    CHECK(e.opacity == ovoid::view::kSkinEllipsoidOpacity);
   CHECK(same(both.ellipsoids[0].color, ovoid::render::state_color(ContactState::Colliding)));
   CHECK(same(both.ellipsoids[2].color, ovoid::render::state_color(ContactState::Touching)));
   CHECK(same(both.ellipsoids[4].color, ovoid::render::state_color(ContactState::Free)));
@@ -515,7 +515,7 @@ TEST_CASE("render colours a skin per triangle by its regions' states, the worse 
   // --only 0: the triangles on region 0, both red.
   std::vector<char> only(5, 0);
   only[0] = 1;
-  const ovoid::render::Scene one = ovoid::cli::frame_scene_of(f, only, false, camera, 0.1);
+  const ovoid::render::Scene one = ovoid::view::frame_scene_of(f, only, false, camera, 0.1);
   REQUIRE(one.meshes.size() == 1);
   CHECK(same(one.meshes[0].color, ovoid::render::state_color(ContactState::Colliding)));
   CHECK(one.meshes[0].triangles.size() == 2);

@@ -1,5 +1,7 @@
-// The frames of a clip or scene as `ovoid render` draws them, shared with the benchmark
-// (bench/render_bench.cpp) so that it times what the command draws.
+// ovoid::view — the frames of a clip or scene as `ovoid render` draws them: the glue between
+// anim/ (the answers of `ovoid check`) and render/ (plain scenes), below app/ so that the command
+// and the benchmark (bench/render_bench.cpp) share it and the benchmark times what the command
+// draws without including app/.
 //
 // check_clip runs anim::check_scene, the call `ovoid check` makes, over every frame of the clip
 // and keeps, for the frames asked for, the world ellipsoids, the certified colliding pairs of that
@@ -21,7 +23,7 @@
 #include "render/camera.h"
 #include "render/scene.h"
 
-namespace ovoid::cli {
+namespace ovoid::view {
 
 inline constexpr float kBonesOpacity = 0.45f;  ///< ellipsoids with bones, so the bones show
 inline constexpr render::Color kBoneColor{0.15f, 0.15f, 0.15f};
@@ -77,4 +79,4 @@ render::Scene frame_scene_of(const ClipFrame& frame, const std::vector<char>& sh
                              const render::Camera& camera, double marker_length,
                              bool ellipsoids = false);
 
-}  // namespace ovoid::cli
+}  // namespace ovoid::view

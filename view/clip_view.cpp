@@ -1,4 +1,4 @@
-#include "app/render_clip.h"
+#include "view/clip_view.h"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 
 #include "render/stock_scenes.h"
 
-namespace ovoid::cli {
+namespace ovoid::view {
 namespace {
 
 render::CameraPreset camera_preset_of(const anim::CameraSpec& spec) {
@@ -173,4 +173,4 @@ render::Scene frame_scene_of(const ClipFrame& f, const std::vector<char>& shown,
   return scene;
 }
 
-}  // namespace ovoid::cli
+}  // namespace ovoid::view
