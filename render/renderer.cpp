@@ -69,11 +69,6 @@ Instance ellipsoid_instance(const EllipsoidShape& e) {
   return make_instance(linear, e.center, normal, e.color, e.opacity);
 }
 
-void require_finite(const Eigen::Vector3d& v, const char* what) {
-  if (!v.allFinite())
-    throw InputError(std::string("render scene: field '") + what + "' is not finite");
-}
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -305,38 +300,6 @@ struct Renderer::Impl {
     upload_shape(mesh, shape);
   }
 
-  void validate(const Scene& scene) {
-    for (const EllipsoidShape& e : scene.ellipsoids) {
-      require_finite(e.center, "ellipsoids.center");
-      require_finite(e.radii, "ellipsoids.radii");
-      if (!(e.radii.minCoeff() > 0))
-        throw InputError("render scene: field 'ellipsoids.radii' must be > 0");
-    }
-    for (const TriangleMesh& m : scene.meshes) {
-      for (const Eigen::Vector3d& v : m.vertices) require_finite(v, "meshes.vertices");
-      const int n = static_cast<int>(m.vertices.size());
-      for (const Eigen::Vector3i& t : m.triangles) {
-        if (t.minCoeff() < 0 || t.maxCoeff() >= n) {
-          throw InputError("render scene: field 'meshes.triangles' indexes a vertex out of range");
-        }
-      }
-    }
-    for (const ContactMarker& k : scene.markers) {
-      require_finite(k.point, "markers.point");
-      require_finite(k.normal, "markers.normal");
-    }
-    for (const PlaneShape& p : scene.planes) {
-      require_finite(p.normal, "planes.normal");
-      require_finite(p.near, "planes.near");
-      if (!(p.normal.norm() > 0))
-        throw InputError("render scene: field 'planes.normal' must be non-zero");
-    }
-    for (const LineSegment& l : scene.lines) {
-      require_finite(l.a, "lines.a");
-      require_finite(l.b, "lines.b");
-    }
-  }
-
   void resize(int width, int height) {
     if (width == fb_width && height == fb_height) return;
     const int s = supersample;
@@ -370,7 +333,7 @@ struct Renderer::Impl {
       throw InputError("render size: " + std::to_string(width) + "x" + std::to_string(height) +
                        " is outside 1x1..8192x8192 pixels");
     }
-    validate(scene);
+    validate_scene(scene);
     context->make_current();
     stats = FrameStats{0, 0, 0, supersample};
     const int s = supersample;
@@ -472,28 +435,6 @@ struct Renderer::Impl {
     Image image = read_back(width, height);
     paint_legend(image, scene.legend);
     return image;
-  }
-
-  // Swatches of side h/16 (at least 4 px) with a one-pixel dark outline, spaced by a third of
-  // their side, from the top left corner; those that do not fit are left out.
-  static void paint_legend(Image& image, const std::vector<Color>& legend) {
-    const int side = std::max(4, image.height / 16), gap = std::max(1, side / 3);
-    const auto level = [](float c) {
-      return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f));
-    };
-    for (std::size_t k = 0; k < legend.size(); ++k) {
-      const int x0 = gap, y0 = gap + static_cast<int>(k) * (side + gap);
-      if (x0 + side > image.width || y0 + side > image.height) break;
-      const std::array<std::uint8_t, 3> fill = {level(legend[k].r), level(legend[k].g),
-                                                level(legend[k].b)};
-      for (int y = y0; y < y0 + side; ++y) {
-        for (int x = x0; x < x0 + side; ++x) {
-          const bool edge = x == x0 || y == y0 || x == x0 + side - 1 || y == y0 + side - 1;
-          std::uint8_t* p = image.rgb.data() + (static_cast<std::size_t>(y) * image.width + x) * 3;
-          for (int c = 0; c < 3; ++c) p[c] = edge ? 40 : fill[c];
-        }
-      }
-    }
   }
 
   void draw_markers(const Scene& scene) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/ellipsoid.h"
+#include "render/image.h"
 
 namespace ovoid::render {
 
@@ -101,5 +102,14 @@ struct Scene {
 /// Everything of `from` added to `into` (background and camera kept from `into`; legend colours
 /// already in `into` not repeated).
 Scene merged(Scene into, const Scene& from);
+
+/// Checks that every value of `scene` can be drawn (finite, radii > 0, triangle indices in
+/// range, plane normals non-zero); throws InputError "render scene: field 'X' ..." otherwise.
+void validate_scene(const Scene& scene);
+
+/// Paints the legend's swatches into the image's top left corner (render.h, Scene::legend):
+/// squares of side h/16 (at least 4 px) with a one-pixel dark outline, spaced by a third of
+/// their side; those that do not fit are left out.
+void paint_legend(Image& image, const std::vector<Color>& legend);
 
 }  // namespace ovoid::render
