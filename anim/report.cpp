@@ -10,8 +10,6 @@ namespace {
 
 using nlohmann::json;
 
-/// Tunnelling warnings shown in the text summary (all are in the JSON).
-constexpr int kTextTunnellingWarnings = 5;
 /// Contact pairs named in the text summary (all are in the JSON).
 constexpr size_t kTextContacts = 8;
 
@@ -235,17 +233,23 @@ void write_skipped(std::ostream& out, const CheckResult& r) {
   out << " (listed in the JSON report)\n";
 }
 
-/// The text shows the load warnings and the first few tunnelling ones; the JSON has them all.
+/// The text shows the load warnings, and the tunnelling ones in one line with their count and the
+/// ellipsoid that moved farthest; the JSON has each of them.
 void write_warnings(std::ostream& out, const CheckResult& r) {
   int tunnelling = 0;
+  std::string first;
   for (const std::string& w : r.warnings) {
-    const bool tunnel = w.rfind("possible tunnelling", 0) == 0;
-    if (tunnel && ++tunnelling > kTextTunnellingWarnings) continue;
+    if (w.rfind("possible tunnelling", 0) == 0) {
+      if (tunnelling++ == 0) first = w.substr(std::string("possible tunnelling: ").size());
+      continue;
+    }
     out << "warning: " << w << "\n";
   }
-  if (tunnelling > kTextTunnellingWarnings) {
-    out << "warning: possible tunnelling of " << tunnelling - kTextTunnellingWarnings
-        << " more ellipsoids (listed in the JSON report)\n";
+  if (tunnelling == 1) out << "warning: possible tunnelling: " << first << "\n";
+  if (tunnelling > 1) {
+    out << "warning: possible tunnelling of " << tunnelling
+        << " ellipsoids between sampled frames (each moved more than its smallest diameter between "
+           "two frames; listed in the JSON report's warnings); check at a higher --fps\n";
   }
 }
 
