@@ -291,7 +291,10 @@ void read_pair_selection(const Reader& r, const json& doc, Scene& scene) {
       } else {
         r.fail(k, "expected [NAME, NAME] or a pattern");
       }
-      for (const auto& [text, at] : parts) {
+      for (const std::pair<std::string, std::string>& part : parts) {
+        // Not a structured binding: clang 14 (the fuzz build) cannot capture one in the lambda.
+        const std::string& text = part.first;
+        const std::string& at = part.second;
         if (text.empty()) r.fail(at, "empty name");
         const bool any = std::any_of(names.begin(), names.end(),
                                      [&](const std::string& n) { return matches(text, n); });
