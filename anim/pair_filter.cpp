@@ -7,24 +7,7 @@
 #include "core/classify.h"
 
 namespace ovoid::anim {
-namespace {
-
-/// Per joint of the character: its nearest proper ancestor that carries an ellipsoid, or -1.
-std::vector<int> carrier_parents(const SceneCharacter& ch) {
-  const Skeleton& skeleton = ch.character.skeleton;
-  std::vector<char> carries(skeleton.joints.size(), 0);
-  for (const RigEllipsoid& e : ch.rig.ellipsoids) carries[e.joint] = 1;
-  std::vector<int> up(skeleton.joints.size(), -1);
-  for (int j = 0; j < skeleton.size(); ++j) {
-    for (int p = skeleton.joints[j].parent; p >= 0; p = skeleton.joints[p].parent) {
-      if (carries[p]) {
-        up[j] = p;
-        break;
-      }
-    }
-  }
-  return up;
-}
+namespace {}  // namespace
 
 bool is_animated(const SceneCharacter& ch) {
   for (const JointTrack& t : ch.clip_data.tracks) {
@@ -32,8 +15,6 @@ bool is_animated(const SceneCharacter& ch) {
   }
   return false;
 }
-
-}  // namespace
 
 const char* to_string(SkipReason reason) {
   switch (reason) {
@@ -68,7 +49,7 @@ PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& el
   // their rigs spelled out in a scene); a skin decides its own (DESIGN.md, `ovoid check`).
   std::vector<PairPolicy> body;
   for (const SceneCharacter& ch : scene.characters) {
-    up.push_back(carrier_parents(ch));
+    up.push_back(carrier_parents(ch.character.skeleton, ch.rig));
     animated.push_back(is_animated(ch));
     body.push_back(ch.character.skin.empty() ? pair_policy(ch.character, ch.rig) : PairPolicy{});
   }

@@ -74,6 +74,9 @@ class PairFilter {
   long checked_ = 0;
 };
 
+/// True when the character's clip keys any joint (a static file is checked as it stands).
+bool is_animated(const SceneCharacter& ch);
+
 /// The pair filter of a scene on its own (poses the rest pose): what check_scene skips.
 PairFilter scene_pair_filter(const Scene& scene);
 

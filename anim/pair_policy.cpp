@@ -80,22 +80,6 @@ BodyPart ellipsoid_part(const Skeleton& skeleton, const RigEllipsoid& e) {
 
 namespace {
 
-/// The carrier tree: each joint's nearest proper ancestor that carries an ellipsoid (-1: none).
-std::vector<int> carrier_parents(const Skeleton& skeleton, const Rig& rig) {
-  std::vector<char> carries(skeleton.joints.size(), 0);
-  for (const RigEllipsoid& e : rig.ellipsoids) carries[e.joint] = 1;
-  std::vector<int> up(skeleton.joints.size(), -1);
-  for (int j = 0; j < skeleton.size(); ++j) {
-    for (int p = skeleton.joints[j].parent; p >= 0; p = skeleton.joints[p].parent) {
-      if (carries[p]) {
-        up[j] = p;
-        break;
-      }
-    }
-  }
-  return up;
-}
-
 /// Links between two carriers: up to the common carrier ancestor.
 int carrier_links(const std::vector<int>& up, int a, int b) {
   std::vector<int> path_a;
@@ -168,6 +152,21 @@ PairRule pair_rule(const Skeleton& skeleton, const Rig& rig, const PairRuleInput
 }
 
 }  // namespace
+
+std::vector<int> carrier_parents(const Skeleton& skeleton, const Rig& rig) {
+  std::vector<char> carries(skeleton.joints.size(), 0);
+  for (const RigEllipsoid& e : rig.ellipsoids) carries[e.joint] = 1;
+  std::vector<int> up(skeleton.joints.size(), -1);
+  for (int j = 0; j < skeleton.size(); ++j) {
+    for (int p = skeleton.joints[j].parent; p >= 0; p = skeleton.joints[p].parent) {
+      if (carries[p]) {
+        up[j] = p;
+        break;
+      }
+    }
+  }
+  return up;
+}
 
 PairPolicy pair_policy(const Character& character, const Rig& rig) {
   const Skeleton& skeleton = character.skeleton;

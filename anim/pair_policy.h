@@ -56,6 +56,10 @@ struct PairPolicy {
   std::vector<PairRule> rules;  ///< size × size, symmetric; the diagonal is SameBone
   PairRule rule(int a, int b) const { return rules[static_cast<size_t>(a) * size + b]; }
 };
+/// The carrier tree: each joint's nearest proper ancestor that carries an ellipsoid of `rig`
+/// (-1: none). Parent-child pairs are the pairs (j, up[j]).
+std::vector<int> carrier_parents(const Skeleton& skeleton, const Rig& rig);
+
 PairPolicy pair_policy(const Character& character, const Rig& rig);
 
 /// Glob match of a whole name: '*' any run of characters (also none, also '/'), '?' one

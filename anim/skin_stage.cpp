@@ -18,17 +18,6 @@ struct SkinStage::Character {
   std::vector<SkippedPair> skipped;
 };
 
-namespace {
-
-bool animated(const SceneCharacter& ch) {
-  for (const JointTrack& t : ch.clip_data.tracks) {
-    if (!t.translation.empty() || !t.rotation.empty() || !t.scale.empty()) return true;
-  }
-  return false;
-}
-
-}  // namespace
-
 SkinStage::SkinStage(const Scene& scene, std::vector<std::string>& names, bool proxies)
     : on_skin_(scene.characters.size(), 0) {
   if (proxies) return;
@@ -43,7 +32,7 @@ SkinStage::SkinStage(const Scene& scene, std::vector<std::string>& names, bool p
     if (skin.regions.empty()) continue;
     Character sc;
     sc.index = c;
-    sc.checker = prepare_skin_checker(ch.character, ch.rig, std::move(skin), animated(ch));
+    sc.checker = prepare_skin_checker(ch.character, ch.rig, std::move(skin), is_animated(ch));
     const std::string prefix = scene.characters.size() == 1 ? "" : ch.name + "/";
     for (const SkinRegion& r : sc.checker.skin.regions) {
       const std::string name = prefix + ch.character.skeleton.joints[r.joint].name;
