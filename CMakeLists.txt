@@ -6,6 +6,14 @@ option(OVOID_BUILD_BENCH "Build the benchmarks (needs Google Benchmark, FCL, lib
 option(OVOID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(OVOID_BUILD_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only)" OFF)
 
+# ccache when installed (scripts/setup.sh installs it): paths relative to the source tree, so
+# clones in other folders share the cache.
+find_program(OVOID_CCACHE ccache)
+if(OVOID_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR}
+                                  CCACHE_NOHASHDIR=1 ${OVOID_CCACHE})
+endif()
+
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

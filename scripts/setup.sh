@@ -8,7 +8,7 @@ set -euo pipefail
 
 packages=(
   # build (build.sh, test.sh, demo.sh)
-  build-essential cmake pkg-config git
+  build-essential cmake pkg-config git ccache
   libeigen3-dev libgmp-dev
   catch2 libbenchmark-dev
   libfcl-dev libccd-dev

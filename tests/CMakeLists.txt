@@ -8,6 +8,9 @@ function(ovoid_test name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              OVOID_TEST_CACHE="${CMAKE_CURRENT_BINARY_DIR}/cache")
+  if(OVOID_SANITIZE)
+    target_compile_definitions(${name} PRIVATE OVOID_SANITIZED=1)
+  endif()
   # Sanitizer builds: Mesa's never-freed process state is not ovoid's leak (tests/lsan.supp).
   catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES SKIP_RETURN_CODE 77
                        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <set>
@@ -120,9 +121,9 @@ TEST_CASE(
   // OVOID_SKIN_BRUTE_STEP=1 checks every frame of every animation (a few minutes).
   const char* step_env = std::getenv("OVOID_SKIN_BRUTE_STEP");
   const int step = step_env != nullptr         ? std::max(1, std::atoi(step_env))
-                   : name == "cesium_man.glb"  ? 1
-                   : name == "bcn_epileptic.x" ? 20
-                                               : 10;
+                   : name == "cesium_man.glb"  ? ovoid::test::kSanitizerStride
+                   : name == "bcn_epileptic.x" ? 20 * ovoid::test::kSanitizerStride
+                                               : 10 * ovoid::test::kSanitizerStride;
   CAPTURE(name, step);
   Loaded l = load(name);
   // The pairs never checked, by their definitions.
@@ -263,7 +264,7 @@ TEST_CASE(
   Loaded l = load(name);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uniform(-1, 1);
-  const int poses = 12;
+  const int poses = ovoid::test::kSanitizerStride > 1 ? 4 : 12;
   int with_hits = 0;
   long pair_frames = 0;
   for (int k = 0; k < poses; ++k) {
@@ -310,7 +311,11 @@ TEST_CASE("ovoid check's report on a skinned character is the brute force's, fra
       ovoid::test::brute_force_pairs(l.character, l.checker.skin);
   const ovoid::anim::Clip& clip = scene.characters.front().clip_data;
   std::set<std::tuple<int, std::string, std::string>> brute;
-  for (int k = r.first_frame; k <= r.last_frame; ++k) {
+  // Under the sanitizers every kSanitizerStride-th frame (the report's other frames dropped).
+  const int stride = ovoid::test::kSanitizerStride;
+  for (auto it = reported.begin(); it != reported.end();)
+    it = (std::get<0>(*it) - r.first_frame) % stride != 0 ? reported.erase(it) : std::next(it);
+  for (int k = r.first_frame; k <= r.last_frame; k += stride) {
     ovoid::anim::check_skin_frame(l.checker, frame_pose(l.character, clip, k), false);
     for (const auto& [a, b] :
          ovoid::test::brute_force_hits(l.checker.skin, l.checker.positions, pairs.checked)) {

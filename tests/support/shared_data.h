@@ -32,4 +32,13 @@ inline std::string shared_data(const std::string& name) {
   return p.string();
 }
 
+/// How much sparser the slow brute-force comparisons on shared data sample under the address and
+/// undefined sanitizers (which run every test 10-30 times slower): the Release run compares every
+/// frame; the sanitizer run takes every kSanitizerStride-th, enough to exercise the same code.
+#ifdef OVOID_SANITIZED
+inline constexpr int kSanitizerStride = 6;
+#else
+inline constexpr int kSanitizerStride = 1;
+#endif
+
 }  // namespace ovoid::test
