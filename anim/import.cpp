@@ -292,25 +292,18 @@ void add_rigid_vertices(const aiScene& scene, const Skeleton& skeleton,
   for (int j = 0; j < static_cast<int>(nodes.size()); ++j) {
     const std::string name = nodes[j]->mName.C_Str();
     if (nodes[j]->mNumMeshes == 0 || is_helper(name)) continue;
-    int owner = j;
-    Eigen::Affine3d to_owner = Eigen::Affine3d::Identity();
+    RigidOwner owner{j};
     if (!skin_bones.empty()) {
-      owner = -1;
-      for (int a = j; a >= 0; a = skeleton.joints[a].parent) {
-        if (skin_bones.count(skeleton.joints[a].name)) {
-          owner = a;
-          break;
-        }
-        to_owner = to_affine(skeleton.joints[a].rest) * to_owner;
-      }
-      if (owner < 0) continue;  // a mesh outside the skeleton: not part of the body
+      const std::optional<RigidOwner> above = rigid_mesh_owner(skeleton, skin_bones, j);
+      if (!above) continue;  // a mesh outside the skeleton: not part of the body
+      owner = *above;
     }
     for (unsigned k = 0; k < nodes[j]->mNumMeshes; ++k) {
       const aiMesh& mesh = *scene.mMeshes[nodes[j]->mMeshes[k]];
       if (mesh.mNumBones > 0) continue;  // skinned: add_skinned_vertices
       for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
         const aiVector3D& p = mesh.mVertices[v];
-        skin.push_back({owner, 1.0, to_owner * Eigen::Vector3d(p.x, p.y, p.z)});
+        skin.push_back({owner.joint, 1.0, owner.to_owner * Eigen::Vector3d(p.x, p.y, p.z)});
       }
     }
   }

@@ -12,6 +12,19 @@ Eigen::Affine3d to_affine(const LocalTransform& t) {
   return m;
 }
 
+std::optional<RigidOwner> rigid_mesh_owner(const Skeleton& skeleton,
+                                           const std::set<std::string>& skin_bones, int node) {
+  RigidOwner owner;
+  for (int a = node; a >= 0; a = skeleton.joints[a].parent) {
+    if (skin_bones.count(skeleton.joints[a].name)) {
+      owner.joint = a;
+      return owner;
+    }
+    owner.to_owner = to_affine(skeleton.joints[a].rest) * owner.to_owner;
+  }
+  return std::nullopt;
+}
+
 std::optional<int> Skeleton::find_joint(const std::string& name) const {
   for (int i = 0; i < size(); ++i) {
     if (joints[i].name == name) return i;

@@ -15,6 +15,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,17 @@ struct Skeleton {
   /// True when `ancestor` is `joint` or one of its ancestors.
   bool is_ancestor(int ancestor, int joint) const;
 };
+
+/// Where a rigid (unskinned) mesh on joint `node` hangs in a skinned file: the nearest joint at or
+/// above `node` whose name is a skin bone, and the node's rest transform relative to it (vertices
+/// map by `to_owner` into the owner's frame). nullopt: no skin bone above (a mesh outside the
+/// body). Used by import_character and import_skin alike, so both give a mesh the same owner.
+struct RigidOwner {
+  int joint = -1;
+  Eigen::Affine3d to_owner = Eigen::Affine3d::Identity();
+};
+std::optional<RigidOwner> rigid_mesh_owner(const Skeleton& skeleton,
+                                           const std::set<std::string>& skin_bones, int node);
 
 /// One local transform per joint.
 using Pose = std::vector<LocalTransform>;

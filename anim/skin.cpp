@@ -296,25 +296,18 @@ void add_rigid_meshes(SkinInputs& inputs, const aiScene& scene, const Character&
   const Skeleton& skeleton = character.skeleton;
   for (int j = 0; j < static_cast<int>(nodes.size()); ++j) {
     if (nodes[j]->mNumMeshes == 0) continue;
-    int owner = j;
-    Eigen::Affine3d to_owner = Eigen::Affine3d::Identity();
+    RigidOwner owner{j};
     if (!skin_bones.empty()) {
-      owner = -1;
-      for (int a = j; a >= 0; a = skeleton.joints[a].parent) {
-        if (skin_bones.count(skeleton.joints[a].name)) {
-          owner = a;
-          break;
-        }
-        to_owner = to_affine(skeleton.joints[a].rest) * to_owner;
-      }
-      if (owner < 0) continue;  // a mesh outside the skeleton: not part of the body
+      const std::optional<RigidOwner> above = rigid_mesh_owner(skeleton, skin_bones, j);
+      if (!above) continue;  // a mesh outside the skeleton: not part of the body
+      owner = *above;
     } else if (!character.is_bone[j]) {
       continue;  // a helper (Biped footsteps) or an end site: not a body part
     }
     for (unsigned k = 0; k < nodes[j]->mNumMeshes; ++k) {
       const aiMesh& mesh = *scene.mMeshes[nodes[j]->mMeshes[k]];
       if (mesh.mNumBones > 0) continue;
-      const int slot = inputs.slots.add(owner, to_owner);
+      const int slot = inputs.slots.add(owner.joint, owner.to_owner);
       add_mesh(inputs, mesh, VertexWeights(mesh.mNumVertices, {{slot, 1.0}}));
     }
   }

@@ -13,9 +13,17 @@
 // (overlapping or touching, depth -1 as the bound: today's `ovoid check` default).
 //
 // Usage: ovoid_body_measure [--tolerance-fraction F] [--girth-scale K] [--part NAME=K]... [--pairs]
-// CLIP.bvh...
+// [--geometry] CLIP.bvh...
 //   prints one Markdown row per clip: clip, frames, stature (file units), frames with a collision
 //   before / after (and %); --pairs lists the colliding pairs after, with their frame counts.
+//   --geometry: instead, a body-model-free audit of the clip's own skeleton: per frame, how close
+//   either forearm's axis (elbow to wrist joint) comes to the trunk's axis (the hip joints'
+//   midpoint to the shoulder joints' midpoint, posed), in units of the stature H. No adult trunk
+//   leaves a forearm axis room within its own half-depth plus the forearm's radius: ANSUR II's
+//   5th-percentile waist depth / 2 is .054 H (men, 18.8 of 175.6 cm; BODY.md §2), the wrist radius
+//   .015 H. Prints the smallest approach, its frame, and the frames closer than .03/.05/.07 H.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -143,11 +151,58 @@ Count measure(const Character& c, const Clip& clip, const Rig& rig, const std::v
   return count;
 }
 
+/// --geometry (see the header): the nearest approach per frame of a forearm axis to the trunk axis.
+void print_geometry(const std::string& path, const Character& c, const Clip& clip, double h) {
+  const Skeleton& s = c.skeleton;
+  const std::vector<std::vector<int>> children = s.children();
+  auto find = [&](BodyPart part, int side) {
+    for (int j = 0; j < s.size(); ++j) {
+      const std::string child = children[j].empty() ? "" : s.joints[children[j][0]].name;
+      if (!c.is_end_site[j] && body_part(s.joints[j].name, child) == part &&
+          side_of(s.joints[j].name) == side)
+        return j;
+    }
+    return -1;
+  };
+  const int lt = find(BodyPart::Thigh, 1), rt = find(BodyPart::Thigh, -1);
+  const int lu = find(BodyPart::UpperArm, 1), ru = find(BodyPart::UpperArm, -1);
+  const int lf = find(BodyPart::ForeArm, 1), rf = find(BodyPart::ForeArm, -1);
+  const int lh = find(BodyPart::Hand, 1), rh = find(BodyPart::Hand, -1);
+  const std::string name = std::filesystem::path(path).filename().string();
+  if (std::min({lt, rt, lu, ru, lf, rf, lh, rh}) < 0) {
+    std::printf("| %s | (no thighs, upper arms, forearms and hands found by name) |\n",
+                name.c_str());
+    return;
+  }
+  const int frames = clip.frame_count();
+  double nearest = INFINITY;
+  int at = -1, below[3] = {0, 0, 0};
+  for (int k = 0; k < frames; ++k) {
+    const std::vector<Eigen::Affine3d> w =
+        forward_kinematics(s, sample(s, clip, clip.start + k / clip.fps));
+    const Eigen::Vector3d p = 0.5 * (w[lt].translation() + w[rt].translation());
+    const Eigen::Vector3d q = 0.5 * (w[lu].translation() + w[ru].translation());
+    double d = INFINITY;
+    for (const auto& [elbow, wrist] : {std::pair{lf, lh}, std::pair{rf, rh}}) {
+      for (int i = 0; i <= 20; ++i) {  // the forearm axis, every 5 %
+        const Eigen::Vector3d x =
+            w[elbow].translation() + i / 20.0 * (w[wrist].translation() - w[elbow].translation());
+        const double t = (x - p).dot(q - p) / (q - p).squaredNorm();
+        if (t > 0.0 && t < 1.0) d = std::min(d, (x - (p + t * (q - p))).norm() / h);
+      }
+    }
+    if (d < nearest) nearest = d, at = k;
+    for (int b = 0; b < 3; ++b) below[b] += d < 0.03 + 0.02 * b;
+  }
+  std::printf("| %s | %d | %.4f H (frame %d) | %d | %d | %d |\n", name.c_str(), frames, nearest, at,
+              below[0], below[1], below[2]);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   double fraction = 0.01 / 1.75;
-  bool list_pairs = false;
+  bool list_pairs = false, geometry = false;
   ovoid::anim::BodyMeasurements measurements;
   std::vector<std::string> clips;
   for (int i = 1; i < argc; ++i) {
@@ -163,9 +218,21 @@ int main(int argc, char** argv) {
                                                  std::atof(spec.substr(eq + 1).c_str()));
     } else if (a == "--pairs") {
       list_pairs = true;
+    } else if (a == "--geometry") {
+      geometry = true;
     } else {
       clips.push_back(a);
     }
+  }
+  if (geometry) {
+    std::printf(
+        "| clip | frames | nearest forearm axis to the trunk axis | frames < .03 H | < .05 H | "
+        "< .07 H |\n|---|---|---|---|---|---|\n");
+    for (const std::string& path : clips) {
+      const Character c = import_character(path);
+      print_geometry(path, c, select_clip(c, ""), build_body_model(c, measurements).height);
+    }
+    return 0;
   }
   std::printf(
       "| clip | frames | stature (file units) | tolerance | before, any touch | before | after "
