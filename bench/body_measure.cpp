@@ -21,7 +21,8 @@
 //   midpoint to the shoulder joints' midpoint, posed), in units of the stature H. No adult trunk
 //   leaves a forearm axis room within its own half-depth plus the forearm's radius: ANSUR II's
 //   5th-percentile waist depth / 2 is .054 H (men, 18.8 of 175.6 cm; BODY.md §2), the wrist radius
-//   .015 H. Prints the smallest approach, its frame, and the frames closer than .03/.05/.07 H.
+//   .015 H. Prints the shoulder joints' half-distance in the rest pose, the smallest approach, its
+//   frame, and the frames closer than .03/.05/.07 H.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -174,6 +175,8 @@ void print_geometry(const std::string& path, const Character& c, const Clip& cli
                 name.c_str());
     return;
   }
+  const std::vector<Eigen::Affine3d> rest = forward_kinematics(s, rest_pose(s));
+  const double shoulders = 0.5 * (rest[lu].translation() - rest[ru].translation()).norm() / h;
   const int frames = clip.frame_count();
   double nearest = INFINITY;
   int at = -1, below[3] = {0, 0, 0};
@@ -194,8 +197,8 @@ void print_geometry(const std::string& path, const Character& c, const Clip& cli
     if (d < nearest) nearest = d, at = k;
     for (int b = 0; b < 3; ++b) below[b] += d < 0.03 + 0.02 * b;
   }
-  std::printf("| %s | %d | %.4f H (frame %d) | %d | %d | %d |\n", name.c_str(), frames, nearest, at,
-              below[0], below[1], below[2]);
+  std::printf("| %s | %d | %.3f H | %.4f H (frame %d) | %d | %d | %d |\n", name.c_str(), frames,
+              shoulders, nearest, at, below[0], below[1], below[2]);
 }
 
 }  // namespace
@@ -226,8 +229,8 @@ int main(int argc, char** argv) {
   }
   if (geometry) {
     std::printf(
-        "| clip | frames | nearest forearm axis to the trunk axis | frames < .03 H | < .05 H | "
-        "< .07 H |\n|---|---|---|---|---|---|\n");
+        "| clip | frames | shoulder joints' half-distance (rest) | nearest forearm axis to the "
+        "trunk axis | frames < .03 H | < .05 H | < .07 H |\n|---|---|---|---|---|---|---|\n");
     for (const std::string& path : clips) {
       const Character c = import_character(path);
       print_geometry(path, c, select_clip(c, ""), build_body_model(c, measurements).height);
