@@ -38,6 +38,14 @@ const char* to_string(SkipReason reason) {
   return "";
 }
 
+namespace {
+/// Whether e is the ellipsoid of its bone (named by it), not an extra one of the scene.
+bool is_bone_of(const Scene& scene, const SceneEllipsoid& e) {
+  const SceneCharacter& ch = scene.characters[e.character];
+  return ch.rig.ellipsoids[e.ellipsoid].name == ch.character.skeleton.joints[e.joint].name;
+}
+}  // namespace
+
 PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
                        const std::vector<Ellipsoid>& rest, const std::vector<std::string>& names,
                        const std::vector<char>& on_skin)
@@ -56,7 +64,13 @@ PairFilter::PairFilter(const Scene& scene, const std::vector<SceneEllipsoid>& el
   for (int i = 0; i < n_; ++i) {
     for (int j = i + 1; j < n_; ++j) {
       const SceneEllipsoid &p = ellipsoids[i], &q = ellipsoids[j];
-      if (p.character != q.character) continue;
+      if (p.character != q.character) {
+        // Two skinned characters' bone pairs: the skin stage decides them on both skins.
+        if (!on_skin.empty() && on_skin[p.character] && on_skin[q.character] &&
+            is_bone_of(scene, p) && is_bone_of(scene, q))
+          table_[slot(i, j)] = SkipReason::OnSkin;
+        continue;
+      }
       const std::vector<int>& parent = up[p.character];
       SkipReason& reason = table_[slot(i, j)];
       const SceneCharacter& ch = scene.characters[p.character];

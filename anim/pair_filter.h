@@ -33,7 +33,8 @@ enum class SkipReason : unsigned char {
   JointNeighbourhood,
   RestOverlap,
   Ignored,
-  OnSkin  ///< a skin character's own bone pair: the skin stage decides it
+  OnSkin  ///< a skin character's own bone pair, or one across two skinned characters: the skin
+          ///< stage decides it
 };
 
 /// The reason as the report words it ("same bone", "parent-child", ...; "" for None).

@@ -6,6 +6,8 @@
 
 #include "anim/skin.h"
 #include "anim/skin_check.h"
+#include "anim/skin_tree.h"
+#include "core/classify.h"
 
 namespace ovoid::anim {
 
@@ -68,6 +70,24 @@ SkinStage::SkinStage(const Scene& scene, std::vector<std::string>& names, bool p
     on_skin_[c] = 1;
     characters_.push_back(std::move(sc));
   }
+  // Across two skinned characters every region pair is checked (none shares a joint or a mesh
+  // edge, none is in contact by construction), unless the scene ignores it.
+  for (int x = 0; x < static_cast<int>(characters_.size()); ++x) {
+    for (int y = x + 1; y < static_cast<int>(characters_.size()); ++y) {
+      const Character &cx = characters_[x], &cy = characters_[y];
+      for (int rx = 0; rx < static_cast<int>(cx.name_of.size()); ++rx) {
+        for (int ry = 0; ry < static_cast<int>(cy.name_of.size()); ++ry) {
+          const int a = cx.name_of[rx], b = cy.name_of[ry];
+          if (ignore.count(std::minmax(names[a], names[b])) > 0) {
+            const auto [first, second] = names[a] < names[b] ? std::pair{a, b} : std::pair{b, a};
+            cross_skipped_.push_back({first, second, to_string(SkipReason::Ignored)});
+            continue;
+          }
+          cross_.push_back({x, rx, y, ry});
+        }
+      }
+    }
+  }
 }
 
 SkinStage::~SkinStage() = default;
@@ -80,11 +100,12 @@ bool SkinStage::any() const {
 std::vector<SkippedPair> SkinStage::skipped() const {
   std::vector<SkippedPair> out;
   for (const Character& c : characters_) out.insert(out.end(), c.skipped.begin(), c.skipped.end());
+  out.insert(out.end(), cross_skipped_.begin(), cross_skipped_.end());
   return out;
 }
 
 long SkinStage::checked_pairs() const {
-  long n = 0;
+  long n = static_cast<long>(cross_.size());
   for (const Character& c : characters_)
     n += static_cast<long>(std::count(c.ignored.begin(), c.ignored.end(), 0));
   return n;
@@ -105,6 +126,30 @@ const std::vector<SkinPairHit>& SkinStage::check_frame(
       if (pair != c.checker.pairs.end() && c.ignored[pair - c.checker.pairs.begin()]) continue;
       int a = c.name_of[h.a], b = c.name_of[h.b];
       hits_.push_back({a, b, h.depth, h.contact});
+    }
+  }
+  // Across characters: the same certified cull on both characters' grown region ellipsoids,
+  // then the exact test on the two skins' triangles.
+  for (const CrossPair& p : cross_) {
+    SkinChecker &x = characters_[p.x].checker, &y = characters_[p.y].checker;
+    ++stats.region_pairs;
+    if (classify(x.world[p.rx], y.world[p.ry]).relation == Relation::Separated) {
+      ++stats.culled;
+      continue;
+    }
+    ++stats.confirmed;
+    for (auto [checker, r] : {std::pair{&x, p.rx}, std::pair{&y, p.ry}}) {
+      if (checker->refitted_at[r] != checker->serial) {
+        refit(checker->trees[r], checker->skin, checker->positions);
+        checker->refitted_at[r] = checker->serial;
+      }
+    }
+    const SkinPairResult pair = intersect_regions(RegionOnSkin{x.trees[p.rx], x.skin, x.positions},
+                                                  RegionOnSkin{y.trees[p.ry], y.skin, y.positions});
+    stats.triangle_tests += pair.triangle_tests;
+    if (pair.intersects) {
+      hits_.push_back({characters_[p.x].name_of[p.rx], characters_[p.y].name_of[p.ry], pair.depth,
+                       pair.contact});
     }
   }
   return hits_;

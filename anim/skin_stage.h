@@ -5,9 +5,11 @@
 // skin's"): its own pairs of bones are decided by a SkinChecker (skin_check.h) — deformed skin,
 // certified bounding ellipsoids that cull, exact triangle tests that confirm — and the pairs it
 // never checks are its own (parent-child, mesh-adjacent, fingers of one hand, intersecting in
-// the rest pose). Pairs across characters, and extra ellipsoids of the scene, stay with the
-// ellipsoid narrow stage (narrow.h). `--proxies` turns the stage off: every pair is answered on
-// the ellipsoids, as before.
+// the rest pose). Pairs across two skinned characters are decided on their two skins the same
+// way (every region pair, culled by the two grown ellipsoids, confirmed on the triangles); pairs
+// between a skinned character and one without a skin, and extra ellipsoids of the scene, stay
+// with the ellipsoid narrow stage (narrow.h). `--proxies` turns the stage off: every pair is
+// answered on the ellipsoids, as before.
 //
 // Names: a region is named by its bone, as the bone's ellipsoid is ("CHARACTER/BONE" with several
 // characters); a region whose bone carries no ellipsoid (too few vertices to fit one) gets its
@@ -63,7 +65,8 @@ class SkinStage {
   ~SkinStage();
   SkinStage(SkinStage&&) noexcept;
 
-  /// Per character: its own bone pairs are decided on the skin.
+  /// Per character: its own bone pairs, and those with another such character, are decided on
+  /// the skin.
   const std::vector<char>& on_skin() const { return on_skin_; }
   bool any() const;
   /// The skin's pairs never checked and the scene's ignores among the skin pairs, by names.
@@ -79,8 +82,14 @@ class SkinStage {
 
  private:
   struct Character;
+  /// A region pair across two skinned characters (indices into characters_ and their regions).
+  struct CrossPair {
+    int x = -1, rx = -1, y = -1, ry = -1;
+  };
   std::vector<char> on_skin_;
   std::vector<Character> characters_;
+  std::vector<CrossPair> cross_;
+  std::vector<SkippedPair> cross_skipped_;
   std::vector<SkinPairHit> hits_;
 };
 

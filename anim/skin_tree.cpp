@@ -199,9 +199,12 @@ Eigen::Vector3d meeting_point(const std::array<Eigen::Vector3d, 3>& s,
   return point;
 }
 
-/// The depth of `a` behind `b`'s surface, flooded from `seeds` (see skin_tree.h).
-double depth_behind(const RegionTree& a, const RegionTree& b, const Skin& skin,
-                    const std::vector<Eigen::Vector3d>& x, const std::vector<int>& seeds) {
+/// The depth of `a` behind `b`'s surface, flooded from `seeds` (vertices of a's skin; see
+/// skin_tree.h).
+double depth_behind(const RegionOnSkin& a_on, const RegionOnSkin& b,
+                    const std::vector<int>& seeds) {
+  const RegionTree& a = a_on.tree;
+  const std::vector<Eigen::Vector3d>& x = a_on.positions;
   std::vector<char> seen(a.vertices.size(), 0);
   std::vector<int> queue;
   auto local = [&](int v) {
@@ -216,7 +219,7 @@ double depth_behind(const RegionTree& a, const RegionTree& b, const Skin& skin,
   for (size_t head = 0; head < queue.size(); ++head) {
     const int i = queue[head];
     const Eigen::Vector3d& p = x[a.vertices[i]];
-    const ClosestOnRegion c = closest_on_region(b, skin, x, p);
+    const ClosestOnRegion c = closest_on_region(b.tree, b.skin, b.positions, p);
     if (!((p - c.point).dot(c.normal) < 0)) continue;  // not behind: the flood stops here
     depth = std::max(depth, std::sqrt(c.squared_distance));
     for (int k = a.neighbour_begin[i]; k < a.neighbour_begin[i + 1]; ++k) {
@@ -279,6 +282,17 @@ void refit(RegionTree& tree, const Skin& skin, const std::vector<Eigen::Vector3d
 
 SkinPairResult intersect_regions(const RegionTree& a, const RegionTree& b, const Skin& skin,
                                  const std::vector<Eigen::Vector3d>& positions, bool first_only) {
+  return intersect_regions(RegionOnSkin{a, skin, positions}, RegionOnSkin{b, skin, positions},
+                           first_only);
+}
+
+SkinPairResult intersect_regions(const RegionOnSkin& a_on, const RegionOnSkin& b_on,
+                                 bool first_only) {
+  const RegionTree &a = a_on.tree, &b = b_on.tree;
+  const Skin &skin_a = a_on.skin, &skin_b = b_on.skin;
+  const std::vector<Eigen::Vector3d>&xa = a_on.positions, &xb = b_on.positions;
+  // Welded vertices are shared only within one skin.
+  const bool one_skin = &skin_a == &skin_b && &xa == &xb;
   SkinPairResult result;
   if (a.nodes.empty() || b.nodes.empty()) return result;
   std::vector<int> seeds_a, seeds_b;
@@ -301,36 +315,34 @@ SkinPairResult intersect_regions(const RegionTree& a, const RegionTree& b, const
     }
     for (int i = p.begin; i < p.end; ++i) {
       const int s = a.triangles[i];
-      const Eigen::AlignedBox3d box_s = triangle_box(skin, positions, s);
+      const Eigen::AlignedBox3d box_s = triangle_box(skin_a, xa, s);
       if (!box_s.intersects(q.box)) continue;
       bool degenerate_s = false, checked_s = false;
       for (int j = q.begin; j < q.end; ++j) {
         const int t = b.triangles[j];
-        if (share_vertex(skin.triangles[s], skin.triangles[t])) continue;
-        if (!box_s.intersects(triangle_box(skin, positions, t))) continue;
-        if (!checked_s) degenerate_s = degenerate(skin, positions, s), checked_s = true;
+        if (one_skin && share_vertex(skin_a.triangles[s], skin_b.triangles[t])) continue;
+        if (!box_s.intersects(triangle_box(skin_b, xb, t))) continue;
+        if (!checked_s) degenerate_s = degenerate(skin_a, xa, s), checked_s = true;
         if (degenerate_s) break;
-        if (degenerate(skin, positions, t)) continue;
+        if (degenerate(skin_b, xb, t)) continue;
         ++result.triangle_tests;
-        const Kernel::Triangle_3 ts = triangle(skin, positions, s),
-                                 tt = triangle(skin, positions, t);
+        const Kernel::Triangle_3 ts = triangle(skin_a, xa, s), tt = triangle(skin_b, xb, t);
         if (!CGAL::do_intersect(ts, tt)) continue;
         if (!result.intersects) {
           result.intersects = true;
-          const std::array<int, 3>&fs = skin.triangles[s], &ft = skin.triangles[t];
-          result.contact = meeting_point({positions[fs[0]], positions[fs[1]], positions[fs[2]]},
-                                         {positions[ft[0]], positions[ft[1]], positions[ft[2]]});
+          const std::array<int, 3>&fs = skin_a.triangles[s], &ft = skin_b.triangles[t];
+          result.contact =
+              meeting_point({xa[fs[0]], xa[fs[1]], xa[fs[2]]}, {xb[ft[0]], xb[ft[1]], xb[ft[2]]});
         }
         ++result.intersecting_pairs;
         if (first_only) return result;
-        for (int v : skin.triangles[s]) seeds_a.push_back(v);
-        for (int v : skin.triangles[t]) seeds_b.push_back(v);
+        for (int v : skin_a.triangles[s]) seeds_a.push_back(v);
+        for (int v : skin_b.triangles[t]) seeds_b.push_back(v);
       }
     }
   }
   if (result.intersects) {
-    result.depth = std::max(depth_behind(a, b, skin, positions, seeds_a),
-                            depth_behind(b, a, skin, positions, seeds_b));
+    result.depth = std::max(depth_behind(a_on, b_on, seeds_a), depth_behind(b_on, a_on, seeds_b));
   }
   return result;
 }

@@ -78,6 +78,20 @@ SkinPairResult intersect_regions(const RegionTree& a, const RegionTree& b, const
                                  const std::vector<Eigen::Vector3d>& positions,
                                  bool first_only = false);
 
+/// A region of one skin at a frame: its tree (refitted on `positions`), the skin and its deformed
+/// vertices.
+struct RegionOnSkin {
+  const RegionTree& tree;
+  const Skin& skin;
+  const std::vector<Eigen::Vector3d>& positions;
+};
+
+/// The same for regions of two different skins (two characters): no triangle pair shares a
+/// vertex, so every pair is tested; the depth floods each region behind the other's surface as
+/// above, each on its own skin's pseudo-normals.
+SkinPairResult intersect_regions(const RegionOnSkin& a, const RegionOnSkin& b,
+                                 bool first_only = false);
+
 /// The closest point of the tree's triangles to x and the angle-weighted pseudo-normal there
 /// (not normalised; see above), by Ericson §5.1.5 per triangle with box pruning. Precondition:
 /// the tree has triangles.

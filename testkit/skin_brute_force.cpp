@@ -1,5 +1,7 @@
 #include "testkit/skin_brute_force.h"
 
+#include <Eigen/Geometry>
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
@@ -111,6 +113,38 @@ bool regions_intersect_brute_force(const anim::Skin& skin, const std::vector<Eig
         for (int j : g) shared = shared || i == j;
       if (shared || flat_b[k]) continue;
       if (triangles_intersect(x[f[0]], x[f[1]], x[f[2]], x[g[0]], x[g[1]], x[g[2]])) return true;
+    }
+  }
+  return false;
+}
+
+bool regions_intersect_brute_force(const anim::Skin& skin_a, const std::vector<Eigen::Vector3d>& xa,
+                                   int a, const anim::Skin& skin_b,
+                                   const std::vector<Eigen::Vector3d>& xb, int b) {
+  auto box = [](const anim::Skin& skin, const std::vector<Eigen::Vector3d>& x, int t) {
+    const std::array<int, 3>& f = skin.triangles[t];
+    Eigen::AlignedBox3d out(x[f[0]]);
+    out.extend(x[f[1]]);
+    out.extend(x[f[2]]);
+    return out;
+  };
+  const std::vector<int>& tb = skin_b.regions[b].triangles;
+  std::vector<Eigen::AlignedBox3d> boxes_b;
+  std::vector<char> flat_b;
+  for (int t : tb) {
+    const std::array<int, 3>& g = skin_b.triangles[t];
+    boxes_b.push_back(box(skin_b, xb, t));
+    flat_b.push_back(collinear(xb[g[0]], xb[g[1]], xb[g[2]]));
+  }
+  for (int s : skin_a.regions[a].triangles) {
+    const std::array<int, 3>& f = skin_a.triangles[s];
+    if (collinear(xa[f[0]], xa[f[1]], xa[f[2]])) continue;
+    const Eigen::AlignedBox3d box_s = box(skin_a, xa, s);
+    for (size_t k = 0; k < tb.size(); ++k) {
+      if (flat_b[k] || !box_s.intersects(boxes_b[k])) continue;
+      const std::array<int, 3>& g = skin_b.triangles[tb[k]];
+      if (triangles_intersect(xa[f[0]], xa[f[1]], xa[f[2]], xb[g[0]], xb[g[1]], xb[g[2]]))
+        return true;
     }
   }
   return false;

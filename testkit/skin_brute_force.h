@@ -33,6 +33,14 @@ bool triangles_intersect(const Eigen::Vector3d& a0, const Eigen::Vector3d& a1,
 bool regions_intersect_brute_force(const anim::Skin& skin,
                                    const std::vector<Eigen::Vector3d>& positions, int a, int b);
 
+/// Whether any triangle of region a of skin_a (at positions xa) meets any triangle of region b of
+/// another skin (two characters: no vertex is shared). Every triangle pair whose exact bounding
+/// boxes (the corners' coordinates' min and max, no rounding) overlap is tested; no ellipsoid,
+/// no tree.
+bool regions_intersect_brute_force(const anim::Skin& skin_a, const std::vector<Eigen::Vector3d>& xa,
+                                   int a, const anim::Skin& skin_b,
+                                   const std::vector<Eigen::Vector3d>& xb, int b);
+
 struct BruteForceSkin {
   std::vector<std::pair<int, int>> checked;  ///< region pairs a < b never skipped
   /// Skipped pairs with the checker's reason words ("parent-child", "mesh-adjacent", "fingers of

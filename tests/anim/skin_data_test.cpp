@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <iterator>
 #include <map>
@@ -326,6 +328,67 @@ TEST_CASE("ovoid check's report on a skinned character is the brute force's, fra
     }
   }
   CHECK(reported.size() > 0);
+  CHECK(reported == brute);
+}
+
+TEST_CASE(
+    "two skinned characters in one scene: their pairs are decided on both skins, as the brute "
+    "force says",
+    "[anim][skin][data]") {
+  // Two Cesium Men 0.4 m apart side by side: their swinging arms cross in some frames. The report's
+  // cross-character pairs (collisions and contacts, level skin) against the brute force on the
+  // two deformed skins: every region pair, every triangle pair whose exact boxes overlap
+  // (testkit's own triangle test; no ellipsoid, no tree).
+  const std::string path = ovoid::test::shared_data("cesium_man.glb");
+  const std::filesystem::path dir = std::filesystem::path(OVOID_TEST_CACHE) / "two_skins";
+  std::filesystem::create_directories(dir);
+  const double dx = 0.4;
+  {
+    std::ofstream scene(dir / "scene.json");
+    scene << "{\"version\": 1, \"characters\": [{\"name\": \"a\", \"clip\": \"" << path
+          << "\"}, {\"name\": \"b\", \"clip\": \"" << path
+          << "\", \"placement\": {\"translation\": [" << dx << ", 0, 0]}}]}";
+  }
+  const ovoid::anim::Scene scene = ovoid::anim::load_scene((dir / "scene.json").string());
+  const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, {});
+  const int stride = 2 * ovoid::test::kSanitizerStride;
+  std::set<std::tuple<int, std::string, std::string>> reported;
+  for (const auto* list : {&r.collisions, &r.contacts}) {
+    for (const ovoid::anim::PairSummary& p : *list) {
+      const std::string &x = r.names[p.a], &y = r.names[p.b];
+      if (x.substr(0, 2) == y.substr(0, 2)) continue;  // one character's own pair
+      CHECK(p.skin);
+      for (const auto& [first, last] : p.intervals)
+        for (int k = first; k <= last; ++k)
+          if ((k - r.first_frame) % stride == 0) reported.insert({k, x, y});
+    }
+  }
+  Loaded a = load("cesium_man.glb");
+  ovoid::anim::SkinChecker b = a.checker;
+  const ovoid::anim::Clip& clip = scene.characters.front().clip_data;
+  const auto& joints = a.character.skeleton.joints;
+  const Eigen::Affine3d placement(Eigen::Translation3d(dx, 0, 0));
+  std::set<std::tuple<int, std::string, std::string>> brute;
+  for (int k = r.first_frame; k <= r.last_frame; k += stride) {
+    const std::vector<Eigen::Affine3d> pose = frame_pose(a.character, clip, k);
+    std::vector<Eigen::Affine3d> moved;
+    for (const Eigen::Affine3d& m : pose) moved.push_back(placement * m);
+    ovoid::anim::check_skin_frame(a.checker, pose, false);
+    ovoid::anim::check_skin_frame(b, moved, false);
+    const int n = static_cast<int>(a.checker.skin.regions.size());
+    for (int ra = 0; ra < n; ++ra) {
+      for (int rb = 0; rb < n; ++rb) {
+        if (!ovoid::test::regions_intersect_brute_force(a.checker.skin, a.checker.positions, ra,
+                                                        b.skin, b.positions, rb))
+          continue;
+        brute.insert({k, "a/" + joints[a.checker.skin.regions[ra].joint].name,
+                      "b/" + joints[b.skin.regions[rb].joint].name});
+      }
+    }
+  }
+  std::cout << "two Cesium Men " << dx << " m apart: " << brute.size()
+            << " cross-character pair-frames on the skins (every " << stride << "th frame)\n";
+  CHECK(brute.size() > 0);
   CHECK(reported == brute);
 }
 
