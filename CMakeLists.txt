@@ -36,6 +36,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GMPXX REQUIRED IMPORTED_TARGET gmpxx gmp)
 pkg_check_modules(QHULL_R REQUIRED IMPORTED_TARGET qhull_r)
+# classify_batch's SIMD levels, dispatched at run time (core/classify_batch.h)
+find_package(hwy 1.0 REQUIRED)
 find_package(assimp 5.2 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -62,6 +64,8 @@ endif()
 if(OVOID_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+# The Python package (pybind11; skipped with a message where pybind11 is absent).
+add_subdirectory(python)
 
 # Installation: headers under <prefix>/include/ovoid/{core,...}, the library, and a package config.
 include(CMakePackageConfigHelpers)

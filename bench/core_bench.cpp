@@ -20,6 +20,7 @@
 #include "bench/machine.h"
 #include "bench/peers.h"
 #include "core/classify.h"
+#include "core/classify_batch.h"
 #include "core/contact.h"
 #include "core/prefilter.h"
 #include "testkit/pairsets.h"
@@ -151,6 +152,30 @@ void BM_classify(benchmark::State& state, const std::string& set_name) {
   time_pairs(state, p.size(), [&](size_t i) { return ovoid::classify(p[i].a, p[i].b).relation; });
 }
 
+// classify_batch (SIMD levels, run-time dispatch) on the whole set per iteration; the counter
+// ns_per_pair is the CPU time of an iteration divided by the set's size.
+void BM_classify_batch(benchmark::State& state, const std::string& set_name) {
+  const PairSet& set = pairs_named(set_name);
+  std::vector<Ellipsoid> a, b;
+  for (const auto& p : set.pairs) {
+    a.push_back(p.a);
+    b.push_back(p.b);
+  }
+  std::vector<ovoid::ClassifyResult> out(a.size());
+  ovoid::classify_batch(a.data(), b.data(), a.size(), out.data());
+  count_errors(state, set, [&](size_t i) { return ovoid::collides(out[i].relation); });
+  for (auto _ : state) {
+    ovoid::classify_batch(a.data(), b.data(), a.size(), out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(a.size()));
+  state.counters["ns_per_pair"] = benchmark::Counter(
+      static_cast<double>(a.size()) * 1e-9,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(ovoid::classify_batch_target());
+}
+
 void BM_exact_level(benchmark::State& state, const std::string& set_name) {
   const auto& p = pairs_named(set_name).pairs;
   count_errors(state, pairs_named(set_name),
@@ -233,6 +258,10 @@ void register_all() {
   for (const char* set : {"generic", "near-tangent", "touching"}) {
     common(benchmark::RegisterBenchmark((std::string("classify/") + set).c_str(), BM_classify,
                                         std::string(set)));
+  }
+  for (const char* set : {"generic", "near-tangent", "touching"}) {
+    common(benchmark::RegisterBenchmark((std::string("classify_batch/") + set).c_str(),
+                                        BM_classify_batch, std::string(set)));
   }
   // What each escalation level costs on the stress set: classify per kind, with the share of
   // pairs each level decided (counters share_*). No FCL here: its default solver did not return on
@@ -345,6 +374,22 @@ void print_ratios(const RatioReporter& rep) {
         f->median_cpu_ns / c->median_cpu_ns, g->median_cpu_ns,
         counter(*g, "false_collide") + counter(*g, "false_separate"),
         g->median_cpu_ns / c->median_cpu_ns);
+  }
+  // Issue 15: the batch (SIMD) classify beside the scalar one and FCL, ns a pair.
+  std::printf(
+      "\n| set | classify_batch ns a pair (median) | errors | scalar classify ns | scalar / batch "
+      "| "
+      "FCL libccd ns | FCL / batch |\n|---|---|---|---|---|---|---|\n");
+  for (const char* set : {"generic", "near-tangent", "touching"}) {
+    const RatioReporter::Entry* batch = rep.find(std::string("classify_batch/") + set);
+    const RatioReporter::Entry* c = rep.find(std::string("classify/") + set);
+    const RatioReporter::Entry* f = rep.find(std::string("fcl_collide/libccd/") + set);
+    if (!batch) continue;
+    const double ns = counter(*batch, "ns_per_pair");
+    std::printf("| %s | %.1f | %.0f | %.1f | %.2f | %.1f | %.1f |\n", set, ns,
+                counter(*batch, "false_collide") + counter(*batch, "false_separate"),
+                c ? c->median_cpu_ns : 0, c && ns > 0 ? c->median_cpu_ns / ns : 0,
+                f ? f->median_cpu_ns : 0, f && ns > 0 ? f->median_cpu_ns / ns : 0);
   }
   // Issue 7: what each escalation level costs, on the stress set by kind.
   bool header = false;

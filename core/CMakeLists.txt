@@ -7,6 +7,7 @@ add_library(ovoid_core STATIC
   exact.cpp
   prefilter.cpp
   classify.cpp
+  classify_batch.cpp
   contact.cpp
   broadphase.cpp
   fit_input.cpp
@@ -24,4 +25,4 @@ target_include_directories(ovoid_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/ovoid>)
-target_link_libraries(ovoid_core PUBLIC Eigen3::Eigen PkgConfig::GMPXX PRIVATE PkgConfig::QHULL_R $<BUILD_INTERFACE:ovoid_warnings>)
+target_link_libraries(ovoid_core PUBLIC Eigen3::Eigen PkgConfig::GMPXX PRIVATE PkgConfig::QHULL_R hwy::hwy $<BUILD_INTERFACE:ovoid_warnings>)

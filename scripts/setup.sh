@@ -29,6 +29,8 @@ packages=(
 )
 # the skin layer (anim/skin_tree.cpp, testkit/skin_brute_force.cpp): CGAL's exact predicates
 packages+=(libcgal-dev)
+# classify_batch's SIMD levels (Highway, run-time dispatch); the Python module and ovoid.batch
+packages+=(libhwy-dev pybind11-dev python3-dev python3-numpy python3-distributed)
 
 missing=()
 for p in "${packages[@]}"; do

@@ -22,6 +22,7 @@ ovoid_test(core_tests
   core/roots_test.cpp
   core/exact_test.cpp
   core/classify_test.cpp
+  core/classify_batch_test.cpp
   core/contact_test.cpp
   core/prefilter_test.cpp
   core/stress_test.cpp
