@@ -255,6 +255,17 @@ void write_warnings(std::ostream& out, const CheckResult& r) {
 
 }  // namespace
 
+nlohmann::json file_report_json(const std::vector<CheckResult>& results, const std::string& path,
+                                double clearance) {
+  if (results.size() == 1) return report_json(results.front(), path, clearance);
+  nlohmann::json doc = {{"version", 1},
+                        {"command", "check"},
+                        {"file", path},
+                        {"animations", nlohmann::json::array()}};
+  for (const CheckResult& r : results) doc["animations"].push_back(report_json(r, path, clearance));
+  return doc;
+}
+
 std::string report_text(const CheckResult& r, const std::string& path, double clearance) {
   const std::string units = r.units.empty() ? "file units" : r.units;
   std::ostringstream out;

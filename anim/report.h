@@ -20,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "anim/check.h"
 
@@ -27,6 +28,12 @@ namespace ovoid::anim {
 
 /// The JSON report of `result` for the checked file `path`.
 nlohmann::json report_json(const CheckResult& result, const std::string& path, double clearance);
+
+/// The document `ovoid check --json` writes for one file: report_json of its one result, or, for
+/// several animations of one file, {"version": 1, "command": "check", "file": PATH,
+/// "animations": [report_json of each, in file order]}. Shared by the CLI and the Python module.
+nlohmann::json file_report_json(const std::vector<CheckResult>& results, const std::string& path,
+                                double clearance);
 
 /// The text summary: a header line, a table of colliding pairs (and near misses), the skipped
 /// pairs counted by reason, the warnings.

@@ -230,19 +230,7 @@ int run_check(const Args& args) {
   joints_out.write(joints_csv.str());
   ellipsoids_out.write(ellipsoids_csv.str());
   if (parser.has("--json")) {
-    nlohmann::json doc;
-    if (results.size() == 1) {
-      doc = anim::report_json(results.front(), path, options.clearance);
-    } else {
-      // Several animations of one file: one report per animation, in file order.
-      doc = {{"version", 1},
-             {"command", "check"},
-             {"file", path},
-             {"animations", nlohmann::json::array()}};
-      for (const anim::CheckResult& r : results)
-        doc["animations"].push_back(anim::report_json(r, path, options.clearance));
-    }
-    json_out.write(doc.dump(2) + "\n");
+    json_out.write(anim::file_report_json(results, path, options.clearance).dump(2) + "\n");
   }
   bool collided = false;
   for (const anim::CheckResult& result : results) {
