@@ -50,26 +50,20 @@ enum Code : int {
   kEscalate = 8,
 };
 
-inline ClassifyResult result_of(int code) {
-  switch (code) {
-    case kSphereSeparation:
-      return {Relation::Separated, Decider::SphereSeparation};
-    case kSphereOverlap:
-      return {Relation::Overlapping, Decider::SphereOverlap};
-    case kBoxSeparation:
-      return {Relation::Separated, Decider::BoxSeparation};
-    case kCentreLineSeparation:
-      return {Relation::Separated, Decider::CentreLineSeparation};
-    case kCentreSegmentOverlap:
-      return {Relation::Overlapping, Decider::CentreSegmentOverlap};
-    case kFilterSeparated:
-      return {Relation::Separated, Decider::DoubleFilter};
-    case kFilterOverlapping:
-      return {Relation::Overlapping, Decider::DoubleFilter};
-    default:
-      return {Relation::Overlapping, Decider::Exact};  // placeholder, overwritten
-  }
-}
+/// The answer of each code (indexed by Code; a table, not a switch: the codes of neighbouring
+/// pairs are unpredictable, and a mispredicted branch per pair cost more than the stage itself).
+/// kUndecided and kEscalate hold a placeholder that a later stage overwrites.
+constexpr ClassifyResult kResults[9] = {
+    {Relation::Overlapping, Decider::Exact},
+    {Relation::Separated, Decider::SphereSeparation},
+    {Relation::Overlapping, Decider::SphereOverlap},
+    {Relation::Separated, Decider::BoxSeparation},
+    {Relation::Separated, Decider::CentreLineSeparation},
+    {Relation::Overlapping, Decider::CentreSegmentOverlap},
+    {Relation::Separated, Decider::DoubleFilter},
+    {Relation::Overlapping, Decider::DoubleFilter},
+    {Relation::Overlapping, Decider::Exact},
+};
 
 /// Offsets, in doubles from the start of an Ellipsoid, of the stored data the stages read; the
 /// same for every Ellipsoid, so they are measured once on one.
@@ -436,7 +430,7 @@ void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t strid
       store_codes(stage_spheres_boxes(pa, pb, lanes_of(all, i, count, l.stride), l), m, codes);
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t pair = all[i + k];
-        out[pair] = bd::result_of(codes[k]);
+        out[pair] = bd::kResults[codes[k]];
         next[n_next] = pair;
         n_next += codes[k] == bd::kUndecided;
         scalar[n_scalar] = pair;
@@ -448,7 +442,7 @@ void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t strid
       store_codes(stage_centre_line(pa, pb, lanes_of(next, i, n_next, l.stride), l), m, codes);
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t pair = next[i + k];
-        out[pair] = bd::result_of(codes[k]);
+        out[pair] = bd::kResults[codes[k]];
         later[n_later] = pair;
         n_later += codes[k] == bd::kUndecided;
       }
@@ -460,7 +454,7 @@ void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t strid
           codes);
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t pair = later[i + k];
-        out[pair] = bd::result_of(codes[k]);
+        out[pair] = bd::kResults[codes[k]];
         scalar[n_scalar] = pair;
         n_scalar += codes[k] == bd::kUndecided;
       }
