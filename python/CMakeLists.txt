@@ -19,7 +19,7 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 set(OVOID_PYTHON_INSTALL_DIR
-    "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages"
     CACHE STRING "where `cmake --install` puts the ovoid Python package, relative to the prefix")
 
 pybind11_add_module(ovoid_python MODULE NO_EXTRAS ovoid_module.cpp)
@@ -36,10 +36,10 @@ install(FILES ${ovoid_python_files} DESTINATION ${OVOID_PYTHON_INSTALL_DIR}/ovoi
 
 if(OVOID_BUILD_TESTS)
   # Debian's interpreter and numpy, the module from the build tree; each file is one test.
-  foreach(t module check batch)
+  foreach(t module check batch install)
     add_test(NAME "python: ${t}" COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/tests/test_${t}.py)
     set_tests_properties("python: ${t}" PROPERTIES
-      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OVOID_EXE=$<TARGET_FILE:ovoid>;OVOID_SOURCE_DIR=${PROJECT_SOURCE_DIR};OVOID_PAIRS_CSV=${PROJECT_SOURCE_DIR}/assets/pairs/demo_pairs.csv"
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OVOID_EXE=$<TARGET_FILE:ovoid>;OVOID_SOURCE_DIR=${PROJECT_SOURCE_DIR};OVOID_PAIRS_CSV=${PROJECT_SOURCE_DIR}/assets/pairs/demo_pairs.csv;OVOID_BUILD_DIR=${PROJECT_BINARY_DIR};OVOID_PYTHON_INSTALL_DIR=${OVOID_PYTHON_INSTALL_DIR}"
       SKIP_RETURN_CODE 77)
   endforeach()
   set_tests_properties("python: batch" PROPERTIES TIMEOUT 120)
