@@ -86,10 +86,12 @@ def main(argv=None):
     from dask.distributed import Client, LocalCluster
 
     cluster = None
+    scratch = None  # the local workers' spill folder, removed at the end
     if args.scheduler == "local":
+        scratch = tempfile.TemporaryDirectory(prefix="ovoid-dask-")
         cluster = LocalCluster(n_workers=args.workers or os.cpu_count(), threads_per_worker=1,
                                processes=True, dashboard_address=None,
-                               local_directory=tempfile.mkdtemp(prefix="ovoid-dask-"))
+                               local_directory=scratch.name)
         client = Client(cluster)
     else:
         client = Client(args.scheduler)
@@ -111,6 +113,8 @@ def main(argv=None):
         client.close()
         if cluster is not None:
             cluster.close()
+        if scratch is not None:
+            scratch.cleanup()
     return 2 if failed else 1 if collided else 0
 
 
