@@ -12,7 +12,13 @@
 // pairs and their frame intervals with assets/clips/demo_expected.json.
 // Part 3, a picture: draws the colliding frames of the clap with `ovoid render` into DIR/clap/
 // (frame-NNNNN.png and contact-sheet.png, 320x400, front view) and prints their paths on stderr.
-// Exit 0 when both parts give the expected results, 1 otherwise.
+// Part 4, a skinned character: checks assets/skinned/demo_reach.glb (made with its expected
+// results by assets/skinned/make_demo_reach.cpp, in closed form on the capsules it is meshed
+// from) on its deformed skin, prints its report, writes DIR/demo_reach.txt and .json, compares
+// its colliding pairs and frames with assets/skinned/demo_reach_expected.json, and draws its
+// deepest colliding frame into DIR/reach/ (400x400, through assets/skinned/demo_reach.json,
+// which adds a camera: the skin shaded, the colliding regions red).
+// Exit 0 when every part gives the expected results, 1 otherwise.
 #include <algorithm>
 #include <array>
 #include <fstream>
@@ -66,6 +72,33 @@ nlohmann::json read_expected_clips(const std::string& path) {
   return expected["clips"];
 }
 
+/// The pairs of a check that meet at some frame, collisions and contacts together, with their
+/// merged frame intervals: [{"a", "b", "intervals"}, ...] sorted by names, as the expected files
+/// give them.
+nlohmann::json meeting_pairs(const anim::CheckResult& result) {
+  std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, int>>> meeting;
+  for (const auto* list : {&result.collisions, &result.contacts}) {
+    for (const anim::PairSummary& p : *list) {
+      auto& v = meeting[{result.names[p.a], result.names[p.b]}];
+      v.insert(v.end(), p.intervals.begin(), p.intervals.end());
+    }
+  }
+  nlohmann::json got = nlohmann::json::array();
+  for (auto& [names, v] : meeting) {
+    std::sort(v.begin(), v.end());
+    nlohmann::json intervals = nlohmann::json::array();
+    for (const auto& [first, last] : v) {
+      if (!intervals.empty() && intervals.back()[1].get<int>() + 1 >= first) {
+        intervals.back()[1] = std::max(intervals.back()[1].get<int>(), last);
+      } else {
+        intervals.push_back({first, last});
+      }
+    }
+    got.push_back({{"a", names.first}, {"b", names.second}, {"intervals", intervals}});
+  }
+  return got;
+}
+
 /// Checks the demo clips; returns the number whose collisions differ from the expected ones.
 int run_animation_demo(const std::string& out_dir, const nlohmann::json& expected_clips) {
   const std::string clips = assets_dir() + "/clips";
@@ -79,26 +112,7 @@ int run_animation_demo(const std::string& out_dir, const nlohmann::json& expecte
                anim::report_json(result, scene_path, 0.0).dump(2) + "\n");
     // The generator's closed form gives the frames where the ellipsoids meet: a pair's
     // collision and contact frames together.
-    std::map<std::pair<std::string, std::string>, std::vector<std::pair<int, int>>> meeting;
-    for (const auto* list : {&result.collisions, &result.contacts}) {
-      for (const anim::PairSummary& p : *list) {
-        auto& v = meeting[{result.names[p.a], result.names[p.b]}];
-        v.insert(v.end(), p.intervals.begin(), p.intervals.end());
-      }
-    }
-    nlohmann::json got = nlohmann::json::array();
-    for (auto& [names, v] : meeting) {
-      std::sort(v.begin(), v.end());
-      nlohmann::json intervals = nlohmann::json::array();
-      for (const auto& [first, last] : v) {
-        if (!intervals.empty() && intervals.back()[1].get<int>() + 1 >= first) {
-          intervals.back()[1] = std::max(intervals.back()[1].get<int>(), last);
-        } else {
-          intervals.push_back({first, last});
-        }
-      }
-      got.push_back({{"a", names.first}, {"b", names.second}, {"intervals", intervals}});
-    }
+    const nlohmann::json got = meeting_pairs(result);
     const bool same = got == it.value();
     std::cerr << "\n" << text;
     std::cerr << "  " << (same ? "as expected" : "DIFFERENT from the expected") << " ("
@@ -139,6 +153,57 @@ void render_clap(const std::string& out_dir) {
   }
 }
 
+/// Part 4, the skinned character (assets/skinned/demo_reach.glb, made with its expected results
+/// by assets/skinned/make_demo_reach.cpp in closed form): checked on its deformed skin as `ovoid
+/// check` checks it, its report printed and written (DIR/demo_reach.txt, .json), its pairs and
+/// frames compared with assets/skinned/demo_reach_expected.json, and its deepest colliding frame
+/// drawn (DIR/reach/frame-NNNNN.png: the skin shaded, the colliding regions red). Returns 1 when
+/// the pairs differ from the expected ones or a pair was not decided on the skin, else 0.
+int run_skin_demo(const std::string& out_dir, const nlohmann::json& expected_clips) {
+  const std::string path = assets_dir() + "/skinned/demo_reach.glb";
+  const anim::CheckResult result = anim::check_scene(anim::scenes_from_clip(path, "").front(), {});
+  const std::string text = anim::report_text(result, path, 0.0);
+  write_text(out_dir + "/demo_reach.txt", text);
+  write_text(out_dir + "/demo_reach.json", anim::report_json(result, path, 0.0).dump(2) + "\n");
+  const nlohmann::json got = meeting_pairs(result);
+  const nlohmann::json& expected = expected_clips.contains("demo_reach")
+                                       ? expected_clips["demo_reach"]
+                                       : nlohmann::json::array();
+  bool on_skin = true;
+  for (const auto* list : {&result.collisions, &result.contacts})
+    for (const anim::PairSummary& p : *list) on_skin = on_skin && p.skin;
+  const bool same = got == expected && on_skin;
+  std::cerr << "\novoid demo: the skinned character " << path << " (" << result.frames
+            << " frames), checked on its deformed skin:\n"
+            << text;
+  std::cerr << "  " << (same ? "as expected" : "DIFFERENT from the expected") << " ("
+            << expected.size() << (expected.size() == 1 ? " colliding pair" : " colliding pairs")
+            << " computed in closed form by make_demo_reach" << (on_skin ? "" : "; not on the skin")
+            << ")\n";
+  if (!same)
+    std::cerr << "  expected: " << expected.dump() << "\n  got:      " << got.dump() << "\n";
+  // The deepest colliding frame of the deepest pair.
+  const anim::PairSummary* deepest = nullptr;
+  for (const anim::PairSummary& p : result.collisions)
+    if (deepest == nullptr || p.max_depth > deepest->max_depth) deepest = &p;
+  if (deepest != nullptr) {
+    // Drawn through the scene file beside the character, which only adds a camera close on the
+    // chest (the presets frame the whole clip, arms spread).
+    const std::string scene = assets_dir() + "/skinned/demo_reach.json";
+    const std::string frame = std::to_string(deepest->deepest_frame);
+    std::cerr << "\novoid demo: the deepest colliding frame of the skinned character, drawn by "
+                 "'ovoid render "
+              << scene << " --frame " << frame << "':\n";
+    try {
+      run_render_to({scene, "--frame", frame, "--out", out_dir + "/reach", "--size", "400x400"},
+                    std::cerr);
+    } catch (const render::RenderError& e) {
+      std::cerr << "ovoid demo: could not draw the skinned character (" << e.what() << ")\n";
+    }
+  }
+  return same ? 0 : 1;
+}
+
 }  // namespace
 
 int run_demo(const Args& args) {
@@ -150,8 +215,11 @@ int run_demo(const Args& args) {
       "answers; then checks the shipped humanoid clips (an arm swing into the torso, a\n"
       "clap, a clean walk) and compares their colliding frames with the ones computed in\n"
       "closed form by assets/clips/make_demo_clips.cpp; then draws the colliding frames of\n"
-      "the clap (DIR/clap/frame-NNNNN.png, contact-sheet.png). Exit 0 when all are as\n"
-      "expected.");
+      "the clap (DIR/clap/frame-NNNNN.png, contact-sheet.png); then checks the shipped\n"
+      "skinned character (assets/skinned/demo_reach.glb: the right forearm reaches into the\n"
+      "chest) on its deformed skin, compares its colliding frames with the ones computed in\n"
+      "closed form by assets/skinned/make_demo_reach.cpp and draws its deepest colliding\n"
+      "frame (DIR/reach/frame-NNNNN.png). Exit 0 when all are as expected.");
   parser.option("--out", "DIR", "where to write the results (default output/demo)");
   if (!parser.parse(args, std::cout)) return 0;
   const std::string out_dir = parser.value("--out", "output/demo");
@@ -166,6 +234,8 @@ int run_demo(const Args& args) {
   }
   const nlohmann::json expected_clips =
       read_expected_clips(assets_dir() + "/clips/demo_expected.json");
+  const nlohmann::json expected_skin =
+      read_expected_clips(assets_dir() + "/skinned/demo_reach_expected.json");
   // The output folder is made and known writable before anything is printed.
   prepare_output_dir(out_dir);
 
@@ -201,12 +271,17 @@ int run_demo(const Args& args) {
   const int clips_wrong = run_animation_demo(out_dir, expected_clips);
   std::cerr << "\n  clip reports in " << out_dir << "/demo_*.txt and demo_*.json\n";
   render_clap(out_dir);
+  const int skin_wrong = run_skin_demo(out_dir, expected_skin);
   if (wrong[0] != 0) {
     std::cerr << "ovoid demo: the certified answers differ from the expected ones\n";
     return 1;
   }
   if (clips_wrong != 0) {
     std::cerr << "ovoid demo: " << clips_wrong << " clips differ from their expected results\n";
+    return 1;
+  }
+  if (skin_wrong != 0) {
+    std::cerr << "ovoid demo: the skinned character differs from its expected results\n";
     return 1;
   }
   return 0;

@@ -108,7 +108,7 @@ ovoid_test(body_tests anim/body_model_test.cpp)
 target_link_libraries(body_tests PRIVATE ovoid_anim)
 target_compile_definitions(body_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 # --- skin (issue 12): the skin layer on analytic shapes, and on the shared characters ---
-ovoid_test(skin_tests anim/skin_test.cpp anim/skin_data_test.cpp)
+ovoid_test(skin_tests anim/skin_test.cpp anim/skin_data_test.cpp anim/skin_asset_test.cpp)
 target_link_libraries(skin_tests PRIVATE ovoid_testkit_skin ovoid_skin ovoid_anim PkgConfig::GMPXX)
 target_compile_definitions(skin_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 # --- end skin ---

@@ -18,7 +18,8 @@ fs::path temp_dir() {
   return ovoid::test::process_temp_dir("demo-cli");
 }
 
-/// A copy of the shipped pairs and clips under `name`, with clips/demo_expected.json replaced.
+/// A copy of the shipped pairs, clips and skinned character under `name`, with
+/// clips/demo_expected.json replaced.
 fs::path assets_with_expected(const std::string& name, const std::string& expected) {
   const fs::path assets = temp_dir() / name;
   fs::remove_all(assets);
@@ -26,6 +27,7 @@ fs::path assets_with_expected(const std::string& name, const std::string& expect
   const fs::path source = fs::path(OVOID_SOURCE_DIR) / "assets";
   fs::copy(source / "pairs", assets / "pairs", fs::copy_options::recursive);
   fs::copy(source / "clips", assets / "clips", fs::copy_options::recursive);
+  fs::copy(source / "skinned", assets / "skinned", fs::copy_options::recursive);
   ovoid::test::write_text_file(assets / "clips", "demo_expected.json", expected);
   return assets;
 }
