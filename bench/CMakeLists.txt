@@ -22,9 +22,11 @@ target_link_libraries(ovoid_core_bench PRIVATE ovoid_bench_support ovoid_testkit
 # --- study ---
 # The run-time-against-error study (thesis ch. 5) that `ovoid bench` runs: it is looked for beside
 # the `ovoid` binary, in the build tree's bench/ folder, and installed under libexec/ovoid.
-add_executable(ovoid_bench_study study.cpp study_methods.cpp study_report.cpp)
-target_link_libraries(ovoid_bench_study PRIVATE ovoid_bench_support ovoid_io ovoid_testkit ovoid_core
-                                                nlohmann_json::nlohmann_json ovoid_warnings)
+add_executable(ovoid_bench_study study.cpp study_methods.cpp study_report.cpp body_study.cpp)
+target_link_libraries(ovoid_bench_study PRIVATE ovoid_bench_support ovoid_io ovoid_testkit ovoid_anim
+                                                ovoid_core nlohmann_json::nlohmann_json ovoid_warnings)
+# The body study finds the shipped skinned character and ../shared/data from the source tree.
+target_compile_definitions(ovoid_bench_study PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS ovoid_bench_study RUNTIME DESTINATION ${CMAKE_INSTALL_LIBEXECDIR}/ovoid)
 # --- end study ---
 

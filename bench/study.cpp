@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "bench/body_study.h"
 #include "bench/peers.h"
 #include "bench/study_report.h"
 #include "core/error.h"
@@ -219,15 +220,24 @@ int run(const ovoid::cli::BenchOptions& options, const std::string& command) {
   run.results = bench::run_study(prepared, run.sets, methods, sizes.repetitions);
   std::cerr << ' ' << seconds_since(t_time) << " s\n";
 
+  // The body itself (body_study.h): per character and animation, ellipsoids only against the skin.
+  const int body_repetitions = options.repetitions > 0 ? options.repetitions
+                               : options.quick         ? 3
+                                                       : 5;
+  std::cerr << "ovoid bench: the body study (" << body_repetitions << " checks per animation)\n";
+  const bench::BodyStudy body = bench::run_body_study(body_repetitions);
+
   const std::string dir = options.out;
   std::vector<std::string> warnings;
   const std::vector<std::string> pngs = bench::write_plots(run, dir, warnings);
   for (const std::string& w : warnings) std::cerr << "ovoid bench: warning: " << w << '\n';
   run.seconds = seconds_since(start);
   results_csv.write(bench::results_csv(run));
-  const std::string summary = bench::summary_markdown(run);
+  const std::string summary = bench::summary_markdown(run) + "\n" + bench::body_markdown(body);
   summary_md.write(summary);
-  json.write(bench::results_json(run).dump(2) + "\n");
+  nlohmann::json doc = bench::results_json(run);
+  doc["body"] = bench::body_json(body);
+  json.write(doc.dump(2) + "\n");
   if (options.json != "-") std::cout << summary << std::flush;
   std::cerr << "ovoid bench: wrote " << dir << "/results.csv, " << dir << "/summary.md";
   for (const std::string& p : pngs) std::cerr << ", " << dir << '/' << p;

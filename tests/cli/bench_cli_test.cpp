@@ -134,6 +134,33 @@ TEST_CASE("bench writes results, summary, plots and JSON whose counts agree with
     CHECK(near_pairs[row["method"]] == row["pairs"]);
   }
 
+  // The body study (bench/body_study.h): the shipped skinned character always, its skin answer
+  // the closed form's 13 pair-frames (assets/skinned/demo_reach_expected.json); every row's
+  // counts and times consistent.
+  REQUIRE(doc["body"]["rows"].is_array());
+  REQUIRE(!doc["body"]["rows"].empty());
+  const nlohmann::json& reach = doc["body"]["rows"][0];
+  CHECK(reach["character"] == "demo_reach.glb");
+  CHECK(reach["frames"] == 61);
+  CHECK(reach["pair_frames_on_skin"] == 13);
+  CHECK(reach["recall"] == 1.0);  // the fitted ellipsoids see its one crossing
+  for (const nlohmann::json& row : doc["body"]["rows"]) {
+    CAPTURE(row.dump());
+    const long flagged = row["pair_frames_flagged"], on_skin = row["pair_frames_on_skin"],
+               both = row["pair_frames_both"];
+    CHECK(both <= flagged);
+    CHECK(both <= on_skin);
+    if (flagged > 0) CHECK(row["precision"].get<double>() == double(both) / flagged);
+    if (on_skin > 0) CHECK(row["recall"].get<double>() == double(both) / on_skin);
+    for (const char* m : {"ellipsoids", "skin"}) {
+      const std::string k = std::string(m) + "_ms_per_frame_";
+      CHECK(row[k + "min"].get<double>() > 0);
+      CHECK(row[k + "min"].get<double>() <= row[k + "median"].get<double>());
+      CHECK(row[k + "median"].get<double>() <= row[k + "max"].get<double>());
+    }
+  }
+  CHECK_THAT(r.out, Catch::Matchers::Contains("| demo_reach.glb | reach | 61 |"));
+
   // results.csv holds the same rows after its header comments.
   std::istringstream csv(slurp(out / "results.csv"));
   std::string line;
