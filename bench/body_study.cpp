@@ -1,7 +1,8 @@
 #include "bench/body_study.h"
 
+#include <time.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -20,7 +21,6 @@ namespace ovoid::bench {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 using PairFrame = std::tuple<int, std::string, std::string>;
 
 fs::path assets_dir() {
@@ -57,18 +57,27 @@ std::set<PairFrame> pair_frames(const anim::Scene& scene, bool proxies, int& tri
   return out;
 }
 
-/// Per-frame times of `repetitions` checks (frames 1 .. n-1 of each), milliseconds.
+/// This thread's CPU time, milliseconds (the machine is shared: wall time would count the spells
+/// another process holds the core, as in the pair study).
+double thread_cpu_ms() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
+
+/// Per-frame times (thread CPU time) of `repetitions` checks (frames 1 .. n-1 of each),
+/// milliseconds.
 std::vector<double> frame_times(const anim::Scene& scene, bool proxies, int repetitions) {
   std::vector<double> ms;
   for (int rep = 0; rep < repetitions; ++rep) {
     anim::CheckOptions options;
     options.proxies = proxies;
     options.progress_every = 1;
-    Clock::time_point last{};
+    double last = 0;
     bool started = false;
     options.progress = [&](int, int) {
-      const Clock::time_point now = Clock::now();
-      if (started) ms.push_back(std::chrono::duration<double, std::milli>(now - last).count());
+      const double now = thread_cpu_ms();
+      if (started) ms.push_back(now - last);
       started = true;
       last = now;
     };

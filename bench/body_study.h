@@ -8,9 +8,9 @@
 // as the report names it).
 //
 // Timing: anim::check_scene as `ovoid check` calls it, with a progress callback after every
-// frame; a frame's time is the time between its callback and the previous frame's, so the
-// once-per-check preparation (reading the file's meshes, the trees, the pair filter) and frame 0
-// are left out. The figure quoted is the median over every frame of `repetitions` checks. The
+// frame; a frame's time is the thread CPU time between its callback and the previous frame's, so
+// the once-per-check preparation (reading the file's meshes, the trees, the pair filter) and frame
+// 0 are left out. The figure quoted is the median over every frame of `repetitions` checks. The
 // pair-frames are counted in a separate, untimed pass of each check.
 #pragma once
 
