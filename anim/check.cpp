@@ -150,7 +150,10 @@ struct FrameLoop {
     for (const SkinPairHit& h : skin.check_frame(poser.joints(), result.stats.skin)) {
       const auto [a, b] = order.ordered(h.a, h.b);
       Contact c{};
-      c.normal = c.plane.normal = Eigen::Vector3d::Zero();  // the skin gives no normal
+      // From a towards b (skin_tree.h); the report writes none for a skin pair, `ovoid render`
+      // draws it on the contact marker.
+      c.normal = a == h.a ? h.normal : Eigen::Vector3d(-h.normal);
+      c.plane.normal = Eigen::Vector3d::Zero();
       c.depth = h.depth;
       c.point = h.point;
       meet(k, a, b, Relation::Overlapping, c, true);

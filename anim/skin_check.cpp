@@ -98,7 +98,7 @@ SkinFrameResult check_skin_frame(SkinChecker& c, const std::vector<Eigen::Affine
     const SkinPairResult pair =
         intersect_regions(c.trees[a], c.trees[b], c.skin, c.positions, !with_depth);
     result.stats.triangle_tests += pair.triangle_tests;
-    if (pair.intersects) result.hits.push_back({a, b, pair.contact, pair.depth});
+    if (pair.intersects) result.hits.push_back({a, b, pair.contact, pair.depth, pair.normal});
   }
   return result;
 }

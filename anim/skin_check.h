@@ -71,6 +71,7 @@ struct SkinHit {
   int a = -1, b = -1;  ///< region indices, a < b (Skin::regions[a].joint names the bone)
   Eigen::Vector3d contact = Eigen::Vector3d::Zero();  ///< world, file units
   double depth = 0.0;                                 ///< file units (skin_tree.h)
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();   ///< unit, a towards b (skin_tree.h)
 };
 
 struct SkinFrameStats {

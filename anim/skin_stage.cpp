@@ -104,7 +104,7 @@ const std::vector<SkinPairHit>& SkinStage::check_frame(
                                   std::make_pair(std::min(h.a, h.b), std::max(h.a, h.b)));
       if (pair != c.checker.pairs.end() && c.ignored[pair - c.checker.pairs.begin()]) continue;
       int a = c.name_of[h.a], b = c.name_of[h.b];
-      hits_.push_back({a, b, h.depth, h.contact});
+      hits_.push_back({a, b, h.depth, h.contact, h.normal});
     }
   }
   return hits_;

@@ -42,6 +42,8 @@ struct SkinPairHit {
   int a = -1, b = -1;                               ///< name indices, names[a] < names[b]
   double depth = 0.0;                               ///< file units (skin_tree.h)
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< world, file units
+  /// Unit, from a's skin towards b's (skin_tree.h, SkinPairResult::normal); may be zero.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
 };
 
 /// One skinned character's deformed skin at a frame, as the skin stage checked it (for drawing:

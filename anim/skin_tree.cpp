@@ -199,9 +199,13 @@ Eigen::Vector3d meeting_point(const std::array<Eigen::Vector3d, 3>& s,
   return point;
 }
 
-/// The depth of `a` behind `b`'s surface, flooded from `seeds` (see skin_tree.h).
+/// The depth of `a` behind `b`'s surface, flooded from `seeds` (see skin_tree.h); `normal`: b's
+/// pseudo-normal (not normalised) at the closest point of the deepest vertex, zero when none is
+/// behind.
 double depth_behind(const RegionTree& a, const RegionTree& b, const Skin& skin,
-                    const std::vector<Eigen::Vector3d>& x, const std::vector<int>& seeds) {
+                    const std::vector<Eigen::Vector3d>& x, const std::vector<int>& seeds,
+                    Eigen::Vector3d& normal) {
+  normal = Eigen::Vector3d::Zero();
   std::vector<char> seen(a.vertices.size(), 0);
   std::vector<int> queue;
   auto local = [&](int v) {
@@ -218,6 +222,8 @@ double depth_behind(const RegionTree& a, const RegionTree& b, const Skin& skin,
     const Eigen::Vector3d& p = x[a.vertices[i]];
     const ClosestOnRegion c = closest_on_region(b, skin, x, p);
     if (!((p - c.point).dot(c.normal) < 0)) continue;  // not behind: the flood stops here
+    if (normal == Eigen::Vector3d::Zero() || std::sqrt(c.squared_distance) > depth)
+      normal = c.normal;
     depth = std::max(depth, std::sqrt(c.squared_distance));
     for (int k = a.neighbour_begin[i]; k < a.neighbour_begin[i + 1]; ++k) {
       const int j = local(a.neighbours[k]);
@@ -282,6 +288,7 @@ SkinPairResult intersect_regions(const RegionTree& a, const RegionTree& b, const
   SkinPairResult result;
   if (a.nodes.empty() || b.nodes.empty()) return result;
   std::vector<int> seeds_a, seeds_b;
+  Eigen::Vector3d first_normals = Eigen::Vector3d::Zero();
   std::vector<std::pair<int, int>> stack = {{0, 0}};
   while (!stack.empty()) {
     const auto [na, nb] = stack.back();
@@ -320,6 +327,7 @@ SkinPairResult intersect_regions(const RegionTree& a, const RegionTree& b, const
           const std::array<int, 3>&fs = skin.triangles[s], &ft = skin.triangles[t];
           result.contact = meeting_point({positions[fs[0]], positions[fs[1]], positions[fs[2]]},
                                          {positions[ft[0]], positions[ft[1]], positions[ft[2]]});
+          first_normals = unit_normal(skin, positions, s) - unit_normal(skin, positions, t);
         }
         ++result.intersecting_pairs;
         if (first_only) return result;
@@ -329,8 +337,14 @@ SkinPairResult intersect_regions(const RegionTree& a, const RegionTree& b, const
     }
   }
   if (result.intersects) {
-    result.depth = std::max(depth_behind(a, b, skin, positions, seeds_a),
-                            depth_behind(b, a, skin, positions, seeds_b));
+    Eigen::Vector3d n_b, n_a;  // b's normal where a is behind it, a's where b is behind it
+    const double a_in_b = depth_behind(a, b, skin, positions, seeds_a, n_b);
+    const double b_in_a = depth_behind(b, a, skin, positions, seeds_b, n_a);
+    result.depth = std::max(a_in_b, b_in_a);
+    const Eigen::Vector3d n = result.depth == 0  ? first_normals
+                              : a_in_b >= b_in_a ? Eigen::Vector3d(-n_b)
+                                                 : n_a;
+    if (n.norm() > 0) result.normal = n.normalized();
   }
   return result;
 }

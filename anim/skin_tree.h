@@ -66,7 +66,13 @@ struct SkinPairResult {
   /// A point of the first intersecting triangle pair found (the midpoint of their intersection
   /// segment, computed in double), world frame, file units; zero when !intersects.
   Eigen::Vector3d contact = Eigen::Vector3d::Zero();
-  double depth = 0.0;          ///< file units (see the header comment); 0 when !intersects
+  double depth = 0.0;  ///< file units (see the header comment); 0 when !intersects
+  /// Unit, from a's skin towards b's: at the deepest flooded vertex, minus b's pseudo-normal
+  /// there when a's vertex is behind b's surface, a's pseudo-normal when b's is behind a's
+  /// (outward normals, so either points from a into b); with depth 0 (a grazing crossing) the
+  /// first intersecting pair's face normals, n_a - n_b normalised. Zero when !intersects, with
+  /// first_only, or when that difference vanishes.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   int intersecting_pairs = 0;  ///< triangle pairs found intersecting (all when !first_only)
   long triangle_tests = 0;     ///< exact triangle–triangle tests made
 };

@@ -210,6 +210,13 @@ TEST_CASE("the depth of two meshed spheres is r - |r - d| up to the meshes' erro
     // The contact point lies in both spheres (up to rounding).
     CHECK(f.hits[0].contact.norm() <= r + 1e-9);
     CHECK((f.hits[0].contact - Eigen::Vector3d(0, 0, d)).norm() <= r + 1e-9);
+    // The normal, from A towards B: while d > r the deepest vertex is A's pole in B, and minus
+    // B's outward normal at its closest point is +z, up to the meshes' facets (the pole fan
+    // tilts it by at most π / m, the sagitta's offset a little more: 0.9 is 26°). At d <= r
+    // either centre is inside the other sphere and the deepest vertex's direction is not the
+    // pair's.
+    CHECK(std::abs(f.hits[0].normal.norm() - 1) < 1e-12);
+    if (d > r) CHECK(f.hits[0].normal.z() > 0.9);
   }
 }
 
