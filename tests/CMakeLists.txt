@@ -61,6 +61,11 @@ add_test(NAME "install: outside consumer builds against the installed package"
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_check -DSANITIZE=${OVOID_SANITIZE} -P ${CMAKE_CURRENT_SOURCE_DIR}/install/check_install.cmake)
 
+# The committed skinned character and its expected results are its generator's output, byte for byte.
+set(ovoid_reach_dir ${CMAKE_CURRENT_BINARY_DIR}/tmp/make_demo_reach)
+add_test(NAME "assets: make_demo_reach writes the committed demo_reach.glb and its expected results"
+         COMMAND sh -c "mkdir -p '${ovoid_reach_dir}' && '$<TARGET_FILE:make_demo_reach>' '${ovoid_reach_dir}' > /dev/null && cmp '${ovoid_reach_dir}/demo_reach.glb' '${PROJECT_SOURCE_DIR}/assets/skinned/demo_reach.glb' && cmp '${ovoid_reach_dir}/demo_reach_expected.json' '${PROJECT_SOURCE_DIR}/assets/skinned/demo_reach_expected.json'")
+
 ovoid_test(anim_tests
   anim/skeleton_test.cpp
   anim/import_test.cpp

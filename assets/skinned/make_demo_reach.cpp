@@ -34,6 +34,7 @@
 // kMargin, and the blended skin near an elbow (within 0.11 of it: linear blend skinning puts a
 // vertex between its two rigid images) must stay clear of the torso; otherwise the generator
 // stops. Keys are written in single precision and the closed form uses those rounded values.
+// Checked independently with Blender (not in CI): assets/skinned/blender_check.py.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -213,7 +214,7 @@ void add_capsule(Mesh& m, const Vector3d& origin, const Vector3d& u, const Vecto
 Mesh character_mesh() {
   Mesh m;
   add_capsule(m, {0, kTorsoBottom, 0}, Vector3d::UnitY(), Vector3d::UnitZ(), Vector3d::UnitX(),
-              kTorsoTop - kTorsoBottom, kTorsoRadius, 0.025, 8, 32,
+              kTorsoTop - kTorsoBottom, kTorsoRadius, 0.05, 6, 24,
               [](double s, int& a, int& b, double& w) {
                 a = kHips;
                 b = kChest;
@@ -225,7 +226,7 @@ Mesh character_mesh() {
     const Vector3d u(sx, 0, 0);
     const Vector3d p = side == 0 ? Vector3d::UnitZ() : Vector3d::UnitY();
     const Vector3d q = side == 0 ? Vector3d::UnitY() : Vector3d::UnitZ();
-    add_capsule(m, {sx * kShoulderX, kShoulderY, 0}, u, p, q, kArmLength, kArmRadius, 0.02, 6, 24,
+    add_capsule(m, {sx * kShoulderX, kShoulderY, 0}, u, p, q, kArmLength, kArmRadius, 0.04, 4, 16,
                 [upper](double s, int& a, int& b, double& w) {
                   a = upper;
                   b = upper + 1;

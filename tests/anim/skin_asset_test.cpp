@@ -49,8 +49,8 @@ TEST_CASE("the shipped skinned character reads as its generator wrote it", "[ani
   CHECK(character.clips[0].frame_count() == 61);
   const ovoid::anim::Skin skin = ovoid::anim::import_skin(kReach, character);
   CHECK(skin.warnings.empty());
-  CHECK(skin.vertex_count() == 3110);  // three closed capsules, no seam to weld
-  CHECK(skin.triangles.size() == 6208);
+  CHECK(skin.vertex_count() == 1206);  // three closed capsules, no seam to weld
+  CHECK(skin.triangles.size() == 2400);
   std::set<std::string> regions;
   for (const ovoid::anim::SkinRegion& r : skin.regions)
     regions.insert(character.skeleton.joints[r.joint].name);
@@ -60,7 +60,7 @@ TEST_CASE("the shipped skinned character reads as its generator wrote it", "[ani
   int blended = 0;
   for (int v = 0; v < skin.vertex_count(); ++v)
     blended += skin.influence_begin[v + 1] - skin.influence_begin[v] == 2;
-  CHECK(blended > 300);
+  CHECK(blended > 100);
   // The bind pose is clean: no pair skipped for crossing at rest, only the skeleton's and the
   // blend zones' neighbours.
   const ovoid::anim::Rig rig = ovoid::anim::build_rig(character, ovoid::anim::RigKind::Auto);
