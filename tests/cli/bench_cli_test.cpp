@@ -1,6 +1,7 @@
 // `ovoid bench` as a user runs it, on a tiny study (--pairs) so that it takes seconds: the files it
 // writes, the JSON schema, error counts consistent with the exact oracle's labels, and exit code 2
 // with nothing on stdout for bad options.
+#include <stdlib.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -50,8 +51,12 @@ TEST_CASE("bench writes results, summary, plots and JSON whose counts agree with
   const fs::path out = temp_dir() / "study";
   fs::remove_all(out);
   const fs::path json = out / "results.json";
+  // The body study without the shared characters (each skipped with a line), so that the run
+  // takes seconds whether ../shared/data is there or not (the child inherits the environment).
+  ::setenv("OVOID_SHARED_DATA", (temp_dir() / "no-shared-data").c_str(), 1);
   const Run r = run_ovoid("bench --quick --pairs 28 --repetitions 3 --out " + out.string() +
                           " --json " + json.string());
+  ::unsetenv("OVOID_SHARED_DATA");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(fs::exists(out / "results.csv"));
@@ -136,9 +141,13 @@ TEST_CASE("bench writes results, summary, plots and JSON whose counts agree with
 
   // The body study (bench/body_study.h): the shipped skinned character always, its skin answer
   // the closed form's 13 pair-frames (assets/skinned/demo_reach_expected.json); every row's
-  // counts and times consistent.
+  // counts and times consistent; the absent shared characters skipped, each with a line.
   REQUIRE(doc["body"]["rows"].is_array());
-  REQUIRE(!doc["body"]["rows"].empty());
+  REQUIRE(doc["body"]["rows"].size() == 1);
+  REQUIRE(doc["body"]["skipped"].size() == 3);
+  for (const char* name : {"cesium_man.glb", "robot_expressive.glb", "bcn_epileptic.x"})
+    CHECK_THAT(r.out,
+               Catch::Matchers::Contains(std::string("Skipped: ") + name + ": not found in"));
   const nlohmann::json& reach = doc["body"]["rows"][0];
   CHECK(reach["character"] == "demo_reach.glb");
   CHECK(reach["frames"] == 61);
