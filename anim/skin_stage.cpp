@@ -125,7 +125,7 @@ const std::vector<SkinPairHit>& SkinStage::check_frame(
                                   std::make_pair(std::min(h.a, h.b), std::max(h.a, h.b)));
       if (pair != c.checker.pairs.end() && c.ignored[pair - c.checker.pairs.begin()]) continue;
       int a = c.name_of[h.a], b = c.name_of[h.b];
-      hits_.push_back({a, b, h.depth, h.contact});
+      hits_.push_back({a, b, h.depth, h.contact, h.normal});
     }
   }
   // Across characters: the same certified cull on both characters' grown region ellipsoids,
@@ -149,7 +149,7 @@ const std::vector<SkinPairHit>& SkinStage::check_frame(
     stats.triangle_tests += pair.triangle_tests;
     if (pair.intersects) {
       hits_.push_back({characters_[p.x].name_of[p.rx], characters_[p.y].name_of[p.ry], pair.depth,
-                       pair.contact});
+                       pair.contact, pair.normal});
     }
   }
   return hits_;

@@ -200,11 +200,13 @@ Eigen::Vector3d meeting_point(const std::array<Eigen::Vector3d, 3>& s,
 }
 
 /// The depth of `a` behind `b`'s surface, flooded from `seeds` (vertices of a's skin; see
-/// skin_tree.h).
-double depth_behind(const RegionOnSkin& a_on, const RegionOnSkin& b,
-                    const std::vector<int>& seeds) {
+/// skin_tree.h); `normal`: b's pseudo-normal (not normalised) at the closest point of the deepest
+/// vertex, zero when none is behind.
+double depth_behind(const RegionOnSkin& a_on, const RegionOnSkin& b, const std::vector<int>& seeds,
+                    Eigen::Vector3d& normal) {
   const RegionTree& a = a_on.tree;
   const std::vector<Eigen::Vector3d>& x = a_on.positions;
+  normal = Eigen::Vector3d::Zero();
   std::vector<char> seen(a.vertices.size(), 0);
   std::vector<int> queue;
   auto local = [&](int v) {
@@ -221,6 +223,8 @@ double depth_behind(const RegionOnSkin& a_on, const RegionOnSkin& b,
     const Eigen::Vector3d& p = x[a.vertices[i]];
     const ClosestOnRegion c = closest_on_region(b.tree, b.skin, b.positions, p);
     if (!((p - c.point).dot(c.normal) < 0)) continue;  // not behind: the flood stops here
+    if (normal == Eigen::Vector3d::Zero() || std::sqrt(c.squared_distance) > depth)
+      normal = c.normal;
     depth = std::max(depth, std::sqrt(c.squared_distance));
     for (int k = a.neighbour_begin[i]; k < a.neighbour_begin[i + 1]; ++k) {
       const int j = local(a.neighbours[k]);
@@ -296,6 +300,7 @@ SkinPairResult intersect_regions(const RegionOnSkin& a_on, const RegionOnSkin& b
   SkinPairResult result;
   if (a.nodes.empty() || b.nodes.empty()) return result;
   std::vector<int> seeds_a, seeds_b;
+  Eigen::Vector3d first_normals = Eigen::Vector3d::Zero();
   std::vector<std::pair<int, int>> stack = {{0, 0}};
   while (!stack.empty()) {
     const auto [na, nb] = stack.back();
@@ -333,6 +338,7 @@ SkinPairResult intersect_regions(const RegionOnSkin& a_on, const RegionOnSkin& b
           const std::array<int, 3>&fs = skin_a.triangles[s], &ft = skin_b.triangles[t];
           result.contact =
               meeting_point({xa[fs[0]], xa[fs[1]], xa[fs[2]]}, {xb[ft[0]], xb[ft[1]], xb[ft[2]]});
+          first_normals = unit_normal(skin_a, xa, s) - unit_normal(skin_b, xb, t);
         }
         ++result.intersecting_pairs;
         if (first_only) return result;
@@ -342,7 +348,14 @@ SkinPairResult intersect_regions(const RegionOnSkin& a_on, const RegionOnSkin& b
     }
   }
   if (result.intersects) {
-    result.depth = std::max(depth_behind(a_on, b_on, seeds_a), depth_behind(b_on, a_on, seeds_b));
+    Eigen::Vector3d n_b, n_a;  // b's normal where a is behind it, a's where b is behind it
+    const double a_in_b = depth_behind(a_on, b_on, seeds_a, n_b);
+    const double b_in_a = depth_behind(b_on, a_on, seeds_b, n_a);
+    result.depth = std::max(a_in_b, b_in_a);
+    const Eigen::Vector3d n = result.depth == 0  ? first_normals
+                              : a_in_b >= b_in_a ? Eigen::Vector3d(-n_b)
+                                                 : n_a;
+    if (n.norm() > 0) result.normal = n.normalized();
   }
   return result;
 }
