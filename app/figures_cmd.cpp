@@ -87,6 +87,7 @@ render::Image fig24_ellipsoids(const FigureContext& ctx) {
     scene.ellipsoids[i].color = state[i] == 2 ? kColliding : state[i] == 1 ? kTouching : kFree;
   }
   scene.legend = {kFree, kColliding};
+  scene.legend_labels = {"free", "colliding (certified overlap with another)"};
   ctx.notes << "  fig24: " << kCount << " ellipsoids, " << candidates << " box-overlapping pairs, "
             << colliding_pairs << " colliding pairs, " << colliding
             << " ellipsoids in contact (red)\n";
@@ -122,6 +123,10 @@ render::Image fig25_polyhedra(const FigureContext& ctx) {
         if (a < b) scene.lines.push_back({p.vertices[a], p.vertices[b], {0.15f, 0.2f, 0.3f}});
       }
     }
+    scene.labels.push_back({std::to_string(p.vertices.size()) + " vertices",
+                            Eigen::Vector3d(placed.center() - Eigen::Vector3d(1.2, 2.4, 0)),
+                            {0, 0},
+                            render::kMarkerColor});
     scene.meshes.push_back(std::move(mesh));
     ctx.notes << "  fig25: " << p.vertices.size() << " vertices, " << p.triangles.size()
               << " triangles\n";
@@ -146,6 +151,13 @@ render::Image fig26_spheres(const FigureContext& ctx) {
   scene.ellipsoids.push_back(render::shape_of(Ellipsoid(core.center, Eigen::Quaterniond::Identity(),
                                                         Eigen::Vector3d::Constant(core.radius)),
                                               kTouching));
+  scene.legend = {kFree, {0.35f, 0.4f, 0.5f}, kTouching};
+  std::ostringstream radii, outer, inner;
+  radii << "ellipsoid, semi-axes " << e.radii().x() << ", " << e.radii().y() << ", "
+        << e.radii().z();
+  outer << "enclosing sphere, radius " << enclosing.radius << " (wireframe)";
+  inner << "core sphere, radius " << core.radius;
+  scene.legend_labels = {radii.str(), outer.str(), inner.str()};
   return ctx.draw(scene, {0.3, 0.5, 1.0});
 }
 
@@ -164,7 +176,9 @@ render::Image contact_pair(const FigureContext& ctx) {
             << separated.contact.scale << "), right " << to_string(overlapping.relation)
             << " (scale " << overlapping.contact.scale << ", depth " << overlapping.contact.depth
             << " units)\n";
-  return ctx.draw(render::merged(separated.scene, overlapping.scene), {0.55, 0.45, 1.0});
+  render::Scene scene = render::merged(separated.scene, overlapping.scene);
+  scene.legend_labels = {to_string(separated.relation), to_string(overlapping.relation)};
+  return ctx.draw(scene, {0.55, 0.45, 1.0});
 }
 
 // The benchmark charts: the study's plots copied from ctx.bench_dir (checked before any figure is
@@ -280,6 +294,7 @@ int run_figures(const Args& args) {
   if (!parser.parse(args, std::cout)) return 0;
   if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid figures --help')");
   const DrawOptions draw = read_draw_options(parser, 800, 600);
+  if (draw.framing) throw UsageError("option '--camera': follow and fixed are for a clip");
 
   const std::vector<const Figure*> all = all_figures();
   std::vector<const Figure*> chosen;

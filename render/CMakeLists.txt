@@ -28,6 +28,7 @@ add_library(ovoid_render STATIC
   image.cpp
   shared_library.cpp
   stock_scenes.cpp
+  text.cpp
 )
 add_library(ovoid::render ALIAS ovoid_render)
 target_include_directories(ovoid_render PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
@@ -46,4 +47,14 @@ if(EGL_FOUND)
   target_compile_definitions(ovoid_render PRIVATE OVOID_RENDER_HAVE_EGL)
   target_include_directories(ovoid_render PRIVATE ${EGL_INCLUDE_DIRS})
 endif()
+# Text on images (render/text.h): DejaVu Sans from Debian's fonts-dejavu-core, found here; a
+# missing font is a clear error at run time only when text is drawn ($OVOID_FONT overrides).
+find_file(OVOID_FONT_FILE DejaVuSans.ttf PATHS /usr/share/fonts/truetype/dejavu
+          /usr/share/fonts/TTF /usr/share/fonts/dejavu NO_DEFAULT_PATH)
+if(NOT OVOID_FONT_FILE)
+  message(WARNING "render: DejaVuSans.ttf not found (Debian: fonts-dejavu-core); labels will fail")
+  set(OVOID_FONT_FILE "")
+endif()
+set_property(SOURCE text.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             OVOID_FONT_FILE="${OVOID_FONT_FILE}")
 message(STATUS "render: OSMesa ${OSMESA_FOUND}, EGL ${EGL_FOUND}")

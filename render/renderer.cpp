@@ -433,7 +433,8 @@ struct Renderer::Impl {
     }
     check_error("rendering");
     Image image = read_back(width, height);
-    paint_legend(image, scene.legend);
+    paint_legend(image, scene.legend, scene.legend_labels);
+    paint_labels(image, scene.labels, view.view_projection);
     return image;
   }
 
@@ -558,6 +559,15 @@ ContextProvider Renderer::provider() const {
 }
 const FrameStats& Renderer::last_frame() const {
   return impl_->stats;
+}
+
+void paint_scene_labels(Image& image, const Scene& scene) {
+  if (scene.labels.empty() || image.width < 1 || image.height < 1) return;
+  const double aspect = static_cast<double>(image.width) / image.height;
+  const Camera camera =
+      scene.camera ? *scene.camera : frame_scene(scene, CameraPreset::Iso, aspect);
+  paint_labels(image, scene.labels,
+               setup_view(camera, scene_bounds(scene), aspect).view_projection);
 }
 
 }  // namespace ovoid::render

@@ -38,6 +38,11 @@ struct FrameStats {
   int supersample = 1;  ///< s: the framebuffer was (width s) × (height s)
 };
 
+/// Paints the scene's labels (Scene::labels) over an image of it, width × height, through the
+/// camera render() uses: render() of a scene equals render() of it without labels followed by
+/// this, so a caller can keep the image without words too (the contact sheet's thumbnails).
+void paint_scene_labels(Image& image, const Scene& scene);
+
 class Renderer {
  public:
   /// Creates the context and the GL objects; throws RenderError, or InputError for options out of

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "render/text.h"
 
 namespace ovoid::render {
 
@@ -84,7 +85,8 @@ void validate_scene(const Scene& scene) {
 
 // Swatches of side h/16 (at least 4 px) with a one-pixel dark outline, spaced by a third of
 // their side, from the top left corner; those that do not fit are left out.
-void paint_legend(Image& image, const std::vector<Color>& legend) {
+void paint_legend(Image& image, const std::vector<Color>& legend,
+                  const std::vector<std::string>& legend_labels) {
   const int side = std::max(4, image.height / 16), gap = std::max(1, side / 3);
   const auto level = [](float c) {
     return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f));
@@ -101,6 +103,54 @@ void paint_legend(Image& image, const std::vector<Color>& legend) {
         for (int c = 0; c < 3; ++c) p[c] = edge ? 40 : fill[c];
       }
     }
+    if (k < legend_labels.size() && !legend_labels[k].empty()) {
+      LabelStyle style;
+      style.pixel_height = std::max(8, side * 3 / 4);
+      draw_label(image, x0 + side + gap, y0 + (side - style.pixel_height) / 2, legend_labels[k],
+                 style);
+    }
+  }
+}
+
+void paint_labels(Image& image, const std::vector<TextLabel>& labels,
+                  const Eigen::Matrix4d& view_projection) {
+  if (labels.empty()) return;
+  LabelStyle style;
+  style.pixel_height = label_pixel_height(image.height);
+  const int offset = std::max(3, style.pixel_height / 3);
+  std::vector<TextBox> placed;  // anchored labels so far, to step past
+  const auto overlaps = [](const TextBox& a, const TextBox& b) {
+    return a.x < b.x + b.width && b.x < a.x + a.width && a.y < b.y + b.height &&
+           b.y < a.y + a.height;
+  };
+  for (const TextLabel& label : labels) {
+    style.color = {
+        static_cast<std::uint8_t>(std::lround(std::clamp(label.color.r, 0.f, 1.f) * 255)),
+        static_cast<std::uint8_t>(std::lround(std::clamp(label.color.g, 0.f, 1.f) * 255)),
+        static_cast<std::uint8_t>(std::lround(std::clamp(label.color.b, 0.f, 1.f) * 255))};
+    if (!label.anchor) {
+      draw_label(image, label.pixel.x(), label.pixel.y(), label.text, style);
+      continue;
+    }
+    const Eigen::Vector4d clip = view_projection * label.anchor->homogeneous();
+    if (!(clip.w() > 0)) continue;
+    const double px = (clip.x() / clip.w() + 1) / 2 * image.width;
+    const double py = (1 - clip.y() / clip.w()) / 2 * image.height;
+    if (!std::isfinite(px) || !std::isfinite(py)) continue;
+    // Right of and above the point, kept inside the image, then down past earlier labels.
+    TextBox box = label_box(static_cast<int>(std::lround(px)) + offset,
+                            static_cast<int>(std::lround(py)) - offset - style.pixel_height,
+                            label.text, style);
+    box.x = std::clamp(box.x, 0, std::max(0, image.width - box.width));
+    box.y = std::clamp(box.y, 0, std::max(0, image.height - box.height));
+    for (int tries = 0; tries < 64; ++tries) {
+      const bool hit = std::any_of(placed.begin(), placed.end(),
+                                   [&](const TextBox& p) { return overlaps(p, box); });
+      if (!hit) break;
+      box.y += box.height;
+    }
+    placed.push_back(box);
+    draw_label(image, box.x + style.padding, box.y + style.padding, label.text, style);
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/ellipsoid.h"
@@ -76,6 +77,16 @@ struct LineSegment {
   Color color;
 };
 
+/// Words over the picture (render/text.h), painted after the GL read-back.
+struct TextLabel {
+  std::string text;  ///< UTF-8, one line
+  /// A world point: the text goes just right of and above its projection, moved down past the
+  /// labels before it that it would overlap; absent: the text's top left is at `pixel`.
+  std::optional<Eigen::Vector3d> anchor;
+  Eigen::Vector2i pixel{0, 0};  ///< image pixels, x right, y down
+  Color color = kMarkerColor;
+};
+
 /// A perspective camera; up need not be orthogonal to the view direction.
 struct Camera {
   Eigen::Vector3d eye, target, up;
@@ -95,6 +106,12 @@ struct Scene {
   /// A text-free legend: one square swatch per colour, in a column at the top left of the image
   /// (side 1/16 of the image height, dark outline), painted over the rendered pixels.
   std::vector<Color> legend;
+  /// Words beside the legend's swatches (legend_labels[k] beside legend[k]; missing or empty
+  /// ones leave the swatch alone). Empty: the legend is swatches only, as before words existed.
+  std::vector<std::string> legend_labels;
+  /// Text over the picture (clip name, frame, pair names at their contact points), painted last.
+  /// Empty: no font is loaded and the image is the same bytes as without text.
+  std::vector<TextLabel> labels;
   /// Absent: the renderer frames the scene with the default preset (render/camera.h).
   std::optional<Camera> camera;
 };
@@ -110,6 +127,15 @@ void validate_scene(const Scene& scene);
 /// Paints the legend's swatches into the image's top left corner (render.h, Scene::legend):
 /// squares of side h/16 (at least 4 px) with a one-pixel dark outline, spaced by a third of
 /// their side; those that do not fit are left out.
-void paint_legend(Image& image, const std::vector<Color>& legend);
+/// With words: each non-empty legend_labels[k] written right of swatch k, its height 3/4 of the
+/// swatch's side (render/text.h; loads the font only when a word is drawn).
+void paint_legend(Image& image, const std::vector<Color>& legend,
+                  const std::vector<std::string>& legend_labels = {});
+
+/// Paints the labels (Scene::labels) in order: anchored ones at their projection through
+/// view_projection (world to OpenGL clip coordinates, render/view.h), those behind the eye left
+/// out; text height label_pixel_height(image height). Loads the font only when there is a label.
+void paint_labels(Image& image, const std::vector<TextLabel>& labels,
+                  const Eigen::Matrix4d& view_projection);
 
 }  // namespace ovoid::render

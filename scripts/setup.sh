@@ -15,6 +15,10 @@ packages=(
   libassimp-dev nlohmann-json3-dev libqhull-dev
   # the renderer: headers at build time, libOSMesa.so.8 / libEGL.so.1 + llvmpipe at run time
   libosmesa6-dev libegl-dev libgl1-mesa-dri libepoxy-dev libgl-dev libstb-dev
+  # words on images (render/text.h: stb_truetype from libstb-dev draws DejaVu Sans)
+  fonts-dejavu-core
+  # the report page's browser test (tests/cli/report_page_browser_test.py: headless Chromium)
+  chromium
   # `ovoid bench` plots
   gnuplot-nox
   # formatting (clang-format -i)

@@ -99,7 +99,7 @@ endif()
 # The renderer: golden images (tests/golden/, regenerate with OVOID_UPDATE_GOLDEN=1, see
 # tests/render/golden.h) and properties of what is drawn, on both context providers.
 ovoid_test(render_tests render/renderer_test.cpp render/image_test.cpp
-  render/shared_library_test.cpp)
+  render/shared_library_test.cpp render/text_test.cpp)
 target_link_libraries(render_tests PRIVATE ovoid_render)
 target_compile_definitions(render_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 
