@@ -14,12 +14,17 @@
 //   the contact point and normal of each colliding pair, optionally the bones. A character that
 //   check answers on its skin is drawn as its deformed skin instead, shaded, the triangles of its
 //   regions red in a collision, amber in a contact, else neutral; its ellipsoids only with
-//   --ellipsoids (translucent). One camera for the whole run, framing the box of every ellipsoid
-//   over the whole clip, so a sequence does not jitter. The colliding frames among those drawn
-//   are also tiled into contact-sheet.png.
+//   --ellipsoids (translucent). The camera frames the box of every ellipsoid over the whole clip
+//   (--camera fixed), or follows a character that travels more than its size (--camera follow,
+//   the default for such clips: view::frame_cameras, a centred moving average of its path), so a
+//   sequence does not jitter. Words (--labels, the default; --no-labels): the clip name, frame and
+//   time, and each pair's names and depth beside its contact point. The colliding frames among
+//   those drawn are also tiled into contact-sheet.png, each thumbnail with its frame, time and
+//   worst pair.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -165,6 +170,13 @@ std::vector<std::size_t> evenly_spaced(std::size_t count, std::size_t cap) {
   return picked;
 }
 
+/// --labels (the default) or --no-labels: whether words are drawn on the frames and thumbnails.
+bool read_labels_flag(const ArgParser& parser) {
+  if (parser.has("--labels") && parser.has("--no-labels"))
+    throw UsageError("options '--labels', '--no-labels': give at most one of them");
+  return !parser.has("--no-labels");
+}
+
 /// The pairs of a frame in the --json report.
 nlohmann::json contacts_json(const ClipFrame& f, const anim::CheckResult& result) {
   nlohmann::json pairs = nlohmann::json::array();
@@ -237,7 +249,14 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
     }
   }
   const double aspect = static_cast<double>(draw.width) / draw.height;
-  const render::Camera camera = clip_camera(scene, draw.camera, run.bounds, aspect);
+  const view::CameraFraming framing =
+      draw.framing
+          ? (*draw.framing == "follow" ? view::CameraFraming::Follow : view::CameraFraming::Fixed)
+          : view::default_framing(scene, run);
+  const std::vector<render::Camera> cameras =
+      view::frame_cameras(scene, draw.camera, framing, run, aspect);
+  const bool labels = read_labels_flag(parser);
+  const std::string title = std::filesystem::path(input).filename().string();
 
   // The contact sheet's frames, known before drawing: the colliding ones among those drawn.
   std::vector<std::size_t> colliding;
@@ -263,15 +282,21 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
     number.insert(0, width - std::min(width, number.size()), '0');
     const std::string path = out_dir + "/frame-" + number + ".png";
     const auto t0 = std::chrono::steady_clock::now();
-    const render::Image image =
-        renderer.render(frame_scene_of(f, shown, bones, camera, run.marker_length, ellipsoids),
-                        draw.width, draw.height);
+    render::Scene frame_scene =
+        frame_scene_of(f, shown, bones, cameras[i], run.marker_length, ellipsoids);
+    render::Image image = renderer.render(frame_scene, draw.width, draw.height);
+    const render::Image unlabelled = labels ? image : render::Image{};
+    if (labels) {
+      frame_scene.labels = view::frame_labels(f, result, shown, title, draw.height);
+      render::paint_scene_labels(image, frame_scene);
+    }
     const auto t1 = std::chrono::steady_clock::now();
     render::write_png(path, image);
     draw_seconds += std::chrono::duration<double>(t1 - t0).count();
     png_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     if (next_tile < sheet_frames.size() && sheet_frames[next_tile] == i) {
-      thumbnails.push_back(render::shrink(image, shrink_by));
+      thumbnails.push_back(render::shrink(labels ? unlabelled : image, shrink_by));
+      if (labels) view::label_thumbnail(thumbnails.back(), f, result);
       ++next_tile;
     }
     const std::string state = frame_state(f);
@@ -325,12 +350,21 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
             << renderer.description() << ")\n";
   if (!sheet_note.empty()) std::cerr << "ovoid render: " << sheet_note << "\n";
   if (parser.has("--json")) {
-    const nlohmann::json doc = {
-        {"version", 1},          {"command", "render"},        {"input", input},
-        {"width", draw.width},   {"height", draw.height},      {"renderer", renderer.description()},
-        {"fps", result.fps},     {"clip_frames", clip_frames}, {"first_frame", range.first},
-        {"last_frame", last},    {"ellipsoids", result.names}, {"images", images},
-        {"contact_sheet", sheet}};
+    const nlohmann::json doc = {{"version", 1},
+                                {"command", "render"},
+                                {"input", input},
+                                {"width", draw.width},
+                                {"height", draw.height},
+                                {"renderer", renderer.description()},
+                                {"fps", result.fps},
+                                {"clip_frames", clip_frames},
+                                {"first_frame", range.first},
+                                {"last_frame", last},
+                                {"ellipsoids", result.names},
+                                {"images", images},
+                                {"contact_sheet", sheet},
+                                {"camera", view::to_string(framing)},
+                                {"labels", labels}};
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
   return 0;
@@ -371,8 +405,14 @@ int run_render_to(const Args& args, std::ostream& out) {
   parser.flag("--ellipsoids", "clip: also draw a skinned character's ellipsoids (translucent)");
   parser.option("--only", "NAMES",
                 "clip: draw only these ellipsoids (comma-separated, as named by check)");
+  parser.flag("--labels",
+              "clip: write the clip name, frame and time, and the colliding pairs' names beside "
+              "their contact points on each frame and thumbnail (the default)");
+  parser.flag("--no-labels", "clip: draw no words");
   parser.option("--json", "PATH", "also write the list of images as JSON ('-' for stdout)");
-  declare_draw_options(parser, 800, 600, "the scene's camera, else iso");
+  declare_draw_options(parser, 800, 600,
+                       "the scene's camera, else iso; a clip whose character travels more "
+                       "than its size is followed (follow), others framed once (fixed)");
   parser.positional("INPUT", 1, 1);
   if (!parser.parse(args, out)) return 0;
   if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid render --help')");
@@ -381,11 +421,12 @@ int run_render_to(const Args& args, std::ostream& out) {
 
   std::vector<NamedScene> scenes;
   if (ends_with(input, ".csv") || input == "-") {
-    for (const char* clip_only :
-         {"--frame", "--all", "--frames", "--fps", "--bones", "--ellipsoids", "--only"}) {
+    for (const char* clip_only : {"--frame", "--all", "--frames", "--fps", "--bones",
+                                  "--ellipsoids", "--only", "--labels", "--no-labels"}) {
       if (parser.has(clip_only))
         throw UsageError(std::string("option '") + clip_only + "': only for a clip or scene");
     }
+    if (draw.framing) throw UsageError("option '--camera': follow and fixed are for a clip");
     scenes = scenes_from_pairs_csv(input);
   } else {
     return render_clip(parser, draw, input, out);

@@ -21,6 +21,28 @@ int parse_positive(const std::string& text, const std::string& option, const std
   return static_cast<int>(v);
 }
 
+/// --camera: a preset, a framing (follow, fixed) or both joined by a comma.
+void read_camera(const std::string& value, DrawOptions& o) {
+  std::string rest = value;
+  while (true) {
+    const std::size_t comma = rest.find(',');
+    const std::string token = rest.substr(0, comma);
+    if (token == "follow" || token == "fixed") {
+      if (o.framing) throw UsageError("option '--camera': two framings in '" + value + "'");
+      o.framing = token;
+    } else {
+      if (o.camera) throw UsageError("option '--camera': two presets in '" + value + "'");
+      o.camera = render::parse_camera_preset(token);
+      if (!o.camera) {
+        throw UsageError("option '--camera': unknown preset '" + token + "' (" +
+                         render::camera_preset_names() + "; for a clip also follow or fixed)");
+      }
+    }
+    if (comma == std::string::npos) break;
+    rest = rest.substr(comma + 1);
+  }
+}
+
 }  // namespace
 
 void declare_draw_options(ArgParser& parser, int default_width, int default_height,
@@ -37,7 +59,7 @@ void declare_draw_options(ArgParser& parser, int default_width, int default_heig
 }
 
 DrawOptions read_draw_options(const ArgParser& parser, int default_width, int default_height) {
-  DrawOptions o{default_width, default_height, std::nullopt, {}};
+  DrawOptions o{default_width, default_height, std::nullopt, std::nullopt, {}};
   if (parser.has("--size")) {
     const std::string size = parser.value("--size");
     const std::size_t x = size.find('x');
@@ -46,13 +68,7 @@ DrawOptions read_draw_options(const ArgParser& parser, int default_width, int de
     o.width = parse_positive(size.substr(0, x), "--size", size);
     o.height = parse_positive(size.substr(x + 1), "--size", size);
   }
-  if (parser.has("--camera")) {
-    o.camera = render::parse_camera_preset(parser.value("--camera"));
-    if (!o.camera) {
-      throw UsageError("option '--camera': unknown preset '" + parser.value("--camera") + "' (" +
-                       render::camera_preset_names() + ")");
-    }
-  }
+  if (parser.has("--camera")) read_camera(parser.value("--camera"), o);
   if (parser.has("--supersample")) {
     const std::string s = parser.value("--supersample");
     if (s.size() != 1 || s[0] < '1' || s[0] > '4')

@@ -15,6 +15,8 @@ struct DrawOptions {
   int width;
   int height;
   std::optional<render::CameraPreset> camera;  ///< absent: each scene's own choice
+  /// "follow" or "fixed" from --camera (clips only, `ovoid render`); absent: the clip's default.
+  std::optional<std::string> framing;
   render::RenderOptions render;
 };
 
@@ -23,7 +25,8 @@ struct DrawOptions {
 void declare_draw_options(ArgParser& parser, int default_width, int default_height,
                           const std::string& camera_default);
 
-/// Reads them back; a malformed value is a UsageError naming the option.
+/// Reads them back; a malformed value is a UsageError naming the option. --camera takes a preset,
+/// "follow" or "fixed", or a framing and a preset joined by a comma ("follow,side").
 DrawOptions read_draw_options(const ArgParser& parser, int default_width, int default_height);
 
 /// Creates the output folder (and parents); throws InputError naming it on failure.

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -18,6 +19,7 @@
 #include "anim/scene.h"
 #include "render/camera.h"
 #include "render/image.h"
+#include "render/text.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/shared_data.h"
 #include "view/clip_view.h"
@@ -107,8 +109,9 @@ TEST_CASE("a rendered frame agrees with check: the limbs drawn red are the colli
 
   // The whole frame: red and blue limbs both drawn.
   const fs::path whole = fresh_dir("whole"), json = temp_dir() / "whole.json";
-  const Run r = run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) +
-                          " --out " + whole.string() + " --size 240x180 --json " + json.string());
+  const Run r =
+      run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
+                whole.string() + " --size 240x180 --no-labels --json " + json.string());
   REQUIRE(r.exit_code == 0);
   char file[32];
   std::snprintf(file, sizeof file, "frame-%05d.png", frame);
@@ -135,7 +138,8 @@ TEST_CASE("a rendered frame agrees with check: the limbs drawn red are the colli
     CAPTURE(name);
     const fs::path alone = fresh_dir("alone-" + name);
     REQUIRE(run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --only " +
-                      name + " --out " + alone.string() + " --size 240x180 --supersample 1")
+                      name + " --out " + alone.string() +
+                      " --size 240x180 --supersample 1 --no-labels")
                 .exit_code == 0);
     const ovoid::render::Image limb = ovoid::render::read_png((alone / file).string());
     const long pixels = count(limb, drawn), reds = count(limb, reddish);
@@ -177,7 +181,7 @@ TEST_CASE(
   const nlohmann::json check = check_report(kArmSwing);
   const fs::path out = fresh_dir("all"), json = temp_dir() / "all.json";
   const Run r = run_ovoid("render '" + kArmSwing + "' --all --out " + out.string() +
-                          " --size 96x72 --supersample 1 --json " + json.string());
+                          " --size 96x72 --supersample 1 --no-labels --json " + json.string());
   REQUIRE(r.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(slurp(json));
   const int frames = check["frames"];
@@ -519,4 +523,100 @@ TEST_CASE("render colours a skin per triangle by its regions' states, the worse 
   REQUIRE(one.meshes.size() == 1);
   CHECK(same(one.meshes[0].color, ovoid::render::state_color(ContactState::Colliding)));
   CHECK(one.meshes[0].triangles.size() == 2);
+}
+
+TEST_CASE("render writes words by default: the caption and the pairs, nothing with --no-labels",
+          "[cli][render][clip][text]") {
+  if (!ovoid::render::font_available()) {
+    std::cout << "SKIP: no font file (Debian: fonts-dejavu-core)\n";
+    std::exit(ovoid::test::kSkipExitCode);
+  }
+  const nlohmann::json check = check_report(kArmSwing);
+  const int frame = check["collisions"][0]["deepest_frame"];
+  const fs::path with = fresh_dir("labels-on"), without = fresh_dir("labels-off");
+  const fs::path json = temp_dir() / "labels.json";
+  REQUIRE(run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
+                    with.string() + " --size 320x240 --json " + json.string())
+              .exit_code == 0);
+  REQUIRE(run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
+                    without.string() + " --size 320x240 --no-labels")
+              .exit_code == 0);
+  CHECK(nlohmann::json::parse(slurp(json))["labels"] == true);
+  char file[32];
+  std::snprintf(file, sizeof file, "frame-%05d.png", frame);
+  const ovoid::render::Image on = ovoid::render::read_png((with / file).string());
+  const ovoid::render::Image off = ovoid::render::read_png((without / file).string());
+  // The caption at the top left is dark text on the white background of the unlabelled frame.
+  long caption = 0, elsewhere = 0;
+  for (int y = 0; y < on.height; ++y) {
+    for (int x = 0; x < on.width; ++x) {
+      if (on.at(x, y) == off.at(x, y)) continue;
+      (y < 20 ? caption : elsewhere) += 1;
+    }
+  }
+  CHECK(caption > 100);
+  CHECK(elsewhere > 50);  // the colliding pairs' names beside their contact points
+  const Run both = run_ovoid("render '" + kArmSwing + "' --frame 1 --out " +
+                             fresh_dir("labels-both").string() + " --labels --no-labels");
+  CHECK(both.exit_code == 2);
+  CHECK(both.err.find("'--no-labels'") != std::string::npos);
+}
+
+TEST_CASE("the follow camera keeps a walking character over half the frame high, moving smoothly",
+          "[cli][render][clip][camera][data]") {
+  const std::string clip = ovoid::test::shared_data("cmu_131_02_mj_start_walk_stop.bvh");
+  const ovoid::anim::Scene scene = ovoid::anim::load_scene_or_clip(clip);
+  const double fps = 10;
+  const ovoid::view::ClipRun run = ovoid::view::check_clip(scene, 0, 1000000, false, fps);
+  REQUIRE(ovoid::view::clip_travels(run));
+  REQUIRE(ovoid::view::default_framing(scene, run) == ovoid::view::CameraFraming::Follow);
+  const std::vector<ovoid::render::Camera> cameras = ovoid::view::frame_cameras(
+      scene, std::nullopt, ovoid::view::CameraFraming::Follow, run, 4.0 / 3.0);
+  REQUIRE(cameras.size() == run.frame_boxes.size());
+  // Premise (view/clip_view.h): the target is a centred moving average of the boxes' centres, so
+  // it never steps further than the centre's largest step; the distance D changes by at most
+  // (max d - min d) / (2h + 1) a frame (h = 5 frames at 10 fps), d the per-frame framing distance,
+  // and D >= d everywhere, so by less than max D / 11.
+  double centre_step = 0;
+  for (std::size_t k = 1; k < run.frame_boxes.size(); ++k) {
+    const Eigen::Vector3d a = (run.frame_boxes[k - 1].min + run.frame_boxes[k - 1].max) / 2;
+    const Eigen::Vector3d b = (run.frame_boxes[k].min + run.frame_boxes[k].max) / 2;
+    centre_step = std::max(centre_step, (b - a).norm());
+  }
+  double d_max = 0;
+  for (const ovoid::render::Camera& c : cameras) d_max = std::max(d_max, (c.eye - c.target).norm());
+  for (std::size_t k = 1; k < cameras.size(); ++k) {
+    CAPTURE(k);
+    CHECK((cameras[k].target - cameras[k - 1].target).norm() <= centre_step * (1 + 1e-12));
+    const double dd = std::abs((cameras[k].eye - cameras[k].target).norm() -
+                               (cameras[k - 1].eye - cameras[k - 1].target).norm());
+    CHECK(dd <= d_max / 11 * (1 + 1e-9));
+  }
+  // Drawn: the character's rows of ink fill at least half of every frame's height; the fixed
+  // whole-clip framing leaves it small.
+  const auto fill = [&](const std::string& camera) {
+    const fs::path out = fresh_dir("follow-" + camera);
+    const Run r = run_ovoid("render '" + clip + "' --fps 10 --all --size 320x240 --no-labels " +
+                            "--camera " + camera + " --out " + out.string());
+    REQUIRE(r.exit_code == 0);
+    double lowest = 1;
+    for (std::size_t k = 0; k < cameras.size(); ++k) {
+      char file[32];
+      std::snprintf(file, sizeof file, "frame-%05d.png", static_cast<int>(k));
+      const ovoid::render::Image image = ovoid::render::read_png((out / file).string());
+      int top = image.height, bottom = -1;
+      for (int y = 0; y < image.height; ++y) {
+        for (int x = 0; x < image.width; ++x) {
+          const Pixel p = image.at(x, y);
+          if (p[0] < 250 || p[1] < 250 || p[2] < 250) top = std::min(top, y), bottom = y;
+        }
+      }
+      lowest = std::min(lowest, double(bottom - top + 1) / image.height);
+    }
+    return lowest;
+  };
+  const double follow = fill("follow"), fixed = fill("fixed");
+  CAPTURE(follow, fixed);
+  CHECK(follow >= 0.5);
+  CHECK(fixed < follow);
 }
