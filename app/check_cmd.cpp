@@ -1,5 +1,6 @@
 // ovoid check CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--frames A:B]
-//                        [--fps F] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]
+//                        [--fps F] [--clearance D] [--html DIR] [--dump-joints CSV]
+//                        [--dump-ellipsoids CSV]
 // Exit 0: no collision (touching or shallower than the tolerance: contacts); 1: a collision
 // found; 2: error (nothing on stdout).
 #include <cctype>
@@ -18,6 +19,8 @@
 #include "core/error.h"
 #include "io/options.h"
 #include "io/output.h"
+#include "render/context.h"
+#include "view/report_page.h"
 
 namespace ovoid::cli {
 namespace {
@@ -130,6 +133,31 @@ void print_stats(const anim::CheckResult& result) {
   std::cerr << ")\n";
 }
 
+/// --html DIR: the review page of the run (view/report_page.h), its path on stderr. Without an
+/// OpenGL context the page is written without its pictures, and stderr says why.
+void write_html_page(const std::string& dir, const std::string& path,
+                     const std::vector<anim::Scene>& scenes,
+                     const std::vector<anim::CheckResult>& results,
+                     const anim::CheckOptions& options) {
+  std::vector<view::ReportSection> sections;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    sections.push_back(
+        {anim::report_json(results[i], path, options.clearance), &scenes[i], options});
+  }
+  view::ReportPageOptions page_options;
+  page_options.title = "ovoid check " + std::filesystem::path(path).filename().string();
+  view::ReportPage page;
+  try {
+    page = view::write_report_page(dir, sections, page_options);
+  } catch (const render::RenderError& e) {
+    std::cerr << "ovoid check: no pictures on the report page (" << e.what() << ")\n";
+    page_options.pictures = false;
+    page = view::write_report_page(dir, sections, page_options);
+  }
+  std::cerr << "ovoid check: report page " << page.index << " (" << page.pairs
+            << (page.pairs == 1 ? " pair, " : " pairs, ") << page.images.size() << " pictures)\n";
+}
+
 }  // namespace
 
 int run_check(const Args& args) {
@@ -159,6 +187,9 @@ int run_check(const Args& args) {
                 "penetrations up to D file units deep are contacts, deeper ones collisions "
                 "(default: 1 cm of skin compression, scaled by the body's size)");
   parser.option("--clearance", "D", "also report pairs closer than D file units (near misses)");
+  parser.option("--html", "DIR",
+                "write a review page DIR/index.html: summary, a timeline per pair, the deepest "
+                "frame's picture with the pair red, the JSON");
   parser.option("--dump-joints", "CSV", "write frame,joint,x,y,z per joint and frame");
   parser.option("--dump-ellipsoids", "CSV", "write frame,name,cx,cy,cz,qw,qx,qy,qz,ra,rb,rc");
   parser.positional("CLIP|SCENE", 1, 1);
@@ -244,6 +275,7 @@ int run_check(const Args& args) {
     }
     json_out.write(doc.dump(2) + "\n");
   }
+  if (parser.has("--html")) write_html_page(parser.value("--html"), path, scenes, results, options);
   bool collided = false;
   for (const anim::CheckResult& result : results) {
     (json_to_stdout ? std::cerr : std::cout)

@@ -12,6 +12,8 @@
 // pairs and their frame intervals with assets/clips/demo_expected.json.
 // Part 3, a picture: draws the colliding frames of the clap with `ovoid render` into DIR/clap/
 // (frame-NNNNN.png and contact-sheet.png, 320x400, front view) and prints their paths on stderr.
+// Part 4, the review page: DIR/report/index.html (view/report_page.h) for the three clips, as
+// `ovoid check --html` writes it; its path printed on stderr.
 // Exit 0 when both parts give the expected results, 1 otherwise.
 #include <algorithm>
 #include <array>
@@ -32,6 +34,7 @@
 #include "io/output.h"
 #include "io/pairs_csv.h"
 #include "render/context.h"
+#include "view/report_page.h"
 
 namespace ovoid::cli {
 namespace {
@@ -139,6 +142,34 @@ void render_clap(const std::string& out_dir) {
   }
 }
 
+/// Part 4, the review page of the demo clips (view/report_page.h) in DIR/report/; its path on
+/// stderr. Without OpenGL the page has no pictures and says so.
+void write_demo_page(const std::string& out_dir, const nlohmann::json& expected_clips) {
+  std::vector<anim::Scene> scenes;
+  std::vector<std::string> paths;
+  for (auto it = expected_clips.begin(); it != expected_clips.end(); ++it) {
+    paths.push_back(assets_dir() + "/clips/" + it.key() + ".json");
+    scenes.push_back(anim::load_scene(paths.back()));
+  }
+  std::vector<view::ReportSection> sections;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    sections.push_back(
+        {anim::report_json(anim::check_scene(scenes[i], {}), paths[i], 0.0), &scenes[i], {}});
+  }
+  view::ReportPageOptions options;
+  options.title = "ovoid demo: the shipped clips";
+  view::ReportPage page;
+  const std::string dir = out_dir + "/report";
+  try {
+    page = view::write_report_page(dir, sections, options);
+  } catch (const render::RenderError& e) {
+    std::cerr << "ovoid demo: no pictures on the report page (" << e.what() << ")\n";
+    options.pictures = false;
+    page = view::write_report_page(dir, sections, options);
+  }
+  std::cerr << "\novoid demo: report page " << page.index << "\n";
+}
+
 }  // namespace
 
 int run_demo(const Args& args) {
@@ -201,6 +232,7 @@ int run_demo(const Args& args) {
   const int clips_wrong = run_animation_demo(out_dir, expected_clips);
   std::cerr << "\n  clip reports in " << out_dir << "/demo_*.txt and demo_*.json\n";
   render_clap(out_dir);
+  write_demo_page(out_dir, expected_clips);
   if (wrong[0] != 0) {
     std::cerr << "ovoid demo: the certified answers differ from the expected ones\n";
     return 1;

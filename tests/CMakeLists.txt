@@ -50,7 +50,8 @@ add_dependencies(input_cli_tests ovoid)
 
 ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp cli/render_clip_cli_test.cpp
   cli/check_cli_test.cpp cli/figures_cli_test.cpp cli/bad_input_test.cpp cli/render_loading_test.cpp
-  cli/numbers_cli_test.cpp cli/demo_cli_test.cpp cli/outputs_cli_test.cpp)
+  cli/numbers_cli_test.cpp cli/demo_cli_test.cpp cli/outputs_cli_test.cpp
+  cli/report_page_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE ovoid_cli ovoid_render nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                              OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
@@ -112,3 +113,14 @@ ovoid_test(skin_tests anim/skin_test.cpp anim/skin_data_test.cpp)
 target_link_libraries(skin_tests PRIVATE ovoid_testkit_skin ovoid_skin ovoid_anim PkgConfig::GMPXX)
 target_compile_definitions(skin_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 # --- end skin ---
+
+# The review page (`ovoid check --html`) in a real browser: headless Chromium (Debian chromium,
+# scripts/setup.sh); skipped (77) with a message where it is not installed.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "browser: the report page loads, its rows are the JSON's pairs, its images load"
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_page_test.py
+                   $<TARGET_FILE:ovoid> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/browser)
+  set_tests_properties("browser: the report page loads, its rows are the JSON's pairs, its images load"
+                       PROPERTIES SKIP_RETURN_CODE 77 LABELS "browser" TIMEOUT 300)
+endif()
