@@ -165,7 +165,7 @@ int run_check(const Args& args) {
       "check",
       "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--frames A:B] "
       "[--fps F] "
-      "[--tolerance D] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]",
+      "[--tolerance D] [--clearance D] [--html DIR] [--dump-joints CSV] [--dump-ellipsoids CSV]",
       "Steps through a clip (BVH, glTF/.glb, FBX, .dae, .x, .ase) or a scene file (.json) and\n"
       "reports the pairs of body ellipsoids that interpenetrate: collisions (deeper than the\n"
       "tolerance) and contacts (touching or shallower), with frame intervals, deepest frame,\n"

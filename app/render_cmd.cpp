@@ -376,7 +376,7 @@ int run_render_to(const Args& args, std::ostream& out) {
   ArgParser parser(
       "render",
       "INPUT --out DIR [--frame N | --all | --frames A:B] [--size WxH] [--camera NAME] "
-      "[--fps F] [--bones] [--ellipsoids] [--only NAMES] [--json PATH]",
+      "[--labels|--no-labels] [--fps F] [--bones] [--ellipsoids] [--only NAMES] [--json PATH]",
       "Draws INPUT as PNG images into DIR. INPUT is either\n"
       "- a pair CSV as read by 'ovoid classify' (header " +
           pairs_csv_header() +
@@ -388,10 +388,12 @@ int run_render_to(const Args& args, std::ostream& out) {
           "  scene .json) with one of --frame N, --all, --frames A:B (0-based, A:B inclusive as\n"
           "  in check): frame-NNNNN.png per frame, every ellipsoid coloured by its state in\n"
           "  that frame as 'ovoid check' reports it (red colliding, amber touching, blue free),\n"
-          "  the contact points and normals of the colliding pairs, one camera framing the\n"
-          "  whole clip (a skinned character is drawn as its deformed skin, the triangles of\n"
-          "  its colliding regions red, of touching ones amber, the rest grey; --ellipsoids\n"
-          "  adds its ellipsoids, translucent); and contact-sheet.png, the colliding frames\n"
+          "  the contact points and normals of the colliding pairs, the clip name, frame and\n"
+          "  time and the colliding pairs' names written on it (--no-labels: no words), a\n"
+          "  camera framing the whole clip or following a travelling character (a skinned\n"
+          "  character is drawn as its deformed skin, the triangles of its colliding regions\n"
+          "  red, of touching ones amber, the rest grey; --ellipsoids adds its ellipsoids,\n"
+          "  translucent); and contact-sheet.png, the colliding frames\n"
           "  among those drawn as thumbnails (at most 24, evenly spaced), row by row in frame\n"
           "  order.\n"
           "Prints 'FILE STATE' per image on stdout. The whole input is validated before\n"

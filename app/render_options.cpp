@@ -51,7 +51,8 @@ void declare_draw_options(ArgParser& parser, int default_width, int default_heig
                 "image size in pixels (default " + std::to_string(default_width) + "x" +
                     std::to_string(default_height) + ")");
   parser.option("--camera", "NAME",
-                std::string("camera preset: ") + render::camera_preset_names() + " (default " +
+                std::string("camera preset: ") + render::camera_preset_names() +
+                    "; for a clip also follow or fixed, or both as in follow,side (default " +
                     camera_default + ")");
   parser.option("--supersample", "S", "S x S samples per pixel, 1..4 (default 2)");
   parser.option("--context", "NAME",
