@@ -18,6 +18,8 @@
 // its colliding pairs and frames with assets/skinned/demo_reach_expected.json, and draws its
 // deepest colliding frame into DIR/reach/ (400x400, through assets/skinned/demo_reach.json,
 // which adds a camera: the skin shaded, the colliding regions red).
+// Part 5, the review page: DIR/report/index.html (view/report_page.h) for the three clips, as
+// `ovoid check --html` writes it; its path printed on stderr.
 // Exit 0 when every part gives the expected results, 1 otherwise.
 #include <algorithm>
 #include <array>
@@ -38,6 +40,7 @@
 #include "io/output.h"
 #include "io/pairs_csv.h"
 #include "render/context.h"
+#include "view/report_page.h"
 
 namespace ovoid::cli {
 namespace {
@@ -117,7 +120,7 @@ int run_animation_demo(const std::string& out_dir, const nlohmann::json& expecte
     std::cerr << "\n" << text;
     std::cerr << "  " << (same ? "as expected" : "DIFFERENT from the expected") << " ("
               << it.value().size()
-              << (it.value().size() == 1 ? " colliding pair" : " colliding pairs")
+              << (it.value().size() == 1 ? " meeting pair" : " meeting pairs")
               << " computed in closed form by make_demo_clips)\n";
     if (!same) {
       std::cerr << "  expected: " << it.value().dump() << "\n  got:      " << got.dump() << "\n";
@@ -177,7 +180,7 @@ int run_skin_demo(const std::string& out_dir, const nlohmann::json& expected_cli
             << " frames), checked on its deformed skin:\n"
             << text;
   std::cerr << "  " << (same ? "as expected" : "DIFFERENT from the expected") << " ("
-            << expected.size() << (expected.size() == 1 ? " colliding pair" : " colliding pairs")
+            << expected.size() << (expected.size() == 1 ? " meeting pair" : " meeting pairs")
             << " computed in closed form by make_demo_reach" << (on_skin ? "" : "; not on the skin")
             << ")\n";
   if (!same)
@@ -202,6 +205,34 @@ int run_skin_demo(const std::string& out_dir, const nlohmann::json& expected_cli
     }
   }
   return same ? 0 : 1;
+}
+
+/// Part 5, the review page of the demo clips (view/report_page.h) in DIR/report/; its path on
+/// stderr. Without OpenGL the page has no pictures and says so.
+void write_demo_page(const std::string& out_dir, const nlohmann::json& expected_clips) {
+  std::vector<anim::Scene> scenes;
+  std::vector<std::string> paths;
+  for (auto it = expected_clips.begin(); it != expected_clips.end(); ++it) {
+    paths.push_back(assets_dir() + "/clips/" + it.key() + ".json");
+    scenes.push_back(anim::load_scene(paths.back()));
+  }
+  std::vector<view::ReportSection> sections;
+  for (std::size_t i = 0; i < scenes.size(); ++i) {
+    sections.push_back(
+        {anim::report_json(anim::check_scene(scenes[i], {}), paths[i], 0.0), &scenes[i], {}});
+  }
+  view::ReportPageOptions options;
+  options.title = "ovoid demo: the shipped clips";
+  view::ReportPage page;
+  const std::string dir = out_dir + "/report";
+  try {
+    page = view::write_report_page(dir, sections, options);
+  } catch (const render::RenderError& e) {
+    std::cerr << "ovoid demo: no pictures on the report page (" << e.what() << ")\n";
+    options.pictures = false;
+    page = view::write_report_page(dir, sections, options);
+  }
+  std::cerr << "\novoid demo: report page " << page.index << "\n";
 }
 
 }  // namespace
@@ -272,6 +303,7 @@ int run_demo(const Args& args) {
   std::cerr << "\n  clip reports in " << out_dir << "/demo_*.txt and demo_*.json\n";
   render_clap(out_dir);
   const int skin_wrong = run_skin_demo(out_dir, expected_skin);
+  write_demo_page(out_dir, expected_clips);
   if (wrong[0] != 0) {
     std::cerr << "ovoid demo: the certified answers differ from the expected ones\n";
     return 1;
