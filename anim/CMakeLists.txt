@@ -20,6 +20,7 @@ add_library(ovoid_anim STATIC
   tolerance.cpp
   check.cpp
   report.cpp
+  report_diff.cpp
   mesh_import.cpp
   mesh_validate.cpp
   gltf_validate.cpp

@@ -11,6 +11,8 @@ add_library(ovoid_cli STATIC
   render_options.cpp
   render_pair.cpp
   render_cmd.cpp
+  render_compare.cpp
+  diff_cmd.cpp
   figures_cmd.cpp
   figures_mesh.cpp
 )

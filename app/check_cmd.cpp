@@ -1,7 +1,9 @@
 // ovoid check CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--frames A:B]
 //                        [--fps F] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]
+//                        [--baseline OLD.json [--depth-tolerance D]] [--junit PATH]
 // Exit 0: no collision (touching or shallower than the tolerance: contacts); 1: a collision
-// found; 2: error (nothing on stdout).
+// found; 2: error (nothing on stdout). With --baseline, the report is compared with OLD.json as
+// `ovoid diff` does and the exit code is the diff's: 1 on a new or deeper collision.
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -13,9 +15,11 @@
 
 #include "anim/check.h"
 #include "anim/report.h"
+#include "anim/report_diff.h"
 #include "anim/scene.h"
 #include "app/commands.h"
 #include "core/error.h"
+#include "io/junit.h"
 #include "io/options.h"
 #include "io/output.h"
 
@@ -130,6 +134,22 @@ void print_stats(const anim::CheckResult& result) {
   std::cerr << ")\n";
 }
 
+/// "3 colliding pairs: A-B frames 10-19 (depth 0.0420 cm); ..." for a JUnit failure message.
+std::string collisions_summary(const anim::CheckResult& r) {
+  const std::string units = r.units.empty() ? "file units" : r.units;
+  std::string text = std::to_string(r.collisions.size()) +
+                     (r.collisions.size() == 1 ? " colliding pair: " : " colliding pairs: ");
+  for (std::size_t i = 0; i < r.collisions.size(); ++i) {
+    const anim::PairSummary& p = r.collisions[i];
+    anim::FrameIntervals frames(p.intervals.begin(), p.intervals.end());
+    char depth[64];
+    std::snprintf(depth, sizeof depth, "%.4f", p.max_depth);
+    text += (i ? "; " : "") + r.names[p.a] + "-" + r.names[p.b] + " frames " +
+            anim::intervals_text(frames) + " (depth " + depth + " " + units + ")";
+  }
+  return text;
+}
+
 }  // namespace
 
 int run_check(const Args& args) {
@@ -137,14 +157,18 @@ int run_check(const Args& args) {
       "check",
       "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--frames A:B] "
       "[--fps F] "
-      "[--tolerance D] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]",
+      "[--tolerance D] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV] "
+      "[--baseline OLD.json [--depth-tolerance D]] [--junit PATH]",
       "Steps through a clip (BVH, glTF/.glb, FBX, .dae, .x, .ase) or a scene file (.json) and\n"
       "reports the pairs of body ellipsoids that interpenetrate: collisions (deeper than the\n"
       "tolerance) and contacts (touching or shallower), with frame intervals, deepest frame,\n"
       "Perram-Wertheim scale s, depth in file units, contact point. Parent-child bones, pairs\n"
       "overlapping in the rest pose and the scene's ignores are skipped and listed.\n"
       "The table goes to stdout (unless --json -), progress to stderr.\n"
-      "Exit 0: no collision (contacts only); 1: a collision found; 2: error.");
+      "--baseline OLD.json: also compare the report with OLD.json as 'ovoid diff' does (new,\n"
+      "fixed and changed collisions and contacts); the exit code is then the diff's.\n"
+      "Exit 0: no collision (contacts only; with --baseline: no regression); 1: a collision\n"
+      "found (with --baseline: a collision new or deeper than in OLD.json); 2: error.");
   parser.option("--json", "PATH", "write the JSON report ('-' for stdout)");
   parser.option("--animation", "NAME|INDEX|all",
                 "which animation of a clip file to check (default: all, each reported)");
@@ -161,6 +185,15 @@ int run_check(const Args& args) {
   parser.option("--clearance", "D", "also report pairs closer than D file units (near misses)");
   parser.option("--dump-joints", "CSV", "write frame,joint,x,y,z per joint and frame");
   parser.option("--dump-ellipsoids", "CSV", "write frame,name,cx,cy,cz,qw,qx,qy,qz,ra,rb,rc");
+  parser.option("--baseline", "OLD.json",
+                "compare with an earlier report (as 'ovoid diff'); exit 1 only on a new or "
+                "deeper collision");
+  parser.option("--depth-tolerance", "D",
+                "with --baseline: file units a depth must change by to count as deeper or "
+                "shallower (default: the contact tolerance)");
+  parser.option("--junit", "PATH",
+                "write a JUnit XML report, one case per animation (failed on a collision; with "
+                "--baseline on a regression)");
   parser.positional("CLIP|SCENE", 1, 1);
   if (!parser.parse(args, std::cout)) return 0;
 
@@ -190,6 +223,16 @@ int run_check(const Args& args) {
       throw option_error("--clearance", "must be > 0", parser.value("--clearance"));
   }
   const std::string path = parser.positionals().front();
+  anim::DiffOptions diff_options;
+  diff_options.depth_tolerance = read_depth_tolerance(parser);
+  if (parser.has("--depth-tolerance") && !parser.has("--baseline"))
+    throw option_error("--depth-tolerance", "only with --baseline OLD.json");
+  nlohmann::json baseline;
+  const std::string baseline_path = parser.value("--baseline");
+  if (parser.has("--baseline")) {
+    baseline = anim::read_report(parser.required("--baseline"));
+    anim::diff_reports(baseline, baseline_path, baseline, baseline_path);  // validates it now
+  }
   const bool is_scene = lower_extension(path) == ".json";
   if (is_scene && parser.has("--animation")) {
     throw option_error("--animation", path +
@@ -213,7 +256,7 @@ int run_check(const Args& args) {
   // Outputs are opened before anything is computed or printed: one that cannot be written is an
   // error while stdout is still empty.
   OutputFile json_out(parser.value("--json")), joints_out(parser.value("--dump-joints")),
-      ellipsoids_out(parser.value("--dump-ellipsoids"));
+      ellipsoids_out(parser.value("--dump-ellipsoids")), junit_out(parser.value("--junit"));
   std::vector<anim::CheckResult> results;
   std::ostringstream joints_csv, ellipsoids_csv;
   try {
@@ -222,36 +265,58 @@ int run_check(const Args& args) {
                                   dump_ellipsoids ? &ellipsoids_csv : nullptr));
     }
   } catch (...) {  // a bad frame range or rate: no output file is left behind
-    for (OutputFile* out : {&json_out, &joints_out, &ellipsoids_out}) out->discard();
+    for (OutputFile* out : {&json_out, &joints_out, &ellipsoids_out, &junit_out}) out->discard();
     throw;
   }
 
   const bool json_to_stdout = parser.value("--json") == "-";
   joints_out.write(joints_csv.str());
   ellipsoids_out.write(ellipsoids_csv.str());
-  if (parser.has("--json")) {
-    nlohmann::json doc;
-    if (results.size() == 1) {
-      doc = anim::report_json(results.front(), path, options.clearance);
-    } else {
-      // Several animations of one file: one report per animation, in file order.
-      doc = {{"version", 1},
-             {"command", "check"},
-             {"file", path},
-             {"animations", nlohmann::json::array()}};
-      for (const anim::CheckResult& r : results)
-        doc["animations"].push_back(anim::report_json(r, path, options.clearance));
-    }
-    json_out.write(doc.dump(2) + "\n");
+  // Several animations of one file: one report per animation, in file order.
+  nlohmann::json doc = results.size() == 1
+                           ? anim::report_json(results.front(), path, options.clearance)
+                           : nlohmann::json{{"version", 1},
+                                            {"command", "check"},
+                                            {"file", path},
+                                            {"animations", nlohmann::json::array()}};
+  if (results.size() > 1) {
+    for (const anim::CheckResult& r : results)
+      doc["animations"].push_back(anim::report_json(r, path, options.clearance));
   }
+  json_out.write(doc.dump(2) + "\n");
+  std::ostream& text_out = json_to_stdout ? std::cerr : std::cout;
   bool collided = false;
+  JUnitSuite suite{"ovoid check", {}};
   for (const anim::CheckResult& result : results) {
-    (json_to_stdout ? std::cerr : std::cout)
-        << anim::report_text(result, path, options.clearance) << std::flush;
+    text_out << anim::report_text(result, path, options.clearance) << std::flush;
     print_stats(result);
     collided |= !result.collisions.empty();
+    JUnitCase c{"ovoid.check",
+                path + (results.size() > 1 ? " animation '" + result.animation + "'" : ""),
+                result.stats.seconds,
+                !result.collisions.empty(),
+                "collision",
+                "",
+                ""};
+    if (c.failed) {
+      c.failure_message = collisions_summary(result);
+      c.failure_text = anim::report_text(result, path, options.clearance);
+    }
+    suite.cases.push_back(c);
   }
-  return collided ? 1 : 0;
+  if (!parser.has("--baseline")) {
+    junit_out.write(junit_xml({suite}));
+    return collided ? 1 : 0;
+  }
+  const anim::ReportDiff diff =
+      anim::diff_reports(baseline, baseline_path, doc, path, diff_options);
+  text_out << anim::diff_text(diff) << std::flush;
+  JUnitSuite regressions = diff_junit(diff, "ovoid check --baseline", "ovoid.check", path);
+  // The cases keep the check's timings; the failures are the diff's.
+  for (std::size_t i = 0; i < regressions.cases.size() && i < suite.cases.size(); ++i)
+    regressions.cases[i].seconds = suite.cases[i].seconds;
+  junit_out.write(junit_xml({regressions}));
+  return diff.regression() ? 1 : 0;
 }
 
 }  // namespace ovoid::cli

@@ -21,6 +21,8 @@ const Command kCommands[] = {
     {"bench", ovoid::cli::run_bench, "the benchmark study: run time against error (writes DIR)"},
     {"classify", ovoid::cli::run_classify, "classify ellipsoid pairs from a CSV file"},
     {"check", ovoid::cli::run_check, "check a clip or scene for interpenetrating body ellipsoids"},
+    {"diff", ovoid::cli::run_diff,
+     "compare two check reports: new, fixed and changed collisions and contacts"},
     {"rig", ovoid::cli::run_rig, "write a clip's or scene's ellipsoid rig as an editable scene"},
     {"demo", ovoid::cli::run_demo, "the built-in demonstration (writes output/demo)"},
     {"fit", ovoid::cli::run_fit,

@@ -33,9 +33,11 @@
 #include "anim/limits.h"
 #include "anim/scene.h"
 #include "app/commands.h"
+#include "app/render_compare.h"
 #include "app/render_options.h"
 #include "app/render_pair.h"
 #include "core/error.h"
+#include "io/junit.h"
 #include "io/options.h"
 #include "io/output.h"
 #include "io/pairs_csv.h"
@@ -183,7 +185,7 @@ nlohmann::json contacts_json(const ClipFrame& f, const anim::CheckResult& result
 }
 
 int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::string& input,
-                std::ostream& out) {
+                const std::optional<CompareOptions>& compare, std::ostream& out) {
   const FrameRange range = read_frame_range(parser);
   const bool bones = parser.has("--bones");
   const bool ellipsoids = parser.has("--ellipsoids");
@@ -250,6 +252,9 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
 
   render::Renderer renderer(draw.render);
   make_output_dir(out_dir);
+  OutputFile junit_out(compare ? parser.value("--junit") : "");
+  std::optional<ImageComparer> comparer;
+  if (compare) comparer.emplace(*compare, out_dir, input);
   const std::size_t width = std::max<std::size_t>(5, std::to_string(clip_frames).size());
   const int shrink_by = (draw.width + kThumbnailMaxWidth - 1) / kThumbnailMaxWidth;
   std::vector<render::Image> thumbnails;
@@ -261,7 +266,7 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
     const ClipFrame& f = run.frames[i];
     std::string number = std::to_string(f.frame);
     number.insert(0, width - std::min(width, number.size()), '0');
-    const std::string path = out_dir + "/frame-" + number + ".png";
+    const std::string file = "frame-" + number + ".png", path = out_dir + "/" + file;
     const auto t0 = std::chrono::steady_clock::now();
     const render::Image image =
         renderer.render(frame_scene_of(f, shown, bones, camera, run.marker_length, ellipsoids),
@@ -281,6 +286,9 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
                       {"time", result.time_of(f.frame)},
                       {"state", state.substr(0, state.find(' '))},
                       {"pairs", contacts_json(f, result)}});
+    if (comparer)
+      images.back()["compare"] = comparer->compare(file, image, "frame " + std::to_string(f.frame),
+                                                   std::chrono::duration<double>(t1 - t0).count());
     if ((i + 1) % 100 == 0)
       std::cerr << "ovoid render: frame " << i + 1 << " of " << run.frames.size() << "\n";
   }
@@ -313,6 +321,7 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
   }
 
   const bool json_to_stdout = parser.value("--json") == "-";
+  if (comparer) lines << comparer->lines();
   if (!json_to_stdout) out << lines.str() << std::flush;
   const double n = static_cast<double>(std::max<std::size_t>(1, run.frames.size()));
   std::ostringstream times;
@@ -324,16 +333,20 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
             << " pixels in " << out_dir << "; draw " << times.str() << " a frame ("
             << renderer.description() << ")\n";
   if (!sheet_note.empty()) std::cerr << "ovoid render: " << sheet_note << "\n";
+  if (comparer) std::cerr << comparer->summary();
   if (parser.has("--json")) {
-    const nlohmann::json doc = {
+    nlohmann::json doc = {
         {"version", 1},          {"command", "render"},        {"input", input},
         {"width", draw.width},   {"height", draw.height},      {"renderer", renderer.description()},
         {"fps", result.fps},     {"clip_frames", clip_frames}, {"first_frame", range.first},
         {"last_frame", last},    {"ellipsoids", result.names}, {"images", images},
         {"contact_sheet", sheet}};
+    if (comparer) doc["compare"] = comparer->json();
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
-  return 0;
+  if (!comparer) return 0;
+  junit_out.write(junit_xml({comparer->junit()}));
+  return comparer->all_match() ? 0 : 1;
 }
 
 }  // namespace
@@ -342,7 +355,8 @@ int run_render_to(const Args& args, std::ostream& out) {
   ArgParser parser(
       "render",
       "INPUT --out DIR [--frame N | --all | --frames A:B] [--size WxH] [--camera NAME] "
-      "[--fps F] [--bones] [--ellipsoids] [--only NAMES] [--json PATH]",
+      "[--fps F] [--bones] [--ellipsoids] [--only NAMES] [--json PATH] [--compare REFDIR "
+      "[--pixel-tolerance N] [--max-differing F] [--junit PATH]]",
       "Draws INPUT as PNG images into DIR. INPUT is either\n"
       "- a pair CSV as read by 'ovoid classify' (header " +
           pairs_csv_header() +
@@ -361,7 +375,14 @@ int run_render_to(const Args& args, std::ostream& out) {
           "  among those drawn as thumbnails (at most 24, evenly spaced), row by row in frame\n"
           "  order.\n"
           "Prints 'FILE STATE' per image on stdout. The whole input is validated before\n"
-          "anything is drawn.");
+          "anything is drawn.\n"
+          "--compare REFDIR: each image is compared with the same-named PNG in REFDIR (a\n"
+          "pixel differs when a channel is more than N levels off; an image matches when at\n"
+          "most the fraction F of its pixels differ: the rule of ovoid's golden-image tests);\n"
+          "a differing image gets DIR/diff-NNNNN.png (the reference dimmed, differences\n"
+          "magenta) and a line on stdout, as does a missing reference.\n"
+          "Exit 0: drawn (and with --compare, every image matches); 1: with --compare, an\n"
+          "image differs or its reference is missing; 2: error.");
   parser.option("--out", "DIR", "output folder (created; required)");
   parser.option("--frame", "N", "clip: draw frame N (0-based)");
   parser.flag("--all", "clip: draw every frame");
@@ -372,12 +393,14 @@ int run_render_to(const Args& args, std::ostream& out) {
   parser.option("--only", "NAMES",
                 "clip: draw only these ellipsoids (comma-separated, as named by check)");
   parser.option("--json", "PATH", "also write the list of images as JSON ('-' for stdout)");
+  declare_compare_options(parser);
   declare_draw_options(parser, 800, 600, "the scene's camera, else iso");
   parser.positional("INPUT", 1, 1);
   if (!parser.parse(args, out)) return 0;
   if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid render --help')");
   const DrawOptions draw = read_draw_options(parser, 800, 600);
   const std::string input = parser.positionals().front(), out_dir = parser.value("--out");
+  const std::optional<CompareOptions> compare = read_compare_options(parser, out_dir);
 
   std::vector<NamedScene> scenes;
   if (ends_with(input, ".csv") || input == "-") {
@@ -388,11 +411,14 @@ int run_render_to(const Args& args, std::ostream& out) {
     }
     scenes = scenes_from_pairs_csv(input);
   } else {
-    return render_clip(parser, draw, input, out);
+    return render_clip(parser, draw, input, compare, out);
   }
 
   render::Renderer renderer(draw.render);
   make_output_dir(out_dir);
+  OutputFile junit_out(compare ? parser.value("--junit") : "");
+  std::optional<ImageComparer> comparer;
+  if (compare) comparer.emplace(*compare, out_dir, input);
   const render::CameraPreset preset = draw.camera.value_or(render::CameraPreset::Iso);
   const double aspect = static_cast<double>(draw.width) / draw.height;
   nlohmann::json images = nlohmann::json::array();
@@ -401,23 +427,33 @@ int run_render_to(const Args& args, std::ostream& out) {
     if (!s.scene.camera || draw.camera)
       s.scene.camera = render::frame_scene(s.scene, preset, aspect);
     const std::string path = out_dir + "/" + s.file;
-    render::write_png(path, renderer.render(s.scene, draw.width, draw.height));
+    const auto t0 = std::chrono::steady_clock::now();
+    const render::Image image = renderer.render(s.scene, draw.width, draw.height);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    render::write_png(path, image);
     lines << path << ' ' << s.summary << '\n';
     s.json["file"] = path;
+    if (comparer) s.json["compare"] = comparer->compare(s.file, image, s.file, seconds);
     images.push_back(s.json);
   }
   const bool json_to_stdout = parser.value("--json") == "-";
+  if (comparer) lines << comparer->lines();
   if (!json_to_stdout) out << lines.str() << std::flush;
   std::cerr << "ovoid render: " << scenes.size() << " images of " << draw.width << "x"
             << draw.height << " pixels in " << out_dir << " (" << renderer.description() << ")\n";
+  if (comparer) std::cerr << comparer->summary();
   if (parser.has("--json")) {
-    const nlohmann::json doc = {{"version", 1},          {"command", "render"},
-                                {"input", input},        {"width", draw.width},
-                                {"height", draw.height}, {"renderer", renderer.description()},
-                                {"images", images}};
+    nlohmann::json doc = {{"version", 1},          {"command", "render"},
+                          {"input", input},        {"width", draw.width},
+                          {"height", draw.height}, {"renderer", renderer.description()},
+                          {"images", images}};
+    if (comparer) doc["compare"] = comparer->json();
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
-  return 0;
+  if (!comparer) return 0;
+  junit_out.write(junit_xml({comparer->junit()}));
+  return comparer->all_match() ? 0 : 1;
 }
 
 int run_render(const Args& args) {

@@ -6,5 +6,6 @@ add_library(ovoid_io STATIC
   output.cpp
   pairs_csv.cpp
   bench_options.cpp
+  junit.cpp
 )
 target_link_libraries(ovoid_io PUBLIC ovoid_core PRIVATE ovoid_warnings)

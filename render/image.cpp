@@ -114,9 +114,11 @@ Image tile_images(const std::vector<Image>& tiles, const TileLayout& layout) {
   return sheet;
 }
 
-ImageComparison compare_images(const Image& actual, const Image& expected, int channel_tolerance) {
+ImageComparison compare_images(const Image& actual, const Image& expected,
+                               const ImageTolerance& tolerance) {
+  const int channel_tolerance = tolerance.channel_levels;
   ImageComparison c{
-      actual.width == expected.width && actual.height == expected.height, 0, 0, 0.0, {}};
+      actual.width == expected.width && actual.height == expected.height, 0, 0, 0.0, {}, false};
   if (!c.same_size) {
     c.differing_pixels = std::max<long>(1, static_cast<long>(actual.width) * actual.height);
     c.differing_fraction = 1.0;
@@ -142,7 +144,17 @@ ImageComparison compare_images(const Image& actual, const Image& expected, int c
     }
   }
   c.differing_fraction = pixels == 0 ? 0.0 : static_cast<double>(c.differing_pixels) / pixels;
+  c.matches = c.differing_fraction <= tolerance.max_differing_fraction;
   return c;
+}
+
+ImageComparison compare_images(const Image& actual, const Image& expected, int channel_tolerance) {
+  return compare_images(actual, expected, ImageTolerance{channel_tolerance, 0.0});
+}
+
+bool is_diff_highlight(const std::array<std::uint8_t, 3>& pixel) {
+  // The dimmed reference is grey with every channel >= 128; magenta has green 0.
+  return pixel[0] == 255 && pixel[1] == 0 && pixel[2] == 255;
 }
 
 }  // namespace ovoid::render

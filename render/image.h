@@ -49,17 +49,41 @@ struct TileLayout {
 /// of different sizes, columns < 1 or border < 0.
 Image tile_images(const std::vector<Image>& tiles, const TileLayout& layout = {});
 
+/// When two images count as the same: the one rule of the golden-image tests
+/// (tests/render/golden.h) and of `ovoid render --compare`. A pixel differs when one of its
+/// channels is more than `channel_levels` 8-bit levels away from the reference's; the images match
+/// when they have the same size and at most `max_differing_fraction` of the pixels differ.
+struct ImageTolerance {
+  /// 8-bit levels: llvmpipe's results differ by a level or two between Mesa builds and CPU
+  /// features (its rasteriser picks SIMD paths at run time).
+  int channel_levels = 3;
+  /// Fraction of the pixels, in [0, 1]: edge pixels where a triangle's coverage flips under
+  /// rounding.
+  double max_differing_fraction = 0.005;
+};
+
 /// Per-pixel comparison of two images of the same size.
 struct ImageComparison {
   bool same_size;
   int max_channel_difference;  ///< over all pixels and channels, 0..255
   long differing_pixels;       ///< pixels with some channel differing by more than the tolerance
   double differing_fraction;   ///< differing_pixels / pixel count
-  /// The expected image faded to grey, with the differing pixels in magenta (for a failing test).
+  /// The expected image dimmed (faded to light grey), with the differing pixels in magenta; for
+  /// images of different sizes, the actual image.
   Image diff;
+  /// same_size and differing_fraction <= the tolerance's max_differing_fraction.
+  bool matches = false;
 };
 
-/// Compares actual with expected; channel_tolerance in 8-bit levels.
+/// Compares actual with expected under the tolerance (see ImageTolerance).
+ImageComparison compare_images(const Image& actual, const Image& expected,
+                               const ImageTolerance& tolerance);
+
+/// compare_images with channel_tolerance levels and no differing pixel allowed.
 ImageComparison compare_images(const Image& actual, const Image& expected, int channel_tolerance);
+
+/// True for a pixel of an ImageComparison::diff that marks a difference (magenta), false for the
+/// dimmed reference (grey, every channel >= 128).
+bool is_diff_highlight(const std::array<std::uint8_t, 3>& pixel);
 
 }  // namespace ovoid::render

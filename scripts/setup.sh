@@ -11,6 +11,8 @@ packages=(
   build-essential cmake pkg-config git ccache
   libeigen3-dev libgmp-dev
   catch2 libbenchmark-dev
+  # the JUnit tests read the XML back with expat (tests/support/junit_schema.h)
+  libexpat1-dev
   libfcl-dev libccd-dev
   libassimp-dev nlohmann-json3-dev libqhull-dev
   # the renderer: headers at build time, libOSMesa.so.8 / libEGL.so.1 + llvmpipe at run time

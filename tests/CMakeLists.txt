@@ -112,3 +112,13 @@ ovoid_test(skin_tests anim/skin_test.cpp anim/skin_data_test.cpp)
 target_link_libraries(skin_tests PRIVATE ovoid_testkit_skin ovoid_skin ovoid_anim PkgConfig::GMPXX)
 target_compile_definitions(skin_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 # --- end skin ---
+
+# --- regression workflows (issue 18): render --compare, diff / check --baseline, JUnit XML ---
+find_package(EXPAT REQUIRED)
+ovoid_test(regress_tests cli/junit_test.cpp anim/report_diff_test.cpp cli/regress_cli_test.cpp)
+target_link_libraries(regress_tests PRIVATE ovoid_cli ovoid_anim ovoid_render EXPAT::EXPAT
+                                            nlohmann_json::nlohmann_json)
+target_compile_definitions(regress_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
+                                                 OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(regress_tests ovoid)
+# --- end regression workflows ---

@@ -117,10 +117,10 @@ TEST_CASE("render gives the same image through either context provider", "[cli][
           .exit_code == 0);
   for (const char* name : {"pair-001.png", "pair-002.png", "pair-003.png"}) {
     CAPTURE(name);
-    const ovoid::render::ImageComparison c =
-        ovoid::render::compare_images(ovoid::render::read_png((b / name).string()),
-                                      ovoid::render::read_png((a / name).string()), 3);
-    CHECK(c.differing_fraction <= 0.005);
+    const ovoid::render::ImageComparison c = ovoid::render::compare_images(
+        ovoid::render::read_png((b / name).string()), ovoid::render::read_png((a / name).string()),
+        ovoid::render::ImageTolerance{});
+    CHECK(c.matches);
   }
 }
 

@@ -2,7 +2,8 @@
 //
 // check_golden(image, name) compares with tests/golden/NAME.png: a pixel differs when one of its
 // channels is more than kGoldenChannelTolerance levels away, and the test fails when more than
-// kGoldenMaxDifferingFraction of the pixels differ. On failure the rendered image and the diff
+// kGoldenMaxDifferingFraction of the pixels differ (render::ImageTolerance, the rule `ovoid render
+// --compare` applies too). On failure the rendered image and the diff
 // (differing pixels magenta) are written under the build tree and their paths printed.
 // Regenerate the goldens (after a deliberate change, on llvmpipe):
 //   OVOID_UPDATE_GOLDEN=1 build/tests/render_tests '[golden]'
@@ -17,10 +18,10 @@
 
 namespace ovoid::test {
 
-/// 8-bit levels: llvmpipe's results differ by a level or two between providers and CPU features.
-inline constexpr int kGoldenChannelTolerance = 3;
-/// Fraction of the pixels (edge pixels where a triangle's coverage flips under rounding).
-inline constexpr double kGoldenMaxDifferingFraction = 0.005;
+/// The rule of render::ImageTolerance's defaults, the same as `ovoid render --compare`'s.
+inline constexpr int kGoldenChannelTolerance = render::ImageTolerance{}.channel_levels;
+inline constexpr double kGoldenMaxDifferingFraction =
+    render::ImageTolerance{}.max_differing_fraction;
 
 inline void check_golden(const render::Image& image, const std::string& name) {
   namespace fs = std::filesystem;
@@ -35,8 +36,8 @@ inline void check_golden(const render::Image& image, const std::string& name) {
   REQUIRE(fs::exists(golden));
   const render::Image expected = render::read_png(golden.string());
   const render::ImageComparison c =
-      render::compare_images(image, expected, kGoldenChannelTolerance);
-  if (!c.same_size || c.differing_fraction > kGoldenMaxDifferingFraction) {
+      render::compare_images(image, expected, render::ImageTolerance{});
+  if (!c.matches) {
     const fs::path dir = fs::path(OVOID_TEST_TMP) / "render";
     fs::create_directories(dir);
     const fs::path actual = dir / (name + "-actual.png"), diff = dir / (name + "-diff.png");

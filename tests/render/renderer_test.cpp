@@ -211,10 +211,10 @@ TEST_CASE("OSMesa and EGL give the same images within the golden tolerance", "[r
   const Image osmesa = renderer(ContextProvider::OSMesa).render(scene, kWidth, kHeight);
   const Image egl = renderer(ContextProvider::Egl).render(scene, kWidth, kHeight);
   const ovoid::render::ImageComparison c =
-      ovoid::render::compare_images(egl, osmesa, ovoid::test::kGoldenChannelTolerance);
+      ovoid::render::compare_images(egl, osmesa, ovoid::render::ImageTolerance{});
   CAPTURE(c.max_channel_difference, c.differing_pixels);
   CHECK(c.same_size);
-  CHECK(c.differing_fraction <= ovoid::test::kGoldenMaxDifferingFraction);
+  CHECK(c.matches);
 }
 
 TEST_CASE("golden images, both context providers", "[render][golden]") {
