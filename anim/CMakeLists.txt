@@ -21,6 +21,7 @@ add_library(ovoid_anim STATIC
   check.cpp
   report.cpp
   report_diff.cpp
+  report_diff_output.cpp
   mesh_import.cpp
   mesh_validate.cpp
   gltf_validate.cpp

@@ -6,7 +6,8 @@
 // side holds exactly one, those two are compared whatever their names (a re-export often renames
 // "Take 001"). Pairs are matched by their names (a, b). A bone renamed between the reports would
 // otherwise drop its pairs silently as "fixed" and bring them back as "new": names found on one
-// side only are matched by the pairs they are in (renames, below) and reported.
+// side only are matched by the skipped pairs they are in (what the rig decides: parent-child and
+// rest-pose pairs; every bone has its parent-child pair) and reported.
 //
 // Per pair found on both sides: frames_added / frames_removed are the sampled frames (inclusive
 // intervals, as in the reports) in one side's intervals and not the other's; deeper / shallower

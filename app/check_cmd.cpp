@@ -18,6 +18,7 @@
 #include "anim/report_diff.h"
 #include "anim/scene.h"
 #include "app/commands.h"
+#include "app/diff_junit.h"
 #include "core/error.h"
 #include "io/junit.h"
 #include "io/options.h"

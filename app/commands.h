@@ -5,8 +5,6 @@
 #include <ostream>
 #include <vector>
 
-#include "anim/report_diff.h"
-#include "io/junit.h"
 #include "io/options.h"
 
 namespace ovoid::cli {
@@ -23,13 +21,6 @@ int run_render(const Args& args);    // render_cmd.cpp
 int run_render_to(const Args& args, std::ostream& out);  // render_cmd.cpp
 int run_figures(const Args& args);                       // figures_cmd.cpp
 int run_diff(const Args& args);                          // diff_cmd.cpp
-
-/// diff_cmd.cpp, shared with `ovoid check --baseline`: --depth-tolerance D (-1 when not given;
-/// a UsageError naming the option for a bad value), and the JUnit suite of a diff (one case per
-/// animation, failed on a regression).
-double read_depth_tolerance(const ArgParser& parser);
-JUnitSuite diff_junit(const anim::ReportDiff& diff, const std::string& suite,
-                      const std::string& classname, const std::string& file);
 
 /// Where `ovoid bench` looks for the study program ovoid_bench_study, in order:
 /// $OVOID_BENCH_STUDY, beside this binary, the build tree's bench/ folder (this binary in app/),

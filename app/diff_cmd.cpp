@@ -7,6 +7,7 @@
 
 #include "anim/report_diff.h"
 #include "app/commands.h"
+#include "app/diff_junit.h"
 #include "io/junit.h"
 #include "io/options.h"
 #include "io/output.h"

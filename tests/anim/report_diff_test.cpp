@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <iostream>
 #include <set>
 
 #include "anim/check.h"
@@ -96,6 +97,11 @@ TEST_CASE("a wrist driven into the torso gives exactly the new collisions of tha
     }
   }
   CHECK(hand_in_spine);
+  std::cout << "injected frames " << kFirstInjected << "-" << kLastInjected << ": "
+            << a.collisions.size() << " new collisions:";
+  for (const PairChange& c : a.collisions)
+    std::cout << " " << c.a << "-" << c.b << " " << intervals_text(c.new_intervals);
+  std::cout << "; " << a.contacts.size() << " contact changes\n";
   // The new collisions are exactly the NEW report's collisions (none was there before).
   CHECK(pairs.size() == hurt["collisions"].size());
   for (const json& p : hurt["collisions"]) CHECK(pairs.count({p["a"], p["b"]}) == 1);

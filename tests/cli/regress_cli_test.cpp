@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -189,6 +190,8 @@ TEST_CASE(
     }
   }
   CAPTURE(highlighted, outside);
+  std::cout << "head tilted 20 degrees in frame 20: " << highlighted
+            << " diff pixels, all on the head (old or new)\n";
   CHECK(highlighted > 20);
   CHECK(outside == 0);
   // The rest of the diff image is the reference dimmed: no channel below 128.
