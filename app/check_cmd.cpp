@@ -273,17 +273,8 @@ int run_check(const Args& args) {
   const bool json_to_stdout = parser.value("--json") == "-";
   joints_out.write(joints_csv.str());
   ellipsoids_out.write(ellipsoids_csv.str());
-  // Several animations of one file: one report per animation, in file order.
-  nlohmann::json doc = results.size() == 1
-                           ? anim::report_json(results.front(), path, options.clearance)
-                           : nlohmann::json{{"version", 1},
-                                            {"command", "check"},
-                                            {"file", path},
-                                            {"animations", nlohmann::json::array()}};
-  if (results.size() > 1) {
-    for (const anim::CheckResult& r : results)
-      doc["animations"].push_back(anim::report_json(r, path, options.clearance));
-  }
+  // One report, or {"animations": [...]} for several animations of one file.
+  const nlohmann::json doc = anim::file_report_json(results, path, options.clearance);
   json_out.write(doc.dump(2) + "\n");
   std::ostream& text_out = json_to_stdout ? std::cerr : std::cout;
   bool collided = false;
