@@ -20,6 +20,7 @@ int run_render(const Args& args);    // render_cmd.cpp
 /// stderr).
 int run_render_to(const Args& args, std::ostream& out);  // render_cmd.cpp
 int run_figures(const Args& args);                       // figures_cmd.cpp
+int run_diff(const Args& args);                          // diff_cmd.cpp
 
 /// Where `ovoid bench` looks for the study program ovoid_bench_study, in order:
 /// $OVOID_BENCH_STUDY, beside this binary, the build tree's bench/ folder (this binary in app/),

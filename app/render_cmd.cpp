@@ -38,9 +38,11 @@
 #include "anim/limits.h"
 #include "anim/scene.h"
 #include "app/commands.h"
+#include "app/render_compare.h"
 #include "app/render_options.h"
 #include "app/render_pair.h"
 #include "core/error.h"
+#include "io/junit.h"
 #include "io/options.h"
 #include "io/output.h"
 #include "io/pairs_csv.h"
@@ -195,7 +197,7 @@ nlohmann::json contacts_json(const ClipFrame& f, const anim::CheckResult& result
 }
 
 int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::string& input,
-                std::ostream& out) {
+                const std::optional<CompareOptions>& compare, std::ostream& out) {
   const FrameRange range = read_frame_range(parser);
   const bool bones = parser.has("--bones");
   const bool ellipsoids = parser.has("--ellipsoids");
@@ -269,6 +271,9 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
 
   render::Renderer renderer(draw.render);
   make_output_dir(out_dir);
+  OutputFile junit_out(compare ? parser.value("--junit") : "");
+  std::optional<ImageComparer> comparer;
+  if (compare) comparer.emplace(*compare, out_dir, input);
   const std::size_t width = std::max<std::size_t>(5, std::to_string(clip_frames).size());
   const int shrink_by = (draw.width + kThumbnailMaxWidth - 1) / kThumbnailMaxWidth;
   std::vector<render::Image> thumbnails;
@@ -280,7 +285,7 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
     const ClipFrame& f = run.frames[i];
     std::string number = std::to_string(f.frame);
     number.insert(0, width - std::min(width, number.size()), '0');
-    const std::string path = out_dir + "/frame-" + number + ".png";
+    const std::string file = "frame-" + number + ".png", path = out_dir + "/" + file;
     const auto t0 = std::chrono::steady_clock::now();
     render::Scene frame_scene =
         frame_scene_of(f, shown, bones, cameras[i], run.marker_length, ellipsoids);
@@ -306,6 +311,9 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
                       {"time", result.time_of(f.frame)},
                       {"state", state.substr(0, state.find(' '))},
                       {"pairs", contacts_json(f, result)}});
+    if (comparer)
+      images.back()["compare"] = comparer->compare(file, image, "frame " + std::to_string(f.frame),
+                                                   std::chrono::duration<double>(t1 - t0).count());
     if ((i + 1) % 100 == 0)
       std::cerr << "ovoid render: frame " << i + 1 << " of " << run.frames.size() << "\n";
   }
@@ -338,6 +346,7 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
   }
 
   const bool json_to_stdout = parser.value("--json") == "-";
+  if (comparer) lines << comparer->lines();
   if (!json_to_stdout) out << lines.str() << std::flush;
   const double n = static_cast<double>(std::max<std::size_t>(1, run.frames.size()));
   std::ostringstream times;
@@ -349,8 +358,9 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
             << " pixels in " << out_dir << "; draw " << times.str() << " a frame ("
             << renderer.description() << ")\n";
   if (!sheet_note.empty()) std::cerr << "ovoid render: " << sheet_note << "\n";
+  if (comparer) std::cerr << comparer->summary();
   if (parser.has("--json")) {
-    const nlohmann::json doc = {{"version", 1},
+    nlohmann::json doc = {{"version", 1},
                                 {"command", "render"},
                                 {"input", input},
                                 {"width", draw.width},
@@ -365,9 +375,12 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
                                 {"contact_sheet", sheet},
                                 {"camera", view::to_string(framing)},
                                 {"labels", labels}};
+    if (comparer) doc["compare"] = comparer->json();
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
-  return 0;
+  if (!comparer) return 0;
+  junit_out.write(junit_xml({comparer->junit()}));
+  return comparer->all_match() ? 0 : 1;
 }
 
 }  // namespace
@@ -376,7 +389,8 @@ int run_render_to(const Args& args, std::ostream& out) {
   ArgParser parser(
       "render",
       "INPUT --out DIR [--frame N | --all | --frames A:B] [--size WxH] [--camera NAME] "
-      "[--labels|--no-labels] [--fps F] [--bones] [--ellipsoids] [--only NAMES] [--json PATH]",
+      "[--labels|--no-labels] [--fps F] [--bones] [--ellipsoids] [--only NAMES] [--json PATH] "
+      "[--compare REFDIR [--pixel-tolerance N] [--max-differing F] [--junit PATH]]",
       "Draws INPUT as PNG images into DIR. INPUT is either\n"
       "- a pair CSV as read by 'ovoid classify' (header " +
           pairs_csv_header() +
@@ -397,7 +411,14 @@ int run_render_to(const Args& args, std::ostream& out) {
           "  among those drawn as thumbnails (at most 24, evenly spaced), row by row in frame\n"
           "  order.\n"
           "Prints 'FILE STATE' per image on stdout. The whole input is validated before\n"
-          "anything is drawn.");
+          "anything is drawn.\n"
+          "--compare REFDIR: each image is compared with the same-named PNG in REFDIR (a\n"
+          "pixel differs when a channel is more than N levels off; an image matches when at\n"
+          "most the fraction F of its pixels differ: the rule of ovoid's golden-image tests);\n"
+          "a differing image gets DIR/diff-NNNNN.png (the reference dimmed, differences\n"
+          "magenta) and a line on stdout, as does a missing reference.\n"
+          "Exit 0: drawn (and with --compare, every image matches); 1: with --compare, an\n"
+          "image differs or its reference is missing; 2: error.");
   parser.option("--out", "DIR", "output folder (created; required)");
   parser.option("--frame", "N", "clip: draw frame N (0-based)");
   parser.flag("--all", "clip: draw every frame");
@@ -412,6 +433,7 @@ int run_render_to(const Args& args, std::ostream& out) {
               "their contact points on each frame and thumbnail (the default)");
   parser.flag("--no-labels", "clip: draw no words");
   parser.option("--json", "PATH", "also write the list of images as JSON ('-' for stdout)");
+  declare_compare_options(parser);
   declare_draw_options(parser, 800, 600,
                        "the scene's camera, else iso; a clip whose character travels more "
                        "than its size is followed (follow), others framed once (fixed)");
@@ -420,6 +442,7 @@ int run_render_to(const Args& args, std::ostream& out) {
   if (!parser.has("--out")) throw UsageError("missing --out DIR (see 'ovoid render --help')");
   const DrawOptions draw = read_draw_options(parser, 800, 600);
   const std::string input = parser.positionals().front(), out_dir = parser.value("--out");
+  const std::optional<CompareOptions> compare = read_compare_options(parser, out_dir);
 
   std::vector<NamedScene> scenes;
   if (ends_with(input, ".csv") || input == "-") {
@@ -431,11 +454,14 @@ int run_render_to(const Args& args, std::ostream& out) {
     if (draw.framing) throw UsageError("option '--camera': follow and fixed are for a clip");
     scenes = scenes_from_pairs_csv(input);
   } else {
-    return render_clip(parser, draw, input, out);
+    return render_clip(parser, draw, input, compare, out);
   }
 
   render::Renderer renderer(draw.render);
   make_output_dir(out_dir);
+  OutputFile junit_out(compare ? parser.value("--junit") : "");
+  std::optional<ImageComparer> comparer;
+  if (compare) comparer.emplace(*compare, out_dir, input);
   const render::CameraPreset preset = draw.camera.value_or(render::CameraPreset::Iso);
   const double aspect = static_cast<double>(draw.width) / draw.height;
   nlohmann::json images = nlohmann::json::array();
@@ -444,23 +470,33 @@ int run_render_to(const Args& args, std::ostream& out) {
     if (!s.scene.camera || draw.camera)
       s.scene.camera = render::frame_scene(s.scene, preset, aspect);
     const std::string path = out_dir + "/" + s.file;
-    render::write_png(path, renderer.render(s.scene, draw.width, draw.height));
+    const auto t0 = std::chrono::steady_clock::now();
+    const render::Image image = renderer.render(s.scene, draw.width, draw.height);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    render::write_png(path, image);
     lines << path << ' ' << s.summary << '\n';
     s.json["file"] = path;
+    if (comparer) s.json["compare"] = comparer->compare(s.file, image, s.file, seconds);
     images.push_back(s.json);
   }
   const bool json_to_stdout = parser.value("--json") == "-";
+  if (comparer) lines << comparer->lines();
   if (!json_to_stdout) out << lines.str() << std::flush;
   std::cerr << "ovoid render: " << scenes.size() << " images of " << draw.width << "x"
             << draw.height << " pixels in " << out_dir << " (" << renderer.description() << ")\n";
+  if (comparer) std::cerr << comparer->summary();
   if (parser.has("--json")) {
-    const nlohmann::json doc = {{"version", 1},          {"command", "render"},
-                                {"input", input},        {"width", draw.width},
-                                {"height", draw.height}, {"renderer", renderer.description()},
-                                {"images", images}};
+    nlohmann::json doc = {{"version", 1},          {"command", "render"},
+                          {"input", input},        {"width", draw.width},
+                          {"height", draw.height}, {"renderer", renderer.description()},
+                          {"images", images}};
+    if (comparer) doc["compare"] = comparer->json();
     write_text(parser.value("--json"), doc.dump(2) + "\n");
   }
-  return 0;
+  if (!comparer) return 0;
+  junit_out.write(junit_xml({comparer->junit()}));
+  return comparer->all_match() ? 0 : 1;
 }
 
 int run_render(const Args& args) {

@@ -130,3 +130,13 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties("browser: the report page loads, its rows are the JSON's pairs, its images load"
                        PROPERTIES SKIP_RETURN_CODE 77 LABELS "browser" TIMEOUT 300)
 endif()
+
+# --- regression workflows (issue 18): render --compare, diff / check --baseline, JUnit XML ---
+find_package(EXPAT REQUIRED)
+ovoid_test(regress_tests cli/junit_test.cpp anim/report_diff_test.cpp cli/regress_cli_test.cpp)
+target_link_libraries(regress_tests PRIVATE ovoid_cli ovoid_anim ovoid_render EXPAT::EXPAT
+                                            nlohmann_json::nlohmann_json)
+target_compile_definitions(regress_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
+                                                 OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(regress_tests ovoid)
+# --- end regression workflows ---
