@@ -25,6 +25,7 @@ add_library(ovoid_anim STATIC
   gltf_validate.cpp
   bvh.cpp
   obj_mesh.cpp
+  ply_off_mesh.cpp
 )
 add_library(ovoid::anim ALIAS ovoid_anim)
 target_include_directories(ovoid_anim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

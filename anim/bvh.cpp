@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "anim/limits.h"
 #include "core/error.h"
 #include "core/text.h"
 
@@ -39,6 +40,10 @@ class BvhValidator {
     const std::string time = take("Frame Time");
     const double seconds = number(time, "Frame Time");
     if (!(seconds > 0)) fail(line_, "Frame Time", "must be > 0 (got " + time + ")");
+    if (!(seconds >= kMinBvhFrameTime && seconds <= kMaxBvhFrameTime)) {
+      fail(line_, "Frame Time",
+           "must be from 1e-06 s (10^6 fps) to 3600 s (one frame an hour) (got " + time + ")");
+    }
     count.fps = frame_rate_of(time, seconds);
     // The rows: every non-empty line after Frame Time holds exactly one value per channel.
     skip_to_line_end();

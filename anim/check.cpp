@@ -107,9 +107,9 @@ struct FrameLoop {
         collisions(n * n),
         contacts(n * n),
         near_misses(n * n),
-        tunnels(poser.ellipsoids().size()) {
-    (void)scene;
-  }
+        tunnels(poser.ellipsoids().size()),
+        scene_path(scene.path),
+        skin_pairs_checked(static_cast<size_t>(skin.checked_pairs())) {}
 
   size_t slot(int a, int b) const {
     return static_cast<size_t>(std::min(a, b)) * n + static_cast<size_t>(std::max(a, b));
@@ -133,6 +133,7 @@ struct FrameLoop {
     boxes_of(world, 0.5 * options.clearance, boxes);
     const std::vector<BoxPair>& candidates = sweep.update(boxes);
     result.stats.candidate_pairs += static_cast<long>(candidates.size());
+    count_work(k, candidates.size());
     for (const BoxPair& pair : candidates) {
       if (!filter.checked(pair.a, pair.b)) continue;
       const auto [a, b] = order.ordered(pair.a, pair.b);
@@ -154,6 +155,19 @@ struct FrameLoop {
       c.depth = h.depth;
       c.point = h.point;
       meet(k, a, b, Relation::Overlapping, c, true);
+    }
+  }
+
+  /// Counts frame k's work (check.h, CheckOptions::max_work) and stops when it passes the cap.
+  void count_work(int k, size_t candidates) {
+    work += 1.0 + static_cast<double>(poser.world().size() + candidates + skin_pairs_checked);
+    if (work > options.max_work) {
+      std::ostringstream s;
+      s << scene_path << ": at frame " << k << " of " << result.first_frame << ":"
+        << result.last_frame << " the check's work passed --max-work (" << options.max_work
+        << " units: 1 a frame, 1 an ellipsoid, 1 a candidate pair; docs/reliability.md); raise "
+           "--max-work, lower --fps or check fewer frames with --frames A:B";
+      throw InputError(s.str());
     }
   }
 
@@ -189,7 +203,37 @@ struct FrameLoop {
   SweepAndPrune sweep;
   std::vector<Aabb> boxes;
   std::vector<FrameContact> frame_contacts;
+  const std::string scene_path;
+  const size_t skin_pairs_checked;
+  double work = 0;
 };
+
+/// Refuses a check whose estimated work, frames x (1 + ellipsoids + the rest pose's candidate
+/// pairs + skin region pairs), is more than options.max_work: at once, before the frame loop.
+void check_work_estimate(const Scene& scene, const CheckOptions& options, const CheckResult& result,
+                         const std::vector<Ellipsoid>& rest, const PairFilter& filter,
+                         long skin_pairs) {
+  std::vector<Aabb> boxes;
+  boxes_of(rest, 0.5 * options.clearance, boxes);
+  SweepAndPrune sweep;
+  long candidates = 0;
+  for (const BoxPair& pair : sweep.update(boxes)) candidates += filter.checked(pair.a, pair.b);
+  const double per_frame =
+      1.0 + static_cast<double>(rest.size()) + static_cast<double>(candidates + skin_pairs);
+  const double estimate = static_cast<double>(result.frames) * per_frame;
+  if (!(estimate <= options.max_work)) {
+    std::ostringstream s;
+    s << scene.path << ": " << result.frames << " frames (" << result.first_frame << ":"
+      << result.last_frame << " at " << result.fps << " fps) x " << per_frame
+      << " units a frame (1 + " << rest.size() << " ellipsoids + " << candidates
+      << " candidate pairs in the rest pose";
+    if (skin_pairs > 0) s << " + " << skin_pairs << " skin region pairs";
+    s << ") is about " << estimate << " units of work, more than --max-work (" << options.max_work
+      << "; docs/reliability.md); raise --max-work, lower --fps or check fewer frames with "
+         "--frames A:B";
+    throw InputError(s.str());
+  }
+}
 
 }  // namespace
 
@@ -211,6 +255,7 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
               return order.pair_less(x.a, x.b, y.a, y.b);
             });
   result.pairs_considered = filter.checked_pairs() + skin.checked_pairs();
+  check_work_estimate(scene, options, result, poser.world(), filter, skin.checked_pairs());
 
   FrameLoop loop(scene, options, result, poser, skin, filter);
   for (int k = result.first_frame; k <= result.last_frame; ++k) {

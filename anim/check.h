@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "anim/limits.h"
 #include "anim/narrow.h"
 #include "anim/pair_filter.h"
 #include "anim/scene.h"
@@ -49,6 +50,11 @@ struct CheckOptions {
   /// File units: a penetration deeper than this is a collision, a shallower one or a touch a
   /// contact. < 0: the scene's default (tolerance.h).
   double tolerance = -1.0;
+  /// The most work the check may do (limits.h, kMaxCheckWork: units of 1 a frame, 1 an
+  /// ellipsoid posed, 1 a candidate pair): check_scene refuses at once a check whose estimate
+  /// (frames x the rest pose's work a frame) is larger, and stops with an error at the frame where
+  /// the work done passes it.
+  double max_work = kMaxCheckWork;
   /// Called every `progress_every` frames with (frames done, frames in range); may be empty.
   std::function<void(int, int)> progress;
   int progress_every = 1000;
@@ -92,7 +98,8 @@ struct CheckResult {
   double time_of(int frame) const { return start_time + frame / fps; }
 };
 
-/// Checks `scene` over the frames in `options`. Throws InputError for a bad frame range or fps.
+/// Checks `scene` over the frames in `options`. Throws InputError for a bad frame range or fps,
+/// and for work beyond options.max_work (naming the figure and --max-work).
 CheckResult check_scene(const Scene& scene, const CheckOptions& options);
 
 /// The frame rate check_scene uses: `fps_option` when > 0, else the scene's, else its first

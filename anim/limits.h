@@ -11,6 +11,14 @@ namespace ovoid::anim {
 /// unit mistake (e.g. --fps in frames per millisecond).
 inline constexpr double kMaxFrames = 1e8;
 
+/// Work of one check, in units of a frame's fixed cost (sampling the clips), one ellipsoid posed
+/// or one candidate pair tested: a frame costs 1 + ellipsoids + candidate pairs (+ skin region
+/// pairs). A unit is 0.1-0.4 us here (CMU 131_01, 31 ellipsoids: 7.9 us a frame of about 70
+/// units; one ellipsoid: 0.38 us a frame of 2), so the default is 10-40 s of checking. A 1 KB glTF
+/// whose keys run to 2*10^6 s was 6*10^7 frames checked in 23 s before this limit (issue 17).
+/// `ovoid check --max-work W` raises it.
+inline constexpr double kMaxCheckWork = 1e8;
+
 /// Ellipsoids in one scene. The pair table is quadratic in them (a byte a pair) and every pair of
 /// one character is classified once in the rest pose (10,000 ellipsoids on one bone took 53 s and
 /// 15 GB before this limit: docs/reliability.md).
@@ -23,6 +31,12 @@ inline constexpr int kMaxCharacterEllipsoids = 2000;
 /// contact sheet is made): `render --all --fps 1e8` on a 0.5 s clip was 3.8 GB in 16 s, then
 /// std::bad_alloc (issue 17). Use --frames A:B for a part of a longer run.
 inline constexpr long long kMaxRenderFrames = 10000;
+
+/// The range of a BVH `Frame Time` (seconds): 10^6 fps to one frame an hour. Beyond it the
+/// clip's times leave what assimp's single-precision key times and ovoid's frame counts hold:
+/// `Frame Time: 1e39` was read as 25 fps, `1e-300` blamed --fps, which was not given (issue 17).
+inline constexpr double kMinBvhFrameTime = 1e-6;
+inline constexpr double kMaxBvhFrameTime = 3600;
 
 /// Levels of a glTF node hierarchy (a root is level 1). assimp 5.2 and ovoid's skeleton reader
 /// recurse once per level: a 100,000-node chain was a segfault (issue 17). The BVH reader's limit

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -18,6 +19,7 @@
 #include "anim/gltf_validate.h"
 #include "anim/mesh_validate.h"
 #include "anim/obj_mesh.h"
+#include "anim/ply_off_mesh.h"
 #include "core/error.h"
 #include "core/text.h"
 
@@ -110,6 +112,12 @@ class MeshBuilder {
       remap[i] = add_vertex(source.vertices[i]);
     }
     for (const std::vector<int>& face : source.faces) {
+      for (int index : face) {
+        if (index < 0 || static_cast<size_t>(index) >= source.vertices.size())
+          throw InputError(path + ": face vertex index " + std::to_string(index) +
+                           " is not a vertex (the file has " +
+                           std::to_string(source.vertices.size()) + ")");
+      }
       for (size_t k = 2; k < face.size(); ++k)
         add_triangle({remap[face[0]], remap[face[k - 1]], remap[face[k]]});
     }
@@ -173,14 +181,50 @@ void require_triangles(const std::string& path, size_t triangles) {
   if (triangles == 0) throw InputError(path + ": the file has no triangles");
 }
 
+/// OBJ, OFF and ASCII PLY in double, as written (obj_mesh.h, ply_off_mesh.h), after the same
+/// checks as every file; nullopt for the other formats.
+std::optional<ObjMesh> read_text_mesh(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".obj") return read_obj(path);
+  if (ext == ".off") return read_off(path);
+  if (ext == ".ply") return read_ascii_ply(path);
+  return std::nullopt;
+}
+
+/// What single precision did to the vertices assimp returned: each coordinate is a float, whose
+/// rounding of the value written is up to |x| 2^-24. Where that is more than kMaxFloatRounding of
+/// the mesh's size (its box's diagonal), the mesh is not the one the file writes (a unit
+/// tetrahedron at x = 1e6 is rounded by 0.06), and the fit would not hold it: an error.
+void check_single_precision(const std::string& path, const ImportedMesh& mesh) {
+  constexpr double kMaxFloatRounding = 1e-4;
+  if (mesh.vertices.empty()) return;
+  Eigen::Vector3d low = mesh.vertices.front(), high = low;
+  double far = 0;
+  for (const Eigen::Vector3d& v : mesh.vertices) {
+    low = low.cwiseMin(v);
+    high = high.cwiseMax(v);
+    far = std::max(far, v.cwiseAbs().maxCoeff());
+  }
+  const double size = (high - low).norm();
+  const double rounding = far * 0x1p-24;
+  if (rounding > kMaxFloatRounding * size) {
+    std::ostringstream s;
+    s << path << ": vertices up to " << far << " from the origin in a mesh " << size
+      << " across: assimp reads this format in single precision, which rounds them by up to "
+      << rounding << " (" << 100 * rounding / std::max(size, 1e-300)
+      << " % of the mesh's size, more than 0.01 %); the fit would not be the file's. Move the "
+         "mesh near the origin, or write it as OBJ, OFF or ASCII PLY (read in double)";
+    throw InputError(s.str());
+  }
+}
+
 }  // namespace
 
 ImportedMesh import_mesh(const std::string& path) {
-  if (lower_extension(path) == ".obj") {
-    // OBJ in double, as written (obj_mesh.h), after the same checks as every file.
-    check_readable(path);
+  check_readable(path);
+  if (const std::optional<ObjMesh> text = read_text_mesh(path)) {
     MeshBuilder builder(std::filesystem::path(path).filename().string());
-    builder.add(path, read_obj(path));
+    builder.add(path, *text);
     ImportedMesh mesh = builder.take();
     require_triangles(path, mesh.triangles.size());
     return mesh;
@@ -194,6 +238,7 @@ ImportedMesh import_mesh(const std::string& path) {
                   builder.add(path, *scene.mMeshes[node.mMeshes[k]], t);
               });
   ImportedMesh mesh = builder.take();
+  check_single_precision(path, mesh);
   require_triangles(path, mesh.triangles.size());
   return mesh;
 }
@@ -210,6 +255,7 @@ std::vector<ImportedMesh> import_mesh_parts(const std::string& path) {
                   MeshBuilder builder(std::string(node.mName.C_Str()) + "/" + source.mName.C_Str());
                   builder.add(path, source, t);
                   ImportedMesh part = builder.take();
+                  check_single_precision(path, part);
                   triangles += part.triangles.size();
                   if (!part.triangles.empty()) parts.push_back(std::move(part));
                 }

@@ -9,9 +9,12 @@
 // degenerate (two equal corners) are dropped. Vertices no triangle uses are kept where assimp
 // keeps them, so the fits enclose every vertex the file's meshes hold.
 //
-// OBJ is read by import_mesh in double from the text (anim/obj_mesh.h), not through assimp's
-// single precision: the vertices are those the file writes, every "v" line of it, and polygons
-// become triangle fans. (import_mesh_parts still reads OBJ through assimp, in single precision.)
+// OBJ, OFF and ASCII PLY are read by import_mesh in double from the text (anim/obj_mesh.h,
+// anim/ply_off_mesh.h), not through assimp's single precision: the vertices are those the file
+// writes, and polygons become triangle fans. (import_mesh_parts still reads them through assimp.)
+// Where a mesh goes through assimp's single precision, a vertex whose float rounding (|x| 2^-24)
+// is more than 1e-4 of the mesh's size (its box's diagonal) is an error: "FILE: vertices up to X
+// from the origin in a mesh S across: assimp reads this format in single precision ...".
 //
 // Errors (InputError, the message begins with the path): unreadable or unparsable file (assimp's
 // message), PLY/OFF/OBJ headers, counts and indices the file does not back

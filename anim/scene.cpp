@@ -382,6 +382,28 @@ SceneCharacter read_character_spec(const Reader& r, const json& spec, const std:
   return c;
 }
 
+/// A placement so far from the origin that double rounding of the world centres is large against
+/// the character's smallest semi-axis loses the answers without a word (a translation of 1e20 cm:
+/// the centres round to multiples of 16384 cm, and both collisions of the scene vanished; issue
+/// 17). Refused when the rounding, |t| 2^-52 per coordinate, exceeds kMaxPlacementRounding of the
+/// smallest semi-axis (scaled).
+void check_placement_precision(const Reader& r, const std::string& k, const SceneCharacter& c) {
+  constexpr double kMaxPlacementRounding = 1e-6;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const RigEllipsoid& e : c.rig.ellipsoids) smallest = std::min(smallest, e.radii.minCoeff());
+  if (!std::isfinite(smallest)) return;
+  smallest *= c.scale;
+  const double far = c.translation.cwiseAbs().maxCoeff();
+  if (far * 0x1p-52 > kMaxPlacementRounding * smallest) {
+    std::ostringstream s;
+    s << "a translation of " << far << " rounds the world centres by up to " << far * 0x1p-52
+      << " (double precision), more than 1e-06 of the smallest semi-axis (" << smallest
+      << "): the answers would not be those of the scene as written; place the characters "
+         "nearer the origin";
+    r.fail(k + ".placement.translation", s.str());
+  }
+}
+
 /// characters[i].generate_rig: true unless given.
 bool read_generate_rig(const Reader& r, const json& spec, const std::string& k) {
   if (!spec.contains("generate_rig")) return true;
@@ -435,6 +457,7 @@ SceneCharacter read_character(const Reader& r, const json& spec, const std::stri
   if (spec.contains("extra_ellipsoids")) {
     apply_extras(r, spec["extra_ellipsoids"], k + ".extra_ellipsoids", c);
   }
+  check_placement_precision(r, k, c);
   return c;
 }
 

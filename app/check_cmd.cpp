@@ -137,7 +137,7 @@ int run_check(const Args& args) {
       "check",
       "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--frames A:B] "
       "[--fps F] "
-      "[--tolerance D] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]",
+      "[--tolerance D] [--clearance D] [--max-work W] [--dump-joints CSV] [--dump-ellipsoids CSV]",
       "Steps through a clip (BVH, glTF/.glb, FBX, .dae, .x, .ase) or a scene file (.json) and\n"
       "reports the pairs of body ellipsoids that interpenetrate: collisions (deeper than the\n"
       "tolerance) and contacts (touching or shallower), with frame intervals, deepest frame,\n"
@@ -159,6 +159,9 @@ int run_check(const Args& args) {
                 "penetrations up to D file units deep are contacts, deeper ones collisions "
                 "(default: 1 cm of skin compression, scaled by the body's size)");
   parser.option("--clearance", "D", "also report pairs closer than D file units (near misses)");
+  parser.option("--max-work", "W",
+                "refuse a check of more than W units of work, 1 a frame + 1 an ellipsoid + 1 a "
+                "candidate pair (default 1e8, 10-40 s)");
   parser.option("--dump-joints", "CSV", "write frame,joint,x,y,z per joint and frame");
   parser.option("--dump-ellipsoids", "CSV", "write frame,name,cx,cy,cz,qw,qx,qy,qz,ra,rb,rc");
   parser.positional("CLIP|SCENE", 1, 1);
@@ -188,6 +191,11 @@ int run_check(const Args& args) {
     options.clearance = parse_number("--clearance", parser.value("--clearance"));
     if (!(options.clearance > 0))
       throw option_error("--clearance", "must be > 0", parser.value("--clearance"));
+  }
+  if (parser.has("--max-work")) {
+    options.max_work = parse_number("--max-work", parser.value("--max-work"));
+    if (!(options.max_work >= 1))
+      throw option_error("--max-work", "must be >= 1", parser.value("--max-work"));
   }
   const std::string path = parser.positionals().front();
   const bool is_scene = lower_extension(path) == ".json";

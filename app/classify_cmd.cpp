@@ -1,9 +1,11 @@
 // ovoid classify [--method M] [--json PATH] FILE.csv — one word per pair on stdout.
 #include <array>
 #include <chrono>
+#include <cstdint>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/commands.h"
 #include "core/classify.h"
@@ -34,40 +36,63 @@ int run_classify(const Args& args) {
     throw option_error("--method",
                        "unknown method '" + method_name + "' (see 'ovoid classify --help')");
   const std::string path = parser.positionals().front();
-  const std::vector<PairRow> rows = read_pairs_csv(path);
+  const bool want_json = parser.has("--json");
+  if (want_json && parser.value("--json").empty()) throw option_error("--json", "empty path");
+
+  // Each row is classified as it is read, in batches (so that the time measured is the
+  // classifier's), and only its answer is kept: a byte for the relation and one for the decider,
+  // plus its line for --json. Nothing is printed before the whole file has been read and validated.
+  std::array<long, 3> counts{};
+  std::array<long, kDeciderCount> deciders{};
+  std::vector<uint8_t> relations, decided_by;
+  std::vector<int> lines;
+  std::vector<PairRow> batch;
+  constexpr size_t kBatch = 4096;
+  batch.reserve(kBatch);
+  double ms = 0;
+  auto classify_batch = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    for (const PairRow& row : batch) {
+      Relation relation;
+      if (*method == Method::Certified) {
+        const ClassifyResult r = classify(row.a, row.b);
+        relation = r.relation;
+        ++deciders[static_cast<int>(r.decided_by)];
+        if (want_json) decided_by.push_back(static_cast<uint8_t>(r.decided_by));
+      } else {
+        relation = classify_with(*method, row.a, row.b);
+      }
+      ++counts[static_cast<int>(relation)];
+      relations.push_back(static_cast<uint8_t>(relation));
+      if (want_json) lines.push_back(row.line);
+    }
+    ms +=
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    batch.clear();
+  };
+  for_each_pair_row(path, [&](const PairRow& row) {
+    batch.push_back(row);
+    if (batch.size() == kBatch) classify_batch();
+  });
+  classify_batch();
   // The outputs are opened once the input is known good and before anything is printed.
-  if (parser.has("--json") && parser.value("--json").empty())
-    throw option_error("--json", "empty path");
   OutputFile json(parser.value("--json"));
 
-  std::array<int, 3> counts{};
-  std::array<int, kDeciderCount> deciders{};
-  nlohmann::json results = nlohmann::json::array();
-  std::ostringstream words;
-  const auto start = std::chrono::steady_clock::now();
-  for (const PairRow& row : rows) {
-    Relation relation;
-    nlohmann::json entry = {{"line", row.line}};
-    if (*method == Method::Certified) {
-      const ClassifyResult r = classify(row.a, row.b);
-      relation = r.relation;
-      ++deciders[static_cast<int>(r.decided_by)];
-      entry["decided_by"] = to_string(r.decided_by);
-    } else {
-      relation = classify_with(*method, row.a, row.b);
+  if (!json.to_stdout()) {
+    std::string words;
+    for (size_t i = 0; i < relations.size(); ++i) {
+      words += to_string(static_cast<Relation>(relations[i]));
+      words += '\n';
+      if (words.size() >= (size_t{1} << 16) || i + 1 == relations.size()) {
+        std::cout << words;
+        words.clear();
+      }
     }
-    ++counts[static_cast<int>(relation)];
-    entry["relation"] = to_string(relation);
-    results.push_back(entry);
-    words << to_string(relation) << '\n';
+    std::cout << std::flush;
   }
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-
-  if (!json.to_stdout()) std::cout << words.str() << std::flush;
-  std::cerr << "ovoid classify: " << rows.size() << " pairs from " << path << " (" << method_name
-            << "): " << counts[0] << " separated, " << counts[1] << " touching, " << counts[2]
-            << " overlapping";
+  std::cerr << "ovoid classify: " << relations.size() << " pairs from " << path << " ("
+            << method_name << "): " << counts[0] << " separated, " << counts[1] << " touching, "
+            << counts[2] << " overlapping";
   if (*method == Method::Certified) {
     std::cerr << "; decided by";
     const char* sep = " ";
@@ -80,15 +105,38 @@ int run_classify(const Args& args) {
   std::cerr << "; " << ms << " ms\n";
 
   if (json.enabled()) {
-    nlohmann::json doc = {
+    // The document as nlohmann::json's dump(2) writes it, its "pairs" array written here row by
+    // row (a json object per row held 1.25 KB a row: 2.5 GB for two million rows).
+    const nlohmann::json doc = {
         {"version", 1},
         {"command", "classify"},
         {"file", path},
         {"method", method_name},
-        {"pairs", results},
+        {"pairs", nlohmann::json::array()},
         {"counts", {{"separated", counts[0]}, {"touching", counts[1]}, {"overlapping", counts[2]}}},
         {"milliseconds", ms}};
-    json.write(doc.dump(2) + "\n");
+    const std::string text = doc.dump(2);
+    const std::string empty_pairs = "\"pairs\": []";
+    const size_t at = text.find(empty_pairs);
+    std::string out = text.substr(0, at) + "\"pairs\": [";
+    for (size_t i = 0; i < relations.size(); ++i) {
+      out += i ? ",\n    {\n" : "\n    {\n";
+      if (*method == Method::Certified) {
+        out += "      \"decided_by\": \"";
+        out += to_string(static_cast<Decider>(decided_by[i]));
+        out += "\",\n";
+      }
+      out += "      \"line\": " + std::to_string(lines[i]) + ",\n      \"relation\": \"";
+      out += to_string(static_cast<Relation>(relations[i]));
+      out += "\"\n    }";
+      if (out.size() >= (size_t{1} << 20)) {
+        json.write(out);
+        out.clear();
+      }
+    }
+    out += relations.empty() ? "]" : "\n  ]";
+    out += text.substr(at + empty_pairs.size()) + "\n";
+    json.write(out);
   }
   return 0;
 }

@@ -1,6 +1,7 @@
 #include "core/fit_input.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <sstream>
 
 #include "core/error.h"
@@ -19,6 +20,26 @@ void validate_fit_points(const std::vector<Eigen::Vector3d>& points) {
       s << "fit: point " << i << ": coordinate is not finite (got " << points[i].transpose() << ")";
       throw InputError(s.str());
     }
+  }
+  // Far from the origin against their size, the points are not what the fits can work with: the
+  // convex hull (qhull) and the MVEE iterate on the coordinates, whose double rounding, up to
+  // |x| 2^-53, must stay small against the spread of the points (a unit tetrahedron at x = 1e15
+  // is rounded by 0.06 at every step: qhull found it flat; issue 17).
+  Eigen::Vector3d low = points.front(), high = low;
+  double far = 0;
+  for (const Eigen::Vector3d& p : points) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
+    far = std::max(far, p.cwiseAbs().maxCoeff());
+  }
+  const double size = (high - low).norm();
+  if (far * 0x1p-53 > kFitMaxOffsetRounding * size) {
+    std::ostringstream s;
+    s << "fit: points: they lie up to " << far << " from the origin in a cloud " << size
+      << " across: double precision rounds them by up to " << far * 0x1p-53 << ", more than "
+      << kFitMaxOffsetRounding
+      << " of their size, and the fits would not hold them; move them nearer the origin";
+    throw InputError(s.str());
   }
   // Flatness from the covariance about the mean, accumulated in one pass about the first point
   // (so that a large common offset costs no precision).

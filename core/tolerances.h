@@ -61,6 +61,11 @@ inline constexpr int kMveeRefreshInterval = 64;
 /// largest, and fit rejects them with InputError instead of returning a needle or a disc.
 inline constexpr double kFitFlatness = 1e-12;
 
+/// Points whose double rounding, max |coordinate| 2^-53, is more than kFitMaxOffsetRounding of
+/// their spread (the diagonal of their box) are refused by the fits (dimensionless): a mesh 1
+/// across may sit up to about 10^10 from the origin. qhull found a unit tetrahedron at 1e15 flat.
+inline constexpr double kFitMaxOffsetRounding = 1e-6;
+
 /// Relative margin by which every fitted ellipsoid's semi-axes are inflated after the
 /// double-precision grow step, so that every input point is inside by the exact definition
 /// (core/ellipsoid.h). The rounding error of a computed level is below 256 u (r_max / r_min)

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <iterator>
 #include <sstream>
@@ -16,8 +17,8 @@ namespace ovoid::cli {
 namespace {
 
 constexpr int kFields = 20;
-// About ten million pairs; the whole file is held in memory and validated before any output.
-constexpr std::uintmax_t kMaxFileBytes = std::uintmax_t{2} << 30;
+// A pair row is about 400 bytes; a longer line is not a pair CSV (binary data, a missing line end).
+constexpr size_t kMaxLineBytes = size_t{1} << 20;
 const char* const kNames[kFields] = {"ax",  "ay",  "az",  "aqw", "aqx", "aqy", "aqz",
                                      "ara", "arb", "arc", "bx",  "by",  "bz",  "bqw",
                                      "bqx", "bqy", "bqz", "bra", "brb", "brc"};
@@ -79,18 +80,19 @@ const std::string& pairs_csv_header() {
   return header;
 }
 
-std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& name) {
-  std::vector<PairRow> rows;
+namespace {
+
+/// Reads the pair CSV line by line from `next_line` (which returns false at the end), calling
+/// `on_row` for each pair; only the current line is held.
+template <typename NextLine>
+void scan_pairs_csv(NextLine next_line, const std::string& name,
+                    const std::function<void(const PairRow&)>& on_row) {
   bool seen_header = false;
   int line_number = 0;
-  size_t pos = 0;
-  if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;  // UTF-8 byte-order mark
-  while (pos < text.size()) {
-    const size_t newline = text.find('\n', pos);
-    const std::string_view raw = text.substr(
-        pos, newline == std::string_view::npos ? std::string_view::npos : newline - pos);
-    pos = newline == std::string_view::npos ? text.size() : newline + 1;
+  std::string_view raw;
+  while (next_line(raw)) {
     ++line_number;
+    if (line_number == 1 && raw.substr(0, 3) == "\xEF\xBB\xBF") raw.remove_prefix(3);  // BOM
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
     if (line.find('\0') != std::string_view::npos)
@@ -112,27 +114,72 @@ std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& n
     }
     double v[kFields];
     for (int i = 0; i < kFields; ++i) v[i] = parse_number(fields[i], name, line_number, i);
-    rows.push_back(PairRow{line_number, parse_ellipsoid(v, 0, name, line_number),
-                           parse_ellipsoid(v + 10, 10, name, line_number)});
+    on_row(PairRow{line_number, parse_ellipsoid(v, 0, name, line_number),
+                   parse_ellipsoid(v + 10, 10, name, line_number)});
   }
   if (!seen_header)
     throw input_error(name, 0, "", "empty file (expected the header '" + pairs_csv_header() + "')");
+}
+
+/// Lines of a stream, each at most kMaxLineBytes long.
+struct StreamLines {
+  std::istream& in;
+  const std::string& name;
+  std::string buffer;
+  int line = 0;
+  bool operator()(std::string_view& out) {
+    if (!std::getline(in, buffer)) {
+      if (in.bad()) throw input_error(name, line, "", "read failed");
+      return false;
+    }
+    ++line;
+    if (buffer.size() > kMaxLineBytes)
+      throw input_error(name, line, "",
+                        "the line is longer than " + std::to_string(kMaxLineBytes) +
+                            " bytes (a pair row is about 400)");
+    out = buffer;
+    return true;
+  }
+};
+
+}  // namespace
+
+void for_each_pair_row(std::istream& in, const std::string& name,
+                       const std::function<void(const PairRow&)>& on_row) {
+  scan_pairs_csv(StreamLines{in, name, {}, 0}, name, on_row);
+}
+
+std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& name) {
+  std::vector<PairRow> rows;
+  size_t pos = 0;
+  auto next_line = [&](std::string_view& out) {
+    if (pos >= text.size()) return false;
+    const size_t newline = text.find('\n', pos);
+    out = text.substr(pos,
+                      newline == std::string_view::npos ? std::string_view::npos : newline - pos);
+    pos = newline == std::string_view::npos ? text.size() : newline + 1;
+    return true;
+  };
+  scan_pairs_csv(next_line, name, [&](const PairRow& row) { rows.push_back(row); });
   return rows;
 }
 
-std::vector<PairRow> read_pairs_csv(const std::string& path) {
-  std::string text;
+void for_each_pair_row(const std::string& path, const std::function<void(const PairRow&)>& on_row) {
   if (path == "-") {
-    text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-    return parse_pairs_csv(text, "<stdin>");
+    for_each_pair_row(std::cin, "<stdin>", on_row);
+    return;
   }
   if (std::filesystem::is_directory(path))
     throw input_error(path, 0, "", "is a directory, not a CSV file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw input_error(path, 0, "", "cannot open (no such file, or not readable)");
-  text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad()) throw input_error(path, 0, "", "read failed");
-  return parse_pairs_csv(text, path);
+  for_each_pair_row(in, path, on_row);
+}
+
+std::vector<PairRow> read_pairs_csv(const std::string& path) {
+  std::vector<PairRow> rows;
+  for_each_pair_row(path, [&](const PairRow& row) { rows.push_back(row); });
+  return rows;
 }
 
 std::string format_pair_row(const Ellipsoid& a, const Ellipsoid& b) {

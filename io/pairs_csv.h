@@ -8,6 +8,8 @@
 // number (any finite double, subnormals included), semi-axes > 0, quaternions non-zero.
 #pragma once
 
+#include <functional>
+#include <istream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,6 +33,13 @@ std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& n
 
 /// Reads and parses a file ("-" is standard input).
 std::vector<PairRow> read_pairs_csv(const std::string& path);
+
+/// Reads a file ("-" is standard input) or a stream line by line and calls on_row for each pair
+/// as it is read, holding one line at a time (a line longer than 1 MiB is an error); throws
+/// InputError as parse_pairs_csv, after on_row has seen the rows before the bad one.
+void for_each_pair_row(const std::string& path, const std::function<void(const PairRow&)>& on_row);
+void for_each_pair_row(std::istream& in, const std::string& name,
+                       const std::function<void(const PairRow&)>& on_row);
 
 /// One CSV row (no line end) with every number printed to round-trip exactly.
 std::string format_pair_row(const Ellipsoid& a, const Ellipsoid& b);
