@@ -38,6 +38,10 @@ inline constexpr long long kMaxRenderFrames = 10000;
 inline constexpr double kMinBvhFrameTime = 1e-6;
 inline constexpr double kMaxBvhFrameTime = 3600;
 
+/// The range of a scene character's "scale" (a unit conversion: nanometres to metres and back).
+inline constexpr double kMinCharacterScale = 1e-9;
+inline constexpr double kMaxCharacterScale = 1e9;
+
 /// Levels of a glTF node hierarchy (a root is level 1). assimp 5.2 and ovoid's skeleton reader
 /// recurse once per level: a 100,000-node chain was a segfault (issue 17). The BVH reader's limit
 /// is the same (anim/bvh.cpp).

@@ -371,7 +371,17 @@ SceneCharacter read_character_spec(const Reader& r, const json& spec, const std:
   if (!names.insert(c.name).second)
     r.fail(k + ".name", "two characters are named '" + c.name + "'");
   if (spec.contains("animation")) c.animation = r.text(spec["animation"], k + ".animation");
-  if (spec.contains("scale")) c.scale = r.positive(spec["scale"], k + ".scale");
+  if (spec.contains("scale")) {
+    c.scale = r.positive(spec["scale"], k + ".scale");
+    // A unit conversion spans at most nanometres to metres; beyond, the placed world overflows
+    // or underflows: 1e300 gave depth 'inf' (exit 1), 1e-200 an infinite quaternion without the
+    // key (issue 17).
+    if (!(c.scale >= kMinCharacterScale && c.scale <= kMaxCharacterScale)) {
+      std::ostringstream s;
+      s << "must be from 1e-09 to 1e+09 (a unit conversion; got " << c.scale << ")";
+      r.fail(k + ".scale", s.str());
+    }
+  }
   if (spec.contains("placement")) {
     const json& p = spec["placement"];
     r.only_keys(p, k + ".placement", {"translation", "rotation"});

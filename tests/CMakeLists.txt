@@ -41,7 +41,9 @@ target_link_libraries(fit_cli_tests PRIVATE ovoid_anim nlohmann_json::nlohmann_j
 target_compile_definitions(fit_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                                  OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(fit_cli_tests ovoid)
-ovoid_test(input_cli_tests cli/input_cli_test.cpp)
+# The hostile-input cases (issue 17) run the binary under ulimit -v 4000000 and a timeout each
+# (tests/support/cli_run.h, run_ovoid_capped).
+ovoid_test(input_cli_tests cli/input_cli_test.cpp cli/hostile_cli_test.cpp)
 target_link_libraries(input_cli_tests PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(input_cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                                    OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

@@ -27,7 +27,7 @@ fs::path write_file(const std::string& name, const std::string& text) {
   return ovoid::test::write_text_file(temp_dir(), name, text);
 }
 Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
+  return ovoid::test::run_ovoid_capped(temp_dir(), arguments);
 }
 
 void fails(const std::string& arguments, const std::vector<std::string>& wanted) {

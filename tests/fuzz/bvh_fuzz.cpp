@@ -1,9 +1,11 @@
 // Fuzz target: the BVH path of `ovoid check` on arbitrary bytes — ovoid's pre-validation of the
 // text, assimp's BVH importer, the conversion to a skeleton and clip, the generated rig and the
 // first frames of the check loop. The bytes are written to a temporary .bvh file (assimp reads
-// files). Each input must either check (at most 4 frames, to keep runs fast) or throw InputError
-// whose message begins with the file's path — never crash, hang, allocate without bound or throw
-// anything else.
+// files); fuzz_bvh_noext (OVOID_FUZZ_NO_EXTENSION) writes them to a file without an extension, so
+// that the format is detected by content, by ovoid (a BVH is one whose text begins with
+// HIERARCHY) and by assimp (whatever it recognises: issue 17), through the same entry point. Each
+// input must either check (at most 4 frames, to keep runs fast) or throw InputError whose message
+// begins with the file's path — never crash, hang, allocate without bound or throw anything else.
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,15 +16,21 @@
 #include <string>
 #include <string_view>
 
-#include "anim/scene.h"
 #include "anim/check.h"
+#include "anim/scene.h"
 #include "core/error.h"
+
+#ifdef OVOID_FUZZ_NO_EXTENSION
+static const char* const kSuffix = "-clip";
+#else
+static const char* const kSuffix = ".bvh";
+#endif
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   namespace fs = std::filesystem;
   struct TempFile {
     std::string path =
-        (fs::temp_directory_path() / ("ovoid-fuzz-" + std::to_string(::getpid()) + ".bvh"))
+        (fs::temp_directory_path() / ("ovoid-fuzz-" + std::to_string(::getpid()) + kSuffix))
             .string();
     ~TempFile() {
       std::error_code ec;

@@ -51,4 +51,23 @@ inline Run run_ovoid(const std::filesystem::path& dir, const std::string& argume
   return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
+/// run_ovoid under the limits of the hostile-input cases (issue 17): a 4 GB address space
+/// (`ulimit -v 4000000`; not in the sanitizer build, see above) and `seconds` of wall-clock time
+/// (`timeout`: exit 124 when it runs past them), so that a runaway case fails its test instead of
+/// taking the machine.
+inline Run run_ovoid_capped(const std::filesystem::path& dir, const std::string& arguments,
+                            int seconds = 60) {
+#ifdef OVOID_SANITIZED
+  const std::string limit;
+#else
+  const std::string limit = "ulimit -v 4000000 && ";
+#endif
+  const std::filesystem::path out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string command = limit + "exec timeout " + std::to_string(seconds) + " '" + OVOID_EXE +
+                              "' " + arguments + " > '" + out.string() + "' 2> '" + err.string() +
+                              "'";
+  const int status = std::system(command.c_str());
+  return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
 }  // namespace ovoid::test

@@ -1,0 +1,292 @@
+// The second hostile-input pass (issue 17), on the real binary: runaway work, absurd frame times,
+// far-away meshes and placements, tiny pairs drawn. Each input is written by the test; each case
+// ends in a clean error (exit 2, the file and line or key named, nothing on stdout, no output file)
+// or in the answer known in closed form.
+#include <catch2/catch.hpp>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/ellipsoid.h"
+#include "tests/support/cli_run.h"
+#include "tests/support/exact_enclosure.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using ovoid::test::Run;
+
+fs::path temp_dir() {
+  return ovoid::test::process_temp_dir("hostile_cli");
+}
+std::string write_file(const std::string& name, const std::string& text) {
+  return ovoid::test::write_text_file(temp_dir(), name, text).string();
+}
+Run run_ovoid(const std::string& arguments) {
+  return ovoid::test::run_ovoid_capped(temp_dir(), arguments);
+}
+
+/// Exit 2, nothing on stdout, every `wanted` piece in the message.
+void fails(const std::string& arguments, const std::vector<std::string>& wanted) {
+  const Run r = run_ovoid(arguments);
+  CAPTURE(arguments, r.err, r.exit_code);
+  CHECK(r.exit_code == 2);
+  CHECK(r.out.empty());
+  for (const std::string& w : wanted) CHECK(r.err.find(w) != std::string::npos);
+}
+
+/// Hips and a child Arm, 2 frames, the Frame Time as written.
+std::string bvh_with_frame_time(const std::string& frame_time) {
+  return "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "  JOINT Arm\n  {\n    OFFSET 0 1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "    End Site\n    {\n      OFFSET 0 1 0\n    }\n  }\n}\nMOTION\nFrames: 2\n"
+         "Frame Time: " +
+         frame_time + "\n0 0 0 0 0 0\n10 0 0 0 0 0\n";
+}
+
+std::string base64(const std::string& bytes) {
+  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3) {
+    uint32_t v = static_cast<uint32_t>(static_cast<uint8_t>(bytes[i])) << 16;
+    if (i + 1 < bytes.size()) v |= static_cast<uint32_t>(static_cast<uint8_t>(bytes[i + 1])) << 8;
+    if (i + 2 < bytes.size()) v |= static_cast<uint8_t>(bytes[i + 2]);
+    out += kDigits[(v >> 18) & 63];
+    out += kDigits[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
+  }
+  return out;
+}
+
+/// A three-node chain glTF whose animation translates the root at the key times given (under 1 KB
+/// for three keys): the 2*10^6 s clip of the issue.
+std::string long_gltf(const std::vector<float>& times) {
+  const size_t n = times.size();
+  std::string bytes(n * 16, '\0');
+  std::memcpy(&bytes[0], times.data(), n * 4);
+  for (size_t k = 0; k < n; ++k) {
+    const float t[3] = {0.0f, 1.0f + 0.1f * static_cast<float>(k), 0.0f};
+    std::memcpy(&bytes[n * 4 + k * 12], t, 12);
+  }
+  const nlohmann::json doc = {
+      {"asset", {{"version", "2.0"}}},
+      {"scene", 0},
+      {"scenes", {{{"nodes", {0}}}}},
+      {"nodes",
+       {{{"name", "root"}, {"children", {1}}},
+        {{"name", "arm"}, {"children", {2}}, {"translation", {0, 1, 0}}},
+        {{"name", "hand"}, {"translation", {0, 1, 0}}}}},
+      {"buffers",
+       {{{"byteLength", bytes.size()},
+         {"uri", "data:application/octet-stream;base64," + base64(bytes)}}}},
+      {"bufferViews",
+       {{{"buffer", 0}, {"byteLength", 4 * n}},
+        {{"buffer", 0}, {"byteOffset", 4 * n}, {"byteLength", 12 * n}}}},
+      {"accessors",
+       {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "SCALAR"}},
+        {{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}}}},
+      {"animations",
+       {{{"name", "wave"},
+         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}},
+         {"samplers", {{{"input", 0}, {"output", 1}, {"interpolation", "LINEAR"}}}}}}}};
+  return doc.dump();
+}
+
+/// The unit corner tetrahedron (0,0,0), (1,0,0), (0,1,0), (0,0,1) moved by x0 along x, written
+/// with every digit (the offsets are exact in double up to 2^52).
+struct Tetra {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::string> rows;  ///< "x y z" as written
+};
+Tetra tetra_at(const std::string& x0, const std::string& x1) {
+  Tetra t;
+  const double a = std::stod(x0), b = std::stod(x1);
+  t.vertices = {{a, 0, 0}, {b, 0, 0}, {a, 1, 0}, {a, 0, 1}};
+  t.rows = {x0 + " 0 0", x1 + " 0 0", x0 + " 1 0", x0 + " 0 1"};
+  return t;
+}
+std::string off_of(const Tetra& t) {
+  std::string s = "OFF\n4 4 6\n";
+  for (const std::string& r : t.rows) s += r + "\n";
+  return s + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+}
+std::string ply_of(const Tetra& t) {
+  std::string s =
+      "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\n"
+      "property double z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const std::string& r : t.rows) s += r + "\n";
+  return s + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+}
+std::string obj_of(const Tetra& t) {
+  std::string s;
+  for (const std::string& r : t.rows) s += "v " + r + "\n";
+  return s + "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+}
+std::string stl_of(const Tetra& t) {
+  const int faces[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  std::string s = "solid t\n";
+  for (const auto& f : faces) {
+    s += "facet normal 0 0 0\nouter loop\n";
+    for (int k : f) s += "vertex " + t.rows[static_cast<size_t>(k)] + "\n";
+    s += "endloop\nendfacet\n";
+  }
+  return s + "endsolid t\n";
+}
+
+/// The ellipsoids of `ovoid fit FILE --method all --json -`; each must hold every vertex of t as
+/// written, exactly (rational arithmetic, tests/support/exact_enclosure.h).
+void fits_hold(const std::string& file, const Tetra& t) {
+  const Run r = run_ovoid("fit " + file + " --method all --json -");
+  CAPTURE(file, r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc["methods"].size() >= 4);
+  for (const nlohmann::json& m : doc["methods"]) {
+    const ovoid::Ellipsoid e(
+        Eigen::Vector3d(m["center"][0], m["center"][1], m["center"][2]),
+        Eigen::Quaterniond(m["rotation"][0], m["rotation"][1], m["rotation"][2], m["rotation"][3]),
+        Eigen::Vector3d(m["radii"][0], m["radii"][1], m["radii"][2]));
+    CAPTURE(m["method"].get<std::string>());
+    CHECK(ovoid::test::count_outside_exactly(e, t.vertices) == 0);
+    // An ellipsoid holding the tetrahedron holds more than its volume, 1/6 (a float-rounded
+    // mesh at 1e8 merged into a flat one).
+    CHECK(m["volume"].get<double>() > 1.0 / 6);
+  }
+}
+
+/// A scene of the demo clap (two hands that meet) with one character key set.
+std::string clap_scene(const std::string& name, const std::string& key_json) {
+  const std::string clip = std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_clap.bvh";
+  return write_file(name,
+                    "{\"version\": 1, \"units\": \"cm\", \"characters\": [{\"name\": \"c\", "
+                    "\"clip\": \"" +
+                        clip + "\", " + key_json + "}]}");
+}
+
+}  // namespace
+
+// A 1 KB glTF with keys up to 2*10^6 s: 6*10^7 frames at 30 fps, under the frame cap (10^8),
+// checked for 23 s with one ellipsoid. The work cap (anim/limits.h, kMaxCheckWork) refuses it at
+// once, naming the figure and the option.
+TEST_CASE("a check whose work passes --max-work is refused at once, naming the figure",
+          "[cli][hostile]") {
+  const std::string clip = write_file("long.gltf", long_gltf({0.0f, 1.0f, 2e6f}));
+  const std::string json = (temp_dir() / "long_report.json").string();
+  fails("check " + clip + " --json " + json,
+        {"long.gltf: 60000001 frames (0:60000000 at 30 fps) x 2 units a frame",
+         "about 1.2e+08 units of work, more than --max-work (1e+08", "raise --max-work"});
+  CHECK(!fs::exists(json));
+  // Within the cap: the same clip's first frames, and the whole clip with the cap raised to what
+  // the figure says is needed is accepted by the estimate (checked here on a part only).
+  const Run part = run_ovoid("check " + clip + " --frames 0:100 --json -");
+  CHECK(part.exit_code == 0);
+  CHECK(nlohmann::json::parse(part.out)["frames"] == 101);
+  fails("check " + clip + " --frames 0:100 --max-work 100",
+        {"long.gltf: 101 frames (0:100 at 30 fps) x 2 units a frame", "--max-work (100"});
+  fails("check " + clip + " --max-work 0", {"option '--max-work'", "must be >= 1"});
+}
+
+TEST_CASE("a BVH Frame Time outside 1e-6 s to 3600 s is an error naming its line",
+          "[cli][hostile]") {
+  // 1e39 was read as 25 fps; 1e-300 blamed --fps, which was not given.
+  for (const char* t : {"1e39", "1e-300", "3601", "9e-7"}) {
+    const std::string clip = write_file(std::string("ft_") + t + ".bvh", bvh_with_frame_time(t));
+    CAPTURE(t);
+    fails("check " + clip, {"ft_" + std::string(t) + ".bvh:18: field 'Frame Time'",
+                            "must be from 1e-06 s", std::string("(got ") + t + ")"});
+  }
+  const Run ok =
+      run_ovoid("check " + write_file("ft_ok.bvh", bvh_with_frame_time("3600")) + " --json -");
+  CHECK(ok.exit_code == 0);
+}
+
+// A unit tetrahedron far from the origin: assimp's floats gave q = 1.08 at 1e6, "no triangles" at
+// 1e8, "need at least 4 points" at 1e15. OBJ, OFF and ASCII PLY are now read in double, so every
+// fit holds the vertices as written (exactly); where double itself cannot hold the mesh (1e15, a
+// spacing of 0.125) and where a format goes through assimp's floats (STL), a clear error.
+TEST_CASE("far-away meshes are fitted in double or refused with the precision named",
+          "[cli][hostile][fit]") {
+  for (const auto& at :
+       {std::make_pair("1000000", "1000001"), std::make_pair("100000000", "100000001")}) {
+    const Tetra t = tetra_at(at.first, at.second);
+    const std::string stem = std::string("tetra_") + at.first;
+    fits_hold(write_file(stem + ".off", off_of(t)), t);
+    fits_hold(write_file(stem + ".ply", ply_of(t)), t);
+    fits_hold(write_file(stem + ".obj", obj_of(t)), t);
+    fails("fit " + write_file(stem + ".stl", stl_of(t)),
+          {stem + ".stl: vertices up to", "assimp reads this format in single precision",
+           "OBJ, OFF or ASCII PLY"});
+  }
+  const Tetra far = tetra_at("1000000000000000", "1000000000000001");
+  for (const std::string& file :
+       {write_file("tetra_1e15.off", off_of(far)), write_file("tetra_1e15.obj", obj_of(far))}) {
+    const std::string json = (temp_dir() / "far_fit.json").string();
+    fails("fit " + file + " --json " + json,
+          {"tetra_1e15.", "double precision rounds them by up to", "move them nearer the origin"});
+    CHECK(!fs::exists(json));
+  }
+}
+
+TEST_CASE("a scene placement far beyond its ellipsoids' size is an error naming the key",
+          "[cli][hostile][scene]") {
+  // 1e20 cm: the world centres round to multiples of 16384 cm; both collisions vanished.
+  fails("check " + clap_scene("far.json", "\"placement\": {\"translation\": [1e20, 0, 0]}"),
+        {"far.json: key 'characters[0].placement.translation'", "a translation of 1e+20",
+         "place the characters nearer the origin"});
+  // 1e6 cm away, the same answer as at the origin.
+  const Run near = run_ovoid(
+      "check " + clap_scene("near.json", "\"placement\": {\"translation\": [1e6, 0, 0]}") +
+      " --json -");
+  const Run origin = run_ovoid("check " + clap_scene("origin.json", "\"scale\": 1") + " --json -");
+  REQUIRE(near.exit_code == origin.exit_code);
+  const nlohmann::json a = nlohmann::json::parse(near.out), b = nlohmann::json::parse(origin.out);
+  REQUIRE(a["collisions"].size() == b["collisions"].size());
+  CHECK(!a["collisions"].empty());
+  for (size_t i = 0; i < a["collisions"].size(); ++i)
+    CHECK(a["collisions"][i]["intervals"] == b["collisions"][i]["intervals"]);
+}
+
+TEST_CASE("a scene scale outside 1e-9 to 1e9 is an error naming the key", "[cli][hostile][scene]") {
+  // --clearance 1e308 was "ellipsoid: semi-axes must be finite" without the option: the boxes
+  // grown by it overflow, and every pair is a near miss (the clap still collides: exit 1).
+  const Run wide =
+      run_ovoid("check " + clap_scene("wide.json", "\"scale\": 1") + " --clearance 1e308 --json -");
+  CHECK(wide.exit_code == 1);
+  CHECK(!nlohmann::json::parse(wide.out)["near_misses"].empty());
+  // 1e300 printed depth 'inf' with exit 1; 1e-200 an infinite quaternion without the key.
+  for (const char* scale : {"1e300", "1e-200"}) {
+    CAPTURE(scale);
+    fails("check " + clap_scene(std::string("scale_") + scale + ".json",
+                                std::string("\"scale\": ") + scale),
+          {"key 'characters[0].scale'", "must be from 1e-09 to 1e+09"});
+  }
+}
+
+// Spheres of radius 1e-300 at distance 3e-300 (separated) and 1.5e-300 (overlapping): classify
+// answers them; render said "render scene: field 'planes.normal' must be non-zero". The pair is
+// drawn scaled to a unit size (the relation decided as written).
+TEST_CASE("render draws pairs of any finite size", "[cli][hostile][render]") {
+  const std::string csv =
+      write_file("tiny.csv",
+                 "ax,ay,az,aqw,aqx,aqy,aqz,ara,arb,arc,bx,by,bz,bqw,bqx,bqy,bqz,bra,brb,brc\n"
+                 "0,0,0,1,0,0,0,1e-300,1e-300,1e-300,3e-300,0,0,1,0,0,0,1e-300,1e-300,1e-300\n"
+                 "0,0,0,1,0,0,0,1e-300,1e-300,1e-300,1.5e-300,0,0,1,0,0,0,1e-300,1e-300,1e-300\n"
+                 "1e300,0,0,1,0,0,0,1e299,1e299,1e299,1.3e300,0,0,1,0,0,0,1e299,1e299,1e299\n");
+  const std::string out = (temp_dir() / "tiny_out").string();
+  const Run r = run_ovoid("render " + csv + " --out " + out + " --json -");
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(r.out.substr(r.out.find('{')));
+  std::ostringstream text;
+  text << doc;
+  CAPTURE(text.str());
+  CHECK(fs::exists(out + "/pair-001.png"));
+  CHECK(fs::exists(out + "/pair-003.png"));
+  CHECK(r.out.find("separated") != std::string::npos);
+  CHECK(r.out.find("overlapping") != std::string::npos);
+}
