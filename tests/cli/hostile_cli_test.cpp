@@ -7,7 +7,6 @@
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -281,12 +280,13 @@ TEST_CASE("render draws pairs of any finite size", "[cli][hostile][render]") {
   const Run r = run_ovoid("render " + csv + " --out " + out + " --json -");
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
-  const nlohmann::json doc = nlohmann::json::parse(r.out.substr(r.out.find('{')));
-  std::ostringstream text;
-  text << doc;
-  CAPTURE(text.str());
-  CHECK(fs::exists(out + "/pair-001.png"));
-  CHECK(fs::exists(out + "/pair-003.png"));
-  CHECK(r.out.find("separated") != std::string::npos);
-  CHECK(r.out.find("overlapping") != std::string::npos);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  REQUIRE(doc["images"].size() == 3);
+  CHECK(doc["images"][0]["relation"] == "separated");
+  CHECK(doc["images"][1]["relation"] == "overlapping");
+  CHECK(doc["images"][2]["relation"] == "separated");
+  // Spheres: the contact point lies on the centre line, at 1.5e-300 (file units, mapped back).
+  CHECK(doc["images"][0]["contact_point"][0].get<double>() == Approx(1.5e-300).epsilon(1e-9));
+  CHECK(doc["images"][0]["scale"].get<double>() == Approx(1.5).epsilon(1e-9));
+  for (int k = 1; k <= 3; ++k) CHECK(fs::exists(out + "/pair-00" + std::to_string(k) + ".png"));
 }
