@@ -77,6 +77,12 @@ class MeshBuilder {
         std::ostringstream s;
         s << path << ": mesh '" << source.mName.C_Str() << "' vertex " << i
           << ": coordinate is not finite (got " << v.x << ' ' << v.y << ' ' << v.z << ")";
+        if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) {
+          s << " after the node transforms";
+        } else if (!std::isnan(v.x) && !std::isnan(v.y) && !std::isnan(v.z)) {
+          s << " (assimp reads this format in single precision: a value beyond 3.4e38 in the "
+               "file is inf; write it as OBJ, OFF or ASCII PLY, read in double)";
+        }
         throw InputError(s.str());
       }
       remap[i] = add_vertex(p);

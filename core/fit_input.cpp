@@ -33,6 +33,14 @@ void validate_fit_points(const std::vector<Eigen::Vector3d>& points) {
     far = std::max(far, p.cwiseAbs().maxCoeff());
   }
   const double size = (high - low).norm();
+  if (far > kFitMaxCoordinate || size < kFitMinSize) {
+    std::ostringstream s;
+    s << "fit: points: they lie up to " << far << " from the origin in a cloud " << size
+      << " across: the fits square the coordinates and report volumes in cubed units, which "
+         "overflow or underflow outside "
+      << kFitMinSize << " to " << kFitMaxCoordinate << "; rescale the mesh (other units)";
+    throw InputError(s.str());
+  }
   if (far * 0x1p-53 > kFitMaxOffsetRounding * size) {
     std::ostringstream s;
     s << "fit: points: they lie up to " << far << " from the origin in a cloud " << size

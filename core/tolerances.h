@@ -66,6 +66,13 @@ inline constexpr double kFitFlatness = 1e-12;
 /// across may sit up to about 10^10 from the origin. qhull found a unit tetrahedron at 1e15 flat.
 inline constexpr double kFitMaxOffsetRounding = 1e-6;
 
+/// The range of fit input (file units): coordinates up to kFitMaxCoordinate in magnitude and a
+/// spread (box diagonal) of at least kFitMinSize. The covariances square the coordinates and the
+/// volumes cube them: a tetrahedron 1e200 across had covariance eigenvalues NaN and was called
+/// flat.
+inline constexpr double kFitMaxCoordinate = 1e100;
+inline constexpr double kFitMinSize = 1e-100;
+
 /// Relative margin by which every fitted ellipsoid's semi-axes are inflated after the
 /// double-precision grow step, so that every input point is inside by the exact definition
 /// (core/ellipsoid.h). The rounding error of a computed level is below 256 u (r_max / r_min)

@@ -231,6 +231,27 @@ TEST_CASE("far-away meshes are fitted in double or refused with the precision na
   }
 }
 
+// A tetrahedron 1e200 across: read in double it was called flat (covariance eigenvalues NaN: the
+// squares overflow); through assimp's floats, "coordinate is not finite (got inf 0 0)" as if the
+// file said inf.
+TEST_CASE("meshes beyond the fits' range are refused with the range named", "[cli][hostile][fit]") {
+  const std::string rows = "0 0 0\n1e200 0 0\n0 1e200 0\n0 0 1e200\n";
+  fails("fit " +
+            write_file("huge.off", "OFF\n4 4 6\n" + rows + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+        {"huge.off: mesh 'huge.off': fit: points: they lie up to 1e+200 from the origin",
+         "outside 1e-100 to 1e+100", "rescale the mesh"});
+  fails("fit " + write_file("tiny.off",
+                            "OFF\n4 4 6\n0 0 0\n1e-200 0 0\n0 1e-200 0\n0 0 1e-200\n"
+                            "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
+        {"tiny.off: mesh 'tiny.off': fit: points:", "outside 1e-100 to 1e+100"});
+  fails("fit " + write_file("huge.stl",
+                            "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\n"
+                            "vertex 1e200 0 0\nvertex 0 1e200 0\nendloop\nendfacet\n"
+                            "endsolid t\n"),
+        {"huge.stl: mesh 't' vertex 1: coordinate is not finite (got inf 0 0)",
+         "single precision: a value beyond 3.4e38 in the file is inf"});
+}
+
 TEST_CASE("a scene placement far beyond its ellipsoids' size is an error naming the key",
           "[cli][hostile][scene]") {
   // 1e20 cm: the world centres round to multiples of 16384 cm; both collisions vanished.
