@@ -32,7 +32,7 @@ void validate_fit_points(const std::vector<Eigen::Vector3d>& points) {
     high = high.cwiseMax(p);
     far = std::max(far, p.cwiseAbs().maxCoeff());
   }
-  const double size = (high - low).norm();
+  const double size = (high - low).maxCoeff();  // the box's largest side (no overflow)
   if (far > kFitMaxCoordinate || size < kFitMinSize) {
     std::ostringstream s;
     s << "fit: points: they lie up to " << far << " from the origin in a cloud " << size

@@ -62,14 +62,14 @@ inline constexpr int kMveeRefreshInterval = 64;
 inline constexpr double kFitFlatness = 1e-12;
 
 /// Points whose double rounding, max |coordinate| 2^-53, is more than kFitMaxOffsetRounding of
-/// their spread (the diagonal of their box) are refused by the fits (dimensionless): a mesh 1
+/// their spread (the largest side of their box) are refused by the fits (dimensionless): a mesh 1
 /// across may sit up to about 10^10 from the origin. qhull found a unit tetrahedron at 1e15 flat.
 inline constexpr double kFitMaxOffsetRounding = 1e-6;
 
 /// The range of fit input (file units): coordinates up to kFitMaxCoordinate in magnitude and a
-/// spread (box diagonal) of at least kFitMinSize. The covariances square the coordinates and the
-/// volumes cube them: a tetrahedron 1e200 across had covariance eigenvalues NaN and was called
-/// flat.
+/// spread (the box's largest side) of at least kFitMinSize. The covariances square the coordinates
+/// and the volumes cube them: a tetrahedron 1e200 across had covariance eigenvalues NaN and was
+/// called flat.
 inline constexpr double kFitMaxCoordinate = 1e100;
 inline constexpr double kFitMinSize = 1e-100;
 
