@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "core/error.h"
 #include "core/text.h"
 
 namespace ovoid::anim {
@@ -81,9 +82,12 @@ std::optional<ObjMesh> read_ascii_ply(const std::string& path) {
   std::istringstream in(read_whole_file(path));
   std::string line, format;
   std::vector<PlyElement> elements;
+  int number = 0, vertex_line = 0;
   while (std::getline(in, line)) {
+    ++number;
     const std::vector<std::string> w = words_of(line);
     if (w.empty()) continue;
+    if (w[0] == "element" && w.size() > 1 && w[1] == "vertex") vertex_line = number;
     if (w[0] == "format" && w.size() > 1) format = w[1];
     if (w[0] == "element" && w.size() > 2)
       elements.push_back({w[1], parse_count(w[2]).value_or(0), {}});
@@ -103,7 +107,11 @@ std::optional<ObjMesh> read_ascii_ply(const std::string& path) {
           axis_of[a] = static_cast<int>(k);
     }
   }
-  if (axis_of[0] < 0 || axis_of[1] < 0 || axis_of[2] < 0) return std::nullopt;
+  // assimp 5.2 leaks its scene on such a file (fuzz_mesh): ovoid answers it.
+  if (axis_of[0] < 0 || axis_of[1] < 0 || axis_of[2] < 0) {
+    throw InputError(path + ":" + std::to_string(vertex_line) +
+                     ": field 'element vertex': the vertices need scalar properties x, y and z");
+  }
   ObjMesh mesh;
   for (const PlyElement& e : elements) {
     for (long long item = 0; item < e.count && std::getline(in, line);) {

@@ -22,9 +22,10 @@ namespace ovoid::anim {
 /// The OFF file at path, in double. Throws InputError when it cannot be opened.
 ObjMesh read_off(const std::string& path);
 
-/// The PLY file at path, in double, when it is ASCII with x, y, z vertex properties; nullopt for
-/// a binary PLY (its values are stored in their own type, which assimp reads as written, floats
-/// included) or one without x, y, z. Throws InputError when it cannot be opened.
+/// The PLY file at path, in double, when it is ASCII; nullopt for a binary PLY (its values are
+/// stored in their own type, which assimp reads as written, floats included). Throws InputError
+/// when it cannot be opened, or "FILE:LINE: field 'element vertex': ..." when the vertices lack a
+/// scalar x, y or z (assimp 5.2 leaked its scene on such a file: fuzz_mesh).
 std::optional<ObjMesh> read_ascii_ply(const std::string& path);
 
 }  // namespace ovoid::anim

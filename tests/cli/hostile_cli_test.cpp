@@ -221,6 +221,11 @@ TEST_CASE("far-away meshes are fitted in double or refused with the precision na
           {stem + ".stl: vertices up to", "assimp reads this format in single precision",
            "OBJ, OFF or ASCII PLY"});
   }
+  // An ASCII PLY whose vertices lack z went to assimp, which leaked its scene (fuzz_mesh).
+  std::string no_z = ply_of(tetra_at("0", "1"));
+  no_z.replace(no_z.find("property double z"), 17, "property double w");
+  fails("fit " + write_file("no_z.ply", no_z),
+        {"no_z.ply:3: field 'element vertex': the vertices need scalar properties x, y and z"});
   const Tetra far = tetra_at("1000000000000000", "1000000000000001");
   for (const std::string& file :
        {write_file("tetra_1e15.off", off_of(far)), write_file("tetra_1e15.obj", obj_of(far))}) {
