@@ -82,12 +82,12 @@ std::optional<ObjMesh> read_ascii_ply(const std::string& path) {
   std::istringstream in(read_whole_file(path));
   std::string line, format;
   std::vector<PlyElement> elements;
-  int number = 0, vertex_line = 0;
+  int line_number = 0, vertex_line = 0;
   while (std::getline(in, line)) {
-    ++number;
+    ++line_number;
     const std::vector<std::string> w = words_of(line);
     if (w.empty()) continue;
-    if (w[0] == "element" && w.size() > 1 && w[1] == "vertex") vertex_line = number;
+    if (w[0] == "element" && w.size() > 1 && w[1] == "vertex") vertex_line = line_number;
     if (w[0] == "format" && w.size() > 1) format = w[1];
     if (w[0] == "element" && w.size() > 2)
       elements.push_back({w[1], parse_count(w[2]).value_or(0), {}});
