@@ -88,7 +88,20 @@ std::optional<ObjMesh> read_ascii_ply(const std::string& path) {
     const std::vector<std::string> w = words_of(line);
     if (w.empty()) continue;
     if (w[0] == "element" && w.size() > 1 && w[1] == "vertex") vertex_line = line_number;
-    if (w[0] == "format" && w.size() > 1) format = w[1];
+    if (w[0] == "format") {
+      // One format line, one of the three PLY formats: assimp 5.2 leaked its scene on a header
+      // with two (fuzz_mesh).
+      const std::string given = w.size() > 1 ? w[1] : "";
+      if (!format.empty() ||
+          (given != "ascii" && given != "binary_little_endian" && given != "binary_big_endian")) {
+        throw InputError(path + ":" + std::to_string(line_number) + ": field 'format': " +
+                         (format.empty() ? "expected ascii, binary_little_endian or "
+                                           "binary_big_endian (got '" +
+                                               shown(given) + "')"
+                                         : std::string("given twice")));
+      }
+      format = given;
+    }
     if (w[0] == "element" && w.size() > 2)
       elements.push_back({w[1], parse_count(w[2]).value_or(0), {}});
     if (w[0] == "property" && !elements.empty() && w.size() > 2) {

@@ -226,6 +226,9 @@ TEST_CASE("far-away meshes are fitted in double or refused with the precision na
   no_z.replace(no_z.find("property double z"), 17, "property double w");
   fails("fit " + write_file("no_z.ply", no_z),
         {"no_z.ply:3: field 'element vertex': the vertices need scalar properties x, y and z"});
+  std::string twice = ply_of(tetra_at("0", "1"));
+  twice.replace(twice.find("element vertex"), 0, "format ascii 1.0\n");
+  fails("fit " + write_file("twice.ply", twice), {"twice.ply:3: field 'format': given twice"});
   const Tetra far = tetra_at("1000000000000000", "1000000000000001");
   for (const std::string& file :
        {write_file("tetra_1e15.off", off_of(far)), write_file("tetra_1e15.obj", obj_of(far))}) {
