@@ -371,7 +371,17 @@ SceneCharacter read_character_spec(const Reader& r, const json& spec, const std:
   if (!names.insert(c.name).second)
     r.fail(k + ".name", "two characters are named '" + c.name + "'");
   if (spec.contains("animation")) c.animation = r.text(spec["animation"], k + ".animation");
-  if (spec.contains("scale")) c.scale = r.positive(spec["scale"], k + ".scale");
+  if (spec.contains("scale")) {
+    c.scale = r.positive(spec["scale"], k + ".scale");
+    // A unit conversion spans at most nanometres to metres; beyond, the placed world overflows
+    // or underflows: 1e300 gave depth 'inf' (exit 1), 1e-200 an infinite quaternion without the
+    // key (issue 17).
+    if (!(c.scale >= kMinCharacterScale && c.scale <= kMaxCharacterScale)) {
+      std::ostringstream s;
+      s << "must be from 1e-09 to 1e+09 (a unit conversion; got " << c.scale << ")";
+      r.fail(k + ".scale", s.str());
+    }
+  }
   if (spec.contains("placement")) {
     const json& p = spec["placement"];
     r.only_keys(p, k + ".placement", {"translation", "rotation"});
@@ -380,6 +390,28 @@ SceneCharacter read_character_spec(const Reader& r, const json& spec, const std:
     if (p.contains("rotation")) c.rotation = r.quaternion(p["rotation"], k + ".placement.rotation");
   }
   return c;
+}
+
+/// A placement so far from the origin that double rounding of the world centres is large against
+/// the character's smallest semi-axis loses the answers without a word (a translation of 1e20 cm:
+/// the centres round to multiples of 16384 cm, and both collisions of the scene vanished; issue
+/// 17). Refused when the rounding, |t| 2^-52 per coordinate, exceeds kMaxPlacementRounding of the
+/// smallest semi-axis (scaled).
+void check_placement_precision(const Reader& r, const std::string& k, const SceneCharacter& c) {
+  constexpr double kMaxPlacementRounding = 1e-6;
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const RigEllipsoid& e : c.rig.ellipsoids) smallest = std::min(smallest, e.radii.minCoeff());
+  if (!std::isfinite(smallest)) return;
+  smallest *= c.scale;
+  const double far = c.translation.cwiseAbs().maxCoeff();
+  if (far * 0x1p-52 > kMaxPlacementRounding * smallest) {
+    std::ostringstream s;
+    s << "a translation of " << far << " rounds the world centres by up to " << far * 0x1p-52
+      << " (double precision), more than 1e-06 of the smallest semi-axis (" << smallest
+      << "): the answers would not be those of the scene as written; place the characters "
+         "nearer the origin";
+    r.fail(k + ".placement.translation", s.str());
+  }
 }
 
 /// characters[i].generate_rig: true unless given.
@@ -435,6 +467,7 @@ SceneCharacter read_character(const Reader& r, const json& spec, const std::stri
   if (spec.contains("extra_ellipsoids")) {
     apply_extras(r, spec["extra_ellipsoids"], k + ".extra_ellipsoids", c);
   }
+  check_placement_precision(r, k, c);
   return c;
 }
 
