@@ -17,6 +17,9 @@ add_library(ovoid_anim STATIC
   pair_filter.cpp
   narrow.cpp
   summary.cpp
+  motion_bound.cpp
+  sweep.cpp
+  sweep_merge.cpp
   tolerance.cpp
   check.cpp
   report.cpp

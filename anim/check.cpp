@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 #include "anim/limits.h"
@@ -108,7 +109,18 @@ struct FrameLoop {
         contacts(n * n),
         near_misses(n * n),
         tunnels(poser.ellipsoids().size()) {
-    (void)scene;
+    if (!options.discrete) {
+      sweep = std::make_unique<SweepStage>(
+          scene, poser.ellipsoids(), [&filter](int i, int j) { return filter.checked(i, j); },
+          result.fps, result.start_time);
+      // Pairs on a skin stay sampled: watch only their ellipsoids for tunnelling.
+      std::vector<char> watched(poser.ellipsoids().size(), 0);
+      for (size_t i = 0; i < watched.size(); ++i) {
+        const int c = poser.ellipsoids()[i].character;
+        watched[i] = c < static_cast<int>(skin.on_skin().size()) && skin.on_skin()[c];
+      }
+      tunnels.watch_only(std::move(watched));
+    }
   }
 
   size_t slot(int a, int b) const {
@@ -131,7 +143,7 @@ struct FrameLoop {
   void ellipsoid_pairs(int k) {
     const std::vector<Ellipsoid>& world = poser.world();
     boxes_of(world, 0.5 * options.clearance, boxes);
-    const std::vector<BoxPair>& candidates = sweep.update(boxes);
+    const std::vector<BoxPair>& candidates = broad.update(boxes);
     result.stats.candidate_pairs += static_cast<long>(candidates.size());
     for (const BoxPair& pair : candidates) {
       if (!filter.checked(pair.a, pair.b)) continue;
@@ -160,6 +172,10 @@ struct FrameLoop {
   void frame(int k) {
     poser.pose_frame(k, result.fps, options.observe || skin.any());
     tunnels.observe(k, poser.world());
+    if (sweep) {
+      if (k > result.first_frame) sweep->interval(k, previous, poser.world());
+      previous = poser.world();
+    }
     if (options.observe) options.observe(k, poser.joints(), poser.world());
     frame_contacts.clear();
     ellipsoid_pairs(k);
@@ -186,7 +202,9 @@ struct FrameLoop {
   NarrowPhase narrow;
   PairSummaries collisions, contacts, near_misses;
   TunnelWatch tunnels;
-  SweepAndPrune sweep;
+  std::unique_ptr<SweepStage> sweep;
+  std::vector<Ellipsoid> previous;
+  SweepAndPrune broad;
   std::vector<Aabb> boxes;
   std::vector<FrameContact> frame_contacts;
 };
@@ -222,6 +240,25 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
   result.contacts = loop.contacts.sorted(order);
   result.near_misses = loop.near_misses.sorted(order);
   for (PairSummary& p : result.near_misses) p.max_depth = -p.max_depth;  // the gap, file units
+  const auto time_of = [&result](int frame) { return result.time_of(frame); };
+  if (loop.sweep) {
+    result.continuous = true;
+    result.undecided = merge_sweep(*loop.sweep, order, result.tolerance, time_of, result.collisions,
+                                   result.contacts);
+    result.sweep = loop.sweep->stats();
+    for (const UndecidedPair& u : result.undecided) {
+      std::ostringstream w;
+      w << "undecided between frames: " << result.names[u.a] << "-" << result.names[u.b] << " in "
+        << u.times.size() << (u.times.size() == 1 ? " interval" : " intervals") << " from "
+        << u.times.front().first << " s (more than " << kSweepMaxEvaluations
+        << " poses per interval); check at a higher --fps";
+      result.warnings.push_back(w.str());
+    }
+  } else {
+    sampled_times(time_of, result.collisions);
+    sampled_times(time_of, result.contacts);
+  }
+  sampled_times(time_of, result.near_misses);
   for (std::string& w : loop.tunnels.warnings(poser.names(), scene.units))
     result.warnings.push_back(std::move(w));
   result.stats.seconds =

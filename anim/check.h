@@ -8,8 +8,11 @@
 //      clearance each when --clearance is given) → candidate pairs, minus the filtered ones;
 //   3. narrow (narrow.h): the certified relation of each candidate, its contact when colliding,
 //      near misses with a clearance;
-//   4. summary (summary.h): per pair the frame intervals and the deepest frame; per ellipsoid the
-//      possible-tunnelling watch.
+//   4. sweep (sweep.h, not with --discrete): the ellipsoid pairs between frame k - 1 and k under
+//      the clip's interpolation, certified (docs/continuous.md);
+//   5. summary (summary.h): per pair the frame intervals and the deepest frame; per ellipsoid the
+//      possible-tunnelling watch (continuous: only ellipsoids whose pairs stay sampled, on a
+//      skin). At the end, continuous mode merges the sweep's times into the summaries.
 #pragma once
 
 #include <Eigen/Core>
@@ -24,6 +27,7 @@
 #include "anim/scene.h"
 #include "anim/skin_stage.h"
 #include "anim/summary.h"
+#include "anim/sweep.h"
 #include "anim/tolerance.h"
 #include "core/classify.h"
 #include "core/contact.h"
@@ -46,6 +50,9 @@ struct CheckOptions {
   double clearance = 0.0;  ///< file units; > 0 enables near-miss reporting
   /// Answer every pair on the ellipsoids, also for characters with a skin (skin_stage.h).
   bool proxies = false;
+  /// Sampled frames only (--discrete). Otherwise the ellipsoid pairs are also swept between
+  /// consecutive frames under the clip's own interpolation (sweep.h); skin pairs stay sampled.
+  bool discrete = false;
   /// File units: a penetration deeper than this is a collision, a shallower one or a touch a
   /// contact. < 0: the scene's default (tolerance.h).
   double tolerance = -1.0;
@@ -85,7 +92,10 @@ struct CheckResult {
   std::vector<PairSummary> contacts;     ///< frames touching or shallower; sorted likewise
   std::vector<PairSummary> near_misses;  ///< sorted likewise; empty without clearance
   std::vector<SkippedPair> skipped;      ///< sorted likewise
-  std::vector<std::string> warnings;     ///< clip warnings, then tunnelling
+  std::vector<std::string> warnings;     ///< clip warnings, then undecided sweeps, tunnelling
+  bool continuous = false;               ///< swept between frames (not --discrete)
+  std::vector<UndecidedPair> undecided;  ///< continuous: pair times the sweep left undecided
+  SweepStats sweep;                      ///< continuous: the sweep's counters
   long pairs_considered = 0;             ///< pairs not skipped (the brute-force count per frame)
   CheckStats stats;
 

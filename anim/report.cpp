@@ -30,13 +30,33 @@ json seconds_json(const CheckResult& r, const PairSummary& p) {
   return seconds;
 }
 
+json times_json(const std::vector<std::pair<double, double>>& times) {
+  json out = json::array();
+  for (const auto& t : times) out.push_back({t.first, t.second});
+  return out;
+}
+
 std::string fixed(double x, int digits) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", digits, x);
   return buffer;
 }
 
+/// Continuous times, at most three, as "0.512-0.530,1.200 +2" (seconds).
+std::string times_text(const PairSummary& p) {
+  std::string text;
+  const size_t shown = std::min<size_t>(p.times.size(), 3);
+  for (size_t i = 0; i < shown; ++i) {
+    const auto [t0, t1] = p.times[i];
+    if (!text.empty()) text += ",";
+    text += fixed(t0, 3) + (fixed(t0, 3) == fixed(t1, 3) ? "" : "-" + fixed(t1, 3));
+  }
+  if (p.times.size() > shown) text += " +" + std::to_string(p.times.size() - shown);
+  return text;
+}
+
 std::string intervals_text(const PairSummary& p, bool seconds, const CheckResult& r) {
+  if (p.intervals.empty()) return seconds ? times_text(p) : "between frames";
   std::string text;
   const size_t shown = std::min<size_t>(p.intervals.size(), 3);
   for (size_t i = 0; i < shown; ++i) {
@@ -80,9 +100,11 @@ json pairs_json(const CheckResult& r, const std::vector<PairSummary>& pairs) {
                    {"b", r.names[p.b]},
                    {"intervals", intervals_json(p)},
                    {"seconds", seconds_json(r, p)},
+                   {"times", times_json(p.times)},
+                   {"between_frames", p.intervals.empty()},
                    {"frames", p.frames},
                    {"deepest_frame", p.deepest_frame},
-                   {"deepest_time", r.time_of(p.deepest_frame)},
+                   {"deepest_time", p.deepest_time},
                    {"min_scale", p.skin ? json() : json(p.min_scale)},
                    {"max_depth", p.max_depth},
                    {"contact_point", vec(p.point)},
@@ -97,6 +119,10 @@ json report_json(const CheckResult& r, const std::string& path, double clearance
   json skipped = json::array();
   for (const SkippedPair& s : r.skipped) {
     skipped.push_back({{"a", r.names[s.a]}, {"b", r.names[s.b]}, {"reason", s.reason}});
+  }
+  json undecided = json::array();
+  for (const UndecidedPair& u : r.undecided) {
+    undecided.push_back({{"a", r.names[u.a]}, {"b", r.names[u.b]}, {"times", times_json(u.times)}});
   }
   json doc = {{"version", 1},
               {"command", "check"},
@@ -115,6 +141,8 @@ json report_json(const CheckResult& r, const std::string& path, double clearance
               {"collisions", collisions},
               {"contacts", pairs_json(r, r.contacts)},
               {"skipped", skipped},
+              {"continuous", r.continuous},
+              {"undecided", undecided},
               {"warnings", r.warnings},
               {"totals",
                {{"colliding_pairs", r.collisions.size()},
@@ -127,7 +155,12 @@ json report_json(const CheckResult& r, const std::string& path, double clearance
                 {"classified", r.stats.classified},
                 {"reused", r.stats.reused},
                 {"contacts", r.stats.contacts},
-                {"seconds", r.stats.seconds}}}};
+                {"seconds", r.stats.seconds},
+                {"sweep",
+                 {{"pair_intervals", r.sweep.pair_intervals},
+                  {"decided_at_ends", r.sweep.decided_at_ends},
+                  {"evaluations", r.sweep.evaluations},
+                  {"undecided", r.sweep.undecided}}}}}};
   if (clearance > 0) {
     json near = json::array();
     for (const PairSummary& p : r.near_misses) {
@@ -185,12 +218,25 @@ void write_collisions(std::ostream& out, const CheckResult& r, const std::string
   for (const PairSummary& p : r.collisions) {
     out << "  " << pad(r.names[p.a], wa) << pad(r.names[p.b], wb)
         << pad(intervals_text(p, false, r), wf) << pad(intervals_text(p, true, r), ws)
-        << pad(std::to_string(p.deepest_frame), 7)
+        << pad(p.deepest_frame < 0 ? "-" : std::to_string(p.deepest_frame), 7)
         << pad(p.skin ? "skin" : fixed(p.min_scale, 4), 8) << fixed(p.max_depth, 4) << "\n";
   }
 }
 
 /// The first kTextContacts pairs in contact, on one line.
+/// Continuous mode: how many pairs meet only between sampled frames, and the sweep's counters.
+void write_between_frames(std::ostream& out, const CheckResult& r) {
+  if (!r.continuous) return;
+  int collisions = 0, contacts = 0;
+  for (const PairSummary& p : r.collisions) collisions += p.intervals.empty();
+  for (const PairSummary& p : r.contacts) contacts += p.intervals.empty();
+  if (collisions + contacts == 0) return;
+  out << "between_frames: " << collisions << (collisions == 1 ? " collision" : " collisions")
+      << " and " << contacts << (contacts == 1 ? " contact" : " contacts")
+      << " only between sampled frames (found by the sweep under the clip's interpolation; "
+         "'between frames' above, times in seconds)\n";
+}
+
 void write_contacts(std::ostream& out, const CheckResult& r, const std::string& units) {
   if (r.contacts.empty()) return;
   out << r.contacts.size() << (r.contacts.size() == 1 ? " pair" : " pairs")
@@ -198,8 +244,12 @@ void write_contacts(std::ostream& out, const CheckResult& r, const std::string& 
   const size_t shown = std::min<size_t>(r.contacts.size(), kTextContacts);
   for (size_t i = 0; i < shown; ++i) {
     const PairSummary& p = r.contacts[i];
-    out << (i ? ", " : " ") << r.names[p.a] << "-" << r.names[p.b] << " (" << p.frames
-        << (p.frames == 1 ? " frame)" : " frames)");
+    out << (i ? ", " : " ") << r.names[p.a] << "-" << r.names[p.b] << " (";
+    if (p.intervals.empty()) {
+      out << "between frames, " << times_text(p) << " s)";
+    } else {
+      out << p.frames << (p.frames == 1 ? " frame)" : " frames)");
+    }
   }
   if (r.contacts.size() > shown) out << ", +" << r.contacts.size() - shown << " more";
   out << "\n";
@@ -261,6 +311,7 @@ std::string report_text(const CheckResult& r, const std::string& path, double cl
   write_summary(out, r, path, units);
   write_collisions(out, r, units);
   write_contacts(out, r, units);
+  write_between_frames(out, r);
   write_near_misses(out, r, clearance, units);
   write_skipped(out, r);
   write_warnings(out, r);

@@ -67,7 +67,7 @@ std::vector<PairSummary> PairSummaries::sorted(const NameOrder& order) const {
 void TunnelWatch::observe(int k, const std::vector<Ellipsoid>& world) {
   for (size_t i = 0; i < world.size(); ++i) {
     const Ellipsoid& e = world[i];
-    if (started_) {
+    if (started_ && (watched_.empty() || watched_[i])) {
       const double moved = (e.center() - previous_[i]).norm();
       if (moved > 2.0 * e.min_radius()) {
         if (count_[i]++ == 0) first_[i] = k - 1;

@@ -29,6 +29,12 @@ struct PairSummary {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< contact point there, world, file units
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< from a towards b
   bool skin = false;  ///< decided on the deformed skin (no scale s; deepest = largest depth)
+  /// Seconds: the instants of contact as closed intervals, ascending — continuous (between
+  /// frames too, sweep.h) unless --discrete, where they are the frame intervals' times.
+  std::vector<std::pair<double, double>> times;
+  /// Seconds: the deepest instant (continuous: may lie between frames; deepest_frame is then the
+  /// deepest sampled frame, or -1 when no sampled frame meets).
+  double deepest_time = 0.0;
 
   /// Adds frame k (> every frame added before) with the pair's contact there.
   void add(int k, const Contact& c);
@@ -62,12 +68,16 @@ class TunnelWatch {
         max_(ellipsoids, 0.0) {}
   /// Frame k's world ellipsoids; the first call only records the centres.
   void observe(int k, const std::vector<Ellipsoid>& world);
+  /// Watch only the ellipsoids marked (continuous mode: those whose pairs stay sampled, on a
+  /// skin); by default every one.
+  void watch_only(std::vector<char> watched) { watched_ = std::move(watched); }
   /// One warning per ellipsoid that moved too far, in name order.
   std::vector<std::string> warnings(const std::vector<std::string>& names,
                                     const std::string& units) const;
 
  private:
   bool started_ = false;
+  std::vector<char> watched_;
   std::vector<Eigen::Vector3d> previous_;
   std::vector<int> count_, first_;
   std::vector<double> max_;

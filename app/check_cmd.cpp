@@ -135,14 +135,17 @@ void print_stats(const anim::CheckResult& result) {
 int run_check(const Args& args) {
   ArgParser parser(
       "check",
-      "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--frames A:B] "
-      "[--fps F] "
+      "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--discrete] "
+      "[--frames A:B] [--fps F] "
       "[--tolerance D] [--clearance D] [--dump-joints CSV] [--dump-ellipsoids CSV]",
       "Steps through a clip (BVH, glTF/.glb, FBX, .dae, .x, .ase) or a scene file (.json) and\n"
       "reports the pairs of body ellipsoids that interpenetrate: collisions (deeper than the\n"
       "tolerance) and contacts (touching or shallower), with frame intervals, deepest frame,\n"
       "Perram-Wertheim scale s, depth in file units, contact point. Parent-child bones, pairs\n"
       "overlapping in the rest pose and the scene's ignores are skipped and listed.\n"
+      "Continuous by default: the ellipsoid pairs are also checked between frames, under the\n"
+      "clip's own interpolation (certified sweep; 'times' in seconds); --discrete checks the\n"
+      "sampled frames only. Skin pairs are checked at the sampled frames.\n"
       "The table goes to stdout (unless --json -), progress to stderr.\n"
       "Exit 0: no collision (contacts only); 1: a collision found; 2: error.");
   parser.option("--json", "PATH", "write the JSON report ('-' for stdout)");
@@ -151,6 +154,9 @@ int run_check(const Args& args) {
   parser.flag("--proxies",
               "answer on the ellipsoids only, also for characters with a skin (fast; level "
               "'ellipsoids')");
+  parser.flag("--discrete",
+              "check the sampled frames only (no sweep between frames; warns of possible "
+              "tunnelling)");
   parser.flag("--list", "list the file's animations (index, name, duration, keys) and exit");
   parser.option("--frames", "A:B", "check frames A to B only (0-based, inclusive)");
   parser.option("--fps", "F",
@@ -179,6 +185,7 @@ int run_check(const Args& args) {
     if (!(options.fps > 0)) throw option_error("--fps", "must be > 0", parser.value("--fps"));
   }
   options.proxies = parser.has("--proxies");
+  options.discrete = parser.has("--discrete");
   if (parser.has("--tolerance")) {
     options.tolerance = parse_number("--tolerance", parser.value("--tolerance"));
     if (!(options.tolerance >= 0))

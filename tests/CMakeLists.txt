@@ -112,3 +112,8 @@ ovoid_test(skin_tests anim/skin_test.cpp anim/skin_data_test.cpp)
 target_link_libraries(skin_tests PRIVATE ovoid_testkit_skin ovoid_skin ovoid_anim PkgConfig::GMPXX)
 target_compile_definitions(skin_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 # --- end skin ---
+
+# --- sweep (issue 14): certified checking between frames, analytic and against dense sampling ---
+ovoid_test(sweep_tests anim/sweep_test.cpp anim/sweep_data_test.cpp)
+target_link_libraries(sweep_tests PRIVATE ovoid_anim)
+# --- end sweep ---

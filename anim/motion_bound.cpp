@@ -1,0 +1,146 @@
+#include "anim/motion_bound.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ovoid::anim {
+namespace {
+
+/// The angle (radians) of the shortest-arc rotation from p to q (normalised; sign-insensitive):
+/// 4 atan2(|p - q'|, |p + q'|), q' = ±q on p's side, accurate also for nearly equal keys (where
+/// 2 acos(p·q) loses half the digits).
+double arc_angle(const Eigen::Quaterniond& p, const Eigen::Quaterniond& q) {
+  Eigen::Vector4d a = p.coeffs().normalized(), b = q.coeffs().normalized();
+  if (a.dot(b) < 0) b = -b;
+  return 4.0 * std::atan2((a - b).norm(), (a + b).norm());
+}
+
+template <class Value, class Rate>
+void fill_channel(const KeyTrack<Value>& track, Rate rate, std::vector<double>* steps, double start,
+                  const std::vector<double>** times_out, std::vector<double>& speed) {
+  *times_out = &track.times;
+  speed.clear();
+  const size_t n = track.times.size();
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const double dt = track.times[i + 1] - track.times[i];
+    speed.push_back(track.interpolation == Interpolation::Step
+                        ? 0.0
+                        : kMotionSafety * rate(track.values[i], track.values[i + 1]) / dt);
+  }
+  if (track.interpolation == Interpolation::Step) {
+    for (size_t i = 1; i < n; ++i) steps->push_back(track.times[i] - start);
+  }
+}
+
+/// The largest segment speed of `channel` over clip times (t0, t1); 0 outside the keyed range.
+double channel_speed(const std::vector<double>* times, const std::vector<double>& speed, double t0,
+                     double t1) {
+  if (!times || speed.empty()) return 0.0;
+  const std::vector<double>& k = *times;
+  if (t1 <= k.front() || t0 >= k.back()) return 0.0;
+  // Segments i with [k_i, k_{i+1}] meeting (t0, t1): from the one holding t0 to the last whose
+  // start is before t1.
+  size_t i0 = static_cast<size_t>(std::upper_bound(k.begin(), k.end(), t0) - k.begin());
+  i0 = i0 == 0 ? 0 : i0 - 1;
+  size_t i1 = static_cast<size_t>(std::lower_bound(k.begin(), k.end(), t1) - k.begin());
+  i1 = i1 == 0 ? 0 : i1 - 1;
+  i1 = std::min(i1, speed.size() - 1);
+  double v = 0.0;
+  for (size_t i = std::min(i0, i1); i <= i1; ++i) v = std::max(v, speed[i]);
+  return v;
+}
+
+double max_abs(const Eigen::Vector3d& v) {
+  return v.cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+MotionBound::MotionBound(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids) {
+  const size_t characters = scene.characters.size();
+  starts_.resize(characters);
+  joints_.resize(characters);
+  joint_terms_.resize(characters);
+  std::vector<std::vector<double>> max_translation(characters), world_norm(characters);
+  for (size_t c = 0; c < characters; ++c) {
+    const SceneCharacter& ch = scene.characters[c];
+    const Skeleton& skeleton = ch.character.skeleton;
+    starts_[c] = ch.clip_data.start;
+    const size_t n = skeleton.joints.size();
+    joints_[c].resize(n);
+    joint_terms_[c].assign(2 * n, 0.0);
+    max_translation[c].assign(n, 0.0);
+    world_norm[c].assign(n, 0.0);
+    for (size_t j = 0; j < n; ++j) {
+      JointMotion& m = joints_[c][j];
+      const JointTrack& track = ch.clip_data.tracks[j];
+      fill_channel(
+          track.rotation,
+          [](const Eigen::Quaterniond& p, const Eigen::Quaterniond& q) { return arc_angle(p, q); },
+          &step_times_, starts_[c], &m.rotation.times, m.rotation.speed);
+      fill_channel(
+          track.translation,
+          [](const Eigen::Vector3d& p, const Eigen::Vector3d& q) { return (q - p).norm(); },
+          &step_times_, starts_[c], &m.translation.times, m.translation.speed);
+      fill_channel(
+          track.scale,
+          [](const Eigen::Vector3d& p, const Eigen::Vector3d& q) { return max_abs(q - p); },
+          &step_times_, starts_[c], &m.scale.times, m.scale.speed);
+      const LocalTransform& rest = skeleton.joints[j].rest;
+      m.max_scale = max_abs(rest.scale);
+      for (const Eigen::Vector3d& s : track.scale.values)
+        m.max_scale = std::max(m.max_scale, max_abs(s));
+      double t = track.translation.empty() ? rest.translation.norm() : 0.0;
+      for (const Eigen::Vector3d& v : track.translation.values) t = std::max(t, v.norm());
+      max_translation[c][j] = t;
+      // G of joint j's own frame: parent's G times s_j (the root's parent is the placement).
+      const int parent = skeleton.joints[j].parent;
+      const double parent_norm = parent < 0 ? std::abs(ch.scale) : world_norm[c][parent];
+      world_norm[c][j] = parent_norm * m.max_scale;
+    }
+  }
+  chains_.resize(ellipsoids.size());
+  for (size_t e = 0; e < ellipsoids.size(); ++e) {
+    const SceneEllipsoid& se = ellipsoids[e];
+    const SceneCharacter& ch = scene.characters[se.character];
+    const Skeleton& skeleton = ch.character.skeleton;
+    const RigEllipsoid& local = ch.rig.ellipsoids[se.ellipsoid];
+    EllipsoidChain& chain = chains_[e];
+    chain.character = se.character;
+    double y = local.center.norm() + local.radii.cwiseAbs().maxCoeff();
+    for (int j = se.joint; j >= 0; j = skeleton.joints[j].parent) {
+      const int parent = skeleton.joints[j].parent;
+      const double g = parent < 0 ? std::abs(ch.scale) : world_norm[se.character][parent];
+      chain.links.push_back({j, g, y});
+      y = max_translation[se.character][j] + joints_[se.character][j].max_scale * y;
+    }
+  }
+  std::sort(step_times_.begin(), step_times_.end());
+  step_times_.erase(std::unique(step_times_.begin(), step_times_.end()), step_times_.end());
+}
+
+void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out) const {
+  for (size_t c = 0; c < joints_.size(); ++c) {
+    const double t0 = starts_[c] + tau0, t1 = starts_[c] + tau1;
+    std::vector<double>& terms = joint_terms_[c];
+    const size_t n = joints_[c].size();
+    for (size_t j = 0; j < n; ++j) {
+      const JointMotion& m = joints_[c][j];
+      const double w = channel_speed(m.rotation.times, m.rotation.speed, t0, t1);
+      const double v = channel_speed(m.translation.times, m.translation.speed, t0, t1);
+      const double s = channel_speed(m.scale.times, m.scale.speed, t0, t1);
+      terms[2 * j] = v;
+      terms[2 * j + 1] = w * m.max_scale + s;
+    }
+  }
+  out.resize(chains_.size());
+  for (size_t e = 0; e < chains_.size(); ++e) {
+    const std::vector<double>& terms = joint_terms_[chains_[e].character];
+    double v = 0.0;
+    for (const ChainLink& l : chains_[e].links)
+      v += l.g * (terms[2 * l.joint] + terms[2 * l.joint + 1] * l.y);
+    out[e] = kMotionSafety * v;
+  }
+}
+
+}  // namespace ovoid::anim

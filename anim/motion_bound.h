@@ -1,0 +1,74 @@
+// ovoid::anim::MotionBound — how fast any point of a scene ellipsoid can move over a time interval
+// under the clip's own interpolation.
+//
+// Motion model (clip.h): between two keys a joint's rotation is a shortest-arc slerp (constant
+// angular speed θ / Δt, θ the angle between the keys), its translation and scale a lerp (constant
+// velocity); STEP channels hold and then jump at their keys; outside its keyed range a channel is
+// constant. World transforms compose down the chain: W_j = W_parent(j) L_j, L_j(y) = t_j + R_j
+// (S_j ∘ y). A point p = W_b(z) of an ellipsoid on bone b (z in b's frame) then moves with
+//   dp/dt = Σ_{j on the chain root..b} W'_parent(j) (ṫ_j + Ṙ_j S_j y_j + R_j Ṡ_j y_j),
+// y_j = L_{j+1} ∘ ... ∘ L_b (z) the point in joint j's frame and W' the linear part (product rule
+// on the composition). Bounding each factor by its maximum over the clip:
+//   |dp/dt| <= Σ_j G_j (|ṫ_j| + (ω_j s_j + |ṡ_j|) Y_j),
+// G_j >= the operator norm of W'_parent(j) (placement scale times the ancestors' largest scale
+// factors over rest and keys), s_j >= |S_j|, Y_j >= |y_j| (Y_b = |centre| + largest radius of the
+// ellipsoid in bone space; Y_parent(c) = max |t_c| + s_c Y_c). ω_j, |ṫ_j|, |ṡ_j| are the largest of
+// the key segments the interval meets, so the bound holds over the whole interval with no split at
+// key times (only STEP jumps split: step_times()).
+//
+// Precision: ω is taken from normalised keys, multiplied by kMotionSafety (1 + 1e-3: keys that are
+// unit only to single precision, Eigen's nlerp fallback for nearly equal keys, rounding of the
+// sums); the bound is a speed in file units per second.
+#pragma once
+
+#include <vector>
+
+#include "anim/pose.h"
+#include "anim/scene.h"
+
+namespace ovoid::anim {
+
+/// Relative margin on every speed bound (see the header comment).
+inline constexpr double kMotionSafety = 1.001;
+
+class MotionBound {
+ public:
+  /// The bound for the scene's ellipsoids (scene order, ScenePoser::ellipsoids()).
+  MotionBound(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids);
+
+  /// Per ellipsoid: an upper bound of the speed of any of its points (file units per second) over
+  /// the offsets [tau0, tau1] from each clip's start (clip time start_c + tau). Written into
+  /// `speeds` (resized).
+  void speeds(double tau0, double tau1, std::vector<double>& speeds) const;
+
+  /// Offsets from the clips' starts (sorted, unique) at which a STEP channel jumps: the motion
+  /// is continuous between them.
+  const std::vector<double>& step_times() const { return step_times_; }
+
+ private:
+  struct Channel {
+    const std::vector<double>* times = nullptr;  // key times (clip seconds)
+    std::vector<double> speed;                   // per key segment
+  };
+  struct JointMotion {
+    Channel rotation, translation, scale;  // ω (rad/s), |ṫ| (units/s), max |ṡ_i| (1/s)
+    double max_scale = 1.0;                // s_j
+  };
+  struct ChainLink {
+    int joint = -1;
+    double g = 1.0;  // G_j
+    double y = 0.0;  // Y_j
+  };
+  struct EllipsoidChain {
+    int character = -1;
+    std::vector<ChainLink> links;
+  };
+
+  std::vector<double> starts_;                    // per character: the clip's start
+  std::vector<std::vector<JointMotion>> joints_;  // per character, per joint
+  std::vector<EllipsoidChain> chains_;            // per scene ellipsoid
+  std::vector<double> step_times_;
+  mutable std::vector<std::vector<double>> joint_terms_;  // scratch: per character, per joint
+};
+
+}  // namespace ovoid::anim

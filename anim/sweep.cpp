@@ -1,0 +1,352 @@
+#include "anim/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "anim/rig.h"
+
+namespace ovoid::anim {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// Rounding margin of a certificate, file units: 2^-40 (about 9e-13) of the magnitudes involved.
+/// The support and level evaluations round each of their ~12 operations once (a few u = 2^-53 of
+/// those magnitudes, core/ellipsoid.h states the stored axes' bounds: at most 20 u), and |n| is
+/// 1 to within 4 u; 2^-40 is over 100 times their sum.
+double rounding_margin(const Ellipsoid& a, const Ellipsoid& b) {
+  return 0x1p-40 * (a.center().norm() + b.center().norm() + a.max_radius() + b.max_radius());
+}
+
+/// The certified gap across the plane with unit normal n (from a towards b), or <= 0.
+double slab_gap(const Ellipsoid& a, const Ellipsoid& b, const Eigen::Vector3d& n) {
+  return -b.support(-n) - a.support(n) - rounding_margin(a, b);
+}
+
+bool same_uniform_scale(const Eigen::Vector3d& s) {
+  LocalTransform probe;
+  probe.scale = s;
+  return has_uniform_scale(probe);
+}
+
+/// True when every joint scale of the character, rest and keys, is uniform (as ScenePoser).
+bool uniformly_scaled(const SceneCharacter& ch) {
+  for (const Joint& j : ch.character.skeleton.joints) {
+    if (!has_uniform_scale(j.rest)) return false;
+  }
+  for (const JointTrack& t : ch.clip_data.tracks) {
+    for (const Eigen::Vector3d& v : t.scale.values) {
+      if (!same_uniform_scale(v)) return false;
+    }
+  }
+  return true;
+}
+
+void add_interval(std::vector<std::pair<double, double>>& list, double t0, double t1) {
+  if (!list.empty() && t0 <= list.back().second) {
+    list.back().second = std::max(list.back().second, t1);
+  } else {
+    list.push_back({t0, t1});
+  }
+}
+
+}  // namespace
+
+double SweepEvidence::radius(double va, double vb) const {
+  switch (state) {
+    case SweepState::Separated:
+      return va + vb > 0 ? gap / (va + vb) : kInfinity;
+    case SweepState::Overlapping: {
+      const double fixed =
+          std::min(va > 0 ? margin_a / va : kInfinity, vb > 0 ? margin_b / vb : kInfinity);
+      const double carried = va + vb > 0 ? margin_carried / (va + vb) : kInfinity;
+      return std::max(fixed, margin_carried > 0 ? carried : 0.0);
+    }
+    case SweepState::Unknown:
+      break;
+  }
+  return 0.0;
+}
+
+SweepEvidence centre_line_evidence(const Ellipsoid& a, const Ellipsoid& b) {
+  SweepEvidence e;
+  const Eigen::Vector3d d = b.center() - a.center();
+  const double length = d.norm();
+  if (!(length > 0)) return e;
+  const double gap = slab_gap(a, b, d / length);
+  if (gap > 0) {
+    e.state = SweepState::Separated;
+    e.gap = gap;
+  }
+  return e;
+}
+
+SweepEvidence contact_evidence(const Ellipsoid& a, const Ellipsoid& b) {
+  SweepEvidence e;
+  e.solved = true;
+  e.contact = contact(a, b);
+  const Contact& c = e.contact;
+  if (c.scale > 1) {
+    // Any unit direction gives a valid slab; the Perram–Wertheim normal is the best one near
+    // contact, the centre line sometimes better far away (take the larger).
+    const double gap = std::max(slab_gap(a, b, c.normal), centre_line_evidence(a, b).gap);
+    if (gap > 0) {
+      e.state = SweepState::Separated;
+      e.gap = gap;
+    }
+  } else if (c.scale < 1) {
+    const double margin = rounding_margin(a, b) + 0x1p-40 * c.point.norm();
+    const double ma = (1 - std::sqrt(a.level(c.point))) * a.min_radius() - margin;
+    const double mb = (1 - std::sqrt(b.level(c.point))) * b.min_radius() - margin;
+    // The centre of one, carried by it, inside the other.
+    const double carried = std::max((1 - std::sqrt(b.level(a.center()))) * b.min_radius(),
+                                    (1 - std::sqrt(a.level(b.center()))) * a.min_radius()) -
+                           margin;
+    if (ma > 0 && mb > 0) {
+      e.state = SweepState::Overlapping;
+      e.margin_a = ma;
+      e.margin_b = mb;
+    }
+    if (carried > 0) {
+      e.state = SweepState::Overlapping;
+      e.margin_carried = carried;
+    }
+  }
+  return e;
+}
+
+SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepEvidence& e0,
+                        const SweepEvidence& e1, double va, double vb, double tolerance,
+                        int max_evaluations) {
+  SweepOutcome out;
+  auto note_deepest = [&](double t, const SweepEvidence& e) {
+    if (e.state == SweepState::Overlapping && e.solved &&
+        (out.deepest_time < 0 || e.contact.scale < out.deepest.scale)) {
+      out.deepest_time = t;
+      out.deepest = e.contact;
+    }
+  };
+  note_deepest(t0, e0);
+  note_deepest(t1, e1);
+  if (!(va + vb > 0)) {
+    // No motion: the pose of t0 holds throughout; only a certified separation is "apart".
+    if (e0.state != SweepState::Separated) out.meeting.push_back({t0, t1});
+    return out;
+  }
+  struct Node {
+    double a, b;
+    SweepEvidence ea, eb;
+  };
+  std::vector<Node> stack;
+  stack.push_back({t0, t1, e0, e1});
+  while (!stack.empty()) {
+    const Node node = stack.back();
+    stack.pop_back();
+    const double lo = node.a + node.ea.radius(va, vb);  // certain up to lo from a
+    const double hi = node.b - node.eb.radius(va, vb);  // and from hi to b
+    const bool meet_a = node.ea.state == SweepState::Overlapping;
+    const bool meet_b = node.eb.state == SweepState::Overlapping;
+    if (lo >= hi) {
+      if (meet_a) add_interval(out.meeting, node.a, std::min(lo, node.b));
+      if (meet_b) add_interval(out.meeting, std::max(hi, node.a), node.b);
+      continue;
+    }
+    if (out.evaluations >= max_evaluations) {
+      if (meet_a) add_interval(out.meeting, node.a, lo);
+      add_interval(out.undecided, lo, hi);
+      if (meet_b) add_interval(out.meeting, hi, node.b);
+      continue;
+    }
+    const double m = 0.5 * (lo + hi);
+    const std::pair<Ellipsoid, Ellipsoid> p = pose(m);
+    ++out.evaluations;
+    SweepEvidence em = contact_evidence(p.first, p.second);
+    note_deepest(m, em);
+    if (hi - lo <= kSweepLeafFraction * tolerance &&
+        !(em.state == SweepState::Separated && em.radius(va, vb) >= 0.5 * (hi - lo))) {
+      // A short uncovered part whose middle is not separated by more than V (hi - lo) / 2 (or
+      // overlaps): counted as meeting.
+      add_interval(out.meeting, meet_a ? node.a : lo, meet_b ? node.b : hi);
+      continue;
+    }
+    stack.push_back({m, node.b, em, node.eb});
+    stack.push_back({node.a, m, node.ea, std::move(em)});
+  }
+  // Pieces closer than the tolerance are one contact (the gaps between them were certified
+  // separated, but only just).
+  std::vector<std::pair<double, double>> joined;
+  for (const auto& m : out.meeting) {
+    if (!joined.empty() && m.first - joined.back().second <= tolerance) {
+      joined.back().second = std::max(joined.back().second, m.second);
+    } else {
+      joined.push_back(m);
+    }
+  }
+  out.meeting = std::move(joined);
+  return out;
+}
+
+SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
+                       std::function<bool(int, int)> checked, double fps, double start_time)
+    : scene_(scene),
+      ellipsoids_(ellipsoids),
+      checked_(std::move(checked)),
+      fps_(fps),
+      start_time_(start_time),
+      bound_(scene, ellipsoids) {
+  const size_t n = ellipsoids_.size();
+  pair_index_.assign(n * n, -1);
+  end_evidence_.resize(n * n);
+  end_tau_.assign(n * n, std::numeric_limits<double>::quiet_NaN());
+  const size_t characters = scene.characters.size();
+  local_.resize(characters);
+  affine_.resize(characters);
+  similar_.resize(characters);
+  uniform_.resize(characters);
+  posed_tau_.assign(characters, std::numeric_limits<double>::quiet_NaN());
+  for (size_t c = 0; c < characters; ++c) uniform_[c] = uniformly_scaled(scene.characters[c]);
+}
+
+Ellipsoid SweepStage::pose_one(int i, double tau) {
+  const SceneEllipsoid& se = ellipsoids_[i];
+  const int c = se.character;
+  const SceneCharacter& ch = scene_.characters[c];
+  if (!(posed_tau_[c] == tau)) {
+    // The same sampling and forward kinematics as the frames (ScenePoser::pose_frame).
+    sample_into(ch.character.skeleton, ch.clip_data, ch.clip_data.start + tau, local_[c]);
+    if (uniform_[c]) {
+      forward_kinematics_similarity(ch.character.skeleton, local_[c],
+                                    Similarity{ch.rotation.normalized(), ch.translation, ch.scale},
+                                    similar_[c]);
+    } else {
+      affine_[c] = forward_kinematics(ch.character.skeleton, local_[c], ch.placement());
+    }
+    posed_tau_[c] = tau;
+  }
+  const RigEllipsoid& local = ch.rig.ellipsoids[se.ellipsoid];
+  return uniform_[c] ? world_ellipsoid(similar_[c][se.joint], local)
+                     : world_ellipsoid(affine_[c][se.joint], local);
+}
+
+std::vector<Ellipsoid> SweepStage::pose_all(double tau) {
+  std::vector<Ellipsoid> out;
+  out.reserve(ellipsoids_.size());
+  for (size_t i = 0; i < ellipsoids_.size(); ++i) out.push_back(pose_one(static_cast<int>(i), tau));
+  return out;
+}
+
+void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0,
+                          const std::vector<Ellipsoid>& w1) {
+  const double tau0 = (k - 1) / fps_, tau1 = k / fps_;
+  const std::vector<double>& steps = bound_.step_times();
+  auto jump = std::upper_bound(steps.begin(), steps.end(), tau0);
+  if (jump == steps.end() || *jump > tau1) {
+    piece(tau0, tau1, w0, w1, true);
+    return;
+  }
+  // STEP channels jump inside: the motion is continuous only between the jumps.
+  double from = tau0;
+  std::vector<Ellipsoid> start = w0;
+  for (; jump != steps.end() && *jump <= tau1; ++jump) {
+    const double before = std::max(from, *jump - kSweepStepGap);
+    piece(from, before, start, pose_all(before), false);
+    from = *jump;
+    if (from < tau1) start = pose_all(from);
+  }
+  if (from < tau1) piece(from, tau1, start, w1, true);
+}
+
+void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
+                       const std::vector<Ellipsoid>& w1, bool end_is_frame) {
+  if (!(tau1 > tau0)) return;
+  bound_.speeds(tau0, tau1, speeds_);
+  const size_t n = ellipsoids_.size();
+  boxes_.resize(n);
+  // Every point at time t is within V min(t - t0, t1 - t) <= V (t1 - t0) / 2 of its position at
+  // t0 or at t1: the hull of the two boxes grown by that much holds the swept ellipsoid.
+  for (size_t i = 0; i < n; ++i) {
+    const Aabb b0 = w0[i].aabb(), b1 = w1[i].aabb();
+    const double grow = speeds_[i] * (tau1 - tau0) * 0.5 * (1 + 1e-9);
+    boxes_[i].min = b0.min.cwiseMin(b1.min).array() - grow;
+    boxes_[i].max = b0.max.cwiseMax(b1.max).array() + grow;
+  }
+  for (const BoxPair& pair : broad_.update(boxes_)) {
+    const int i = std::min(pair.a, pair.b), j = std::max(pair.a, pair.b);
+    if (!checked_(i, j)) continue;
+    const size_t slot = static_cast<size_t>(i) * n + static_cast<size_t>(j);
+    ++stats_.pair_intervals;
+    SweepEvidence e0 =
+        end_tau_[slot] == tau0 ? end_evidence_[slot] : centre_line_evidence(w0[i], w0[j]);
+    SweepEvidence e1 = centre_line_evidence(w1[i], w1[j]);
+    const double va = speeds_[i], vb = speeds_[j];
+    const bool cheap = e0.state == SweepState::Separated && e1.state == SweepState::Separated &&
+                       tau0 + e0.radius(va, vb) >= tau1 - e1.radius(va, vb);
+    SweepOutcome outcome;
+    if (!cheap) {
+      if (!e0.solved) e0 = contact_evidence(w0[i], w0[j]);
+      if (!e1.solved) e1 = contact_evidence(w1[i], w1[j]);
+      outcome = sweep_pair(
+          [this, i, j](double t) { return std::make_pair(pose_one(i, t), pose_one(j, t)); }, tau0,
+          tau1, e0, e1, va, vb);
+    }
+    if (outcome.evaluations == 0) ++stats_.decided_at_ends;
+    stats_.evaluations += outcome.evaluations;
+    if (!outcome.undecided.empty()) ++stats_.undecided;
+    if (end_is_frame) {
+      end_evidence_[slot] = std::move(e1);
+      end_tau_[slot] = tau1;
+    }
+    if (!outcome.meeting.empty() || !outcome.undecided.empty()) record(i, j, outcome);
+  }
+}
+
+void SweepStage::record(int a, int b, const SweepOutcome& outcome) {
+  const size_t slot = static_cast<size_t>(a) * ellipsoids_.size() + static_cast<size_t>(b);
+  if (pair_index_[slot] < 0) {
+    pair_index_[slot] = static_cast<int>(pairs_.size());
+    pairs_.emplace_back();
+    pairs_.back().a = a;
+    pairs_.back().b = b;
+  }
+  SweptPair& p = pairs_[pair_index_[slot]];
+  for (const auto& m : outcome.meeting)
+    add_interval(p.meeting, start_time_ + m.first, start_time_ + m.second);
+  for (const auto& u : outcome.undecided)
+    add_interval(p.undecided, start_time_ + u.first, start_time_ + u.second);
+  if (outcome.deepest_time >= 0 && (!p.has_deepest || outcome.deepest.scale < p.deepest.scale)) {
+    p.has_deepest = true;
+    p.deepest_time = start_time_ + outcome.deepest_time;
+    p.deepest = outcome.deepest;
+  }
+}
+
+std::pair<double, Contact> SweepStage::deepest_in(int a, int b, double t0, double t1) {
+  auto scale_at = [&](double seconds) {
+    const double tau = seconds - start_time_;
+    return contact(pose_one(a, tau), pose_one(b, tau));
+  };
+  // Golden-section search (Kiefer 1953) for the least s on [t0, t1].
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1);
+  double lo = t0, hi = t1;
+  double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
+  Contact c1 = scale_at(x1), c2 = scale_at(x2);
+  for (int step = 2; step < kSweepDeepestSteps && hi - lo > kSweepTimeTolerance; ++step) {
+    if (c1.scale < c2.scale) {
+      hi = x2;
+      x2 = x1;
+      c2 = c1;
+      x1 = hi - ratio * (hi - lo);
+      c1 = scale_at(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      c1 = c2;
+      x2 = lo + ratio * (hi - lo);
+      c2 = scale_at(x2);
+    }
+  }
+  return c1.scale < c2.scale ? std::make_pair(x1, c1) : std::make_pair(x2, c2);
+}
+
+}  // namespace ovoid::anim

@@ -1,0 +1,199 @@
+// ovoid::anim sweep stage — certified checking between sampled frames (docs/continuous.md).
+//
+// Between two consecutive sampled instants every joint follows the clip's own interpolation
+// (motion_bound.h), so each ellipsoid moves continuously and no point of it moves faster than its
+// MotionBound speed V. For a pair (A, B) and an interval [t0, t1] the stage either proves the
+// pair separated throughout, or finds the sub-intervals where it meets (overlaps or touches) to
+// within kSweepTimeTolerance, or — past kSweepMaxEvaluations poses — reports what is left
+// undecided. It never drops a pair-interval silently.
+//
+// Certificates (one pose, both ellipsoids at one instant t), each checked with its own rounding
+// margin, so that they hold whatever produced the plane or the point:
+//   - separated: a unit direction n with gap g = min_B n·x - max_A n·x = -h_B(-n) - h_A(n) > 0
+//     (h the support function, h(n) = n·c + |D Rᵀ n|). Every point of A is below and every point
+//     of B above the slab of width g; each moves at most V (t' - t), so the pair stays separated
+//     for |t' - t| < g / (V_A + V_B). n: the centre line first (no solve), then the
+//     Perram–Wertheim plane (core/contact.h), which is the best direction near contact;
+//   - overlapping: a point x inside both with level ρ_X² = |D⁻¹Rᵀ(x - c_X)|² < 1: the ball of
+//     radius (1 - ρ_X) r_min(X) about x lies in X, so x stays in both for |t' - t| < min over X of
+//     (1 - ρ_X) r_min(X) / V_X. x: the Perram–Wertheim contact point. Or a point carried by one
+//     ellipsoid (its centre, which stays in it) at depth m = (1 - ρ) r_min in the other: it stays
+//     in both for |t' - t| < m / (V_A + V_B); the larger radius is taken;
+//   - neither (touching, or too close to call): radius 0.
+// Subdivision: an interval whose end certificates cover it is decided; otherwise it is bisected
+// at the middle of its uncovered part, down to kSweepLeafFraction of kSweepTimeTolerance, where
+// the uncovered part is counted as meeting (conservative: it is within V times that of contact,
+// or in contact); meeting pieces closer than kSweepTimeTolerance are merged.
+//
+// The exact static test (ovoid::classify) still decides the sampled instants: check.cpp adds
+// every sampled meeting frame to the times found here.
+#pragma once
+
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "anim/motion_bound.h"
+#include "anim/pair_filter.h"
+#include "anim/pose.h"
+#include "core/broadphase.h"
+#include "core/contact.h"
+#include "core/ellipsoid.h"
+
+namespace ovoid::anim {
+
+/// Seconds: the sweep locates the start and end of a contact to within this.
+inline constexpr double kSweepTimeTolerance = 1e-6;
+/// The uncovered part of an interval is counted as meeting once it is shorter than this fraction
+/// of the tolerance (so that a start or end lands well within the tolerance).
+inline constexpr double kSweepLeafFraction = 1.0 / 64;
+/// Poses evaluated per pair and interval before what is left is reported undecided.
+inline constexpr int kSweepMaxEvaluations = 2000;
+/// Seconds: STEP channels jump at their keys; the sweep checks up to this before a jump (the
+/// pose just before it) and from the jump on. A contact that exists only in this gap is missed.
+inline constexpr double kSweepStepGap = 1e-8;
+/// Poses of the golden-section search for the deepest instant of a contact interval.
+inline constexpr int kSweepDeepestSteps = 24;
+
+enum class SweepState : unsigned char { Separated, Overlapping, Unknown };
+
+/// What one pose of a pair proves, independently of the speeds.
+struct SweepEvidence {
+  SweepState state = SweepState::Unknown;
+  double gap = 0.0;       ///< Separated: certified distance lower bound, file units
+  double margin_a = 0.0;  ///< Overlapping: certified depth of x inside a, file units
+  double margin_b = 0.0;  ///< and inside b
+  /// Overlapping: certified depth inside one ellipsoid of a point carried by the other (its
+  /// centre), file units — it stays in both while the two move apart by less than this.
+  double margin_carried = 0.0;
+  bool solved = false;  ///< the Perram–Wertheim contact was computed (contact valid)
+  Contact contact{};    ///< when solved
+  /// Seconds the state is certain to last either way for speeds va, vb (file units / s).
+  double radius(double va, double vb) const;
+};
+
+/// The cheap certificate: the separating slab across the centre line (no contact solve).
+SweepEvidence centre_line_evidence(const Ellipsoid& a, const Ellipsoid& b);
+/// The full certificate from the Perram–Wertheim contact of a and b.
+SweepEvidence contact_evidence(const Ellipsoid& a, const Ellipsoid& b);
+
+/// One pair's outcome over one interval.
+struct SweepOutcome {
+  std::vector<std::pair<double, double>> meeting;    ///< ascending, disjoint (seconds)
+  std::vector<std::pair<double, double>> undecided;  ///< ascending (seconds)
+  int evaluations = 0;                               ///< poses evaluated inside the interval
+  /// The deepest evaluated instant inside `meeting` (least Perram–Wertheim s); time < 0: none.
+  double deepest_time = -1.0;
+  Contact deepest{};
+};
+
+/// The pair's poses at time t (seconds): (a, b).
+using PairPose = std::function<std::pair<Ellipsoid, Ellipsoid>(double)>;
+
+/// Sweeps one pair over [t0, t1], the pair moving continuously with speeds at most va, vb (file
+/// units per second), from the evidence e0, e1 of its poses at t0 and t1.
+SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepEvidence& e0,
+                        const SweepEvidence& e1, double va, double vb,
+                        double tolerance = kSweepTimeTolerance,
+                        int max_evaluations = kSweepMaxEvaluations);
+
+/// Counters of the sweep over a check.
+struct SweepStats {
+  long pair_intervals = 0;   ///< candidate pairs summed over intervals
+  long decided_at_ends = 0;  ///< of those, decided from the two end poses (no subdivision)
+  long evaluations = 0;      ///< poses evaluated between samples
+  long undecided = 0;        ///< pair-intervals with an undecided part
+};
+
+/// What the sweep found for one pair over the whole check (times in seconds of clip time of
+/// the first character, like CheckResult::time_of).
+struct SweptPair {
+  int a = -1, b = -1;  ///< scene ellipsoid indices (any order)
+  std::vector<std::pair<double, double>> meeting;
+  std::vector<std::pair<double, double>> undecided;
+  bool has_deepest = false;  ///< whether deepest_time and deepest are set
+  double deepest_time = 0.0;
+  Contact deepest{};
+};
+
+/// A pair whose sweep ran out of evaluations somewhere: the times left undecided.
+struct UndecidedPair {
+  int a = -1, b = -1;  ///< names[a] < names[b]
+  std::vector<std::pair<double, double>> times;
+};
+
+class SweepStage {
+ public:
+  /// `checked(i, j)`: whether the frame loop answers pair (i, j) on its ellipsoids.
+  SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
+             std::function<bool(int, int)> checked, double fps, double start_time);
+
+  /// Sweeps the interval from frame k - 1 to frame k, whose world ellipsoids are w0 and w1.
+  void interval(int k, const std::vector<Ellipsoid>& w0, const std::vector<Ellipsoid>& w1);
+
+  /// The pose of every scene ellipsoid at offset tau (seconds from each clip's start).
+  std::vector<Ellipsoid> pose_all(double tau);
+  /// Ellipsoid i at offset tau.
+  Ellipsoid pose_one(int i, double tau);
+
+  /// Per pair that met or stayed undecided anywhere, indexed as the pairs were first seen.
+  const std::vector<SweptPair>& pairs() const { return pairs_; }
+  /// The least Perram–Wertheim scale found on [t0, t1] (seconds, as SweptPair) by a
+  /// golden-section search of kSweepDeepestSteps poses (not certified: s(t) need not be
+  /// unimodal), as (time, contact).
+  std::pair<double, Contact> deepest_in(int a, int b, double t0, double t1);
+  const SweepStats& stats() const { return stats_; }
+  double start_time() const { return start_time_; }
+
+ private:
+  struct CharacterPose;
+  void piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
+             const std::vector<Ellipsoid>& w1, bool end_is_frame);
+  void record(int a, int b, const SweepOutcome& outcome);
+
+  const Scene& scene_;
+  std::vector<SceneEllipsoid> ellipsoids_;
+  std::function<bool(int, int)> checked_;
+  double fps_, start_time_;
+  MotionBound bound_;
+  std::vector<double> speeds_;
+  std::vector<Aabb> boxes_;
+  SweepAndPrune broad_;
+  std::vector<SweptPair> pairs_;
+  std::vector<int> pair_index_;  // per slot i * n + j (i < j): index into pairs_, or -1
+  // Evidence at the last interval's end, per slot, valid when its tau matches.
+  std::vector<SweepEvidence> end_evidence_;
+  std::vector<double> end_tau_;
+  std::vector<Pose> local_;
+  std::vector<std::vector<Eigen::Affine3d>> affine_;
+  std::vector<std::vector<Similarity>> similar_;
+  std::vector<char> uniform_;
+  std::vector<double> posed_tau_;
+  SweepStats stats_;
+};
+
+}  // namespace ovoid::anim
+
+namespace ovoid::anim {
+
+struct PairSummary;
+class NameOrder;
+
+/// Continuous mode's report: merges what `sweep` found into the sampled summaries (sorted by
+/// names; `time_of` gives a frame's time). Per pair, the meeting instants (the sweep's, and every
+/// sampled meeting frame) form maximal intervals; an interval deeper than `tolerance` somewhere
+/// (a sampled collision frame in it, or its deepest instant found) goes to the pair's collision
+/// entry's `times`, the others — and a deep one that holds a sampled contact frame — to its
+/// contact entry's. A pair met only between samples gets an entry with no frame intervals and
+/// deepest_frame -1. Skin pairs (sampled only) get the seconds of their frames. Returns the pairs
+/// left undecided, sorted by names.
+std::vector<UndecidedPair> merge_sweep(SweepStage& sweep, const NameOrder& order, double tolerance,
+                                       const std::function<double(int)>& time_of,
+                                       std::vector<PairSummary>& collisions,
+                                       std::vector<PairSummary>& contacts);
+
+/// Discrete mode: each summary's times are its frame intervals' seconds, its deepest time the
+/// deepest frame's.
+void sampled_times(const std::function<double(int)>& time_of, std::vector<PairSummary>& pairs);
+
+}  // namespace ovoid::anim

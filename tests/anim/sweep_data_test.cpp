@@ -1,0 +1,92 @@
+// The sweep against dense sampling on the shared clips: the sampled check at 10x the rate finds
+// nothing outside the continuous times, and each continuous interval has, at 1000x the rate
+// around it, a sampled meeting frame — or is shorter than one such frame plus the tolerance.
+#include <catch2/catch.hpp>
+#include <map>
+
+#include "anim/check.h"
+#include "anim/scene.h"
+#include "tests/support/shared_data.h"
+
+namespace {
+
+using namespace ovoid::anim;
+using Times = std::vector<std::pair<double, double>>;
+
+/// Per pair (names), the union of its times over collisions and contacts.
+std::map<std::pair<std::string, std::string>, Times> times_by_pair(const CheckResult& r) {
+  std::map<std::pair<std::string, std::string>, Times> out;
+  for (const auto* list : {&r.collisions, &r.contacts}) {
+    for (const PairSummary& p : *list) {
+      Times& t = out[{r.names[p.a], r.names[p.b]}];
+      t.insert(t.end(), p.times.begin(), p.times.end());
+    }
+  }
+  return out;
+}
+
+bool inside(const Times& times, double t, double slack) {
+  for (const auto& i : times) {
+    if (t >= i.first - slack && t <= i.second + slack) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("continuous times hold every meeting of 10x sampling and are found by 1000x sampling",
+          "[anim][sweep][data]") {
+  const std::string name = GENERATE(as<std::string>{}, "cmu_01_01_forward_jumps.bvh",
+                                    "cmu_131_01_mj_start_walk_stop.bvh", "boxing_toes.bvh");
+  CAPTURE(name);
+  const Scene scene = scenes_from_clip(ovoid::test::shared_data(name), "").at(0);
+  CheckOptions options;
+  options.last_frame = 359;  // 3 s at 120 fps: keeps the test short
+  const CheckResult c = check_scene(scene, options);
+  REQUIRE(c.continuous);
+  CHECK(c.undecided.empty());
+  const auto continuous = times_by_pair(c);
+
+  // 10x: every sampled meeting instant lies inside the pair's continuous times.
+  CheckOptions dense = options;
+  dense.discrete = true;
+  dense.fps = 10 * c.fps;
+  dense.last_frame = 10 * options.last_frame;
+  const CheckResult d = check_scene(scene, dense);
+  int dense_pairs = 0;
+  for (const auto& item : times_by_pair(d)) {
+    CAPTURE(item.first.first, item.first.second);
+    ++dense_pairs;
+    const auto found = continuous.find(item.first);
+    REQUIRE(found != continuous.end());
+    for (const auto& i : item.second) {
+      CAPTURE(i.first, i.second);
+      CHECK(inside(found->second, i.first, 1e-9));
+      CHECK(inside(found->second, i.second, 1e-9));
+    }
+  }
+  // 1000x around each continuous interval that no sampled frame at the clip's rate holds.
+  int between = 0;
+  for (const auto& item : continuous) {
+    for (const auto& i : item.second) {
+      const double rate = 1000 * c.fps;
+      CheckOptions fine;
+      fine.discrete = true;
+      fine.fps = rate;
+      fine.first_frame =
+          std::max(0, static_cast<int>(std::floor((i.first - c.start_time) * rate)) - 1);
+      fine.last_frame = std::min(check_clip_frames(scene, rate) - 1,
+                                 static_cast<int>(std::ceil((i.second - c.start_time) * rate)) + 1);
+      const CheckResult f = check_scene(scene, fine);
+      const auto hits = times_by_pair(f);
+      const auto hit = hits.find(item.first);
+      CAPTURE(item.first.first, item.first.second, i.first, i.second);
+      if (hit == hits.end()) {
+        ++between;
+        CHECK(i.second - i.first <= 1 / rate + 2 * kSweepTimeTolerance);
+      }
+    }
+  }
+  INFO("pairs at 10x: " << dense_pairs << ", continuous intervals unseen at 1000x: " << between);
+  CHECK(dense_pairs > 0);  // the clip has contacts: the comparison means something
+}

@@ -1,0 +1,282 @@
+// The sweep between frames (anim/sweep.h) against closed-form and independent answers.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "anim/check.h"
+#include "anim/motion_bound.h"
+#include "anim/sweep.h"
+#include "core/classify.h"
+
+namespace {
+
+using namespace ovoid;
+using namespace ovoid::anim;
+
+Ellipsoid sphere(const Eigen::Vector3d& c, double r) {
+  return Ellipsoid(c, Eigen::Quaterniond::Identity(), Eigen::Vector3d::Constant(r));
+}
+
+SweepOutcome sweep_all(const PairPose& pose, double t0, double t1, double va, double vb) {
+  const std::pair<Ellipsoid, Ellipsoid> p0 = pose(t0), p1 = pose(t1);
+  return sweep_pair(pose, t0, t1, contact_evidence(p0.first, p0.second),
+                    contact_evidence(p1.first, p1.second), va, vb);
+}
+
+/// The instants in [t0, t1] where `meets(t)` changes, by bisection of the exact test on a grid
+/// of `steps` (an oracle independent of the sweep's certificates; a change between two grid
+/// points is assumed single, which the cases below satisfy by construction).
+std::vector<double> crossings(const std::function<bool(double)>& meets, double t0, double t1,
+                              int steps) {
+  std::vector<double> out;
+  bool previous = meets(t0);
+  for (int k = 1; k <= steps; ++k) {
+    double lo = t0 + (t1 - t0) * (k - 1) / steps, hi = t0 + (t1 - t0) * k / steps;
+    const bool now = meets(hi);
+    if (now != previous) {
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (meets(mid) == previous ? lo : hi) = mid;
+      }
+      out.push_back(0.5 * (lo + hi));
+    }
+    previous = now;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("two spheres translating meet at the closed-form times", "[anim][sweep]") {
+  // A (radius 1) moves along x at speed v from x = -5; B (radius 1) sits at (0, h, 0). They meet
+  // while (v t - 5)² + h² <= 4: t = (5 ∓ √(4 - h²)) / v.
+  const double v = GENERATE(1.0, 3.0, 40.0);
+  const double h = GENERATE(0.0, 1.0, 1.9);
+  CAPTURE(v, h);
+  const PairPose pose = [&](double t) {
+    return std::make_pair(sphere({v * t - 5, 0, 0}, 1), sphere({0, h, 0}, 1));
+  };
+  const SweepOutcome out = sweep_all(pose, 0, 10 / v, v, 0);
+  const double enter = (5 - std::sqrt(4 - h * h)) / v, leave = (5 + std::sqrt(4 - h * h)) / v;
+  REQUIRE(out.meeting.size() == 1);
+  CHECK(out.undecided.empty());
+  // Conservative: the reported interval holds the true one, within the tolerance.
+  CHECK(out.meeting[0].first <= enter);
+  CHECK(out.meeting[0].first >= enter - kSweepTimeTolerance);
+  CHECK(out.meeting[0].second >= leave);
+  CHECK(out.meeting[0].second <= leave + kSweepTimeTolerance);
+  CHECK(out.deepest_time == Approx(5 / v).margin(0.05 / v));
+}
+
+TEST_CASE("two spheres passing apart are proved separated, a graze gives a tolerance-wide touch",
+          "[anim][sweep]") {
+  SECTION("miss by 0.01") {
+    const PairPose pose = [](double t) {
+      return std::make_pair(sphere({t - 5, 0, 0}, 1), sphere({0, 2.01, 0}, 1));
+    };
+    const SweepOutcome out = sweep_all(pose, 0, 10, 1, 0);
+    CHECK(out.meeting.empty());
+    CHECK(out.undecided.empty());
+    CHECK(out.evaluations < 60);
+  }
+  SECTION("exact graze at t = 5") {
+    // The gap (t - 5)² / 4 + O((t - 5)⁴) vanishes only at t = 5, to second order: no certificate
+    // separates the pair near it, and the sweep reports meeting there — each reported instant
+    // within the tolerance of one where the pair is closer than (V_A + V_B) times the tolerance.
+    const PairPose pose = [](double t) {
+      return std::make_pair(sphere({t - 5, 0, 0}, 1), sphere({0, 2, 0}, 1));
+    };
+    // Near a second-order graze the certificates shrink quadratically, so the budget may end
+    // first: t = 5 is then undecided, never separated.
+    const SweepOutcome out = sweep_all(pose, 0, 10, 1, 0);
+    bool holds_five = false;
+    for (const auto* list : {&out.meeting, &out.undecided}) {
+      for (const auto& m : *list) holds_five = holds_five || (m.first <= 5 && m.second >= 5);
+    }
+    CHECK(holds_five);
+    for (const auto& m : out.meeting) {
+      CAPTURE(m.first, m.second);
+      const double middle = 0.5 * (m.first + m.second);
+      CHECK(m.second - m.first <= kSweepTimeTolerance);
+      CHECK(std::hypot(middle - 5, 2.0) - 2 <= 1 * kSweepTimeTolerance);
+    }
+  }
+}
+
+TEST_CASE("a sphere orbiting through an ellipsoid meets it where the exact test says",
+          "[anim][sweep]") {
+  // A sphere of radius 0.5 on a circle of radius 3 about the origin (1 rad/s) through the
+  // ellipsoid of semi-axes (4, 1, 1.5) turned by 0.3 rad about z: its points move at most
+  // 1 · (3 + 0.5) per second. The oracle: classify (certified) bisected on a fine grid.
+  const Eigen::Quaterniond turn(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
+  const Ellipsoid fixed(Eigen::Vector3d::Zero(), turn, Eigen::Vector3d(4, 1, 1.5));
+  const double z = GENERATE(0.0, 1.2);
+  CAPTURE(z);
+  const PairPose pose = [&](double t) {
+    return std::make_pair(sphere({3 * std::cos(t), 3 * std::sin(t), z}, 0.5), fixed);
+  };
+  const double t1 = 2 * M_PI;
+  const SweepOutcome out = sweep_all(pose, 0, t1, 3.5, 0);
+  const std::vector<double> cross = crossings(
+      [&](double t) {
+        const std::pair<Ellipsoid, Ellipsoid> p = pose(t);
+        return classify(p.first, p.second).relation != Relation::Separated;
+      },
+      0, t1, 2000);
+  // Meeting at t = 0 (the sphere starts inside the ellipsoid's long arm)?
+  const bool starts_in = classify(pose(0).first, fixed).relation != Relation::Separated;
+  std::vector<std::pair<double, double>> expected;
+  double open = starts_in ? 0.0 : -1.0;
+  for (double c : cross) {
+    if (open < 0) {
+      open = c;
+    } else {
+      expected.push_back({open, c});
+      open = -1;
+    }
+  }
+  if (open >= 0) expected.push_back({open, t1});
+  REQUIRE(expected.size() >= 2);  // premise: it passes through both arms
+  REQUIRE(out.meeting.size() == expected.size());
+  CHECK(out.undecided.empty());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    CAPTURE(i, expected[i].first, expected[i].second);
+    CHECK(out.meeting[i].first <= expected[i].first + 1e-9);
+    CHECK(out.meeting[i].first >= expected[i].first - kSweepTimeTolerance - 1e-9);
+    CHECK(out.meeting[i].second >= expected[i].second - 1e-9);
+    CHECK(out.meeting[i].second <= expected[i].second + kSweepTimeTolerance + 1e-9);
+  }
+}
+
+namespace {
+
+// The two-bone arm of check_test.cpp with two keys only: the shoulder turns the arm inward by φ
+// (Rz(-φ)) and the elbow back (Rz(+φ)), so that the forearm ellipsoid, the torso's (3, 6, 2)
+// scaled by k = 1/4, has centre c(φ) = (4 - 3 sin φ, 3.5 - 3 cos φ, 0) and meets the torso iff
+// |D⁻¹ c(φ)| <= 1 + k. Keys φ = 0 at t = 0 and φ = 170° at t = 1 (1 fps): both clear, and slerp
+// turns each joint at constant speed, φ(t) = 170° t, through poses inside the torso.
+constexpr double kKeyAngle = 170.0 * M_PI / 180.0;
+
+double arm_gap(double phi) {
+  const double x = 4 - 3 * std::sin(phi), y = 3.5 - 3 * std::cos(phi);
+  return (x / 3) * (x / 3) + (y / 6) * (y / 6) - 1.25 * 1.25;
+}
+
+Scene two_key_arm() {
+  SceneCharacter c;
+  c.name = "arm";
+  Skeleton& s = c.character.skeleton;
+  auto add = [&](const std::string& name, int parent, const Eigen::Vector3d& offset) {
+    Joint j;
+    j.name = name;
+    j.parent = parent;
+    j.rest.translation = offset;
+    s.joints.push_back(j);
+  };
+  add("Torso", -1, {0, 0, 0});
+  add("Shoulder", 0, {4, 5, 0});
+  add("Elbow", 1, {0, -3, 0});
+  add("EndSite_Elbow", 2, {0, -3, 0});
+  c.character.is_bone = {1, 1, 1, 0};
+  c.character.is_end_site = {0, 0, 0, 1};
+  Clip& clip = c.clip_data;
+  clip.fps = 1;
+  clip.duration = 1;
+  clip.tracks.resize(4);
+  for (int k = 0; k < 2; ++k) {
+    const double phi = k * kKeyAngle;
+    clip.tracks[1].rotation.times.push_back(k);
+    clip.tracks[1].rotation.values.push_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(-phi, Eigen::Vector3d::UnitZ())));
+    clip.tracks[2].rotation.times.push_back(k);
+    clip.tracks[2].rotation.values.push_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ())));
+  }
+  RigEllipsoid torso{"Torso", 0, {0, 0, 0}, Eigen::Quaterniond::Identity(), {3, 6, 2}};
+  RigEllipsoid upper{"UpperArm", 1, {0, -1.5, 0}, Eigen::Quaterniond::Identity(), {0.2, 1.6, 0.2}};
+  RigEllipsoid fore{
+      "ForeArm", 2, {0, -1.5, 0}, Eigen::Quaterniond::Identity(), 0.25 * Eigen::Vector3d(3, 6, 2)};
+  c.rig.ellipsoids = {torso, upper, fore};
+  Scene scene;
+  scene.path = "arm";
+  scene.characters.push_back(c);
+  return scene;
+}
+
+/// The root of arm_gap on [lo, hi] (its sign changes there), by bisection.
+double arm_root(double lo, double hi) {
+  const bool low_sign = arm_gap(lo) < 0;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    ((arm_gap(mid) < 0) == low_sign ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+TEST_CASE("a two-key arm whose slerp passes through the torso is found between the frames",
+          "[anim][sweep]") {
+  REQUIRE(arm_gap(0) > 0);              // premise: the first key is clear
+  REQUIRE(arm_gap(kKeyAngle) > 0);      // and the second
+  REQUIRE(arm_gap(kKeyAngle / 2) < 0);  // and the half-way pose is inside the torso
+  const double enter = arm_root(0, kKeyAngle / 2) / kKeyAngle;
+  const double leave = arm_root(kKeyAngle / 2, kKeyAngle) / kKeyAngle;
+  const Scene scene = two_key_arm();
+
+  CheckOptions discrete;
+  discrete.discrete = true;
+  const CheckResult d = check_scene(scene, discrete);
+  CHECK(d.collisions.empty());  // the sampled check sees nothing
+  CHECK(d.contacts.empty());
+  CHECK_FALSE(d.continuous);
+
+  const CheckResult c = check_scene(scene, {});
+  REQUIRE(c.continuous);
+  REQUIRE(c.collisions.size() == 1);
+  const PairSummary& p = c.collisions[0];
+  CHECK(c.names[p.a] == "ForeArm");
+  CHECK(c.names[p.b] == "Torso");
+  CHECK(p.intervals.empty());  // between frames only
+  CHECK(p.deepest_frame == -1);
+  REQUIRE(p.times.size() == 1);
+  CHECK(p.times[0].first <= enter);
+  CHECK(p.times[0].first >= enter - kSweepTimeTolerance);
+  CHECK(p.times[0].second >= leave);
+  CHECK(p.times[0].second <= leave + kSweepTimeTolerance);
+  CHECK(p.deepest_time > enter);
+  CHECK(p.deepest_time < leave);
+  CHECK(p.min_scale < 1);
+  CHECK(c.undecided.empty());
+}
+
+TEST_CASE("the motion bound exceeds every displacement of the ellipsoids' points",
+          "[anim][sweep]") {
+  // Premise: a point of an ellipsoid moves at most V dt over dt (motion_bound.h). Checked on the
+  // two-key arm by the displacement of the centre and the axis tips between fine time steps.
+  const Scene scene = two_key_arm();
+  const std::vector<SceneEllipsoid> ellipsoids = scene_ellipsoids(scene);
+  const MotionBound bound(scene, ellipsoids);
+  SweepStage stage(
+      scene, ellipsoids, [](int, int) { return true; }, 1, 0);
+  std::vector<double> v;
+  bound.speeds(0, 1, v);
+  const double dt = 1e-3;
+  double tightest = 0;  // the largest ratio of displacement to bound seen
+  for (int k = 0; k < 1000; ++k) {
+    const std::vector<Ellipsoid> p = stage.pose_all(k * dt), q = stage.pose_all((k + 1) * dt);
+    for (size_t i = 0; i < p.size(); ++i) {
+      for (int axis = -1; axis < 3; ++axis) {
+        const Eigen::Vector3d a =
+            axis < 0 ? p[i].center()
+                     : Eigen::Vector3d(p[i].center() + p[i].scaled_axes().col(axis));
+        const Eigen::Vector3d b =
+            axis < 0 ? q[i].center()
+                     : Eigen::Vector3d(q[i].center() + q[i].scaled_axes().col(axis));
+        const double moved = (b - a).norm();
+        CHECK(moved <= v[i] * dt);
+        if (v[i] > 0) tightest = std::max(tightest, moved / (v[i] * dt));
+      }
+    }
+  }
+  CHECK(tightest > 0.3);  // the bound is not vacuous: within a factor of about 3 of the motion
+}
