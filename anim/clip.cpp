@@ -104,17 +104,20 @@ void detect_uniform_spacing(KeyTrack<Value>& track) {
 template void detect_uniform_spacing(KeyTrack<Eigen::Vector3d>&);
 template void detect_uniform_spacing(KeyTrack<Eigen::Quaterniond>&);
 
+LocalTransform sample_joint(const Skeleton& skeleton, const Clip& clip, int joint, double t) {
+  LocalTransform local = skeleton.joints[joint].rest;
+  const JointTrack& track = clip.tracks[joint];
+  if (!track.translation.empty()) local.translation = interpolate(track.translation, t);
+  if (!track.rotation.empty()) local.rotation = interpolate(track.rotation, t).normalized();
+  if (!track.scale.empty()) local.scale = interpolate(track.scale, t);
+  return local;
+}
+
 void sample_into(const Skeleton& skeleton, const Clip& clip, double t, Pose& pose) {
   assert(clip.tracks.size() == skeleton.joints.size());
   pose.resize(skeleton.joints.size());
-  for (size_t j = 0; j < skeleton.joints.size(); ++j) {
-    LocalTransform& local = pose[j];
-    local = skeleton.joints[j].rest;
-    const JointTrack& track = clip.tracks[j];
-    if (!track.translation.empty()) local.translation = interpolate(track.translation, t);
-    if (!track.rotation.empty()) local.rotation = interpolate(track.rotation, t).normalized();
-    if (!track.scale.empty()) local.scale = interpolate(track.scale, t);
-  }
+  for (size_t j = 0; j < skeleton.joints.size(); ++j)
+    pose[j] = sample_joint(skeleton, clip, static_cast<int>(j), t);
 }
 
 Pose sample(const Skeleton& skeleton, const Clip& clip, double t) {

@@ -71,6 +71,9 @@ void detect_uniform_spacing(KeyTrack<Value>& track);
 /// replaced by the interpolated values. Precondition: clip.tracks.size() == skeleton.size().
 Pose sample(const Skeleton& skeleton, const Clip& clip, double t);
 
+/// Joint j's local transform at time t, as sample() gives it (for posing one chain only).
+LocalTransform sample_joint(const Skeleton& skeleton, const Clip& clip, int joint, double t);
+
 /// As sample(), writing into `pose` (resized as needed) so that a frame loop allocates nothing.
 void sample_into(const Skeleton& skeleton, const Clip& clip, double t, Pose& pose);
 

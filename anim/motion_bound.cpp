@@ -68,7 +68,7 @@ MotionBound::MotionBound(const Scene& scene, const std::vector<SceneEllipsoid>& 
     starts_[c] = ch.clip_data.start;
     const size_t n = skeleton.joints.size();
     joints_[c].resize(n);
-    joint_terms_[c].assign(2 * n, 0.0);
+    joint_terms_[c].assign(3 * n, 0.0);
     max_translation[c].assign(n, 0.0);
     world_norm[c].assign(n, 0.0);
     for (size_t j = 0; j < n; ++j) {
@@ -115,6 +115,21 @@ MotionBound::MotionBound(const Scene& scene, const std::vector<SceneEllipsoid>& 
       y = max_translation[se.character][j] + joints_[se.character][j].max_scale * y;
     }
   }
+  similar_.resize(characters);
+  for (size_t c = 0; c < characters; ++c) {
+    bool uniform = true;
+    const SceneCharacter& ch = scene.characters[c];
+    for (const Joint& j : ch.character.skeleton.joints)
+      uniform = uniform && has_uniform_scale(j.rest);
+    for (const JointTrack& t : ch.clip_data.tracks) {
+      for (const Eigen::Vector3d& v : t.scale.values) {
+        LocalTransform probe;
+        probe.scale = v;
+        uniform = uniform && has_uniform_scale(probe);
+      }
+    }
+    similar_[c] = uniform;
+  }
   std::sort(step_times_.begin(), step_times_.end());
   step_times_.erase(std::unique(step_times_.begin(), step_times_.end()), step_times_.end());
 }
@@ -129,8 +144,9 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out) con
       const double w = channel_speed(m.rotation.times, m.rotation.speed, t0, t1);
       const double v = channel_speed(m.translation.times, m.translation.speed, t0, t1);
       const double s = channel_speed(m.scale.times, m.scale.speed, t0, t1);
-      terms[2 * j] = v;
-      terms[2 * j + 1] = w * m.max_scale + s;
+      terms[3 * j] = v;
+      terms[3 * j + 1] = w * m.max_scale + s;
+      terms[3 * j + 2] = s;
     }
   }
   out.resize(chains_.size());
@@ -138,9 +154,42 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out) con
     const std::vector<double>& terms = joint_terms_[chains_[e].character];
     double v = 0.0;
     for (const ChainLink& l : chains_[e].links)
-      v += l.g * (terms[2 * l.joint] + terms[2 * l.joint + 1] * l.y);
+      v += l.g * (terms[3 * l.joint] + terms[3 * l.joint + 1] * l.y);
     out[e] = kMotionSafety * v;
   }
+}
+
+std::pair<double, double> MotionBound::pair_speeds(int i, int j,
+                                                   const std::vector<double>& speeds) const {
+  const EllipsoidChain& a = chains_[i];
+  const EllipsoidChain& b = chains_[j];
+  const std::pair<double, double> world{speeds[i], speeds[j]};
+  if (a.character != b.character || !similar_[a.character]) return world;
+  // The lowest common joint: the first of b's chain (bone upwards) that is on a's chain.
+  size_t ia = a.links.size(), ib = b.links.size();
+  for (size_t k = 0; k < b.links.size() && ia == a.links.size(); ++k) {
+    for (size_t m = 0; m < a.links.size(); ++m) {
+      if (a.links[m].joint == b.links[k].joint) {
+        ia = m;
+        ib = k;
+        break;
+      }
+    }
+  }
+  if (ia == a.links.size()) return world;  // two roots of one skeleton
+  const std::vector<double>& terms = joint_terms_[a.character];
+  for (size_t m = ia; m < a.links.size(); ++m) {
+    if (terms[3 * a.links[m].joint + 2] > 0) return world;  // a common scale changes
+  }
+  auto below = [&](const EllipsoidChain& chain, size_t end) {
+    double v = 0.0;
+    for (size_t m = 0; m < end; ++m) {
+      const ChainLink& l = chain.links[m];
+      v += l.g * (terms[3 * l.joint] + terms[3 * l.joint + 1] * l.y);
+    }
+    return kMotionSafety * v;
+  };
+  return {below(a, ia), below(b, ib)};
 }
 
 }  // namespace ovoid::anim

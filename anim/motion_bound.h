@@ -16,11 +16,15 @@
 // the key segments the interval meets, so the bound holds over the whole interval with no split at
 // key times (only STEP jumps split: step_times()).
 //
+// Pairs on one character: the joints at and above their lowest common joint move both rigidly
+// (pair_speeds), so their relative speed bound leaves those links out.
+//
 // Precision: ω is taken from normalised keys, multiplied by kMotionSafety (1 + 1e-3: keys that are
 // unit only to single precision, Eigen's nlerp fallback for nearly equal keys, rounding of the
 // sums); the bound is a speed in file units per second.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "anim/pose.h"
@@ -40,6 +44,13 @@ class MotionBound {
   /// the offsets [tau0, tau1] from each clip's start (clip time start_c + tau). Written into
   /// `speeds` (resized).
   void speeds(double tau0, double tau1, std::vector<double>& speeds) const;
+
+  /// For a pair of ellipsoids (i, j), after speeds(): bounds of their speeds relative to the
+  /// frame of their lowest common joint L when both are on one character posed with similarities
+  /// whose joints at and above L keep their scale over the interval — the motion of L and its
+  /// ancestors moves both rigidly and changes neither distance nor depth, so only the links below
+  /// L count. Otherwise (two characters, non-uniform or animated common scale) the world speeds.
+  std::pair<double, double> pair_speeds(int i, int j, const std::vector<double>& speeds) const;
 
   /// Offsets from the clips' starts (sorted, unique) at which a STEP channel jumps: the motion
   /// is continuous between them.
@@ -68,6 +79,7 @@ class MotionBound {
   std::vector<std::vector<JointMotion>> joints_;  // per character, per joint
   std::vector<EllipsoidChain> chains_;            // per scene ellipsoid
   std::vector<double> step_times_;
+  std::vector<char> similar_;  // per character: every scale uniform (rest and keys)
   mutable std::vector<std::vector<double>> joint_terms_;  // scratch: per character, per joint
 };
 

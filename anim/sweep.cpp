@@ -147,6 +147,14 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
     const double hi = node.b - node.eb.radius(va, vb);  // and from hi to b
     const bool meet_a = node.ea.state == SweepState::Overlapping;
     const bool meet_b = node.eb.state == SweepState::Overlapping;
+    if (meet_a && meet_b &&
+        ((node.a == t0 && node.b == t1) || node.b - node.a <= kSweepContactGap)) {
+      // Overlapping at both ends of the whole interval, or of a short piece: counted as meeting
+      // throughout. A brief separation inside a contact is not looked for (the times stay a
+      // superset).
+      add_interval(out.meeting, node.a, node.b);
+      continue;
+    }
     if (lo >= hi) {
       if (meet_a) add_interval(out.meeting, node.a, std::min(lo, node.b));
       if (meet_b) add_interval(out.meeting, std::max(hi, node.a), node.b);
@@ -200,33 +208,56 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
   end_evidence_.resize(n * n);
   end_tau_.assign(n * n, std::numeric_limits<double>::quiet_NaN());
   const size_t characters = scene.characters.size();
-  local_.resize(characters);
   affine_.resize(characters);
   similar_.resize(characters);
+  joint_tau_.resize(characters);
   uniform_.resize(characters);
-  posed_tau_.assign(characters, std::numeric_limits<double>::quiet_NaN());
-  for (size_t c = 0; c < characters; ++c) uniform_[c] = uniformly_scaled(scene.characters[c]);
+  for (size_t c = 0; c < characters; ++c) {
+    const size_t joints = scene.characters[c].character.skeleton.joints.size();
+    uniform_[c] = uniformly_scaled(scene.characters[c]);
+    if (uniform_[c]) {
+      similar_[c].resize(joints);
+    } else {
+      affine_[c].resize(joints);
+    }
+    joint_tau_[c].assign(joints, std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
+const Similarity& SweepStage::similar_world(int c, int j, double tau) {
+  if (joint_tau_[c][j] == tau) return similar_[c][j];
+  const SceneCharacter& ch = scene_.characters[c];
+  const int parent = ch.character.skeleton.joints[j].parent;
+  const Similarity root{ch.rotation.normalized(), ch.translation, ch.scale};
+  const Similarity p = parent < 0 ? root : similar_world(c, parent, tau);
+  const LocalTransform local =
+      sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau);
+  // The composition of forward_kinematics_similarity (skeleton.cpp).
+  Similarity& w = similar_[c][j];
+  w.rotation = p.rotation * local.rotation;
+  w.translation = p.translation + p.scale * (p.rotation * local.translation);
+  w.scale = p.scale * local.scale.x();
+  joint_tau_[c][j] = tau;
+  return w;
+}
+
+const Eigen::Affine3d& SweepStage::affine_world(int c, int j, double tau) {
+  if (joint_tau_[c][j] == tau) return affine_[c][j];
+  const SceneCharacter& ch = scene_.characters[c];
+  const int parent = ch.character.skeleton.joints[j].parent;
+  const Eigen::Affine3d p = parent < 0 ? ch.placement() : affine_world(c, parent, tau);
+  affine_[c][j] =
+      p * to_affine(sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau));
+  joint_tau_[c][j] = tau;
+  return affine_[c][j];
 }
 
 Ellipsoid SweepStage::pose_one(int i, double tau) {
   const SceneEllipsoid& se = ellipsoids_[i];
   const int c = se.character;
-  const SceneCharacter& ch = scene_.characters[c];
-  if (!(posed_tau_[c] == tau)) {
-    // The same sampling and forward kinematics as the frames (ScenePoser::pose_frame).
-    sample_into(ch.character.skeleton, ch.clip_data, ch.clip_data.start + tau, local_[c]);
-    if (uniform_[c]) {
-      forward_kinematics_similarity(ch.character.skeleton, local_[c],
-                                    Similarity{ch.rotation.normalized(), ch.translation, ch.scale},
-                                    similar_[c]);
-    } else {
-      affine_[c] = forward_kinematics(ch.character.skeleton, local_[c], ch.placement());
-    }
-    posed_tau_[c] = tau;
-  }
-  const RigEllipsoid& local = ch.rig.ellipsoids[se.ellipsoid];
-  return uniform_[c] ? world_ellipsoid(similar_[c][se.joint], local)
-                     : world_ellipsoid(affine_[c][se.joint], local);
+  const RigEllipsoid& local = scene_.characters[c].rig.ellipsoids[se.ellipsoid];
+  return uniform_[c] ? world_ellipsoid(similar_world(c, se.joint, tau), local)
+                     : world_ellipsoid(affine_world(c, se.joint, tau), local);
 }
 
 std::vector<Ellipsoid> SweepStage::pose_all(double tau) {
@@ -279,7 +310,8 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     SweepEvidence e0 =
         end_tau_[slot] == tau0 ? end_evidence_[slot] : centre_line_evidence(w0[i], w0[j]);
     SweepEvidence e1 = centre_line_evidence(w1[i], w1[j]);
-    const double va = speeds_[i], vb = speeds_[j];
+    const std::pair<double, double> v = bound_.pair_speeds(i, j, speeds_);
+    const double va = v.first, vb = v.second;
     const bool cheap = e0.state == SweepState::Separated && e1.state == SweepState::Separated &&
                        tau0 + e0.radius(va, vb) >= tau1 - e1.radius(va, vb);
     SweepOutcome outcome;

@@ -23,7 +23,10 @@
 // Subdivision: an interval whose end certificates cover it is decided; otherwise it is bisected
 // at the middle of its uncovered part, down to kSweepLeafFraction of kSweepTimeTolerance, where
 // the uncovered part is counted as meeting (conservative: it is within V times that of contact,
-// or in contact); meeting pieces closer than kSweepTimeTolerance are merged.
+// or in contact); meeting pieces closer than kSweepTimeTolerance are merged. A pair-interval that
+// overlaps at both its ends (the samples) is counted as meeting throughout: a brief separation
+// inside a contact is not resolved (the times stay a superset of the contact; the ends of each
+// contact are found).
 //
 // The exact static test (ovoid::classify) still decides the sampled instants: check.cpp adds
 // every sampled meeting frame to the times found here.
@@ -47,6 +50,9 @@ inline constexpr double kSweepTimeTolerance = 1e-6;
 /// The uncovered part of an interval is counted as meeting once it is shorter than this fraction
 /// of the tolerance (so that a start or end lands well within the tolerance).
 inline constexpr double kSweepLeafFraction = 1.0 / 64;
+/// Seconds: a piece of an interval that overlaps at both ends and is at most this long is
+/// counted as meeting throughout (a separation that brief inside a contact is not resolved).
+inline constexpr double kSweepContactGap = 1e-4;
 /// Poses evaluated per pair and interval before what is left is reported undecided.
 inline constexpr int kSweepMaxEvaluations = 2000;
 /// Seconds: STEP channels jump at their keys; the sweep checks up to this before a jump (the
@@ -164,11 +170,14 @@ class SweepStage {
   // Evidence at the last interval's end, per slot, valid when its tau matches.
   std::vector<SweepEvidence> end_evidence_;
   std::vector<double> end_tau_;
-  std::vector<Pose> local_;
+  // Per character and joint: the world transform at offset joint_tau_ (posed on demand, chain by
+  // chain, with the frames' composition: forward_kinematics[_similarity]).
+  const Similarity& similar_world(int c, int j, double tau);
+  const Eigen::Affine3d& affine_world(int c, int j, double tau);
   std::vector<std::vector<Eigen::Affine3d>> affine_;
   std::vector<std::vector<Similarity>> similar_;
+  std::vector<std::vector<double>> joint_tau_;
   std::vector<char> uniform_;
-  std::vector<double> posed_tau_;
   SweepStats stats_;
 };
 

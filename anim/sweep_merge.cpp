@@ -1,5 +1,6 @@
 // The continuous report: the sweep's meeting times merged with the sampled summaries (sweep.h).
 #include <algorithm>
+#include <limits>
 #include <map>
 
 #include "anim/summary.h"
@@ -118,7 +119,11 @@ std::vector<UndecidedPair> merge_sweep(SweepStage& sweep, const NameOrder& order
   for (auto& item : pairs) {
     Entry& e = item.second;
     Times all;
-    if (e.swept) all = e.swept->meeting;
+    if (e.swept) {
+      // Undecided parts count as meeting in the times (conservative) and are listed too.
+      all = e.swept->meeting;
+      all.insert(all.end(), e.swept->undecided.begin(), e.swept->undecided.end());
+    }
     for (const PairSummary* p : {e.collision, e.contact}) {
       if (!p) continue;
       const Times t = frame_times(time_of, *p);
@@ -129,9 +134,16 @@ std::vector<UndecidedPair> merge_sweep(SweepStage& sweep, const NameOrder& order
       Episode ep;
       ep.t0 = t.first;
       ep.t1 = t.second;
-      const std::pair<double, Contact> d = sweep.deepest_in(e.a, e.b, t.first, t.second);
-      ep.deepest_time = d.first;
-      ep.deepest = d.second;
+      ep.holds_contact_frame = holds_frame(time_of, e.contact, t.first, t.second);
+      const bool sampled =
+          ep.holds_contact_frame || holds_frame(time_of, e.collision, t.first, t.second);
+      ep.deepest.scale = std::numeric_limits<double>::infinity();
+      if (!sampled) {
+        // Met only between frames: search its deepest instant (the sampled ones have theirs).
+        const std::pair<double, Contact> d = sweep.deepest_in(e.a, e.b, t.first, t.second);
+        ep.deepest_time = d.first;
+        ep.deepest = d.second;
+      }
       if (e.swept && e.swept->has_deepest && e.swept->deepest_time >= t.first &&
           e.swept->deepest_time <= t.second && e.swept->deepest.scale < ep.deepest.scale) {
         ep.deepest_time = e.swept->deepest_time;
@@ -139,7 +151,6 @@ std::vector<UndecidedPair> merge_sweep(SweepStage& sweep, const NameOrder& order
       }
       ep.deep = holds_frame(time_of, e.collision, t.first, t.second) ||
                 (ep.deepest.scale < 1 && ep.deepest.depth > tolerance);
-      ep.holds_contact_frame = holds_frame(time_of, e.contact, t.first, t.second);
       episodes.push_back(ep);
     }
     std::vector<const Episode*> deep, shallow;

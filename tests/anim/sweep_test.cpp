@@ -114,18 +114,19 @@ TEST_CASE("a sphere orbiting through an ellipsoid meets it where the exact test 
   const PairPose pose = [&](double t) {
     return std::make_pair(sphere({3 * std::cos(t), 3 * std::sin(t), z}, 0.5), fixed);
   };
-  const double t1 = 2 * M_PI;
-  const SweepOutcome out = sweep_all(pose, 0, t1, 3.5, 0);
+  // From a quarter turn (outside, above the ellipsoid's short axis) once round: both ends apart,
+  // so that every contact's start and end is located (sweep.h).
+  const double t0 = M_PI / 2, t1 = t0 + 2 * M_PI;
+  REQUIRE(classify(pose(t0).first, fixed).relation == Relation::Separated);
+  const SweepOutcome out = sweep_all(pose, t0, t1, 3.5, 0);
   const std::vector<double> cross = crossings(
       [&](double t) {
         const std::pair<Ellipsoid, Ellipsoid> p = pose(t);
         return classify(p.first, p.second).relation != Relation::Separated;
       },
-      0, t1, 2000);
-  // Meeting at t = 0 (the sphere starts inside the ellipsoid's long arm)?
-  const bool starts_in = classify(pose(0).first, fixed).relation != Relation::Separated;
+      t0, t1, 2000);
   std::vector<std::pair<double, double>> expected;
-  double open = starts_in ? 0.0 : -1.0;
+  double open = -1.0;
   for (double c : cross) {
     if (open < 0) {
       open = c;
