@@ -116,15 +116,18 @@ struct FrameRange {
 };
 
 FrameRange read_frame_range(const ArgParser& parser) {
-  const int given =
-      int(parser.has("--frame")) + int(parser.has("--all")) + int(parser.has("--frames"));
+  const int given = int(parser.has("--frame")) + int(parser.has("--all")) +
+                    int(parser.has("--frames")) + int(parser.has("--time"));
   if (given != 1) {
-    throw UsageError(given == 0
-                         ? "a clip or scene needs one of --frame N, --all, --frames A:B"
-                         : "options '--frame', '--all', '--frames': give exactly one of them");
+    throw UsageError(
+        given == 0 ? "a clip or scene needs one of --frame N, --all, --frames A:B, --time T"
+                   : "options '--frame', '--all', '--frames', '--time': give exactly one of them");
   }
   FrameRange range;
-  if (parser.has("--all")) {
+  if (parser.has("--time")) {
+    range.option = "--time";
+    range.first = range.last = 1;  // render_clip sets the rate that puts frame 1 at T
+  } else if (parser.has("--all")) {
     range.option = "--all";
   } else if (parser.has("--frame")) {
     range.option = "--frame";
@@ -184,7 +187,7 @@ nlohmann::json contacts_json(const ClipFrame& f, const anim::CheckResult& result
 
 int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::string& input,
                 std::ostream& out) {
-  const FrameRange range = read_frame_range(parser);
+  FrameRange range = read_frame_range(parser);
   const bool bones = parser.has("--bones");
   const bool ellipsoids = parser.has("--ellipsoids");
   const std::string out_dir = parser.value("--out");
@@ -198,6 +201,25 @@ int render_clip(const ArgParser& parser, const DrawOptions& draw, const std::str
     fps_option = *value;
   }
   const anim::Scene scene = anim::load_scene_or_clip(input);
+  if (range.option == "--time") {
+    // Any instant T (seconds of clip time): frame 1 at the rate 1 / (T - start) is at T (to
+    // within the rounding of start + 1 / (1 / (T - start))), T = start is frame 0.
+    if (parser.has("--fps")) throw UsageError("options '--time', '--fps': give one of them");
+    const std::string text = parser.value("--time");
+    const std::optional<double> value = parse_finite(text);
+    const anim::Clip& clip = scene.characters.front().clip_data;
+    if (!value || *value < clip.start || *value > clip.start + clip.duration) {
+      std::ostringstream span;
+      span << clip.start << " to " << clip.start + clip.duration;
+      throw UsageError("option '--time': expected a time in seconds from " + span.str() +
+                       " (the clip's keys; got '" + text + "')");
+    }
+    if (*value == clip.start) {
+      range.first = range.last = 0;
+    } else {
+      fps_option = 1 / (*value - clip.start);
+    }
+  }
   // The rate and frame count `ovoid check` uses (--fps, else the scene's, else the first clip's).
   const double fps = anim::check_frame_rate(scene, fps_option);
   const int clip_frames = anim::check_clip_frames(scene, fps);
@@ -366,6 +388,9 @@ int run_render_to(const Args& args, std::ostream& out) {
   parser.option("--frame", "N", "clip: draw frame N (0-based)");
   parser.flag("--all", "clip: draw every frame");
   parser.option("--frames", "A:B", "clip: draw frames A to B (0-based, inclusive)");
+  parser.option("--time", "T",
+                "clip: draw the instant T (seconds of clip time), also between frames (e.g. a "
+                "between-frames contact at its deepest_time)");
   parser.option("--fps", "F", "clip: sample at F frames per second, as 'ovoid check --fps'");
   parser.flag("--bones", "clip: also draw the bones as lines (ellipsoids translucent)");
   parser.flag("--ellipsoids", "clip: also draw a skinned character's ellipsoids (translucent)");
@@ -382,7 +407,7 @@ int run_render_to(const Args& args, std::ostream& out) {
   std::vector<NamedScene> scenes;
   if (ends_with(input, ".csv") || input == "-") {
     for (const char* clip_only :
-         {"--frame", "--all", "--frames", "--fps", "--bones", "--ellipsoids", "--only"}) {
+         {"--frame", "--all", "--frames", "--time", "--fps", "--bones", "--ellipsoids", "--only"}) {
       if (parser.has(clip_only))
         throw UsageError(std::string("option '") + clip_only + "': only for a clip or scene");
     }

@@ -520,3 +520,32 @@ TEST_CASE("render colours a skin per triangle by its regions' states, the worse 
   CHECK(same(one.meshes[0].color, ovoid::render::state_color(ContactState::Colliding)));
   CHECK(one.meshes[0].triangles.size() == 2);
 }
+
+TEST_CASE("render --time draws the instant: a colliding frame's time is colliding, a free one free",
+          "[cli][render][clip]") {
+  const nlohmann::json check = check_report(kArmSwing);
+  const double fps = check["fps"].get<double>(), start = check["start_time"].get<double>();
+  int colliding = -1, free_frame = -1;
+  for (int k = 1; k < check["frames"].get<int>(); ++k) {
+    if (colliding < 0 && !colliding_in_check(check, k).empty()) colliding = k;
+    if (free_frame < 0 && colliding_in_check(check, k).empty()) free_frame = k;
+  }
+  REQUIRE(colliding > 0);
+  REQUIRE(free_frame > 0);
+  for (const int k : {colliding, free_frame}) {
+    CAPTURE(k);
+    const fs::path dir = fresh_dir("time");
+    std::ostringstream t;
+    t.precision(17);
+    t << start + k / fps;
+    const Run r = run_ovoid("render '" + kArmSwing + "' --time " + t.str() + " --out " +
+                            dir.string() + " --size 160x120");
+    REQUIRE(r.exit_code == 0);
+    const bool says_colliding = r.out.find("colliding") != std::string::npos;
+    CHECK(says_colliding == (k == colliding));
+  }
+  const Run bad =
+      run_ovoid("render '" + kArmSwing + "' --time 1e9 --out " + fresh_dir("time-bad").string());
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--time") != std::string::npos);
+}
