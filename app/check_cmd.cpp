@@ -184,8 +184,8 @@ std::string collisions_summary(const anim::CheckResult& r) {
 int run_check(const Args& args) {
   ArgParser parser(
       "check",
-      "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--frames A:B] "
-      "[--fps F] "
+      "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--discrete] "
+      "[--frames A:B] [--fps F] "
       "[--tolerance D] [--clearance D] [--max-work W] [--html DIR] [--dump-joints CSV] "
       "[--dump-ellipsoids CSV] [--baseline OLD.json [--depth-tolerance D]] [--junit PATH]",
       "Steps through a clip (BVH, glTF/.glb, FBX, .dae, .x, .ase) or a scene file (.json) and\n"
@@ -193,6 +193,9 @@ int run_check(const Args& args) {
       "tolerance) and contacts (touching or shallower), with frame intervals, deepest frame,\n"
       "Perram-Wertheim scale s, depth in file units, contact point. Parent-child bones, pairs\n"
       "overlapping in the rest pose and the scene's ignores are skipped and listed.\n"
+      "Continuous by default: the ellipsoid pairs are also checked between frames, under the\n"
+      "clip's own interpolation (certified sweep; 'times' in seconds); --discrete checks the\n"
+      "sampled frames only. Skin pairs are checked at the sampled frames.\n"
       "The table goes to stdout (unless --json -), progress to stderr.\n"
       "--baseline OLD.json: also compare the report with OLD.json as 'ovoid diff' does (new,\n"
       "fixed and changed collisions and contacts); the exit code is then the diff's.\n"
@@ -204,6 +207,9 @@ int run_check(const Args& args) {
   parser.flag("--proxies",
               "answer on the ellipsoids only, also for characters with a skin (fast; level "
               "'ellipsoids')");
+  parser.flag("--discrete",
+              "check the sampled frames only (no sweep between frames; warns of possible "
+              "tunnelling)");
   parser.flag("--list", "list the file's animations (index, name, duration, keys) and exit");
   parser.option("--frames", "A:B", "check frames A to B only (0-based, inclusive)");
   parser.option("--fps", "F",
@@ -247,6 +253,7 @@ int run_check(const Args& args) {
     if (!(options.fps > 0)) throw option_error("--fps", "must be > 0", parser.value("--fps"));
   }
   options.proxies = parser.has("--proxies");
+  options.discrete = parser.has("--discrete");
   if (parser.has("--tolerance")) {
     options.tolerance = parse_number("--tolerance", parser.value("--tolerance"));
     if (!(options.tolerance >= 0))

@@ -142,3 +142,8 @@ target_compile_definitions(regress_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>
                                                  OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 add_dependencies(regress_tests ovoid)
 # --- end regression workflows ---
+
+# --- sweep (issue 14): certified checking between frames, analytic and against dense sampling ---
+ovoid_test(sweep_tests anim/sweep_test.cpp anim/sweep_data_test.cpp)
+target_link_libraries(sweep_tests PRIVATE ovoid_anim)
+# --- end sweep ---
