@@ -103,7 +103,10 @@ class Reader {
         pair.intervals = intervals(p, at);
         pair.depth = number(p, "max_depth", at, 0);
         const auto deepest = p.find("deepest_frame");
-        if (deepest != p.end()) pair.deepest_frame = frame(*deepest, at + "deepest_frame");
+        // -1: a pair met only between sampled frames (continuous check, `times` only).
+        if (deepest != p.end() &&
+            !(deepest->is_number_integer() && deepest->get<long long>() == -1))
+          pair.deepest_frame = frame(*deepest, at + "deepest_frame");
       }
       out.push_back(std::move(pair));
     }

@@ -172,9 +172,16 @@ TEST_CASE("a collision deeper by more than the depth tolerance is a regression, 
   const json hurt = report_of(injected_walk());
   const double tolerance = hurt["tolerance"].get<double>();
   REQUIRE(tolerance > 0);
+  // The first collision seen at sampled frames (the continuous check also lists pairs met only
+  // between frames, with no intervals, as the arm swings into the injected pose).
+  std::size_t first = 0;
+  while (first < hurt["collisions"].size() && hurt["collisions"][first]["intervals"].empty())
+    ++first;
+  REQUIRE(first < hurt["collisions"].size());
   auto with_depth_change = [&](double by) {
     json changed = hurt;
-    changed["collisions"][0]["max_depth"] = hurt["collisions"][0]["max_depth"].get<double>() + by;
+    changed["collisions"][first]["max_depth"] =
+        hurt["collisions"][first]["max_depth"].get<double>() + by;
     return diff_reports(hurt, "old.json", changed, "new.json");
   };
   const ReportDiff deeper = with_depth_change(1.5 * tolerance);
@@ -189,18 +196,19 @@ TEST_CASE("a collision deeper by more than the depth tolerance is a regression, 
   DiffOptions strict;
   strict.depth_tolerance = 0.25 * tolerance;
   json changed = hurt;
-  changed["collisions"][0]["max_depth"] =
-      hurt["collisions"][0]["max_depth"].get<double>() + 0.5 * tolerance;
+  changed["collisions"][first]["max_depth"] =
+      hurt["collisions"][first]["max_depth"].get<double>() + 0.5 * tolerance;
   CHECK(diff_reports(hurt, "old.json", changed, "new.json", strict).regression());
 
   SECTION("grown and shrunk intervals are the frames gained and lost") {
     json moved = hurt;
-    moved["collisions"][0]["intervals"] =
+    moved["collisions"][first]["intervals"] =
         json::array({json::array({18, 25}), json::array({40, 41})});
     const ReportDiff d = diff_reports(hurt, "old.json", moved, "new.json");
     const PairChange& c = d.animations.at(0).collisions.at(0);
     CHECK(c.kind == PairChangeKind::Changed);
     const FrameIntervals old_frames = c.old_intervals;
+    REQUIRE_FALSE(old_frames.empty());
     CHECK(c.frames_added == FrameIntervals{{18, old_frames.front().first - 1}, {40, 41}});
     CHECK(c.frames_removed == FrameIntervals{{26, old_frames.back().second}});
     CHECK_FALSE(d.regression());  // not deeper, not new: reported, not failed
