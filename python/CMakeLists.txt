@@ -4,6 +4,13 @@
 # Built only where pybind11 (Debian's pybind11-dev) and the Python headers are found.
 # Debian's interpreter (python3-numpy and python3-distributed are installed for it), not whatever
 # python3 comes first on PATH.
+# Sanitizer builds: Debian's interpreter is not instrumented, and an ASan-linked extension cannot be
+# loaded into it without preloading the runtime; the module's C++ (classify_batch, the report) is
+# covered there by the C++ tests, the Python tests run in the Release build.
+if(OVOID_SANITIZE)
+  message(STATUS "ovoid: sanitizer build, the Python module and its tests are not built")
+  return()
+endif()
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
