@@ -130,7 +130,8 @@ if(Python3_Interpreter_FOUND)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/browser/report_page_test.py
                    $<TARGET_FILE:ovoid> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/browser)
   set_tests_properties("browser: the report page loads, its rows are the JSON's pairs, its images load"
-                       PROPERTIES SKIP_RETURN_CODE 77 LABELS "browser" TIMEOUT 300)
+                       PROPERTIES SKIP_RETURN_CODE 77 LABELS "browser" TIMEOUT 300
+                       ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
 endif()
 
 # --- regression workflows (issue 18): render --compare, diff / check --baseline, JUnit XML ---

@@ -67,9 +67,12 @@ TEST_CASE("continuous times hold every meeting of 10x sampling and are found by 
     }
   }
   // 1000x around each continuous interval that no sampled frame at the clip's rate holds.
-  int between = 0;
+  int between = 0, checked = 0;
+  // Under the sanitizers (20x slower) the first 4 intervals only; every one in Release.
+  const int most = ovoid::test::kSanitizerStride > 1 ? 4 : 1 << 30;
   for (const auto& item : continuous) {
     for (const auto& i : item.second) {
+      if (checked++ >= most) break;
       const double rate = 1000 * c.fps;
       CheckOptions fine;
       fine.discrete = true;
