@@ -5,6 +5,7 @@ add_library(ovoid_cli STATIC
   bench_cmd.cpp
   classify_cmd.cpp
   demo_cmd.cpp
+  check_batch.cpp
   check_cmd.cpp
   rig_cmd.cpp
   fit_cmd.cpp
@@ -18,7 +19,8 @@ add_library(ovoid_cli STATIC
 )
 target_link_libraries(ovoid_cli PUBLIC ovoid_io ovoid_core ovoid_anim ovoid_render ovoid_view PRIVATE ovoid_warnings)
 target_compile_definitions(ovoid_cli PRIVATE OVOID_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(ovoid_cli PRIVATE nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(ovoid_cli PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 # The generated head (assets/meshes) stands in for the shared skull in `ovoid figures`.
 target_link_libraries(ovoid_cli PRIVATE ovoid_assets_meshes)
 

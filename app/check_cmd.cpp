@@ -1,7 +1,9 @@
-// ovoid check CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--frames A:B]
-//                        [--fps F] [--clearance D] [--html DIR] [--dump-joints CSV]
-//                        [--dump-ellipsoids CSV] [--baseline OLD.json [--depth-tolerance D]]
-//                        [--junit PATH]
+// ovoid check PATH... [--json PATH | --json-lines PATH] [--jobs N] [--animation NAME|INDEX|all]
+//                     [--list] [--frames A:B] [--fps F] [--clearance D] [--html DIR]
+//                     [--dump-joints CSV] [--dump-ellipsoids CSV]
+//                     [--baseline OLD.json [--depth-tolerance D]] [--junit PATH]
+// Several files, a folder or --json-lines: the batch runner (app/check_batch.h); the options
+// that belong to one file's run (--json, --html, --dump-*, --baseline, --junit) are refused there.
 // Exit 0: no collision (touching or shallower than the tolerance: contacts); 1: a collision
 // found; 2: error (nothing on stdout). With --baseline, the report is compared with OLD.json as
 // `ovoid diff` does and the exit code is the diff's: 1 on a new or deeper collision.
@@ -13,11 +15,13 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <thread>
 
 #include "anim/check.h"
 #include "anim/report.h"
 #include "anim/report_diff.h"
 #include "anim/scene.h"
+#include "app/check_batch.h"
 #include "app/commands.h"
 #include "app/diff_junit.h"
 #include "core/error.h"
@@ -125,17 +129,7 @@ anim::CheckResult check_one(const anim::Scene& scene, anim::CheckOptions options
 }
 
 void print_stats(const anim::CheckResult& result) {
-  std::cerr << "ovoid check: " << result.frames << " frames in " << result.stats.seconds << " s ("
-            << result.stats.classified << " pairs classified, " << result.stats.reused << " reused";
-  // Nothing classified (no broad-phase candidate in any frame): no "decided by" list at all.
-  const char* sep = "; decided by ";
-  for (int i = 0; i < kDeciderCount; ++i) {
-    if (result.stats.decided_by[i] > 0) {
-      std::cerr << sep << to_string(static_cast<Decider>(i)) << ' ' << result.stats.decided_by[i];
-      sep = " ";
-    }
-  }
-  std::cerr << ")\n";
+  std::cerr << check_stats_text(result);
 }
 
 /// --html DIR: the review page of the run (view/report_page.h), its path on stderr. Without an
@@ -179,12 +173,39 @@ std::string collisions_summary(const anim::CheckResult& r) {
   return text;
 }
 
+/// Several files, folders or --json-lines (app/check_batch.h).
+int run_batch(const ArgParser& parser, const anim::CheckOptions& options, int jobs) {
+  for (const char* one : {"--json", "--html", "--dump-joints", "--dump-ellipsoids", "--baseline",
+                          "--depth-tolerance", "--junit"}) {
+    if (parser.has(one)) {
+      throw option_error(one, std::string("only for one file") +
+                                  (std::string(one) == "--json"
+                                       ? ": with several files or a folder use --json-lines PATH"
+                                       : ""));
+    }
+  }
+  const std::vector<std::string> files = expand_check_paths(parser.positionals());
+  if (parser.has("--list")) {
+    for (const std::string& file : files)
+      std::cout << list_animations(file, lower_extension(file) == ".json");
+    return 0;
+  }
+  CheckBatchOptions batch;
+  batch.check = options;
+  batch.has_animation = parser.has("--animation");
+  batch.animation = parser.value("--animation");
+  batch.jobs = jobs;
+  OutputFile lines(parser.value("--json-lines"));
+  return run_check_batch(files, batch, lines.to_stdout() ? std::cerr : std::cout, lines);
+}
+
 }  // namespace
 
 int run_check(const Args& args) {
   ArgParser parser(
       "check",
-      "CLIP|SCENE [--json PATH] [--animation NAME|INDEX|all] [--list] [--proxies] [--discrete] "
+      "PATH... [--json PATH | --json-lines PATH] [--jobs N] [--animation NAME|INDEX|all] [--list] "
+      "[--proxies] [--discrete] "
       "[--frames A:B] [--fps F] "
       "[--tolerance D] [--clearance D] [--max-work W] [--html DIR] [--dump-joints CSV] "
       "[--dump-ellipsoids CSV] [--baseline OLD.json [--depth-tolerance D]] [--junit PATH]",
@@ -196,12 +217,23 @@ int run_check(const Args& args) {
       "Continuous by default: the ellipsoid pairs are also checked between frames, under the\n"
       "clip's own interpolation (certified sweep; 'times' in seconds); --discrete checks the\n"
       "sampled frames only. Skin pairs are checked at the sampled frames.\n"
-      "The table goes to stdout (unless --json -), progress to stderr.\n"
+      "The table goes to stdout (unless --json - or --json-lines -), progress to stderr.\n"
+      "Several PATHs (clips, scenes, folders searched recursively for the extensions above, "
+      "sorted\n"
+      "by path): each file is checked as alone, on --jobs threads, and reported in input order;\n"
+      "a file that cannot be checked is an error (a JSON line with 'error') and the others still\n"
+      "run; exit 2 at the end if any failed.\n"
       "--baseline OLD.json: also compare the report with OLD.json as 'ovoid diff' does (new,\n"
       "fixed and changed collisions and contacts); the exit code is then the diff's.\n"
       "Exit 0: no collision (contacts only; with --baseline: no regression); 1: a collision\n"
       "found (with --baseline: a collision new or deeper than in OLD.json); 2: error.");
   parser.option("--json", "PATH", "write the JSON report ('-' for stdout)");
+  parser.option("--json-lines", "PATH",
+                "write one compact JSON report a line ('-' for stdout), each with its 'file', in "
+                "input order; a file that cannot be checked is {\"error\", \"file\"}");
+  parser.option("--jobs", "N",
+                "check N files at a time (default: the number of hardware threads); the output "
+                "is the same for every N");
   parser.option("--animation", "NAME|INDEX|all",
                 "which animation of a clip file to check (default: all, each reported)");
   parser.flag("--proxies",
@@ -235,7 +267,7 @@ int run_check(const Args& args) {
   parser.option("--junit", "PATH",
                 "write a JUnit XML report, one case per animation (failed on a collision; with "
                 "--baseline on a regression)");
-  parser.positional("CLIP|SCENE", 1, 1);
+  parser.positional("PATH", 1, std::numeric_limits<int>::max());
   if (!parser.parse(args, std::cout)) return 0;
 
   anim::CheckOptions options;
@@ -269,7 +301,20 @@ int run_check(const Args& args) {
     if (!(options.max_work >= 1))
       throw option_error("--max-work", "must be >= 1", parser.value("--max-work"));
   }
-  const std::string path = parser.positionals().front();
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (parser.has("--jobs")) {
+    const std::optional<long> value = parse_integer(parser.value("--jobs"), 1, 1024);
+    if (!value)
+      throw option_error("--jobs", "expected a whole number from 1 to 1024",
+                         parser.value("--jobs"));
+    jobs = static_cast<int>(*value);
+  }
+  const std::vector<std::string>& paths = parser.positionals();
+  std::error_code folder_error;
+  if (paths.size() > 1 || parser.has("--json-lines") ||
+      std::filesystem::is_directory(paths.front(), folder_error))
+    return run_batch(parser, options, jobs);
+  const std::string path = paths.front();
   anim::DiffOptions diff_options;
   diff_options.depth_tolerance = read_depth_tolerance(parser);
   if (parser.has("--depth-tolerance") && !parser.has("--baseline"))
