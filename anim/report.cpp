@@ -316,6 +316,10 @@ nlohmann::json file_report_json(const std::vector<CheckResult>& results, const s
   return doc;
 }
 
+std::string json_line(const nlohmann::json& doc) {
+  return doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 std::string report_text(const CheckResult& r, const std::string& path, double clearance) {
   const std::string units = r.units.empty() ? "file units" : r.units;
   std::ostringstream out;

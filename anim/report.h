@@ -35,6 +35,11 @@ nlohmann::json report_json(const CheckResult& result, const std::string& path, d
 nlohmann::json file_report_json(const std::vector<CheckResult>& results, const std::string& path,
                                 double clearance);
 
+/// `doc` as one line of `ovoid check --json-lines` (newline not included): compact JSON, as
+/// Python's json.dumps(doc, separators=(",", ":"), ensure_ascii=False) writes it; bytes of a
+/// string that are not UTF-8 (a file name) become U+FFFD. Shared by the CLI and ovoid.batch.
+std::string json_line(const nlohmann::json& doc);
+
 /// The text summary: a header line, a table of colliding pairs (and near misses), the skipped
 /// pairs counted by reason, the warnings.
 std::string report_text(const CheckResult& result, const std::string& path, double clearance);

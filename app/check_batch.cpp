@@ -18,7 +18,6 @@
 #include <filesystem>
 #include <iostream>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
@@ -43,12 +42,6 @@ bool known_extension(const fs::path& path) {
   return std::find(known.begin(), known.end(), lower_extension(path)) != known.end();
 }
 
-/// A report as one JSON line: compact, as Python's json.dumps(separators=(",", ":"),
-/// ensure_ascii=False) writes it; bytes that are not UTF-8 (a file name) become U+FFFD.
-std::string json_line(const nlohmann::json& doc) {
-  return doc.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
-}
-
 /// One file's whole output, made on a worker and printed by the main thread.
 struct FileOutput {
   std::string text;   ///< stdout (or stderr with --json-lines -): the reports' text
@@ -65,7 +58,7 @@ FileOutput check_file(const std::string& path, const CheckBatchOptions& options)
     out = FileOutput();
     out.failed = true;
     out.log = "ovoid check: " + shown + "\n";
-    out.lines = json_line({{"file", path}, {"error", message}});
+    out.lines = anim::json_line({{"file", path}, {"error", message}}) + "\n";
   };
   try {
     const bool is_scene = lower_extension(path) == ".json";
@@ -83,7 +76,7 @@ FileOutput check_file(const std::string& path, const CheckBatchOptions& options)
     for (const anim::CheckResult& result : results) {
       out.text += anim::report_text(result, path, clearance);
       out.log += check_stats_text(result);
-      out.lines += json_line(anim::report_json(result, path, clearance));
+      out.lines += anim::json_line(anim::report_json(result, path, clearance)) + "\n";
       out.collided |= !result.collisions.empty();
     }
   } catch (const UsageError& e) {  // as main.cpp words each kind for one file

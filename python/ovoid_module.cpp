@@ -170,10 +170,11 @@ void set_frames(ovoid::anim::CheckOptions& options, const py::handle& value) {
   options.last_frame = last;
 }
 
-/// ovoid.check(path, **options): the document `ovoid check PATH --json` writes, as a dict.
-/// Options: animation (name, index or "all"), frames ("A:B" or (A, B)), fps, tolerance,
-/// clearance, proxies — the CLI's options of the same names.
-py::object check_file(const std::string& path, const py::kwargs& kwargs) {
+/// The results of checking `path` under ovoid.check's options: animation (name, index or "all"),
+/// frames ("A:B" or (A, B)), fps, tolerance, clearance, proxies — the CLI's options of the same
+/// names. `make` turns them into text with the GIL released.
+template <class Make>
+std::string check_text(const std::string& path, const py::kwargs& kwargs, Make make) {
   ovoid::anim::CheckOptions options;
   std::string animation;
   for (const auto& item : kwargs) {
@@ -221,9 +222,39 @@ py::object check_file(const std::string& path, const py::kwargs& kwargs) {
     for (const ovoid::anim::Scene& scene : scenes) {
       results.push_back(ovoid::anim::check_scene(scene, options));
     }
-    text = ovoid::anim::file_report_json(results, path, options.clearance).dump();
+    text = make(results, path, options.clearance);
   }
+  return text;
+}
+
+/// ovoid.check(path, **options): the document `ovoid check PATH --json` writes, as a dict.
+py::object check_file(const std::string& path, const py::kwargs& kwargs) {
+  const std::string text = check_text(
+      path, kwargs,
+      [](const std::vector<ovoid::anim::CheckResult>& results, const std::string& p,
+         double clearance) { return ovoid::anim::file_report_json(results, p, clearance).dump(); });
   return py::module_::import("json").attr("loads")(text);
+}
+
+/// ovoid.check_lines(path, **options): the lines `ovoid check PATH --json-lines` writes for the
+/// file (one report per animation), without their newlines, the same bytes.
+py::list check_lines(const std::string& path, const py::kwargs& kwargs) {
+  const std::string text = check_text(
+      path, kwargs,
+      [](const std::vector<ovoid::anim::CheckResult>& results, const std::string& p,
+         double clearance) {
+        std::string lines;
+        for (const ovoid::anim::CheckResult& r : results)
+          lines += ovoid::anim::json_line(ovoid::anim::report_json(r, p, clearance)) + "\n";
+        return lines;
+      });
+  py::list out;
+  std::size_t begin = 0;
+  for (std::size_t end = text.find('\n'); end != std::string::npos;
+       begin = end + 1, end = text.find('\n', begin)) {
+    out.append(py::str(text.substr(begin, end - begin)));
+  }
+  return out;
 }
 
 }  // namespace
@@ -284,4 +315,7 @@ PYBIND11_MODULE(_ovoid, m) {
   m.def("check", &check_file, py::arg("path"),
         "The JSON report of `ovoid check PATH --json` as a dict. Options: animation, frames "
         "('A:B' or (A, B)), fps, tolerance, clearance, proxies.");
+  m.def("check_lines", &check_lines, py::arg("path"),
+        "The lines `ovoid check PATH --json-lines` writes for the file (one compact JSON report "
+        "per animation), as a list of str, byte for byte. Options as ovoid.check.");
 }

@@ -54,7 +54,7 @@ add_dependencies(input_cli_tests ovoid)
 ovoid_test(cli_tests cli/classify_cli_test.cpp cli/render_cli_test.cpp cli/render_clip_cli_test.cpp
   cli/check_cli_test.cpp cli/figures_cli_test.cpp cli/bad_input_test.cpp cli/render_loading_test.cpp
   cli/numbers_cli_test.cpp cli/demo_cli_test.cpp cli/outputs_cli_test.cpp
-  cli/report_page_cli_test.cpp)
+  cli/report_page_cli_test.cpp cli/batch_cli_test.cpp)
 target_link_libraries(cli_tests PRIVATE ovoid_cli ovoid_render nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE OVOID_EXE="$<TARGET_FILE:ovoid>"
                                              OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")

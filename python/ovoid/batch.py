@@ -5,8 +5,9 @@
                            [--tolerance D] [--clearance D] [--proxies]
 
 PATH: clips, scene files (.json) or folders (searched recursively for the extensions below,
-sorted). One Dask task per file, each running ovoid.check (the report of `ovoid check PATH --json`).
-OUT ('-' for stdout) gets one JSON report a line, in input order whatever finished first: a file
+sorted). One Dask task per file, each running ovoid.check_lines: OUT ('-' for stdout) gets the
+lines `ovoid check PATH... --json-lines OUT` writes, byte for byte (up to stats.seconds, the run
+time), one JSON report a line, in input order whatever finished first: a file
 with several animations gives one line per animation, in file order; a file that cannot be
 checked gives {"file": PATH, "error": MESSAGE} and the others still run. `--scheduler local`
 starts a LocalCluster of N worker processes on this machine (one thread each); an ADDRESS
@@ -20,6 +21,7 @@ import os
 import sys
 import tempfile
 
+# The extensions `ovoid check` searches a folder for (app/check_batch.cpp, check_extensions).
 EXTENSIONS = (".bvh", ".gltf", ".glb", ".fbx", ".dae", ".x", ".ase", ".json")
 
 
@@ -43,12 +45,12 @@ def report_lines(path, options):
     import ovoid  # on the worker
 
     try:
-        doc = ovoid.check(path, **options)
+        lines = ovoid.check_lines(path, **options)
     except (ovoid.Error, RuntimeError, ValueError) as e:
-        return [json.dumps({"error": str(e), "file": path}, ensure_ascii=False)], False, True
-    reports = doc["animations"] if "animations" in doc else [doc]
-    collided = any(r.get("collisions") for r in reports)
-    return [json.dumps(r, separators=(",", ":"), ensure_ascii=False) for r in reports], collided, False
+        error = {"error": str(e), "file": path}  # keys in byte order, as the CLI writes them
+        return [json.dumps(error, separators=(",", ":"), ensure_ascii=False)], False, True
+    collided = any(json.loads(line).get("collisions") for line in lines)
+    return lines, collided, False
 
 
 def parse_args(argv):

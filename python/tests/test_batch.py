@@ -5,6 +5,7 @@ Skipped (77) where Debian's python3-distributed is not installed.
 """
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -42,7 +43,8 @@ class Batch(unittest.TestCase):
                                  capture_output=True, text=True, timeout=100)
             self.assertEqual(run.returncode, 2, run.stderr)
             with open(out) as f:
-                lines = [json.loads(line) for line in f]
+                text = f.read()
+            lines = [json.loads(line) for line in text.splitlines()]
         files = expand(inputs)
         self.assertEqual(files[:3], inputs[:3])
         self.assertGreater(len(files), 6)  # the folder was searched
@@ -57,6 +59,17 @@ class Batch(unittest.TestCase):
                 continue
             self.assertEqual(without_seconds(line), without_seconds(expected), path)
         self.assertLess(errors, len(files) // 2)
+        # The same bytes as `ovoid check --json-lines` (up to stats.seconds, the run time).
+        with tempfile.TemporaryDirectory() as d:
+            cli_out = os.path.join(d, "cli.jsonl")
+            cli = subprocess.run([os.environ["OVOID_EXE"], "check", *inputs, "--json-lines",
+                                  cli_out, "--frames", "0:30", "--jobs", "2"],
+                                 capture_output=True, text=True, timeout=100)
+            self.assertEqual(cli.returncode, 2, cli.stderr)
+            with open(cli_out) as f:
+                cli_text = f.read()
+        seconds = re.compile(r'"seconds":[-+0-9.eE]+')
+        self.assertEqual(seconds.sub("T", text), seconds.sub("T", cli_text))
 
 if __name__ == "__main__":
     unittest.main()

@@ -8,6 +8,7 @@ after "ovoid check: error: ".
 import glob
 import json
 import os
+import re
 import subprocess
 import tempfile
 import unittest
@@ -64,6 +65,22 @@ class Check(unittest.TestCase):
         self.assertEqual(ovoid.check(path, frames=(3, 20), tolerance=0.5, clearance=2)["frames"],
                          report["frames"])
         self.assert_same_report(path, ("--fps", "12"), fps=12)
+
+    def test_check_lines_are_the_cli_json_lines_byte_for_byte(self):
+        paths = sorted(glob.glob(os.path.join(SOURCE, "assets", "clips", "demo_*.bvh")))
+        robot = os.path.join(SHARED, "robot_expressive.glb")  # 14 animations: 14 lines
+        if os.path.exists(robot):
+            paths.append(robot)
+        seconds = re.compile(r'"seconds":[-+0-9.eE]+')  # stats.seconds, the run time
+        for path in paths:
+            out = subprocess.run([OVOID_EXE, "check", path, "--json-lines", "-", "--frames",
+                                  "0:5"], capture_output=True)
+            self.assertIn(out.returncode, (0, 1), out.stderr)
+            cli = out.stdout.decode("utf-8").splitlines()
+            got = ovoid.check_lines(path, frames="0:5")
+            self.assertEqual(len(got), len(cli), path)
+            self.assertEqual([seconds.sub("T", line) for line in got],
+                             [seconds.sub("T", line) for line in cli], path)
 
     def test_shared_clips(self):
         clips = sorted(glob.glob(os.path.join(SHARED, "*.bvh")))
