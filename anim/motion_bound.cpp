@@ -68,7 +68,7 @@ MotionBound::MotionBound(const Scene& scene, const std::vector<SceneEllipsoid>& 
     starts_[c] = ch.clip_data.start;
     const size_t n = skeleton.joints.size();
     joints_[c].resize(n);
-    joint_terms_[c].assign(3 * n, 0.0);
+    joint_terms_[c].assign(4 * n, 0.0);
     max_translation[c].assign(n, 0.0);
     world_norm[c].assign(n, 0.0);
     for (size_t j = 0; j < n; ++j) {
@@ -129,12 +129,14 @@ MotionBound::MotionBound(const Scene& scene, const std::vector<SceneEllipsoid>& 
       }
     }
     similar_[c] = uniform;
+    posed_similar_.push_back(uniform && ch.scale > 0 ? 1 : 0);
   }
   std::sort(step_times_.begin(), step_times_.end());
   step_times_.erase(std::unique(step_times_.begin(), step_times_.end()), step_times_.end());
 }
 
-void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out) const {
+void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
+                         const PosedEnds* ends) const {
   for (size_t c = 0; c < joints_.size(); ++c) {
     const double t0 = starts_[c] + tau0, t1 = starts_[c] + tau1;
     std::vector<double>& terms = joint_terms_[c];
@@ -144,18 +146,52 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out) con
       const double w = channel_speed(m.rotation.times, m.rotation.speed, t0, t1);
       const double v = channel_speed(m.translation.times, m.translation.speed, t0, t1);
       const double s = channel_speed(m.scale.times, m.scale.speed, t0, t1);
-      terms[3 * j] = v;
-      terms[3 * j + 1] = w * m.max_scale + s;
-      terms[3 * j + 2] = s;
+      terms[4 * j] = v;
+      terms[4 * j + 1] = w * m.max_scale + s;
+      terms[4 * j + 2] = s;
+      terms[4 * j + 3] = w;
     }
   }
   out.resize(chains_.size());
+  link_terms_.resize(chains_.size());
+  const double span = tau1 - tau0;
   for (size_t e = 0; e < chains_.size(); ++e) {
-    const std::vector<double>& terms = joint_terms_[chains_[e].character];
+    const EllipsoidChain& chain = chains_[e];
+    const std::vector<double>& terms = joint_terms_[chain.character];
+    std::vector<double>& link = link_terms_[e];
+    link.resize(chain.links.size());
     double v = 0.0;
-    for (const ChainLink& l : chains_[e].links)
-      v += l.g * (terms[3 * l.joint] + terms[3 * l.joint + 1] * l.y);
-    out[e] = kMotionSafety * v;
+    for (size_t m = 0; m < chain.links.size(); ++m) {
+      const ChainLink& l = chain.links[m];
+      link[m] = l.g * (terms[4 * l.joint] + terms[4 * l.joint + 1] * l.y);
+      v += link[m];
+    }
+    v *= kMotionSafety;
+    if (ends && posed_similar_[chain.character]) {
+      // The posed lever arms (header comment): ω_j min(G_j s_j Y_j, (L_0 + L_1) / 2 + V span).
+      const Ellipsoid& a = (*ends->world0)[e];
+      const Ellipsoid& b = (*ends->world1)[e];
+      const std::vector<Eigen::Vector3d>& o0 = (*ends->pivots0)[chain.character];
+      const std::vector<Eigen::Vector3d>& o1 = (*ends->pivots1)[chain.character];
+      const std::vector<JointMotion>& motion = joints_[chain.character];
+      double tight = 0.0;
+      for (size_t m = 0; m < chain.links.size(); ++m) {
+        const ChainLink& l = chain.links[m];
+        const double omega = terms[4 * l.joint + 3];
+        const double w = omega * motion[l.joint].max_scale;  // ω_j s_j
+        const double l0 = (a.center() - o0[l.joint]).norm() + a.max_radius();
+        const double l1 = (b.center() - o1[l.joint]).norm() + b.max_radius();
+        // Rounding of the positions: 2^-40 of their magnitudes (far below kMotionSafety's share).
+        const double round = 0x1p-40 * (a.center().norm() + b.center().norm() + o0[l.joint].norm() +
+                                        o1[l.joint].norm() + l0 + l1);
+        const double reach = 0.5 * (l0 + l1) + v * span + round;
+        const double rotation = std::min(l.g * w * l.y, omega * reach);
+        link[m] = l.g * terms[4 * l.joint] + rotation + l.g * terms[4 * l.joint + 2] * l.y;
+        tight += link[m];
+      }
+      v = std::min(v, kMotionSafety * tight);
+    }
+    out[e] = v;
   }
 }
 
@@ -179,17 +215,14 @@ std::pair<double, double> MotionBound::pair_speeds(int i, int j,
   if (ia == a.links.size()) return world;  // two roots of one skeleton
   const std::vector<double>& terms = joint_terms_[a.character];
   for (size_t m = ia; m < a.links.size(); ++m) {
-    if (terms[3 * a.links[m].joint + 2] > 0) return world;  // a common scale changes
+    if (terms[4 * a.links[m].joint + 2] > 0) return world;  // a common scale changes
   }
-  auto below = [&](const EllipsoidChain& chain, size_t end) {
+  auto below = [&](int e, size_t end) {
     double v = 0.0;
-    for (size_t m = 0; m < end; ++m) {
-      const ChainLink& l = chain.links[m];
-      v += l.g * (terms[3 * l.joint] + terms[3 * l.joint + 1] * l.y);
-    }
-    return kMotionSafety * v;
+    for (size_t m = 0; m < end; ++m) v += link_terms_[e][m];
+    return std::min(kMotionSafety * v, speeds[e]);
   };
-  return {below(a, ia), below(b, ib)};
+  return {below(i, ia), below(j, ib)};
 }
 
 }  // namespace ovoid::anim

@@ -16,6 +16,16 @@
 // the key segments the interval meets, so the bound holds over the whole interval with no split at
 // key times (only STEP jumps split: step_times()).
 //
+// Lever arms from the posed ends (speeds() with PosedEnds, characters posed with similarities):
+// for a similarity W'_parent(j) = σQ, |W'_parent(j) Ṙ_j S_j y_j| = σ|ω_j × R_j S_j y_j| <=
+// ω_j |p - o_j|, o_j = W_j(0) the joint's world pivot, so joint j's rotation term is at most ω_j
+// times the world distance from o_j to p. Over [t0, t1] that distance is at most
+// |c(t_k) - o_j(t_k)| + r_max(t_k) + (V_p + V_o)|t - t_k| from either end k (triangle inequality;
+// V the chain bound above, V_o <= V_p as o_j's chain terms are a subset of p's with smaller lever
+// arms), hence at most (L_0 + L_1) / 2 + V_p (t1 - t0) with L_k = |c(t_k) - o_j(t_k)| + r_max(t_k).
+// The term taken is ω_j min(G_j s_j Y_j, that), the chain's lever arm Y_j (a sum of the largest
+// bone lengths, the chain stretched straight) replaced by the pose's own reach where smaller.
+//
 // Pairs on one character: the joints at and above their lowest common joint move both rigidly
 // (pair_speeds), so their relative speed bound leaves those links out.
 //
@@ -29,11 +39,23 @@
 
 #include "anim/pose.h"
 #include "anim/scene.h"
+#include "core/ellipsoid.h"
 
 namespace ovoid::anim {
 
 /// Relative margin on every speed bound (see the header comment).
 inline constexpr double kMotionSafety = 1.001;
+
+/// World positions at an interval's two ends, for the lever arms of the posed ends (see above).
+struct PosedEnds {
+  /// Per character, per joint: the joint's world pivot W_j(0) at tau0 and at tau1 (only the
+  /// characters posed with similarities are read).
+  const std::vector<std::vector<Eigen::Vector3d>>* pivots0 = nullptr;
+  const std::vector<std::vector<Eigen::Vector3d>>* pivots1 = nullptr;
+  /// The scene ellipsoids at tau0 and at tau1.
+  const std::vector<Ellipsoid>* world0 = nullptr;
+  const std::vector<Ellipsoid>* world1 = nullptr;
+};
 
 class MotionBound {
  public:
@@ -42,8 +64,10 @@ class MotionBound {
 
   /// Per ellipsoid: an upper bound of the speed of any of its points (file units per second) over
   /// the offsets [tau0, tau1] from each clip's start (clip time start_c + tau). Written into
-  /// `speeds` (resized).
-  void speeds(double tau0, double tau1, std::vector<double>& speeds) const;
+  /// `speeds` (resized). With `ends` (the poses at tau0 and tau1), the rotation terms of the
+  /// characters posed with similarities use the posed lever arms where smaller.
+  void speeds(double tau0, double tau1, std::vector<double>& speeds,
+              const PosedEnds* ends = nullptr) const;
 
   /// For a pair of ellipsoids (i, j), after speeds(): bounds of their speeds relative to the
   /// frame of their lowest common joint L when both are on one character posed with similarities
@@ -80,6 +104,9 @@ class MotionBound {
   std::vector<EllipsoidChain> chains_;            // per scene ellipsoid
   std::vector<double> step_times_;
   std::vector<char> similar_;  // per character: every scale uniform (rest and keys)
+  /// Whether the character is posed with similarities (uniform scales and placement).
+  std::vector<char> posed_similar_;
+  mutable std::vector<std::vector<double>> link_terms_;   // scratch: per ellipsoid, per link
   mutable std::vector<std::vector<double>> joint_terms_;  // scratch: per character, per joint
 };
 

@@ -288,10 +288,46 @@ void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0,
   if (from < tau1) piece(from, tau1, start, w1, true);
 }
 
+void SweepStage::pivots_at(double tau, std::vector<std::vector<Eigen::Vector3d>>& out) {
+  out.resize(uniform_.size());
+  for (size_t c = 0; c < uniform_.size(); ++c) {
+    if (!uniform_[c]) continue;
+    const size_t joints = similar_[c].size();
+    out[c].resize(joints);
+    for (size_t j = 0; j < joints; ++j)
+      out[c][j] = similar_world(static_cast<int>(c), static_cast<int>(j), tau).translation;
+  }
+}
+
+void SweepStage::speeds_between(double tau0, double tau1, std::vector<double>& out) {
+  const std::vector<Ellipsoid> w0 = pose_all(tau0), w1 = pose_all(tau1);
+  std::vector<std::vector<Eigen::Vector3d>> p0, p1;
+  pivots_at(tau0, p0);
+  pivots_at(tau1, p1);
+  PosedEnds ends;
+  ends.pivots0 = &p0;
+  ends.pivots1 = &p1;
+  ends.world0 = &w0;
+  ends.world1 = &w1;
+  bound_.speeds(tau0, tau1, out, &ends);
+}
+
 void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
                        const std::vector<Ellipsoid>& w1, bool end_is_frame) {
   if (!(tau1 > tau0)) return;
-  bound_.speeds(tau0, tau1, speeds_);
+  if (pivots_tau_ == tau0) {
+    std::swap(pivots0_, pivots1_);
+  } else {
+    pivots_at(tau0, pivots0_);
+  }
+  pivots_at(tau1, pivots1_);
+  pivots_tau_ = tau1;
+  PosedEnds ends;
+  ends.pivots0 = &pivots0_;
+  ends.pivots1 = &pivots1_;
+  ends.world0 = &w0;
+  ends.world1 = &w1;
+  bound_.speeds(tau0, tau1, speeds_, &ends);
   const size_t n = ellipsoids_.size();
   boxes_.resize(n);
   // Every point at time t is within V min(t - t0, t1 - t) <= V (t1 - t0) / 2 of its position at

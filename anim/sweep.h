@@ -33,6 +33,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -141,6 +142,10 @@ class SweepStage {
   std::vector<Ellipsoid> pose_all(double tau);
   /// Ellipsoid i at offset tau.
   Ellipsoid pose_one(int i, double tau);
+  /// The speed bounds the sweep uses over offsets [tau0, tau1] (MotionBound::speeds with the
+  /// lever arms of the poses at both ends), per scene ellipsoid, file units per second.
+  void speeds_between(double tau0, double tau1, std::vector<double>& out);
+  const MotionBound& bound() const { return bound_; }
 
   /// Per pair that met or stayed undecided anywhere, indexed as the pairs were first seen.
   const std::vector<SweptPair>& pairs() const { return pairs_; }
@@ -178,6 +183,11 @@ class SweepStage {
   std::vector<std::vector<Similarity>> similar_;
   std::vector<std::vector<double>> joint_tau_;
   std::vector<char> uniform_;
+  // The joints' world pivots (characters posed with similarities) at a piece's two ends, for the
+  // motion bound's posed lever arms; pivots1_ is kept for the next piece when pivots_tau_ matches.
+  void pivots_at(double tau, std::vector<std::vector<Eigen::Vector3d>>& out);
+  std::vector<std::vector<Eigen::Vector3d>> pivots0_, pivots1_;
+  double pivots_tau_ = std::numeric_limits<double>::quiet_NaN();
   SweepStats stats_;
 };
 

@@ -6,11 +6,13 @@
 
 #include "anim/check.h"
 #include "anim/scene.h"
+#include "anim/sweep.h"
 #include "tests/support/shared_data.h"
 
 namespace {
 
 using namespace ovoid::anim;
+using ovoid::Ellipsoid;
 using Times = std::vector<std::pair<double, double>>;
 
 /// Per pair (names), the union of its times over collisions and contacts.
@@ -90,4 +92,58 @@ TEST_CASE("continuous times hold every meeting of 10x sampling and are found by 
   }
   INFO("pairs at 10x: " << dense_pairs << ", continuous intervals unseen at 1000x: " << between);
   CHECK(dense_pairs > 0);  // the clip has contacts: the comparison means something
+}
+
+TEST_CASE(
+    "the posed motion bound exceeds every displacement on the shared clips, never the chain's",
+    "[anim][sweep][data]") {
+  // Premise of every certificate: no point of an ellipsoid moves faster than the sweep's bound
+  // over an interval (motion_bound.h, the posed lever arms). Measured on every ellipsoid and
+  // every interval of 2 s of each clip by the displacement of the centre and the axis tips
+  // between 16 steps of each interval.
+  const std::string name = GENERATE(as<std::string>{}, "cmu_01_01_forward_jumps.bvh",
+                                    "cmu_60_10_salsa_lead_scaled.bvh", "boxing_toes.bvh");
+  CAPTURE(name);
+  const Scene scene = scenes_from_clip(ovoid::test::shared_data(name), "").at(0);
+  const std::vector<SceneEllipsoid> ellipsoids = scene_ellipsoids(scene);
+  const double fps = scene.characters[0].clip_data.fps;
+  SweepStage stage(
+      scene, ellipsoids, [](int, int) { return true; }, fps, 0);
+  std::vector<double> v, chain;
+  double tightest = 0, gain = 0;
+  long checked = 0;
+  const int steps = 16;
+  for (int k = 1; k <= static_cast<int>(2 * fps); ++k) {
+    const double tau0 = (k - 1) / fps, tau1 = k / fps, dt = (tau1 - tau0) / steps;
+    stage.speeds_between(tau0, tau1, v);
+    stage.bound().speeds(tau0, tau1, chain);
+    std::vector<Ellipsoid> p = stage.pose_all(tau0);
+    for (int s = 1; s <= steps; ++s) {
+      const std::vector<Ellipsoid> q = stage.pose_all(s == steps ? tau1 : tau0 + s * dt);
+      for (size_t i = 0; i < p.size(); ++i) {
+        CHECK(v[i] <= chain[i]);
+        for (int axis = -1; axis < 3; ++axis) {
+          const Eigen::Vector3d a =
+              axis < 0 ? p[i].center()
+                       : Eigen::Vector3d(p[i].center() + p[i].scaled_axes().col(axis));
+          const Eigen::Vector3d b =
+              axis < 0 ? q[i].center()
+                       : Eigen::Vector3d(q[i].center() + q[i].scaled_axes().col(axis));
+          const double moved = (b - a).norm();
+          ++checked;
+          if (!(moved <= v[i] * dt)) {
+            CAPTURE(k, s, i, axis, moved, v[i] * dt);
+            CHECK(moved <= v[i] * dt);
+          }
+          if (v[i] > 0) tightest = std::max(tightest, moved / (v[i] * dt));
+        }
+        if (v[i] > 0) gain = std::max(gain, chain[i] / v[i]);
+      }
+      p = q;
+    }
+  }
+  CHECK(checked > 0);
+  CHECK(tightest > 0.3);  // not vacuous
+  CHECK(gain > 1.5);      // the posed lever arms tighten the chain's bound somewhere
+  UNSCOPED_INFO("largest displacement / bound " << tightest << ", chain / posed " << gain);
 }
