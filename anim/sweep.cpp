@@ -138,9 +138,32 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
     double a, b;
     SweepEvidence ea, eb;
   };
+  // A pair-interval separated (or unknown) at one end and overlapping at the other is swept from
+  // the separated end only: the first meeting instant found from there (to the tolerance) and
+  // everything up to the overlapping end are counted as meeting — a brief separation inside the
+  // contact is not resolved, as for an interval overlapping at both ends (the times stay a
+  // superset). `forward`: overlapping at t1 only, the nodes taken left to right; `backward`:
+  // overlapping at t0 only, right to left. The first node that meets ends the sweep.
+  const bool over0 = e0.state == SweepState::Overlapping;
+  const bool over1 = e1.state == SweepState::Overlapping;
+  const bool forward = over1 && !over0, backward = over0 && !over1;
+  bool done = false;
+  double reach = forward ? t1 : t0;  // forward: least meeting start; backward: greatest end
+  auto meet = [&](double x, double y) {
+    if (forward) {
+      reach = std::min(reach, x);
+      done = true;
+    } else if (backward) {
+      reach = std::max(reach, y);
+      done = true;
+    } else {
+      add_interval(out.meeting, x, y);
+    }
+  };
+  std::vector<std::pair<double, double>> undecided;
   std::vector<Node> stack;
   stack.push_back({t0, t1, e0, e1});
-  while (!stack.empty()) {
+  while (!stack.empty() && !done) {
     const Node node = stack.back();
     stack.pop_back();
     const double lo = node.a + node.ea.radius(va, vb);  // certain up to lo from a
@@ -152,18 +175,18 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
       // Overlapping at both ends of the whole interval, or of a short piece: counted as meeting
       // throughout. A brief separation inside a contact is not looked for (the times stay a
       // superset).
-      add_interval(out.meeting, node.a, node.b);
+      meet(node.a, node.b);
       continue;
     }
     if (lo >= hi) {
-      if (meet_a) add_interval(out.meeting, node.a, std::min(lo, node.b));
-      if (meet_b) add_interval(out.meeting, std::max(hi, node.a), node.b);
+      if (meet_a) meet(node.a, std::min(lo, node.b));
+      if (meet_b) meet(std::max(hi, node.a), node.b);
       continue;
     }
     if (out.evaluations >= max_evaluations) {
-      if (meet_a) add_interval(out.meeting, node.a, lo);
-      add_interval(out.undecided, lo, hi);
-      if (meet_b) add_interval(out.meeting, hi, node.b);
+      if (meet_a) meet(node.a, lo);
+      undecided.push_back({lo, hi});
+      if (meet_b) meet(hi, node.b);
       continue;
     }
     const double m = 0.5 * (lo + hi);
@@ -175,12 +198,35 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
         !(em.state == SweepState::Separated && em.radius(va, vb) >= 0.5 * (hi - lo))) {
       // A short uncovered part whose middle is not separated by more than V (hi - lo) / 2 (or
       // overlaps): counted as meeting.
-      add_interval(out.meeting, meet_a ? node.a : lo, meet_b ? node.b : hi);
+      meet(meet_a ? node.a : lo, meet_b ? node.b : hi);
       continue;
     }
-    stack.push_back({m, node.b, em, node.eb});
-    stack.push_back({node.a, m, node.ea, std::move(em)});
+    if (backward) {
+      stack.push_back({node.a, m, node.ea, em});
+      stack.push_back({m, node.b, std::move(em), node.eb});
+    } else {
+      stack.push_back({m, node.b, em, node.eb});
+      stack.push_back({node.a, m, node.ea, std::move(em)});
+    }
   }
+  if (forward || backward) {
+    // The meeting part runs from the first meeting found to the overlapping end (over1 or over0
+    // guarantees one is found: that end's node meets); undecided parts inside it are dropped.
+    const double from = forward ? reach : t0, to = forward ? t1 : reach;
+    out.meeting.push_back({from, to});
+    std::vector<std::pair<double, double>> kept;
+    for (const auto& u : undecided) {
+      if (u.second > from && u.first < to) {
+        if (u.first < from) kept.push_back({u.first, from});
+        if (u.second > to) kept.push_back({to, u.second});
+      } else {
+        kept.push_back(u);
+      }
+    }
+    undecided = std::move(kept);
+  }
+  std::sort(undecided.begin(), undecided.end());
+  for (const auto& u : undecided) add_interval(out.undecided, u.first, u.second);
   // Pieces closer than the tolerance are one contact (the gaps between them were certified
   // separated, but only just).
   std::vector<std::pair<double, double>> joined;

@@ -26,7 +26,10 @@
 // or in contact); meeting pieces closer than kSweepTimeTolerance are merged. A pair-interval that
 // overlaps at both its ends (the samples) is counted as meeting throughout: a brief separation
 // inside a contact is not resolved (the times stay a superset of the contact; the ends of each
-// contact are found).
+// contact are found). Likewise a pair-interval overlapping at one end only is swept from its
+// other end alone: from the separated end to the first meeting instant found (to the tolerance),
+// and from there to the overlapping end counted as meeting — the contact's start (or end) is
+// found, a separation and re-contact inside the same interval is not resolved.
 //
 // The exact static test (ovoid::classify) still decides the sampled instants: check.cpp adds
 // every sampled meeting frame to the times found here.
