@@ -33,20 +33,24 @@ void fill_channel(const KeyTrack<Value>& track, Rate rate, std::vector<double>* 
 }
 
 /// The largest segment speed of `channel` over clip times (t0, t1); 0 outside the keyed range.
+/// `hint`: the segment holding the previous call's t0 (the sweep's intervals march forward).
 double channel_speed(const std::vector<double>* times, const std::vector<double>& speed, double t0,
-                     double t1) {
+                     double t1, size_t& hint) {
   if (!times || speed.empty()) return 0.0;
   const std::vector<double>& k = *times;
   if (t1 <= k.front() || t0 >= k.back()) return 0.0;
-  // Segments i with [k_i, k_{i+1}] meeting (t0, t1): from the one holding t0 to the last whose
-  // start is before t1.
-  size_t i0 = static_cast<size_t>(std::upper_bound(k.begin(), k.end(), t0) - k.begin());
-  i0 = i0 == 0 ? 0 : i0 - 1;
-  size_t i1 = static_cast<size_t>(std::lower_bound(k.begin(), k.end(), t1) - k.begin());
-  i1 = i1 == 0 ? 0 : i1 - 1;
-  i1 = std::min(i1, speed.size() - 1);
+  // Segments i with [k_i, k_{i+1}] meeting (t0, t1): from the one holding t0 (the last key at
+  // or before t0, or the first) to the last whose start is before t1.
+  const size_t n = k.size();
+  size_t i0 = hint;
+  if (t0 < k.front()) {
+    i0 = 0;
+  } else if (!(i0 + 1 < n && k[i0] <= t0 && k[i0 + 1] > t0)) {
+    i0 = static_cast<size_t>(std::upper_bound(k.begin(), k.end(), t0) - k.begin()) - 1;
+  }
+  hint = i0;
   double v = 0.0;
-  for (size_t i = std::min(i0, i1); i <= i1; ++i) v = std::max(v, speed[i]);
+  for (size_t i = i0; i < speed.size() && k[i] < t1; ++i) v = std::max(v, speed[i]);
   return v;
 }
 
@@ -143,9 +147,10 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
     const size_t n = joints_[c].size();
     for (size_t j = 0; j < n; ++j) {
       const JointMotion& m = joints_[c][j];
-      const double w = channel_speed(m.rotation.times, m.rotation.speed, t0, t1);
-      const double v = channel_speed(m.translation.times, m.translation.speed, t0, t1);
-      const double s = channel_speed(m.scale.times, m.scale.speed, t0, t1);
+      const double w = channel_speed(m.rotation.times, m.rotation.speed, t0, t1, m.rotation.hint);
+      const double v =
+          channel_speed(m.translation.times, m.translation.speed, t0, t1, m.translation.hint);
+      const double s = channel_speed(m.scale.times, m.scale.speed, t0, t1, m.scale.hint);
       terms[4 * j] = v;
       terms[4 * j + 1] = w * m.max_scale + s;
       terms[4 * j + 2] = s;
@@ -175,17 +180,21 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
       const std::vector<Eigen::Vector3d>& o1 = (*ends->pivots1)[chain.character];
       const std::vector<JointMotion>& motion = joints_[chain.character];
       double tight = 0.0;
+      const double norm0 = a.center().norm(), norm1 = b.center().norm();
       for (size_t m = 0; m < chain.links.size(); ++m) {
         const ChainLink& l = chain.links[m];
         const double omega = terms[4 * l.joint + 3];
         const double w = omega * motion[l.joint].max_scale;  // ω_j s_j
-        const double l0 = (a.center() - o0[l.joint]).norm() + a.max_radius();
-        const double l1 = (b.center() - o1[l.joint]).norm() + b.max_radius();
-        // Rounding of the positions: 2^-40 of their magnitudes (far below kMotionSafety's share).
-        const double round = 0x1p-40 * (a.center().norm() + b.center().norm() + o0[l.joint].norm() +
-                                        o1[l.joint].norm() + l0 + l1);
-        const double reach = 0.5 * (l0 + l1) + v * span + round;
-        const double rotation = std::min(l.g * w * l.y, omega * reach);
+        double rotation = 0.0;
+        if (omega > 0) {
+          const double l0 = (a.center() - o0[l.joint]).norm() + a.max_radius();
+          const double l1 = (b.center() - o1[l.joint]).norm() + b.max_radius();
+          // Rounding of the positions: 2^-40 of their magnitudes (|o_j| <= |c| + L), far below
+          // kMotionSafety's share.
+          const double round = 0x1p-39 * (norm0 + norm1 + l0 + l1);
+          const double reach = 0.5 * (l0 + l1) + v * span + round;
+          rotation = std::min(l.g * w * l.y, omega * reach);
+        }
         link[m] = l.g * terms[4 * l.joint] + rotation + l.g * terms[4 * l.joint + 2] * l.y;
         tight += link[m];
       }

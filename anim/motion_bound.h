@@ -84,6 +84,7 @@ class MotionBound {
   struct Channel {
     const std::vector<double>* times = nullptr;  // key times (clip seconds)
     std::vector<double> speed;                   // per key segment
+    mutable size_t hint = 0;                     // the segment of the last query's start
   };
   struct JointMotion {
     Channel rotation, translation, scale;  // ω (rad/s), |ṫ| (units/s), max |ṡ_i| (1/s)

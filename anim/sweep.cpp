@@ -378,12 +378,16 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
   boxes_.resize(n);
   // Every point at time t is within V min(t - t0, t1 - t) <= V (t1 - t0) / 2 of its position at
   // t0 or at t1: the hull of the two boxes grown by that much holds the swept ellipsoid.
+  const bool reuse = end_boxes_tau_ == tau0 && end_boxes_.size() == n;
+  end_boxes_.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const Aabb b0 = w0[i].aabb(), b1 = w1[i].aabb();
+    const Aabb b0 = reuse ? end_boxes_[i] : w0[i].aabb(), b1 = w1[i].aabb();
+    end_boxes_[i] = b1;
     const double grow = speeds_[i] * (tau1 - tau0) * 0.5 * (1 + 1e-9);
     boxes_[i].min = b0.min.cwiseMin(b1.min).array() - grow;
     boxes_[i].max = b0.max.cwiseMax(b1.max).array() + grow;
   }
+  end_boxes_tau_ = tau1;
   for (const BoxPair& pair : broad_.update(boxes_)) {
     const int i = std::min(pair.a, pair.b), j = std::max(pair.a, pair.b);
     if (!checked_(i, j)) continue;

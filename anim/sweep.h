@@ -172,6 +172,8 @@ class SweepStage {
   MotionBound bound_;
   std::vector<double> speeds_;
   std::vector<Aabb> boxes_;
+  std::vector<Aabb> end_boxes_;  // the boxes of the last piece's end poses, at end_boxes_tau_
+  double end_boxes_tau_ = std::numeric_limits<double>::quiet_NaN();
   SweepAndPrune broad_;
   std::vector<SweptPair> pairs_;
   std::vector<int> pair_index_;  // per slot i * n + j (i < j): index into pairs_, or -1
