@@ -214,6 +214,37 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
     // guarantees one is found: that end's node meets); undecided parts inside it are dropped.
     const double from = forward ? reach : t0, to = forward ? t1 : reach;
     out.meeting.push_back({from, to});
+    // The deepest instant of the part (not certified, as SweepStage::deepest_in): a
+    // golden-section search of kSweepSideDeepestSteps poses for the least Perram–Wertheim scale.
+    const double ratio = 0.5 * (std::sqrt(5.0) - 1);
+    double lo = from, hi = to;
+    auto scale_at = [&](double t) {
+      const std::pair<Ellipsoid, Ellipsoid> p = pose(t);
+      ++out.evaluations;
+      SweepEvidence e;
+      e.state = SweepState::Overlapping;
+      e.solved = true;
+      e.contact = contact(p.first, p.second);
+      if (e.contact.scale < 1) note_deepest(t, e);
+      return e.contact.scale;
+    };
+    double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
+    double s1 = scale_at(x1), s2 = scale_at(x2);
+    for (int step = 2; step < kSweepSideDeepestSteps && hi - lo > tolerance; ++step) {
+      if (s1 < s2) {
+        hi = x2;
+        x2 = x1;
+        s2 = s1;
+        x1 = hi - ratio * (hi - lo);
+        s1 = scale_at(x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        s1 = s2;
+        x2 = lo + ratio * (hi - lo);
+        s2 = scale_at(x2);
+      }
+    }
     std::vector<std::pair<double, double>> kept;
     for (const auto& u : undecided) {
       if (u.second > from && u.first < to) {

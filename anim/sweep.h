@@ -53,7 +53,7 @@ namespace ovoid::anim {
 inline constexpr double kSweepTimeTolerance = 1e-6;
 /// The uncovered part of an interval is counted as meeting once it is shorter than this fraction
 /// of the tolerance (so that a start or end lands well within the tolerance).
-inline constexpr double kSweepLeafFraction = 1.0 / 4;
+inline constexpr double kSweepLeafFraction = 1.0 / 64;
 /// Seconds: a piece of an interval that overlaps at both ends and is at most this long is
 /// counted as meeting throughout (a separation that brief inside a contact is not resolved).
 inline constexpr double kSweepContactGap = 1e-4;
@@ -62,6 +62,9 @@ inline constexpr int kSweepMaxEvaluations = 2000;
 /// Seconds: STEP channels jump at their keys; the sweep checks up to this before a jump (the
 /// pose just before it) and from the jump on. A contact that exists only in this gap is missed.
 inline constexpr double kSweepStepGap = 1e-8;
+/// Poses of the golden-section search for the deepest instant of the meeting part of a
+/// pair-interval overlapping at one end only (swept from its separated end).
+inline constexpr int kSweepSideDeepestSteps = 10;
 /// Poses of the golden-section search for the deepest instant of a contact interval.
 inline constexpr int kSweepDeepestSteps = 24;
 
