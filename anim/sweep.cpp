@@ -138,9 +138,32 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
     double a, b;
     SweepEvidence ea, eb;
   };
+  // A pair-interval separated (or unknown) at one end and overlapping at the other is swept from
+  // the separated end only: the first meeting instant found from there (to the tolerance) and
+  // everything up to the overlapping end are counted as meeting — a brief separation inside the
+  // contact is not resolved, as for an interval overlapping at both ends (the times stay a
+  // superset). `forward`: overlapping at t1 only, the nodes taken left to right; `backward`:
+  // overlapping at t0 only, right to left. The first node that meets ends the sweep.
+  const bool over0 = e0.state == SweepState::Overlapping;
+  const bool over1 = e1.state == SweepState::Overlapping;
+  const bool forward = over1 && !over0, backward = over0 && !over1;
+  bool done = false;
+  double reach = forward ? t1 : t0;  // forward: least meeting start; backward: greatest end
+  auto meet = [&](double x, double y) {
+    if (forward) {
+      reach = std::min(reach, x);
+      done = true;
+    } else if (backward) {
+      reach = std::max(reach, y);
+      done = true;
+    } else {
+      add_interval(out.meeting, x, y);
+    }
+  };
+  std::vector<std::pair<double, double>> undecided;
   std::vector<Node> stack;
   stack.push_back({t0, t1, e0, e1});
-  while (!stack.empty()) {
+  while (!stack.empty() && !done) {
     const Node node = stack.back();
     stack.pop_back();
     const double lo = node.a + node.ea.radius(va, vb);  // certain up to lo from a
@@ -152,18 +175,18 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
       // Overlapping at both ends of the whole interval, or of a short piece: counted as meeting
       // throughout. A brief separation inside a contact is not looked for (the times stay a
       // superset).
-      add_interval(out.meeting, node.a, node.b);
+      meet(node.a, node.b);
       continue;
     }
     if (lo >= hi) {
-      if (meet_a) add_interval(out.meeting, node.a, std::min(lo, node.b));
-      if (meet_b) add_interval(out.meeting, std::max(hi, node.a), node.b);
+      if (meet_a) meet(node.a, std::min(lo, node.b));
+      if (meet_b) meet(std::max(hi, node.a), node.b);
       continue;
     }
     if (out.evaluations >= max_evaluations) {
-      if (meet_a) add_interval(out.meeting, node.a, lo);
-      add_interval(out.undecided, lo, hi);
-      if (meet_b) add_interval(out.meeting, hi, node.b);
+      if (meet_a) meet(node.a, lo);
+      undecided.push_back({lo, hi});
+      if (meet_b) meet(hi, node.b);
       continue;
     }
     const double m = 0.5 * (lo + hi);
@@ -175,12 +198,66 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
         !(em.state == SweepState::Separated && em.radius(va, vb) >= 0.5 * (hi - lo))) {
       // A short uncovered part whose middle is not separated by more than V (hi - lo) / 2 (or
       // overlaps): counted as meeting.
-      add_interval(out.meeting, meet_a ? node.a : lo, meet_b ? node.b : hi);
+      meet(meet_a ? node.a : lo, meet_b ? node.b : hi);
       continue;
     }
-    stack.push_back({m, node.b, em, node.eb});
-    stack.push_back({node.a, m, node.ea, std::move(em)});
+    if (backward) {
+      stack.push_back({node.a, m, node.ea, em});
+      stack.push_back({m, node.b, std::move(em), node.eb});
+    } else {
+      stack.push_back({m, node.b, em, node.eb});
+      stack.push_back({node.a, m, node.ea, std::move(em)});
+    }
   }
+  if (forward || backward) {
+    // The meeting part runs from the first meeting found to the overlapping end (over1 or over0
+    // guarantees one is found: that end's node meets); undecided parts inside it are dropped.
+    const double from = forward ? reach : t0, to = forward ? t1 : reach;
+    out.meeting.push_back({from, to});
+    // The deepest instant of the part (not certified, as SweepStage::deepest_in): a
+    // golden-section search of kSweepSideDeepestSteps poses for the least Perram–Wertheim scale.
+    const double ratio = 0.5 * (std::sqrt(5.0) - 1);
+    double lo = from, hi = to;
+    auto scale_at = [&](double t) {
+      const std::pair<Ellipsoid, Ellipsoid> p = pose(t);
+      ++out.evaluations;
+      SweepEvidence e;
+      e.state = SweepState::Overlapping;
+      e.solved = true;
+      e.contact = contact(p.first, p.second);
+      if (e.contact.scale < 1) note_deepest(t, e);
+      return e.contact.scale;
+    };
+    double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
+    double s1 = scale_at(x1), s2 = scale_at(x2);
+    for (int step = 2; step < kSweepSideDeepestSteps && hi - lo > tolerance; ++step) {
+      if (s1 < s2) {
+        hi = x2;
+        x2 = x1;
+        s2 = s1;
+        x1 = hi - ratio * (hi - lo);
+        s1 = scale_at(x1);
+      } else {
+        lo = x1;
+        x1 = x2;
+        s1 = s2;
+        x2 = lo + ratio * (hi - lo);
+        s2 = scale_at(x2);
+      }
+    }
+    std::vector<std::pair<double, double>> kept;
+    for (const auto& u : undecided) {
+      if (u.second > from && u.first < to) {
+        if (u.first < from) kept.push_back({u.first, from});
+        if (u.second > to) kept.push_back({to, u.second});
+      } else {
+        kept.push_back(u);
+      }
+    }
+    undecided = std::move(kept);
+  }
+  std::sort(undecided.begin(), undecided.end());
+  for (const auto& u : undecided) add_interval(out.undecided, u.first, u.second);
   // Pieces closer than the tolerance are one contact (the gaps between them were certified
   // separated, but only just).
   std::vector<std::pair<double, double>> joined;
@@ -288,20 +365,60 @@ void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0,
   if (from < tau1) piece(from, tau1, start, w1, true);
 }
 
+void SweepStage::pivots_at(double tau, std::vector<std::vector<Eigen::Vector3d>>& out) {
+  out.resize(uniform_.size());
+  for (size_t c = 0; c < uniform_.size(); ++c) {
+    if (!uniform_[c]) continue;
+    const size_t joints = similar_[c].size();
+    out[c].resize(joints);
+    for (size_t j = 0; j < joints; ++j)
+      out[c][j] = similar_world(static_cast<int>(c), static_cast<int>(j), tau).translation;
+  }
+}
+
+void SweepStage::speeds_between(double tau0, double tau1, std::vector<double>& out) {
+  const std::vector<Ellipsoid> w0 = pose_all(tau0), w1 = pose_all(tau1);
+  std::vector<std::vector<Eigen::Vector3d>> p0, p1;
+  pivots_at(tau0, p0);
+  pivots_at(tau1, p1);
+  PosedEnds ends;
+  ends.pivots0 = &p0;
+  ends.pivots1 = &p1;
+  ends.world0 = &w0;
+  ends.world1 = &w1;
+  bound_.speeds(tau0, tau1, out, &ends);
+}
+
 void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
                        const std::vector<Ellipsoid>& w1, bool end_is_frame) {
   if (!(tau1 > tau0)) return;
-  bound_.speeds(tau0, tau1, speeds_);
+  if (pivots_tau_ == tau0) {
+    std::swap(pivots0_, pivots1_);
+  } else {
+    pivots_at(tau0, pivots0_);
+  }
+  pivots_at(tau1, pivots1_);
+  pivots_tau_ = tau1;
+  PosedEnds ends;
+  ends.pivots0 = &pivots0_;
+  ends.pivots1 = &pivots1_;
+  ends.world0 = &w0;
+  ends.world1 = &w1;
+  bound_.speeds(tau0, tau1, speeds_, &ends);
   const size_t n = ellipsoids_.size();
   boxes_.resize(n);
   // Every point at time t is within V min(t - t0, t1 - t) <= V (t1 - t0) / 2 of its position at
   // t0 or at t1: the hull of the two boxes grown by that much holds the swept ellipsoid.
+  const bool reuse = end_boxes_tau_ == tau0 && end_boxes_.size() == n;
+  end_boxes_.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const Aabb b0 = w0[i].aabb(), b1 = w1[i].aabb();
+    const Aabb b0 = reuse ? end_boxes_[i] : w0[i].aabb(), b1 = w1[i].aabb();
+    end_boxes_[i] = b1;
     const double grow = speeds_[i] * (tau1 - tau0) * 0.5 * (1 + 1e-9);
     boxes_[i].min = b0.min.cwiseMin(b1.min).array() - grow;
     boxes_[i].max = b0.max.cwiseMax(b1.max).array() + grow;
   }
+  end_boxes_tau_ = tau1;
   for (const BoxPair& pair : broad_.update(boxes_)) {
     const int i = std::min(pair.a, pair.b), j = std::max(pair.a, pair.b);
     if (!checked_(i, j)) continue;

@@ -26,13 +26,17 @@
 // or in contact); meeting pieces closer than kSweepTimeTolerance are merged. A pair-interval that
 // overlaps at both its ends (the samples) is counted as meeting throughout: a brief separation
 // inside a contact is not resolved (the times stay a superset of the contact; the ends of each
-// contact are found).
+// contact are found). Likewise a pair-interval overlapping at one end only is swept from its
+// other end alone: from the separated end to the first meeting instant found (to the tolerance),
+// and from there to the overlapping end counted as meeting — the contact's start (or end) is
+// found, a separation and re-contact inside the same interval is not resolved.
 //
 // The exact static test (ovoid::classify) still decides the sampled instants: check.cpp adds
 // every sampled meeting frame to the times found here.
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -58,6 +62,9 @@ inline constexpr int kSweepMaxEvaluations = 2000;
 /// Seconds: STEP channels jump at their keys; the sweep checks up to this before a jump (the
 /// pose just before it) and from the jump on. A contact that exists only in this gap is missed.
 inline constexpr double kSweepStepGap = 1e-8;
+/// Poses of the golden-section search for the deepest instant of the meeting part of a
+/// pair-interval overlapping at one end only (swept from its separated end).
+inline constexpr int kSweepSideDeepestSteps = 10;
 /// Poses of the golden-section search for the deepest instant of a contact interval.
 inline constexpr int kSweepDeepestSteps = 24;
 
@@ -141,6 +148,10 @@ class SweepStage {
   std::vector<Ellipsoid> pose_all(double tau);
   /// Ellipsoid i at offset tau.
   Ellipsoid pose_one(int i, double tau);
+  /// The speed bounds the sweep uses over offsets [tau0, tau1] (MotionBound::speeds with the
+  /// lever arms of the poses at both ends), per scene ellipsoid, file units per second.
+  void speeds_between(double tau0, double tau1, std::vector<double>& out);
+  const MotionBound& bound() const { return bound_; }
 
   /// Per pair that met or stayed undecided anywhere, indexed as the pairs were first seen.
   const std::vector<SweptPair>& pairs() const { return pairs_; }
@@ -164,6 +175,8 @@ class SweepStage {
   MotionBound bound_;
   std::vector<double> speeds_;
   std::vector<Aabb> boxes_;
+  std::vector<Aabb> end_boxes_;  // the boxes of the last piece's end poses, at end_boxes_tau_
+  double end_boxes_tau_ = std::numeric_limits<double>::quiet_NaN();
   SweepAndPrune broad_;
   std::vector<SweptPair> pairs_;
   std::vector<int> pair_index_;  // per slot i * n + j (i < j): index into pairs_, or -1
@@ -178,6 +191,11 @@ class SweepStage {
   std::vector<std::vector<Similarity>> similar_;
   std::vector<std::vector<double>> joint_tau_;
   std::vector<char> uniform_;
+  // The joints' world pivots (characters posed with similarities) at a piece's two ends, for the
+  // motion bound's posed lever arms; pivots1_ is kept for the next piece when pivots_tau_ matches.
+  void pivots_at(double tau, std::vector<std::vector<Eigen::Vector3d>>& out);
+  std::vector<std::vector<Eigen::Vector3d>> pivots0_, pivots1_;
+  double pivots_tau_ = std::numeric_limits<double>::quiet_NaN();
   SweepStats stats_;
 };
 
