@@ -115,7 +115,7 @@ TEST_CASE(
   std::vector<double> v, chain;
   double tightest = 0, gain = 0;
   long checked = 0;
-  const int steps = 16;
+  const int steps = ovoid::test::kSanitizerStride > 1 ? 4 : 16;  // 4 under the sanitizers
   for (int k = 1; k <= static_cast<int>(2 * fps); ++k) {
     const double tau0 = (k - 1) / fps, tau1 = k / fps, dt = (tau1 - tau0) / steps;
     stage.speeds_between(tau0, tau1, v);
