@@ -162,7 +162,8 @@ TEST_CASE(
   std::cout << name << ": " << frames << " frames (every " << step << "th), " << pair_frames
             << " intersecting pair-frames; checker " << 1e3 * checker_s / frames
             << " ms/frame, brute force " << 1e3 * brute_s / frames << " ms/frame\n";
-  CHECK(pair_frames > 0);
+  // The sanitizer run's sparse frames may all be clean; the Release run's must not be.
+  if (ovoid::test::kSanitizerStride == 1) CHECK(pair_frames > 0);
 }
 
 TEST_CASE("report: precision and recall of the ellipsoid-only answer against the skin's",
@@ -351,7 +352,7 @@ TEST_CASE(
   }
   const ovoid::anim::Scene scene = ovoid::anim::load_scene((dir / "scene.json").string());
   const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, {});
-  const int stride = 2 * ovoid::test::kSanitizerStride;
+  const int stride = 2;  // also under the sanitizers: the arms cross in a few frames only
   std::set<std::tuple<int, std::string, std::string>> reported;
   for (const auto* list : {&r.collisions, &r.contacts}) {
     for (const ovoid::anim::PairSummary& p : *list) {
