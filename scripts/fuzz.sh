@@ -11,6 +11,8 @@ mkdir -p "$build"
 CXX=clang++-14 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DOVOID_BUILD_FUZZ=ON \
   -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" \
   -DOVOID_BUILD_TESTS=OFF -DOVOID_BUILD_BENCH=OFF > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+# Leaks inside assimp's importers on malformed files are assimp's (tests/fuzz/lsan_thirdparty.supp).
+export LSAN_OPTIONS="suppressions=$here/tests/fuzz/lsan_thirdparty.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 targets=(fuzz_pairs_csv fuzz_classify fuzz_scene fuzz_bvh fuzz_bvh_noext fuzz_gltf fuzz_mesh)
 cmake --build "$build" --target "${targets[@]}" -j "$(nproc)"
 for t in "${targets[@]}"; do
