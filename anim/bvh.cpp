@@ -1,11 +1,13 @@
 #include "anim/bvh.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -23,12 +25,25 @@ namespace {
 /// against what the file holds before assimp sees it.
 class BvhValidator {
  public:
-  BvhValidator(const std::string& path, const std::string& text) : path_(path), text_(text) {}
+  /// out: where the hierarchy and the values go (nullptr: check only).
+  BvhValidator(const std::string& path, const std::string& text, BvhFile* out)
+      : path_(path), text_(text), out_(out) {}
 
   BvhFrameCount run() {
     expect("HIERARCHY", "HIERARCHY");
     expect("ROOT", "ROOT");
-    node(1);
+    node(1, -1);
+    // A row holds the joints' values in the order of the joints (assimp's), whatever the
+    // position of each CHANNELS line among the joint's children.
+    static const char* const kChannelNames[] = {"Xposition", "Yposition", "Zposition",
+                                                "Xrotation", "Yrotation", "Zrotation"};
+    for (BvhJoint& joint : joints_) {
+      joint.first_value = static_cast<int>(channel_names_.size());
+      for (const BvhChannel c : joint.channels) {
+        channel_names_.push_back(joint.name + "." + kChannelNames[static_cast<int>(c)]);
+        column_turns_.push_back(c >= BvhChannel::Xrotation);
+      }
+    }
     expect("MOTION", "MOTION");
     if (channels_ == 0) fail(line_, "CHANNELS", "the hierarchy has no channels");
     expect("Frames:", "Frames");
@@ -37,7 +52,7 @@ class BvhValidator {
     const long long declared = frame_count(take("Frames"));
     expect("Frame", "Frame Time");
     expect("Time:", "Frame Time");
-    const std::string time = take("Frame Time");
+    const std::string time(take("Frame Time"));
     const double seconds = number(time, "Frame Time");
     if (!(seconds > 0)) fail(line_, "Frame Time", "must be > 0 (got " + time + ")");
     if (!(seconds >= kMinBvhFrameTime && seconds <= kMaxBvhFrameTime)) {
@@ -45,6 +60,12 @@ class BvhValidator {
            "must be from 1e-06 s (10^6 fps) to 3600 s (one frame an hour) (got " + time + ")");
     }
     count.fps = frame_rate_of(time, seconds);
+    if (out_ != nullptr) {
+      out_->channels = channels_;
+      // At most one value a byte of what follows (each value takes two bytes or more).
+      out_->values.reserve(static_cast<size_t>(
+          std::min<long long>(declared * channels_, static_cast<long long>(text_.size() - pos_))));
+    }
     // The rows: every non-empty line after Frame Time holds exactly one value per channel.
     skip_to_line_end();
     while (pos_ < text_.size()) {
@@ -58,7 +79,10 @@ class BvhValidator {
         while (k < end && !is_space(text_[k])) ++k;
         ++values;
         if (values <= channels_) {
-          number(text_.substr(begin, k - begin), channel_name(values - 1));
+          const double x = number(text_.substr(begin, k - begin), channel_name(values - 1));
+          check_magnitude(x, column_turns_[values - 1] ? kMaxBvhAngle : kMaxBvhLength,
+                          channel_name(values - 1), text_.substr(begin, k - begin));
+          if (out_ != nullptr && count.rows < declared) out_->values.push_back(x);
         }
       }
       if (values > 0) {
@@ -79,6 +103,10 @@ class BvhValidator {
                std::to_string(count.rows) + " motion rows follow");
     }
     count.declared = static_cast<int>(declared);
+    if (out_ != nullptr) {
+      out_->count = count;
+      out_->joints = std::move(joints_);
+    }
     return count;
   }
 
@@ -98,7 +126,7 @@ class BvhValidator {
   /// As assimp's tokenizer: a token that begins with a brace is that brace alone ("}}Spine" is
   /// "}", "}", "Spine"); otherwise it runs to the next white space. (fuzz_bvh found that a
   /// mismatch here lets a file through that assimp fails on, leaking its nodes.)
-  std::string next() {
+  std::string_view next() {
     while (pos_ < text_.size() && is_space(text_[pos_])) {
       if (text_[pos_] == '\n') ++line_;
       ++pos_;
@@ -110,14 +138,14 @@ class BvhValidator {
     return text_.substr(begin, pos_ - begin);
   }
 
-  std::string take(const std::string& field) {
-    std::string token = next();
+  std::string_view take(const std::string& field) {
+    std::string_view token = next();
     if (token.empty()) fail(line_, field, "the file ends here (truncated?)");
     return token;
   }
 
   void expect(const char* word, const std::string& field) {
-    const std::string token = take(field);
+    const std::string_view token = take(field);
     if (token != word)
       fail(line_, field, std::string("expected '") + word + "' (got '" + shown(token) + "')");
   }
@@ -126,7 +154,7 @@ class BvhValidator {
   /// most 18 significant digits before the point and 4 in the exponent: assimp's integer parser
   /// throws on 64-bit overflow, and its BVH reader then leaks the nodes it has built (found by
   /// fuzz_bvh, docs/reliability.md).
-  double number(const std::string& token, const std::string& field) const {
+  double number(std::string_view token, const std::string& field) const {
     size_t i = token[0] == '-' || token[0] == '+' ? 1 : 0;
     bool digits = false;
     while (i < token.size() && token[i] == '0') ++i, digits = true;
@@ -153,13 +181,19 @@ class BvhValidator {
     }
     if (!digits || i != token.size())
       fail(line_, field, "not a number (got '" + shown(token) + "')");
-    const double x = std::strtod(token.c_str(), nullptr);
+    // from_chars: correctly rounded as strtod is, without a copy of the token or the locale.
+    double x = 0.0;
+    const char* begin = token.data() + (token[0] == '+' ? 1 : 0);
+    const std::from_chars_result parsed = std::from_chars(begin, token.data() + token.size(), x);
+    if (parsed.ec == std::errc::result_out_of_range) {
+      x = std::strtod(std::string(token).c_str(), nullptr);  // underflow to 0, or overflow
+    }
     if (!std::isfinite(x)) fail(line_, field, "not finite (got '" + shown(token) + "')");
     return x;
   }
 
   /// A whole number >= 0 (up to kMaxCountDigits digits; compared with the rows present afterwards).
-  long long frame_count(const std::string& token) const {
+  long long frame_count(std::string_view token) const {
     const std::optional<long long> count = parse_count(token);
     if (!count) {
       fail(line_, "Frames", "expected a whole number of frames (got '" + shown(token) + "')");
@@ -178,17 +212,44 @@ class BvhValidator {
     ++line_;
   }
 
-  std::string channel_name(int k) const { return channel_names_[k]; }
+  const std::string& channel_name(int k) const { return channel_names_[k]; }
 
-  void offset(const std::string& joint) {
+  Eigen::Vector3d offset(const std::string& joint) {
+    Eigen::Vector3d v;
+    int k = 0;
     for (const char* axis : {"x", "y", "z"}) {
-      number(take(joint + ".OFFSET"), joint + ".OFFSET." + axis);
+      const std::string_view token = take(joint + ".OFFSET");
+      const std::string field = joint + ".OFFSET." + axis;
+      v[k] = number(token, field);
+      check_magnitude(v[k++], kMaxBvhLength, field, token);
+    }
+    return v;
+  }
+
+  /// Beyond limits.h's bounds a BVH value is corruption, or a unit no check can use: the
+  /// certified test's polynomials in such lengths overflow double.
+  void check_magnitude(double x, double bound, const std::string& field,
+                       std::string_view token) const {
+    if (std::abs(x) > bound) {
+      std::ostringstream limit;
+      limit << bound << (bound == kMaxBvhAngle ? " degrees" : " file units");
+      fail(line_, field, "beyond " + limit.str() + " in magnitude (got '" + shown(token) + "')");
     }
   }
 
-  void node(int depth) {
+  /// Adds a node and returns its index.
+  int add_joint(const std::string& name, int parent, bool end_site) {
+    BvhJoint joint;
+    joint.name = name;
+    joint.parent = parent;
+    joint.end_site = end_site;
+    joints_.push_back(std::move(joint));
+    return static_cast<int>(joints_.size()) - 1;
+  }
+
+  void node(int depth, int parent) {
     if (depth > kMaxDepth) fail(line_, "JOINT", "nested deeper than " + std::to_string(kMaxDepth));
-    const std::string name = take("JOINT");
+    const std::string name(take("JOINT"));
     if (name == "{" || name == "}") fail(line_, "JOINT", "a joint needs a name");
     // Names must be unique: assimp applies every motion channel to the first node of its name, so
     // a second "LeftArm" would move the first one and stand still itself.
@@ -199,38 +260,57 @@ class BvhValidator {
                " and " + std::to_string(line_) + "); joint names must be unique");
     }
     expect("{", name);
+    const int self = add_joint(name, parent, false);
+    std::vector<BvhChannel> list;  // this joint's channels
+    bool has_channels_line = false;
     while (true) {
-      const std::string token = take(name);
-      if (token == "}") return;
+      const std::string_view token = take(name);
+      if (token == "}") {
+        joints_[self].channels = std::move(list);
+        return;
+      }
       if (token == "OFFSET") {
-        offset(name);
+        const Eigen::Vector3d v = offset(name);
+        joints_[self].offset = v;
       } else if (token == "CHANNELS") {
-        const std::string count = take(name + ".CHANNELS");
+        const std::string_view count = take(name + ".CHANNELS");
+        if (has_channels_line) {
+          fail(line_, name + ".CHANNELS", "a second CHANNELS line for the same joint");
+        }
+        has_channels_line = true;
         if (count.size() != 1 || count[0] < '0' || count[0] > '0' + kMaxChannelsPerJoint) {
           fail(line_, name + ".CHANNELS",
                "expected a channel count from 0 to 6 (got '" + shown(count) + "')");
         }
         for (int c = 0; c < count[0] - '0'; ++c) {
-          const std::string channel = take(name + ".CHANNELS");
+          const std::string_view channel = take(name + ".CHANNELS");
           static const char* const kChannels[] = {"Xposition", "Yposition", "Zposition",
                                                   "Xrotation", "Yrotation", "Zrotation"};
-          if (std::none_of(std::begin(kChannels), std::end(kChannels),
-                           [&](const char* k) { return channel == k; })) {
+          const auto known = std::find_if(std::begin(kChannels), std::end(kChannels),
+                                          [&](const char* k) { return channel == k; });
+          if (known == std::end(kChannels)) {
             fail(line_, name + ".CHANNELS",
                  "unknown channel '" + shown(channel) + "' (expected X/Y/Z position/rotation)");
           }
-          channel_names_.push_back(name + "." + channel);
+          const auto type = static_cast<BvhChannel>(known - std::begin(kChannels));
+          if (std::find(list.begin(), list.end(), type) != list.end()) {
+            fail(line_, name + ".CHANNELS",
+                 "channel '" + shown(channel) + "' listed twice for the same joint");
+          }
+          list.push_back(type);
           ++channels_;
         }
       } else if (token == "JOINT") {
-        node(depth + 1);
+        node(depth + 1, self);
       } else if (token == "End") {
         expect("Site", name + ".End Site");
         expect("{", name + ".End Site");
-        std::string t;
+        const int site = add_joint("EndSite_" + name, self, true);
+        std::string_view t;
         while ((t = take(name + ".End Site")) != "}") {
           if (t != "OFFSET") fail(line_, name + ".End Site", "unexpected '" + shown(t) + "'");
-          offset(name + ".End Site");
+          const Eigen::Vector3d v = offset(name + ".End Site");
+          joints_[site].offset = v;
         }
       } else {
         fail(line_, name,
@@ -240,11 +320,14 @@ class BvhValidator {
   }
 
   const std::string& path_;
-  const std::string& text_;
+  std::string_view text_;
+  BvhFile* out_ = nullptr;
   size_t pos_ = 0;
   int line_ = 1;
   int channels_ = 0;
-  std::vector<std::string> channel_names_;
+  std::vector<BvhJoint> joints_;            // the hierarchy, in file order
+  std::vector<std::string> channel_names_;  // per row column: "JOINT.Xrotation"
+  std::vector<char> column_turns_;          // per row column: a rotation channel
   std::map<std::string, int> joint_lines_;  // each joint's name and the line that names it
 };
 
@@ -288,17 +371,32 @@ bool is_bvh_file(const std::string& path) {
   return is_bvh_text(std::string_view(head, static_cast<size_t>(in.gcount())));
 }
 
-BvhFrameCount validate_bvh(const std::string& path) {
-  // A UTF-8 byte order mark is no part of the text, and a CR alone ends a line as CRLF and LF do
-  // (assimp's tokenizer takes all three as white space); line numbers are the file's.
-  const std::string bytes = read_whole_file(path);
-  std::string text;
-  text.reserve(bytes.size());
-  for (size_t i = has_utf8_bom(bytes) ? 3 : 0; i < bytes.size(); ++i) {
-    const bool lone_cr = bytes[i] == '\r' && (i + 1 == bytes.size() || bytes[i + 1] != '\n');
-    text += lone_cr ? '\n' : bytes[i];
+namespace {
+
+/// The text of a BVH file as its reader takes it: without a UTF-8 byte order mark, and with a CR
+/// alone ending a line as CRLF and LF do (assimp's tokenizer takes all three as white space); line
+/// numbers are the file's.
+std::string bvh_text(const std::string& path) {
+  std::string text = read_whole_file(path);
+  if (has_utf8_bom(text)) text.erase(0, 3);
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '\r' && (i + 1 == text.size() || text[i + 1] != '\n')) text[i] = '\n';
   }
-  return BvhValidator(path, text).run();
+  return text;
+}
+
+}  // namespace
+
+BvhFile read_bvh(const std::string& path) {
+  const std::string text = bvh_text(path);
+  BvhFile file;
+  BvhValidator(path, text, &file).run();
+  return file;
+}
+
+BvhFrameCount validate_bvh(const std::string& path) {
+  const std::string text = bvh_text(path);
+  return BvhValidator(path, text, nullptr).run();
 }
 
 }  // namespace ovoid::anim

@@ -133,15 +133,11 @@ double implied_fps(const Clip& clip) {
   return 30.0;
 }
 
-/// bvh_fps: for a BVH, the frame rate read from its text (bvh.h, frame_rate_of). assimp's BVH
-/// keys are at ticks 0, 1, 2, ... (one tick a frame) with 1 / the single-precision frame time as
-/// ticks per second; the text's rate in double replaces it, so frame k is at k / fps exactly.
-Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton,
-                       std::optional<double> bvh_fps, const std::string& path) {
+Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton, const std::string& path) {
   Clip clip;
   clip.name = anim.mName.C_Str();
   clip.tracks.resize(skeleton.joints.size());
-  const double tps = bvh_fps ? *bvh_fps : anim.mTicksPerSecond > 0 ? anim.mTicksPerSecond : 25.0;
+  const double tps = anim.mTicksPerSecond > 0 ? anim.mTicksPerSecond : 25.0;
   double first = INFINITY, last = -INFINITY;
   for (unsigned c = 0; c < anim.mNumChannels; ++c) {
     const aiNodeAnim& ch = *anim.mChannels[c];
@@ -174,7 +170,7 @@ Clip convert_animation(const aiAnimation& anim, const Skeleton& skeleton,
   if (!(first <= last)) first = last = 0.0;
   clip.start = first;
   clip.duration = last - first;
-  clip.fps = bvh_fps ? *bvh_fps : implied_fps(clip);
+  clip.fps = implied_fps(clip);
   return clip;
 }
 
@@ -329,19 +325,14 @@ void mark_bones(const aiScene& scene, const std::set<std::string>& skin_bones,
     const std::string& name = skeleton.joints[j].name;
     const std::string lowered = lower(name);
     const bool leaf = children[j].empty();
-    if (character.is_bvh) {
-      character.is_end_site[j] = leaf && name.rfind("EndSite_", 0) == 0;
-      character.is_bone[j] = !character.is_end_site[j];
+    character.is_end_site[j] =
+        leaf && lowered.size() >= 3 && lowered.compare(lowered.size() - 3, 3, "nub") == 0;
+    if (!skin_bones.empty()) {
+      character.is_bone[j] = skin_bones.count(name) > 0;
     } else {
-      character.is_end_site[j] =
-          leaf && lowered.size() >= 3 && lowered.compare(lowered.size() - 3, 3, "nub") == 0;
-      if (!skin_bones.empty()) {
-        character.is_bone[j] = skin_bones.count(name) > 0;
-      } else {
-        character.is_bone[j] = animated.count(name) > 0 && !character.is_end_site[j];
-      }
+      character.is_bone[j] = animated.count(name) > 0 && !character.is_end_site[j];
     }
-    if (!character.skinned && !character.is_bvh && !character.is_end_site[j] && holds_vertices[j])
+    if (!character.skinned && !character.is_end_site[j] && holds_vertices[j])
       character.is_bone[j] = 1;
     if (is_helper(name) || (is_synthetic_root(name) && !character.is_bone[j]))
       character.is_bone[j] = 0;
@@ -349,6 +340,88 @@ void mark_bones(const aiScene& scene, const std::set<std::string>& skin_bones,
   if (std::none_of(character.is_bone.begin(), character.is_bone.end(), [](char b) { return b; })) {
     character.warnings.push_back(character.path + ": no bones found (no skin, no animated joints)");
   }
+}
+
+/// A BVH character from ovoid's own reader (anim/bvh.h), in double precision. It is what the
+/// assimp route made of a BVH, key for key, less the rounding to single precision: the joints in
+/// the file's order (End Sites named "EndSite_" + parent), each OFFSET as the rest translation;
+/// one clip, "Motion", keyed at every frame k at k / fps seconds: the rotation the product of the
+/// joint's rotation channels in the order its CHANNELS line lists them (degrees), the translation
+/// its position channels where it has them (replacing the OFFSET's coordinate: assimp did so only
+/// for joints with all six channels and ignored the positions of the others), else the OFFSET.
+Character bvh_character(const std::string& path) {
+  const BvhFile file = read_bvh(path);
+  Character character;
+  character.path = path;
+  character.is_bvh = true;
+  const int n = static_cast<int>(file.joints.size());
+  character.is_bone.assign(n, 0);
+  character.is_end_site.assign(n, 0);
+  for (int j = 0; j < n; ++j) {
+    const BvhJoint& b = file.joints[j];
+    Joint joint;
+    joint.name = b.name;
+    joint.parent = b.parent;
+    joint.rest.translation = b.offset;
+    character.skeleton.joints.push_back(joint);
+    character.is_end_site[j] = b.end_site;
+    character.is_bone[j] = !b.end_site && !is_helper(b.name);
+  }
+  Clip clip;
+  clip.name = "Motion";
+  clip.fps = file.count.fps;
+  clip.tracks.resize(n);
+  const int frames = file.frames();
+  const auto key_times = [&](int count) {
+    std::vector<double> times(count);
+    for (int k = 0; k < count; ++k) times[k] = k / clip.fps;
+    return times;
+  };
+  const std::vector<double> all_times = key_times(frames);
+  constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180.0;
+  for (int j = 0; j < n; ++j) {
+    const BvhJoint& b = file.joints[j];
+    if (b.end_site) continue;
+    JointTrack& track = clip.tracks[j];
+    track.scale.times = {0.0};
+    track.scale.values = {Eigen::Vector3d::Ones()};
+    const bool moves = std::any_of(b.channels.begin(), b.channels.end(),
+                                   [](BvhChannel c) { return c <= BvhChannel::Zposition; });
+    const bool turns = std::any_of(b.channels.begin(), b.channels.end(),
+                                   [](BvhChannel c) { return c >= BvhChannel::Xrotation; });
+    track.translation.times = moves ? all_times : std::vector<double>{0.0};
+    track.rotation.times = turns ? all_times : std::vector<double>{0.0};
+    track.translation.values.assign(track.translation.times.size(), b.offset);
+    track.rotation.values.assign(track.rotation.times.size(), Eigen::Quaterniond::Identity());
+    for (int k = 0; k < frames && (moves || turns); ++k) {
+      const double* row = file.values.data() + static_cast<size_t>(k) * file.channels;
+      Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+      for (size_t c = 0; c < b.channels.size(); ++c) {
+        const double v = row[b.first_value + c];
+        const int axis = static_cast<int>(b.channels[c]) % 3;
+        if (b.channels[c] <= BvhChannel::Zposition) {
+          track.translation.values[k][axis] = v;
+        } else {
+          q = q * Eigen::Quaterniond(
+                      Eigen::AngleAxisd(v * kRadiansPerDegree, Eigen::Vector3d::Unit(axis)));
+        }
+      }
+      if (turns) track.rotation.values[k] = q.normalized();
+    }
+    detect_uniform_spacing(track.translation);
+    detect_uniform_spacing(track.rotation);
+    detect_uniform_spacing(track.scale);
+  }
+  clip.start = 0.0;
+  clip.duration = frames > 1 ? all_times.back() : 0.0;
+  if (file.count.declared != file.count.rows) {
+    clip.warnings.push_back(
+        path + ": header says Frames: " + std::to_string(file.count.declared) + " but " +
+        std::to_string(file.count.rows) + " motion rows follow; the first " +
+        std::to_string(std::min(file.count.declared, file.count.rows)) + " are used");
+  }
+  character.clips.push_back(std::move(clip));
+  return character;
 }
 
 }  // namespace
@@ -363,10 +436,9 @@ Character import_character(const std::string& path) {
   // By content, as assimp detects it: a BVH under another name is read, validated and
   // interpreted as a BVH (issue 17).
   character.is_bvh = ext == ".bvh" || is_bvh_file(path);
-  // BVH is checked before assimp reads it: assimp allocates what the header declares (Frames:
-  // 10^9 with three rows is a bad_alloc or the whole memory) and reads values across row ends.
-  BvhFrameCount bvh_count;
-  if (character.is_bvh) bvh_count = validate_bvh(path);
+  // BVH is read by ovoid itself, checked and in double (anim/bvh.h); assimp reads every other
+  // format.
+  if (character.is_bvh) return bvh_character(path);
   prevalidate_mesh_file(path);
   // glTF / GLB: chunk lengths, external URIs (inside the asset's folder), indices, key times and
   // the hierarchy's depth, before assimp reads (issue 17).
@@ -378,30 +450,19 @@ Character import_character(const std::string& path) {
 
   Assimp::Importer importer;
   importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-  const aiScene* scene = nullptr;
-  if (character.is_bvh && has_utf8_bom(read_whole_file(path).substr(0, 3))) {
-    // assimp's BVH reader refuses the byte order mark: it reads the text without it.
-    const std::string text = read_whole_file(path).substr(3);
-    scene = importer.ReadFileFromMemory(text.data(), text.size(), 0, "bvh");
-  } else {
-    scene = importer.ReadFile(path, 0);
-  }
+  const aiScene* scene = importer.ReadFile(path, 0);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     throw InputError(path + ": cannot read (" + importer.GetErrorString() + ")");
   }
   flatten(path, scene->mRootNode, -1, character.skeleton);
-  // BVH's generated stick figure is not the character: no skin, no rigid meshes.
-  const std::set<std::string> skin_bones =
-      character.is_bvh ? std::set<std::string>() : skin_bone_names(*scene);
+  const std::set<std::string> skin_bones = skin_bone_names(*scene);
   if (!skin_bones.empty()) add_skinned_vertices(*scene, character.skeleton, character.skin);
-  if (!character.is_bvh) add_rigid_vertices(*scene, character.skeleton, skin_bones, character.skin);
+  add_rigid_vertices(*scene, character.skeleton, skin_bones, character.skin);
   character.skinned = !skin_bones.empty();
   mark_bones(*scene, skin_bones, character);
 
   for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
-    character.clips.push_back(convert_animation(
-        *scene->mAnimations[a], character.skeleton,
-        character.is_bvh ? std::optional<double>(bvh_count.fps) : std::nullopt, path));
+    character.clips.push_back(convert_animation(*scene->mAnimations[a], character.skeleton, path));
   }
   if (ext == ".gltf" || ext == ".glb") {
     // The file's own JSON is read leniently (assimp accepted the file): a key of an unexpected
@@ -411,12 +472,6 @@ Character import_character(const std::string& path) {
     } catch (const nlohmann::json::exception& e) {
       throw InputError(path + ": animations: " + e.what());
     }
-  }
-  if (character.is_bvh && !character.clips.empty() && bvh_count.declared != bvh_count.rows) {
-    character.clips.front().warnings.push_back(
-        path + ": header says Frames: " + std::to_string(bvh_count.declared) + " but " +
-        std::to_string(bvh_count.rows) + " motion rows follow; the first " +
-        std::to_string(std::min(bvh_count.declared, bvh_count.rows)) + " are used");
   }
   return character;
 }

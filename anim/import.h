@@ -1,30 +1,29 @@
-// ovoid::anim::import_character — skeletons and clips from files, through assimp.
+// ovoid::anim::import_character — skeletons and clips from files: BVH by ovoid's own reader,
+// every other format through assimp.
 //
-// Reads BVH, glTF 2.0 (.gltf/.glb), FBX, Collada (.dae), DirectX (.x), 3ds Max ASCII (.ase) and the
-// other formats assimp 5.2 knows. The node tree becomes the Skeleton (parents first, rest pose =
+// BVH (anim/bvh.h, read_bvh), recognised by content (HIERARCHY first) whatever the file's name, is
+// read in double precision: the joints in file order (End Sites "EndSite_" + parent), rest =
+// OFFSET, one clip "Motion" keyed at every frame (rotations composed in each joint's CHANNELS
+// order, position channels replacing the OFFSET's coordinates); CRLF or CR-only line ends, a
+// UTF-8 byte order mark, the frame rate read from the text (frame_rate_of: 0.0333333 is 30 fps),
+// and a "Frames:" header below the number of motion rows (the header's count is kept; a warning
+// says so; fewer rows than declared are an error).
+//
+// Other formats: glTF 2.0 (.gltf/.glb), FBX, Collada (.dae), DirectX (.x), 3ds Max ASCII (.ase)
+// and the others assimp 5.2 knows. The node tree becomes the Skeleton (parents first, rest pose =
 // the node transforms); every animation becomes a Clip with key times in seconds (ticks divided
-// by ticks per second; assimp's 0 means 25). What assimp adds of its own is kept out of the
-// character: the stick-figure mesh its BVH importer generates is ignored (a BVH has no mesh), and
-// synthetic roots ("$dummy_root", "<ASERoot>", FBX's "RootNode"/pivot nodes) are joints of the tree
-// but never bones.
+// by ticks per second; assimp's 0 means 25). Synthetic roots ("$dummy_root", "<ASERoot>", FBX's
+// "RootNode"/pivot nodes) are joints of the tree but never bones.
 //
 // Bones (the joints that carry ellipsoids): the joints a skin names when the file has skinned
 // meshes; otherwise, for BVH, every joint but the end sites; otherwise the animated joints and
 // the nodes that hold meshes (a rigid body per node).
 //
-// Quirks handled and reported as warnings in the clip:
-// - BVH, recognised by content (HIERARCHY first) whatever the file's name: per-joint channel
-//   orders and mixed orders (assimp composes each joint's rotations in the order its CHANNELS line
-//   gives them), CRLF or CR-only line endings, a UTF-8 byte order mark, the frame rate read from
-//   the text in double (anim/bvh.h, frame_rate_of: 0.0333333 is 30 fps), and a "Frames:" header
-//   below the number of motion rows (assimp keeps the header's count; the warning says so; fewer
-//   rows than declared are an error of validate_bvh).
-// - glTF: assimp 5.2 drops the samplers' interpolation mode. The file's own JSON is read again:
-//   STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
-//   linearly through assimp's values and a warning names them.
-// Errors (missing file, unreadable content, no joints) throw InputError naming the file; BVH
-// files are pre-validated (validate_bvh, anim/bvh.h) so that assimp only ever reads a well-formed
-// one.
+// glTF: assimp 5.2 drops the samplers' interpolation mode. The file's own JSON is read again:
+// STEP samplers are honoured (their tracks are sampled by step), CUBICSPLINE ones are sampled
+// linearly through assimp's values and a warning names them.
+// Errors (missing file, unreadable content, no joints) throw InputError naming the file (BVH: its
+// line and field).
 #pragma once
 
 #include <string>

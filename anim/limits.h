@@ -38,6 +38,12 @@ inline constexpr long long kMaxRenderFrames = 10000;
 inline constexpr double kMinBvhFrameTime = 1e-6;
 inline constexpr double kMaxBvhFrameTime = 3600;
 
+/// The largest magnitude of a BVH OFFSET or position channel (file units) and of a rotation
+/// channel (degrees). ovoid reads BVH in double (issue 15), so 1e308 would be read; the certified
+/// test's polynomials are of degree 8 or more in the lengths and overflow long before. 10^12 file
+/// units is a million kilometres in metres; 10^9 degrees is 2.8 million turns.
+inline constexpr double kMaxBvhLength = 1e12;
+inline constexpr double kMaxBvhAngle = 1e9;
 /// The range of a scene character's "scale" (a unit conversion: nanometres to metres and back).
 inline constexpr double kMinCharacterScale = 1e-9;
 inline constexpr double kMaxCharacterScale = 1e9;

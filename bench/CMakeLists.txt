@@ -61,3 +61,10 @@ target_link_libraries(skin_bench PRIVATE ovoid_skin ovoid_testkit_skin benchmark
                                            ovoid_warnings)
 target_compile_definitions(skin_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --- end skin benchmarks ---
+# --- BVH load benchmark (issue 15) ---
+# ovoid's BVH reader against assimp's, MB/s on the shared clips: build/bench/bvh_load_bench
+add_executable(bvh_load_bench bvh_load_bench.cpp)
+target_link_libraries(bvh_load_bench PRIVATE ovoid_anim assimp::assimp benchmark::benchmark
+                                             ovoid_warnings)
+target_compile_definitions(bvh_load_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# --- end BVH load benchmark ---

@@ -70,11 +70,25 @@ inline std::optional<long long> parse_count(std::string_view token) {
 
 /// The bytes of the file at path. Throws InputError "PATH: cannot open" when it cannot be read.
 inline std::string read_whole_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path + ": cannot open");
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  // One allocation of the file's size and one read; what a stream of unknown size (a pipe, a
+  // file that grows meanwhile) holds beyond it is appended.
+  const std::streamoff size = in.tellg();
+  std::string text;
+  if (size > 0) {
+    text.resize(static_cast<size_t>(size));
+    in.seekg(0);
+    in.read(text.data(), size);
+    text.resize(static_cast<size_t>(in.gcount()));
+    if (in.gcount() < size) return text;
+  } else {
+    in.seekg(0);
+  }
+  in.clear();
+  std::stringstream rest;
+  rest << in.rdbuf();
+  return text + rest.str();
 }
 
 }  // namespace ovoid

@@ -73,6 +73,7 @@ add_test(NAME "assets: make_demo_reach writes the committed demo_reach.glb and i
 ovoid_test(anim_tests
   anim/skeleton_test.cpp
   anim/import_test.cpp
+  anim/bvh_reader_test.cpp
   anim/check_test.cpp
   anim/pair_filter_test.cpp
   anim/pose_test.cpp

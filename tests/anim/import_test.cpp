@@ -49,13 +49,13 @@ Eigen::Vector3d joint_position(const Character& c, const std::string& name, doub
   return world.at(*c.skeleton.find_joint(name)).translation();
 }
 
-/// assimp 5.2 keeps offsets and keys in single precision (ai_real = float) and composes the
-/// channel rotations in float: positions of a few units are good to a few float ulps.
-constexpr double kFloatPositionTolerance = 1e-5;
+/// ovoid reads BVH in double (anim/bvh.h): positions of a few units are good to a few double
+/// ulps (assimp's single-precision route needed 1e-5 here).
+constexpr double kPositionTolerance = 1e-13;
 
 void require_near(const Eigen::Vector3d& got, const Eigen::Vector3d& want) {
   CAPTURE(got.transpose(), want.transpose());
-  REQUIRE((got - want).norm() < kFloatPositionTolerance);
+  REQUIRE((got - want).norm() < kPositionTolerance);
 }
 
 }  // namespace
@@ -154,8 +154,7 @@ TEST_CASE("sampling between frames interpolates positions linearly and rotations
   require_near(joint_position(c, "Child", 0.25), {1, 0, 1});
   const ovoid::anim::Pose pose = ovoid::anim::sample(c.skeleton, c.clips[0], 0.25);
   const Eigen::Quaterniond want(Eigen::AngleAxisd(M_PI / 4, Eigen::Vector3d::UnitZ()));
-  CHECK(pose[*c.skeleton.find_joint("Child")].rotation.angularDistance(want) <
-        kFloatPositionTolerance);
+  CHECK(pose[*c.skeleton.find_joint("Child")].rotation.angularDistance(want) < kPositionTolerance);
   // Clamped outside the keyed range.
   require_near(joint_position(c, "Child", 7.0), {2, 0, 1});
 }
