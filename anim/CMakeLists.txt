@@ -22,6 +22,7 @@ add_library(ovoid_anim STATIC
   sweep_merge.cpp
   tolerance.cpp
   check.cpp
+  fork_join.cpp
   report.cpp
   report_diff.cpp
   report_diff_output.cpp
@@ -34,7 +35,8 @@ add_library(ovoid_anim STATIC
 )
 add_library(ovoid::anim ALIAS ovoid_anim)
 target_include_directories(ovoid_anim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
-target_link_libraries(ovoid_anim PUBLIC ovoid_core nlohmann_json::nlohmann_json
+find_package(Threads REQUIRED)
+target_link_libraries(ovoid_anim PUBLIC ovoid_core nlohmann_json::nlohmann_json Threads::Threads
                                  PRIVATE assimp::assimp $<BUILD_INTERFACE:ovoid_warnings>)
 
 # The skin layer (skin*.cpp: skinning, regions, certified region bounds, trees, exact triangle

@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "anim/fork_join.h"
 #include "anim/limits.h"
 #include "anim/skin_stage.h"
 #include "core/broadphase.h"
@@ -142,17 +143,49 @@ struct FrameLoop {
     frame_contacts.push_back({a, b, relation, c, deep});
   }
 
+  /// The candidate pairs of frame k answered on `threads` threads, each on its own contiguous
+  /// part of the list with its own counters (the narrow phase writes only each pair's own cache
+  /// entry), summed afterwards in thread order: the same answers and counters as one thread.
+  void answer_in_parallel(int k, const std::vector<Ellipsoid>& world) {
+    const int threads = pool->threads();
+    std::vector<CheckStats> part_stats(threads);
+    const size_t count = checked_pairs.size();
+    pool->run([&](int t) {
+      const size_t begin = count * t / threads, end = count * (t + 1) / threads;
+      for (size_t i = begin; i < end; ++i) {
+        const CheckedPair& p = checked_pairs[i];
+        narrow.answer(p.slot, k, p.a, p.b, world, poser.changed(), part_stats[t]);
+      }
+    });
+    for (const CheckStats& s : part_stats) {
+      result.stats.reused += s.reused;
+      result.stats.classified += s.classified;
+      result.stats.contacts += s.contacts;
+      for (size_t d = 0; d < s.decided_by.size(); ++d)
+        result.stats.decided_by[d] += s.decided_by[d];
+    }
+  }
+
   void ellipsoid_pairs(int k) {
     const std::vector<Ellipsoid>& world = poser.world();
     boxes_of(world, 0.5 * options.clearance, boxes);
     const std::vector<BoxPair>& candidates = broad.update(boxes);
     result.stats.candidate_pairs += static_cast<long>(candidates.size());
     count_work(k, candidates.size());
+    checked_pairs.clear();
     for (const BoxPair& pair : candidates) {
       if (!filter.checked(pair.a, pair.b)) continue;
       const auto [a, b] = order.ordered(pair.a, pair.b);
+      checked_pairs.push_back({filter.slot(pair.a, pair.b), a, b});
+    }
+    const bool parallel = pool && checked_pairs.size() >= kParallelPairs;
+    if (parallel) answer_in_parallel(k, world);
+    for (const CheckedPair& p : checked_pairs) {
+      const int a = p.a, b = p.b;
+      // In parallel the answers are in the cache for frame k already; answer() returns them.
       const PairAnswer& answer =
-          narrow.answer(filter.slot(pair.a, pair.b), k, a, b, world, poser.changed(), result.stats);
+          parallel ? narrow.cached(p.slot)
+                   : narrow.answer(p.slot, k, a, b, world, poser.changed(), result.stats);
       if (answer.colliding()) {
         meet(k, a, b, answer.relation, answer.contact, false);
       } else if (answer.near) {
@@ -222,6 +255,14 @@ struct FrameLoop {
   PairSummaries collisions, contacts, near_misses;
   TunnelWatch tunnels;
   std::unique_ptr<SweepStage> sweep;
+  /// Threads for big frames (CheckOptions::threads > 1), started once for the check.
+  std::unique_ptr<ForkJoin> pool = options.threads > 1 ? std::make_unique<ForkJoin>(options.threads)
+                                                       : nullptr;
+  struct CheckedPair {
+    size_t slot;
+    int a, b;  // a before b by name
+  };
+  std::vector<CheckedPair> checked_pairs;  // this frame's candidates that the filter checks
   std::vector<Ellipsoid> previous;
   SweepAndPrune broad;
   std::vector<Aabb> boxes;

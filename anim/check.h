@@ -36,6 +36,10 @@
 
 namespace ovoid::anim {
 
+/// Candidate pairs in a frame from which CheckOptions::threads > 1 splits them among threads
+/// (fewer cost less than waking the threads: about 0.3 us a pair on one thread here).
+inline constexpr size_t kParallelPairs = 256;
+
 /// One pair of one frame whose ellipsoids meet (overlap or touch), as check_scene classified it.
 struct FrameContact {
   int a = -1, b = -1;  ///< indices into CheckResult::names, names[a] < names[b] (byte order)
@@ -62,6 +66,10 @@ struct CheckOptions {
   /// (frames x the rest pose's work a frame) is larger, and stops with an error at the frame where
   /// the work done passes it.
   double max_work = kMaxCheckWork;
+  /// Threads for the candidate pairs of a frame (--jobs with one file): frames with at least
+  /// kParallelPairs candidate pairs split them in equal parts, one a thread; the answers, the
+  /// report and the counters are the same for any number (see check.cpp, ellipsoid_pairs).
+  int threads = 1;
   /// Called every `progress_every` frames with (frames done, frames in range); may be empty.
   std::function<void(int, int)> progress;
   int progress_every = 1000;

@@ -58,6 +58,8 @@ class NarrowPhase {
   /// k, for the world ellipsoids `world` of which `changed` says which moved since frame k - 1.
   const PairAnswer& answer(size_t slot, int k, int a, int b, const std::vector<Ellipsoid>& world,
                            const std::vector<char>& changed, CheckStats& stats);
+  /// The answer last computed for `slot` (by answer()).
+  const PairAnswer& cached(size_t slot) const { return cache_[slot]; }
 
  private:
   std::vector<PairAnswer> cache_;

@@ -513,11 +513,23 @@ std::vector<Scene> scenes_from_clip(const std::string& path, const std::string& 
   c.character = import_character(path);
   c.rig = build_rig(c.character, RigKind::Auto);
   const std::vector<int> picked = pick_animations(c.character, animation);
+  // Each scene holds its own clip (clip_data), not the file's others: the clips are moved out of
+  // the character before it is copied per animation (a copy of every clip per animation was a
+  // tenth of a BVH library's run time).
+  std::vector<Clip> clips = std::move(c.character.clips);
+  c.character.clips.clear();
   std::vector<Scene> scenes;
-  for (int index : picked) {
+  for (size_t p = 0; p < picked.size(); ++p) {
+    const int index = picked[p];
     Scene scene = base;
     SceneCharacter one = c;
-    one.clip_data = index < 0 ? select_clip(c.character, "") : c.character.clips[index];
+    if (index < 0) {
+      one.clip_data = select_clip(c.character, "");
+    } else if (p + 1 == picked.size()) {
+      one.clip_data = std::move(clips[index]);
+    } else {
+      one.clip_data = clips[index];
+    }
     one.animation = index < 0 ? "" : one.clip_data.name;
     scene.characters.push_back(std::move(one));
     scenes.push_back(std::move(scene));

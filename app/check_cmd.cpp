@@ -232,8 +232,9 @@ int run_check(const Args& args) {
                 "write one compact JSON report a line ('-' for stdout), each with its 'file', in "
                 "input order; a file that cannot be checked is {\"error\", \"file\"}");
   parser.option("--jobs", "N",
-                "check N files at a time (default: the number of hardware threads); the output "
-                "is the same for every N");
+                "check N files at a time, or one file's big frames (256 pairs or more) on N "
+                "threads (default: the number of hardware threads); the output is the same for "
+                "every N");
   parser.option("--animation", "NAME|INDEX|all",
                 "which animation of a clip file to check (default: all, each reported)");
   parser.flag("--proxies",
@@ -315,6 +316,8 @@ int run_check(const Args& args) {
       std::filesystem::is_directory(paths.front(), folder_error))
     return run_batch(parser, options, jobs);
   const std::string path = paths.front();
+  // One file: --jobs threads share each big frame's candidate pairs (check.h, threads).
+  options.threads = jobs;
   anim::DiffOptions diff_options;
   diff_options.depth_tolerance = read_depth_tolerance(parser);
   if (parser.has("--depth-tolerance") && !parser.has("--baseline"))

@@ -7,6 +7,8 @@
 //                              (the target: <= 0.1 s after loading)
 //   BM_CheckSalsaPair          the two salsa dancers in one scene (86 ellipsoids)
 //   BM_CheckFourCharacters     four characters (131_01, 131_02, both salsa) side by side
+//   BM_CheckCrowd/T            eight 131_01 walkers crowded together (~1,000 pairs a frame), on
+//                              T threads (CheckOptions::threads), wall time
 //   BM_BroadPhase{Sweep,Brute} the boxes of every frame of a clip: pairs found per frame, time
 //   BM_LongRun100kFrames       issue 7: CMU 131_01 looped to 100,000 frames, checked once
 //   BM_LongRun1000Ellipsoids   issue 7: 131_01 with its rig grown to 1,000 ellipsoids (random
@@ -24,8 +26,8 @@
 #include <random>
 #include <sstream>
 
-#include "anim/scene.h"
 #include "anim/check.h"
+#include "anim/scene.h"
 #include "core/broadphase.h"
 
 namespace {
@@ -155,6 +157,31 @@ void BM_CheckFourCharacters(benchmark::State& state) {
   }
   CheckOptions options;
   options.last_frame = 993;  // the shortest clip
+  run_check(state, scene, options);
+}
+
+/// A crowd: eight copies of CMU 131_01 a few centimetres apart (10 % of the body's size between
+/// neighbours, each turned a little), so that a frame holds about 1,000 checked pairs across the
+/// characters; checked discretely on state.range(0) threads (CheckOptions::threads: the frame's
+/// pairs split among them). Wall time (UseRealTime).
+void BM_CheckCrowd(benchmark::State& state) {
+  const Scene* base = clip_scene("cmu_131_01_mj_start_walk_stop.bvh");
+  if (!base) {
+    state.SkipWithError("shared data file cmu_131_01_mj_start_walk_stop.bvh is absent");
+    return;
+  }
+  Scene scene = *base;
+  scene.characters.clear();
+  for (int c = 0; c < 8; ++c) {
+    SceneCharacter one = base->characters[0];
+    one.name = "walker" + std::to_string(c);
+    one.translation = Eigen::Vector3d(1.5 * c, 0.0, 1.0 * c);  // CMU units: ~17 a body height
+    one.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * c, Eigen::Vector3d::UnitY()));
+    scene.characters.push_back(one);
+  }
+  CheckOptions options;
+  options.discrete = true;
+  options.threads = static_cast<int>(state.range(0));
   run_check(state, scene, options);
 }
 
@@ -318,6 +345,7 @@ BENCHMARK_CAPTURE(BM_CheckClip, bcn_epileptic, std::string("bcn_epileptic.x"))
 BENCHMARK(BM_CheckLooped131)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckSalsaPair)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckFourCharacters)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CheckCrowd)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LongRun100kFrames)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_LongRun1000Ellipsoids)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_BroadPhaseSweep)->Arg(0)->Arg(1);

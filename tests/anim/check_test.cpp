@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -181,12 +182,13 @@ int compare_with_brute_force(const Scene& scene, int first, int last) {
       const FrameContact& c = contacts[k];
       set.insert({names[c.a], names[c.b]});
       const std::vector<ovoid::Ellipsoid>& world = frames.back();
-      contacts_wrong += !(names[c.a] < names[c.b]) ||
-                        c.relation != ovoid::classify(world[c.a], world[c.b]).relation ||
-                        c.collision != (c.relation == ovoid::Relation::Overlapping &&
-                                        ovoid::contact(world[c.a], world[c.b]).depth > r_tolerance) ||
-                        (k > 0 && !(std::tie(names[contacts[k - 1].a], names[contacts[k - 1].b]) <
-                                    std::tie(names[c.a], names[c.b])));
+      contacts_wrong +=
+          !(names[c.a] < names[c.b]) ||
+          c.relation != ovoid::classify(world[c.a], world[c.b]).relation ||
+          c.collision != (c.relation == ovoid::Relation::Overlapping &&
+                          ovoid::contact(world[c.a], world[c.b]).depth > r_tolerance) ||
+          (k > 0 && !(std::tie(names[contacts[k - 1].a], names[contacts[k - 1].b]) <
+                      std::tie(names[c.a], names[c.b])));
     }
     if (set.empty()) observed.erase(frame);
   };
@@ -249,4 +251,53 @@ TEST_CASE("broad phase and skips give brute force's pairs in a two-character sce
       << lead << "\"}, {\"name\": \"follow\", \"clip\": \"" << follow << "\"}]}";
   const Scene scene = load_scene(path);
   CHECK(compare_with_brute_force(scene, 600, 700) == 101);
+}
+
+namespace {
+/// The height of a scene's first character in its rest pose (its bones' extent), file units.
+double walk_size(const Scene& scene) {
+  const Skeleton& skeleton = scene.characters[0].character.skeleton;
+  const std::vector<Eigen::Affine3d> world = forward_kinematics(skeleton, rest_pose(skeleton));
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Affine3d& w : world) box.extend(w.translation());
+  return box.diagonal().norm();
+}
+}  // namespace
+
+TEST_CASE("a big frame's pairs on several threads give the same report and counters as one",
+          "[anim][step][threads]") {
+  // Five copies of the shipped walk, each a few centimetres from the last and a little turned,
+  // so that the frames hold more than kParallelPairs checked pairs across the characters.
+  const Scene walk = scene_from_clip(std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_walk.bvh");
+  Scene scene = walk;
+  scene.characters.clear();
+  for (int c = 0; c < 5; ++c) {
+    SceneCharacter one = walk.characters[0];
+    one.name = "walker" + std::to_string(c);
+    one.translation = Eigen::Vector3d(0.03 * c, 0.0, 0.02 * c) * walk_size(walk);
+    one.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.1 * c, Eigen::Vector3d::UnitY()));
+    scene.characters.push_back(one);
+  }
+  for (const bool discrete : {true, false}) {
+    CAPTURE(discrete);
+    CheckOptions one;
+    one.discrete = discrete;
+    CheckOptions three = one;
+    three.threads = 3;
+    const CheckResult a = check_scene(scene, one);
+    const CheckResult b = check_scene(scene, three);
+    const int frames = a.last_frame - a.first_frame + 1;
+    // Pairs answered (classified or reused) a frame: the checked candidates, split when >= 256.
+    REQUIRE((a.stats.classified + a.stats.reused) / frames >= static_cast<long>(kParallelPairs));
+    REQUIRE(a.stats.classified > 0);
+    CHECK(b.stats.classified == a.stats.classified);
+    CHECK(b.stats.reused == a.stats.reused);
+    CHECK(b.stats.contacts == a.stats.contacts);
+    CHECK(b.stats.decided_by == a.stats.decided_by);
+    nlohmann::json ra = report_json(a, scene.path, 0.0), rb = report_json(b, scene.path, 0.0);
+    ra["stats"].erase("seconds");
+    rb["stats"].erase("seconds");
+    CHECK(ra.dump() == rb.dump());
+    CHECK(!a.collisions.empty());
+  }
 }
