@@ -35,6 +35,39 @@ inline std::string lower_extension(const std::string& path) {
   return lower(std::filesystem::path(path).extension().string());
 }
 
+/// Text as HTML or XML character data or an attribute value: &, <, >, " and ' as references
+/// (&#39;, which both read), and each control byte but tab, LF and CR as '?' (XML 1.0 section
+/// 2.2, Char, admits no other; HTML calls them parse errors). The review page (view/) and the
+/// JUnit reports (io/junit.h) write every text through it.
+inline std::string escape_markup(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char ch : text) {
+    switch (ch) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default: {
+        const auto byte = static_cast<unsigned char>(ch);
+        out += (byte < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') ? '?' : ch;
+      }
+    }
+  }
+  return out;
+}
+
 /// The first kShownTokenLength bytes of token, each control or non-ASCII byte shown as '?', and
 /// "..." when it was longer: what an error message puts between quotes.
 inline std::string shown(std::string_view token) {

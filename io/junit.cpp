@@ -1,4 +1,5 @@
 #include "io/junit.h"
+#include "core/text.h"
 
 #include <cstdio>
 #include <sstream>
@@ -26,36 +27,6 @@ double seconds(const JUnitSuite& suite) {
 
 }  // namespace
 
-std::string xml_escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char ch : text) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default: {
-        const auto byte = static_cast<unsigned char>(ch);
-        // XML 1.0 (section 2.2, Char) admits no control character but tab, LF and CR.
-        out += (byte < 0x20 && ch != '\t' && ch != '\n' && ch != '\r') ? '?' : ch;
-      }
-    }
-  }
-  return out;
-}
-
 std::string junit_xml(const std::vector<JUnitSuite>& suites) {
   int tests = 0, failed = 0;
   double total = 0;
@@ -69,18 +40,18 @@ std::string junit_xml(const std::vector<JUnitSuite>& suites) {
   out << "<testsuites name=\"ovoid\" tests=\"" << tests << "\" failures=\"" << failed
       << "\" errors=\"0\" time=\"" << seconds_text(total) << "\">\n";
   for (const JUnitSuite& s : suites) {
-    out << "  <testsuite name=\"" << xml_escape(s.name) << "\" tests=\"" << s.cases.size()
+    out << "  <testsuite name=\"" << escape_markup(s.name) << "\" tests=\"" << s.cases.size()
         << "\" failures=\"" << failures(s) << "\" errors=\"0\" skipped=\"0\" time=\""
         << seconds_text(seconds(s)) << "\">\n";
     for (const JUnitCase& c : s.cases) {
-      out << "    <testcase classname=\"" << xml_escape(c.classname) << "\" name=\""
-          << xml_escape(c.name) << "\" time=\"" << seconds_text(c.seconds) << "\"";
+      out << "    <testcase classname=\"" << escape_markup(c.classname) << "\" name=\""
+          << escape_markup(c.name) << "\" time=\"" << seconds_text(c.seconds) << "\"";
       if (!c.failed) {
         out << "/>\n";
         continue;
       }
-      out << ">\n      <failure message=\"" << xml_escape(c.failure_message) << "\" type=\""
-          << xml_escape(c.failure_type) << "\">" << xml_escape(c.failure_text)
+      out << ">\n      <failure message=\"" << escape_markup(c.failure_message) << "\" type=\""
+          << escape_markup(c.failure_type) << "\">" << escape_markup(c.failure_text)
           << "</failure>\n    </testcase>\n";
     }
     out << "  </testsuite>\n";

@@ -42,7 +42,4 @@ struct JUnitSuite {
 /// the tests / failures / errors counts and the summed times filled in.
 std::string junit_xml(const std::vector<JUnitSuite>& suites);
 
-/// Text as XML character data or an attribute value (see the file comment).
-std::string xml_escape(std::string_view text);
-
 }  // namespace ovoid::cli

@@ -1,4 +1,5 @@
 #include "view/report_page.h"
+#include "core/text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -157,7 +158,7 @@ std::string summary_html(const json& report, const std::vector<Row>& rows) {
     << report.value("contacts", json::array()).size()
     << " pairs (touching, or shallower than the tolerance)</td></tr>\n";
   h << "<tr><th>Tolerance</th><td>" << number(number_or(report, "tolerance", 0)) << " "
-    << html_escape(units) << " (" << html_escape(string_or(report, "tolerance_origin", "given"))
+    << escape_markup(units) << " (" << escape_markup(string_or(report, "tolerance_origin", "given"))
     << ")</td></tr>\n";
   h << "<tr><th>Answered on</th><td>";
   if (levels.empty()) h << "no pair reported";
@@ -176,7 +177,7 @@ std::string summary_html(const json& report, const std::vector<Row>& rows) {
     << " pairs";
   sep = ": ";
   for (const auto& [reason, count] : reasons) {
-    h << sep << count << " " << html_escape(reason);
+    h << sep << count << " " << escape_markup(reason);
     sep = "; ";
   }
   h << "</td></tr>\n";
@@ -184,7 +185,7 @@ std::string summary_html(const json& report, const std::vector<Row>& rows) {
   if (!warnings.empty()) {
     h << "<tr><th>Warnings</th><td><ul>";
     for (const json& w : warnings)
-      h << "<li>" << html_escape(w.is_string() ? w.get<std::string>() : w.dump()) << "</li>";
+      h << "<li>" << escape_markup(w.is_string() ? w.get<std::string>() : w.dump()) << "</li>";
     h << "</ul></td></tr>\n";
   }
   h << "</table>\n";
@@ -192,9 +193,9 @@ std::string summary_html(const json& report, const std::vector<Row>& rows) {
     h << "<details><summary>Skipped pairs and why</summary>\n<table class=\"skipped-pairs\">"
          "<tr><th>a</th><th>b</th><th>reason</th></tr>\n";
     for (const json& k : report["skipped"]) {
-      h << "<tr><td>" << html_escape(string_or(k, "a", "")) << "</td><td>"
-        << html_escape(string_or(k, "b", "")) << "</td><td>"
-        << html_escape(string_or(k, "reason", "")) << "</td></tr>\n";
+      h << "<tr><td>" << escape_markup(string_or(k, "a", "")) << "</td><td>"
+        << escape_markup(string_or(k, "b", "")) << "</td><td>"
+        << escape_markup(string_or(k, "reason", "")) << "</td></tr>\n";
     }
     h << "</table></details>\n";
   }
@@ -214,32 +215,6 @@ svg.timeline{display:block}.legend span{display:inline-block;width:.9em;height:.
 vertical-align:middle;margin:0 .3em 0 1em})";
 
 }  // namespace
-
-std::string html_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&#39;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::string timeline_svg(const json& pair, double start, double duration, double fps,
                          const std::string& color, int width) {
@@ -312,9 +287,9 @@ ReportPage write_report_page(const std::string& dir, const std::vector<ReportSec
     const double duration = fps > 0 ? report.value("frames", 0L) / fps : 0.0;
     const std::string id = "report-" + std::to_string(section);
     body << "<section class=\"report\" id=\"" << id << "\">\n<h2>"
-         << html_escape(string_or(report, "file", "?"));
+         << escape_markup(string_or(report, "file", "?"));
     if (!string_or(report, "animation", "").empty())
-      body << " — " << html_escape(string_or(report, "animation", ""));
+      body << " — " << escape_markup(string_or(report, "animation", ""));
     body << "</h2>\n" << summary_html(report, rows);
     body << "<p class=\"legend\">Timeline over " << fixed(duration, 3) << " s:"
          << "<span style=\"background:" << kCollisionColor << "\"></span>collision (frames)"
@@ -329,19 +304,19 @@ ReportPage write_report_page(const std::string& dir, const std::vector<ReportSec
       const json& p = *r.pair;
       const std::string a = string_or(p, "a", ""), b = string_or(p, "b", "");
       body << "<tr class=\"pair " << (r.collision ? "collision" : "contact") << "\" data-a=\""
-           << html_escape(a) << "\" data-b=\"" << html_escape(b) << "\"><td>" << r.number
+           << escape_markup(a) << "\" data-b=\"" << escape_markup(b) << "\"><td>" << r.number
            << "</td><td>";
       if (!r.picture.empty()) body << "<a href=\"#" << id << "-pair-" << r.number << "\">";
-      body << html_escape(a) << " – " << html_escape(b);
+      body << escape_markup(a) << " – " << escape_markup(b);
       if (!r.picture.empty()) body << "</a>";
       body << "</td><td class=\"kind\">" << (r.collision ? "collision" : "contact") << "</td><td>"
            << intervals_text(p) << "</td><td>frame " << p.value("deepest_frame", 0L) << ", "
            << fixed(number_or(p, "deepest_time", 0), 3) << " s</td><td>"
-           << number(number_or(p, "max_depth", 0)) << " " << html_escape(units) << "</td><td>"
+           << number(number_or(p, "max_depth", 0)) << " " << escape_markup(units) << "</td><td>"
            << (p.contains("min_scale") && p["min_scale"].is_number()
                    ? number(p["min_scale"].get<double>())
                    : std::string("—"))
-           << "</td><td>" << html_escape(string_or(p, "level", "ellipsoids")) << "</td><td>"
+           << "</td><td>" << escape_markup(string_or(p, "level", "ellipsoids")) << "</td><td>"
            << timeline_svg(p, start, duration, fps, r.collision ? kCollisionColor : kContactColor)
            << "</td></tr>\n";
     }
@@ -353,28 +328,28 @@ ReportPage write_report_page(const std::string& dir, const std::vector<ReportSec
       ++drawn;
       const json& p = *r.pair;
       body << "<figure id=\"" << id << "-pair-" << r.number << "\"><div><figcaption>" << r.number
-           << ". " << html_escape(string_or(p, "a", "")) << " – "
-           << html_escape(string_or(p, "b", "")) << ", deepest at frame "
+           << ". " << escape_markup(string_or(p, "a", "")) << " – "
+           << escape_markup(string_or(p, "b", "")) << ", deepest at frame "
            << p.value("deepest_frame", 0L) << " (" << fixed(number_or(p, "deepest_time", 0), 3)
-           << " s), " << number(number_or(p, "max_depth", 0)) << " " << html_escape(units)
-           << "</figcaption><img src=\"" << html_escape(r.picture) << "\" width=\"" << o.width
+           << " s), " << number(number_or(p, "max_depth", 0)) << " " << escape_markup(units)
+           << "</figcaption><img src=\"" << escape_markup(r.picture) << "\" width=\"" << o.width
            << "\" height=\"" << o.height << "\" alt=\"frame " << p.value("deepest_frame", 0L)
-           << ", the pair in red\"></div><pre class=\"json\">" << html_escape(p.dump(2))
+           << ", the pair in red\"></div><pre class=\"json\">" << escape_markup(p.dump(2))
            << "</pre></figure>\n";
     }
     if (drawn < static_cast<int>(rows.size()) && s.scene != nullptr && o.pictures)
       body << "<p>Pictures of the " << drawn << " deepest of the " << rows.size()
            << " pairs.</p>\n";
     body << "<details><summary>JSON report (<a href=\"" << json_name << "\">" << json_name
-         << "</a>)</summary><pre class=\"report-json\">" << html_escape(report.dump(2))
+         << "</a>)</summary><pre class=\"report-json\">" << escape_markup(report.dump(2))
          << "</pre></details>\n</section>\n";
     page.pairs += static_cast<int>(rows.size());
   }
   std::ostringstream html;
   html
       << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
-      << html_escape(o.title) << "</title>\n<style>\n"
-      << kStyle << "\n</style>\n</head>\n<body>\n<h1>" << html_escape(o.title) << "</h1>\n<p>"
+      << escape_markup(o.title) << "</title>\n<style>\n"
+      << kStyle << "\n</style>\n</head>\n<body>\n<h1>" << escape_markup(o.title) << "</h1>\n<p>"
       << sections.size() << (sections.size() == 1 ? " report" : " reports")
       << ". Red: a collision (deeper than the tolerance); amber: a contact. Each picture shows the "
          "pair's deepest frame with only that pair red.</p>\n"

@@ -56,7 +56,4 @@ ReportPage write_report_page(const std::string& dir, const std::vector<ReportSec
 std::string timeline_svg(const nlohmann::json& pair, double start, double duration, double fps,
                          const std::string& color, int width = 480);
 
-/// Text with &, <, >, " and ' escaped for HTML.
-std::string html_escape(const std::string& text);
-
 }  // namespace ovoid::view

@@ -2,6 +2,7 @@
 // only the schema's elements and attributes, the counts it states are the counts it holds, and
 // names that XML reserves come back as written.
 #include "io/junit.h"
+#include "core/text.h"
 
 #include <catch2/catch.hpp>
 
@@ -51,7 +52,7 @@ TEST_CASE("JUnit XML parses, counts its cases and failures, and escapes names", 
   // A control character XML 1.0 cannot hold becomes '?'.
   CHECK(cases[2]->attributes.at("name") == "bell?.bvh");
   CHECK(cases[0]->all("failure").empty());
-  CHECK(ovoid::cli::xml_escape("a<b>&\"'") == "a&lt;b&gt;&amp;&quot;&apos;");
+  CHECK(ovoid::escape_markup("a<b>&\"'\x01") == "a&lt;b&gt;&amp;&quot;&#39;?");
 }
 
 TEST_CASE("the schema check catches what the JUnit schema forbids", "[cli][junit]") {

@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 
+#include "core/text.h"
 #include "render/image.h"
 #include "tests/support/cli_run.h"
 #include "view/report_page.h"
@@ -74,7 +75,7 @@ TEST_CASE("a timeline's bars span their frames' times and its thin bars the cont
   CHECK(svg.find("class=\"sampled\" x=\"120.00\" y=\"0\" width=\"120.00\"") != std::string::npos);
   CHECK(svg.find("class=\"continuous\" x=\"360.00\" y=\"15\" width=\"60.00\"") !=
         std::string::npos);
-  CHECK(ovoid::view::html_escape("a<b & \"c\"") == "a&lt;b &amp; &quot;c&quot;");
+  CHECK(ovoid::escape_markup("a<b & \"c\"") == "a&lt;b &amp; &quot;c&quot;");
 }
 
 TEST_CASE("demo writes a report page for its clips and prints its path", "[cli][demo][html]") {
