@@ -9,6 +9,7 @@
 
 #include "app/commands.h"
 #include "core/classify.h"
+#include "core/classify_batch.h"
 #include "io/options.h"
 #include "io/output.h"
 #include "io/pairs_csv.h"
@@ -39,32 +40,41 @@ int run_classify(const Args& args) {
   const bool want_json = parser.has("--json");
   if (want_json && parser.value("--json").empty()) throw option_error("--json", "empty path");
 
-  // Each row is classified as it is read, in batches (so that the time measured is the
+  // Each row is classified as it is read, in blocks (so that the time measured is the
   // classifier's), and only its answer is kept: a byte for the relation and one for the decider,
   // plus its line for --json. Nothing is printed before the whole file has been read and validated.
+  // The certified method runs on the block through classify_batch (core/classify_batch.h: the
+  // scalar classify's relations, pair by pair, its cheap levels in SIMD).
   std::array<long, 3> counts{};
   std::array<long, kDeciderCount> deciders{};
   std::vector<uint8_t> relations, decided_by;
   std::vector<int> lines;
   std::vector<PairRow> batch;
+  std::vector<ClassifyResult> results;
   constexpr size_t kBatch = 4096;
   batch.reserve(kBatch);
   double ms = 0;
-  auto classify_batch = [&] {
+  auto classify_block = [&] {
+    if (batch.empty()) return;
     const auto start = std::chrono::steady_clock::now();
-    for (const PairRow& row : batch) {
+    if (*method == Method::Certified) {
+      results.resize(batch.size());
+      classify_batch_strided(&batch[0].a, &batch[0].b, sizeof(PairRow), batch.size(),
+                             results.data());
+    }
+    for (size_t i = 0; i < batch.size(); ++i) {
       Relation relation;
       if (*method == Method::Certified) {
-        const ClassifyResult r = classify(row.a, row.b);
+        const ClassifyResult& r = results[i];
         relation = r.relation;
         ++deciders[static_cast<int>(r.decided_by)];
         if (want_json) decided_by.push_back(static_cast<uint8_t>(r.decided_by));
       } else {
-        relation = classify_with(*method, row.a, row.b);
+        relation = classify_with(*method, batch[i].a, batch[i].b);
       }
       ++counts[static_cast<int>(relation)];
       relations.push_back(static_cast<uint8_t>(relation));
-      if (want_json) lines.push_back(row.line);
+      if (want_json) lines.push_back(batch[i].line);
     }
     ms +=
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -72,9 +82,9 @@ int run_classify(const Args& args) {
   };
   for_each_pair_row(path, [&](const PairRow& row) {
     batch.push_back(row);
-    if (batch.size() == kBatch) classify_batch();
+    if (batch.size() == kBatch) classify_block();
   });
-  classify_batch();
+  classify_block();
   // The outputs are opened once the input is known good and before anything is printed.
   OutputFile json(parser.value("--json"));
 

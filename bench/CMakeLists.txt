@@ -61,3 +61,8 @@ target_link_libraries(skin_bench PRIVATE ovoid_skin ovoid_testkit_skin benchmark
                                            ovoid_warnings)
 target_compile_definitions(skin_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --- end skin benchmarks ---
+# --- classify throughput (issue 15) ---
+# The pair CSVs that bench/classify_throughput.sh times `ovoid classify` on.
+add_executable(ovoid_make_pairs_csv make_pairs_csv.cpp)
+target_link_libraries(ovoid_make_pairs_csv PRIVATE ovoid_io ovoid_testkit ovoid_core ovoid_warnings)
+# --- end classify throughput ---

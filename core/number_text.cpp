@@ -1,13 +1,24 @@
 #include "core/number_text.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <string>
+#include <system_error>
 
 namespace ovoid {
 
 NumberText read_number(std::string_view text) {
   if (text.empty()) return {0, NumberError::Empty};
+  // Fast path: std::from_chars (libstdc++ 12: Lemire's fast_float algorithm) rounds correctly, as
+  // strtod does, so where it reads the whole text as a finite double that double is strtod's.
+  // Its syntax is a subset of strtod's decimal one (no leading space, '+' or hexadecimal), and
+  // it reports underflow as an error; everything it does not take goes to strtod below, which
+  // decides (and words) the rest exactly as before. About 10x faster than strtod on 17 digits.
+  double fast = 0;
+  const std::from_chars_result r = std::from_chars(text.data(), text.data() + text.size(), fast);
+  if (r.ec == std::errc() && r.ptr == text.data() + text.size() && std::isfinite(fast))
+    return {fast, NumberError::None};
   const std::string copy(text);  // strtod needs a terminated string
   char* end = nullptr;
   const double value = std::strtod(copy.c_str(), &end);

@@ -1,5 +1,6 @@
 #include "io/pairs_csv.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,17 +31,43 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> fields;
+/// The line's comma-separated fields, trimmed, the first kFields of them into `fields`; returns how
+/// many there are (more than kFields too). No allocation: this runs once per row.
+int split(std::string_view line, std::string_view (&fields)[kFields]) {
+  int count = 0;
   size_t start = 0;
   while (true) {
     const size_t comma = line.find(',', start);
-    fields.push_back(trim(line.substr(
-        start, comma == std::string_view::npos ? std::string_view::npos : comma - start)));
-    if (comma == std::string_view::npos) break;
+    if (count < kFields) {
+      fields[count] = trim(line.substr(
+          start, comma == std::string_view::npos ? std::string_view::npos : comma - start));
+    }
+    ++count;
+    if (comma == std::string_view::npos) return count;
     start = comma + 1;
   }
-  return fields;
+}
+
+/// The 20 numbers of a plain data row in one pass: every field a decimal number that
+/// std::from_chars reads to a finite double, with only spaces or tabs (and a CR) around it — what
+/// format_pair_row and most tools write. Returns false on anything else; that row then goes through
+/// split and read_number, which read every plain row to the same doubles (read_number's own fast
+/// path is this from_chars) and word the error of a bad one, so this changes the speed only. A
+/// NUL byte is never a plain row's: it is no digit, sign, point, space or comma.
+bool read_plain_row(std::string_view line, double (&v)[kFields]) {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  for (int i = 0; i < kFields; ++i) {
+    while (p != end && (*p == ' ' || *p == '\t')) ++p;
+    const std::from_chars_result r = std::from_chars(p, end, v[i]);
+    if (r.ec != std::errc() || !std::isfinite(v[i])) return false;
+    p = r.ptr;
+    while (p != end && (*p == ' ' || *p == '\t' || *p == '\r')) ++p;
+    if (i + 1 == kFields) break;
+    if (p == end || *p != ',') return false;
+    ++p;
+  }
+  return p == end;
 }
 
 double parse_number(std::string_view field, const std::string& name, int line, int index) {
@@ -95,25 +122,29 @@ void scan_pairs_csv(NextLine next_line, const std::string& name,
     if (line_number == 1 && raw.substr(0, 3) == "\xEF\xBB\xBF") raw.remove_prefix(3);  // BOM
     const std::string_view line = trim(raw);
     if (line.empty() || line.front() == '#') continue;
-    if (line.find('\0') != std::string_view::npos)
-      throw input_error(name, line_number, "", "binary data (NUL byte) in a text file");
-    const std::vector<std::string_view> fields = split(line);
-    if (!seen_header) {
-      bool ok = fields.size() == kFields;
-      for (int i = 0; ok && i < kFields; ++i) ok = fields[i] == kNames[i];
-      if (!ok)
-        throw input_error(name, line_number, "", "header must be '" + pairs_csv_header() + "'",
-                          quote_input(line));
-      seen_header = true;
-      continue;
-    }
-    if (fields.size() != kFields) {
-      throw input_error(
-          name, line_number, "",
-          "expected " + std::to_string(kFields) + " fields, got " + std::to_string(fields.size()));
-    }
     double v[kFields];
-    for (int i = 0; i < kFields; ++i) v[i] = parse_number(fields[i], name, line_number, i);
+    if (!seen_header || !read_plain_row(line, v)) {
+      // The general reader: the header, and any row that is not plain (errors included).
+      if (line.find('\0') != std::string_view::npos)
+        throw input_error(name, line_number, "", "binary data (NUL byte) in a text file");
+      std::string_view fields[kFields];
+      const int field_count = split(line, fields);
+      if (!seen_header) {
+        bool ok = field_count == kFields;
+        for (int i = 0; ok && i < kFields; ++i) ok = fields[i] == kNames[i];
+        if (!ok)
+          throw input_error(name, line_number, "", "header must be '" + pairs_csv_header() + "'",
+                            quote_input(line));
+        seen_header = true;
+        continue;
+      }
+      if (field_count != kFields) {
+        throw input_error(
+            name, line_number, "",
+            "expected " + std::to_string(kFields) + " fields, got " + std::to_string(field_count));
+      }
+      for (int i = 0; i < kFields; ++i) v[i] = parse_number(fields[i], name, line_number, i);
+    }
     on_row(PairRow{line_number, parse_ellipsoid(v, 0, name, line_number),
                    parse_ellipsoid(v + 10, 10, name, line_number)});
   }

@@ -2,7 +2,13 @@
 #include "core/number_text.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <random>
 #include <string>
 
 using ovoid::NumberError;
@@ -54,4 +60,34 @@ TEST_CASE("read_number rejects what has no finite nearest double", "[number]") {
     CHECK(read_number(c.text).error == c.error);
     CHECK(std::string(ovoid::to_string(c.error)).size() > 0);
   }
+}
+
+TEST_CASE("read_number gives strtod's double for every text strtod reads whole", "[number]") {
+  // read_number takes std::from_chars's answer where it reads the whole text and strtod's
+  // elsewhere; both round correctly, so on any text the two must agree bit for bit. Random
+  // doubles over the whole exponent range (subnormals included) printed in several formats.
+  const std::uint32_t seed = 15002;
+  std::mt19937_64 rng(seed);
+  CAPTURE(seed);
+  const char* formats[] = {"%.17g", "%.16g", "%.6g", "%.3e", "%a", "%.20f", "%+.17g", " %.9g"};
+  int read = 0, strtod_differs = 0;
+  for (int i = 0; i < 20000; ++i) {
+    std::uint64_t bits = rng();
+    if (i % 10 == 0) bits &= 0x800fffffffffffffull;  // subnormal
+    double x;
+    std::memcpy(&x, &bits, sizeof x);
+    if (!std::isfinite(x)) continue;
+    for (const char* format : formats) {
+      char text[512];
+      std::snprintf(text, sizeof text, format, x);
+      char* end = nullptr;
+      const double expected = std::strtod(text, &end);
+      if (*end != '\0' || !std::isfinite(expected)) continue;
+      const ovoid::NumberText n = read_number(text);
+      ++read;
+      strtod_differs += n.error != NumberError::None || std::memcmp(&n.value, &expected, 8) != 0;
+    }
+  }
+  CHECK(read > 100000);
+  CHECK(strtod_differs == 0);
 }
