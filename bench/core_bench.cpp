@@ -176,6 +176,48 @@ void BM_classify_batch(benchmark::State& state, const std::string& set_name) {
   state.SetLabel(ovoid::classify_batch_target());
 }
 
+// classify_batch on pairs in columns (EllipsoidColumns, built once before timing: their build is
+// BM_columns_build), the whole set per iteration; ns_per_pair as above.
+void BM_classify_columns(benchmark::State& state, const std::string& set_name) {
+  const PairSet& set = pairs_named(set_name);
+  std::vector<Ellipsoid> a, b;
+  for (const auto& p : set.pairs) {
+    a.push_back(p.a);
+    b.push_back(p.b);
+  }
+  const ovoid::EllipsoidColumns ca(a), cb(b);
+  std::vector<ovoid::ClassifyResult> out(a.size());
+  ovoid::classify_batch(ca, cb, out.data());
+  count_errors(state, set, [&](size_t i) { return ovoid::collides(out[i].relation); });
+  for (auto _ : state) {
+    ovoid::classify_batch(ca, cb, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(a.size()));
+  state.counters["ns_per_pair"] = benchmark::Counter(
+      static_cast<double>(a.size()) * 1e-9,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(ovoid::classify_batch_target());
+}
+
+// Building the columns of both ellipsoids of every pair of the generic set; ns_per_pair.
+void BM_columns_build(benchmark::State& state) {
+  std::vector<Ellipsoid> a, b;
+  for (const auto& p : generic_pairs().pairs) {
+    a.push_back(p.a);
+    b.push_back(p.b);
+  }
+  for (auto _ : state) {
+    const ovoid::EllipsoidColumns ca(a), cb(b);
+    benchmark::DoNotOptimize(ca.column(0));
+    benchmark::DoNotOptimize(cb.column(0));
+  }
+  state.counters["ns_per_pair"] = benchmark::Counter(
+      static_cast<double>(a.size()) * 1e-9,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_exact_level(benchmark::State& state, const std::string& set_name) {
   const auto& p = pairs_named(set_name).pairs;
   count_errors(state, pairs_named(set_name),
@@ -263,6 +305,11 @@ void register_all() {
     common(benchmark::RegisterBenchmark((std::string("classify_batch/") + set).c_str(),
                                         BM_classify_batch, std::string(set)));
   }
+  for (const char* set : {"generic", "near-tangent", "touching"}) {
+    common(benchmark::RegisterBenchmark((std::string("classify_columns/") + set).c_str(),
+                                        BM_classify_columns, std::string(set)));
+  }
+  common(benchmark::RegisterBenchmark("classify_columns_build/generic", BM_columns_build));
   // What each escalation level costs on the stress set: classify per kind, with the share of
   // pairs each level decided (counters share_*). No FCL here: its default solver did not return on
   // an internally tangent pair of this kind of set (docs/bench.md).

@@ -95,6 +95,31 @@ inline const Layout& layout() {
   return l;
 }
 
+/// The offset, in doubles from the start of an Ellipsoid, of each EllipsoidColumns::Field (the
+/// quaternion's are not read out of Ellipsoids: an escalated pair's Ellipsoid is at hand).
+struct AosOffsets {
+  std::int64_t field[EllipsoidColumns::kFields];
+};
+inline const AosOffsets& aos_offsets() {
+  static const AosOffsets o = [] {
+    using F = EllipsoidColumns::Field;
+    const Layout& l = layout();
+    AosOffsets out{};
+    for (int i = 0; i < 3; ++i) {
+      out.field[F::kCenter + i] = l.center + i;
+      out.field[F::kRadii + i] = l.radii + i;
+      out.field[F::kBoxHalf + i] = l.box_half + i;
+      out.field[F::kInverseRadii + i] = l.inverse_radii + i;
+    }
+    for (int k = 0; k < 9; ++k) {
+      out.field[F::kScaledAxes + k] = l.scaled_axes + k;
+      out.field[F::kInverseScaledAxes + k] = l.inverse_scaled_axes + k;
+    }
+    return out;
+  }();
+  return o;
+}
+
 /// The error coefficients d of the filtered quartic's c[0..3] (data-independent, core/filtered.h).
 struct Coefficients {
   double d[4];
@@ -140,23 +165,52 @@ HWY_INLINE V con(double x) {
   return hn::Set(D(), x);
 }
 
-/// The lanes' element offsets (pair index × stride) into the a and b arrays.
-struct Lanes {
-  hn::Vec<DI> index;
-};
+using F = EllipsoidColumns::Field;
 
-HWY_INLINE V gather(const double* base, std::int64_t field, const Lanes& lanes) {
-  return hn::GatherIndex(D(), base + field, lanes.index);
-}
+/// Where a group of lanes reads its pairs' data, field by field (EllipsoidColumns::Field); side 0
+/// is ellipsoid a, side 1 is b.
+/// Gathered: out of Ellipsoids, field f of a lane's pair at base[side] + offset[f] + index (the
+/// index vector holds pair × stride).
+struct Gathered {
+  const double* base[2];
+  const std::int64_t* offset;
+  hn::Vec<DI> index;
+  HWY_INLINE V get(int side, int field) const {
+    return hn::GatherIndex(D(), base[side] + offset[field], index);
+  }
+  /// max_radius() / min_radius(), rounded once (centre_segment_overlap's quotient).
+  HWY_INLINE V aspect(int, V max, V min) const { return max / min; }
+};
+/// ColumnsGathered: out of columns `stride` doubles apart, the index vector holding the pairs.
+struct ColumnsGathered {
+  const double* base[2];
+  std::int64_t stride[2];
+  hn::Vec<DI> index;
+  HWY_INLINE V get(int side, int field) const {
+    return hn::GatherIndex(D(), base[side] + field * stride[side], index);
+  }
+  HWY_INLINE V aspect(int side, V, V) const { return get(side, F::kAspect); }
+};
+/// Dense: the consecutive pairs at, at + 1, ... of columns, loaded whole.
+struct Dense {
+  const double* base[2];
+  std::int64_t stride[2];
+  std::size_t at;
+  HWY_INLINE V get(int side, int field) const {
+    return hn::LoadU(D(), base[side] + field * stride[side] + at);
+  }
+  HWY_INLINE V aspect(int side, V, V) const { return get(side, F::kAspect); }
+};
 
 /// max_radius() and min_radius(): the largest and smallest semi-axis, exactly (maxCoeff and
 /// minCoeff in ellipsoid.cpp), from the stored radii.
 struct Extremes {
   V max, min;
 };
-HWY_INLINE Extremes extremes(const double* e, std::int64_t radii, const Lanes& lanes) {
-  const V r0 = gather(e, radii, lanes), r1 = gather(e, radii + 1, lanes),
-          r2 = gather(e, radii + 2, lanes);
+template <class Source>
+HWY_INLINE Extremes extremes(const Source& s, int side) {
+  const V r0 = s.get(side, F::kRadii), r1 = s.get(side, F::kRadii + 1),
+          r2 = s.get(side, F::kRadii + 2);
   return {hn::Max(hn::Max(r0, r1), r2), hn::Min(hn::Min(r0, r1), r2)};
 }
 
@@ -217,15 +271,15 @@ HWY_INLINE void store_codes(V code, std::size_t count, int* out) {
 
 // ---- stage 1: range, enclosing spheres, core spheres, boxes (core/prefilter.cpp) ----
 
-HWY_INLINE V stage_spheres_boxes(const double* a, const double* b, const Lanes& la,
-                                 const bd::Layout& l) {
+template <class Source>
+HWY_INLINE V stage_spheres_boxes(const Source& s) {
   const V low = con(0x1p-128), high = con(0x1p128);
-  const Extremes ea = extremes(a, l.radii, la), eb = extremes(b, l.radii, la);
+  const Extremes ea = extremes(s, 0), eb = extremes(s, 1);
   const V max_a = ea.max, min_a = ea.min, max_b = eb.max, min_b = eb.min;
   V ca[3], cb[3], diff[3];
   for (int i = 0; i < 3; ++i) {
-    ca[i] = gather(a, l.center + i, la);
-    cb[i] = gather(b, l.center + i, la);
+    ca[i] = s.get(0, F::kCenter + i);
+    cb[i] = s.get(1, F::kCenter + i);
     diff[i] = ca[i] - cb[i];
   }
   // in_pretest_range
@@ -242,7 +296,7 @@ HWY_INLINE V stage_spheres_boxes(const double* a, const double* b, const Lanes& 
   M box = hn::FirstN(D(), 0);
   for (int i = 0; i < 3; ++i) {
     const V gap = hn::Abs(diff[i]);
-    const V box_reach = gather(a, l.box_half + i, la) + gather(b, l.box_half + i, la);
+    const V box_reach = s.get(0, F::kBoxHalf + i) + s.get(1, F::kBoxHalf + i);
     box = hn::Or(box, gap * con(1 - 4 * u) > box_reach * con(1 + 4 * u));
   }
   // The first test that decides names the level, as in classify; out of range escalates.
@@ -254,33 +308,32 @@ HWY_INLINE V stage_spheres_boxes(const double* a, const double* b, const Lanes& 
 
 // ---- stage 2: centre line and centre segment (core/prefilter.cpp) ----
 
-HWY_INLINE V stage_centre_line(const double* a, const double* b, const Lanes& la,
-                               const bd::Layout& l) {
+template <class Source>
+HWY_INLINE V stage_centre_line(const Source& s) {
   V n[3];
-  for (int i = 0; i < 3; ++i) n[i] = gather(b, l.center + i, la) - gather(a, l.center + i, la);
+  for (int i = 0; i < 3; ++i) n[i] = s.get(1, F::kCenter + i) - s.get(0, F::kCenter + i);
   const V length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
   // |S^T n| with S = R D stored column-major: (S^T n)_j = sum_i S(i, j) n_i.
   V sigma[2], alpha[2];
-  const double* e[2] = {a, b};
   for (int k = 0; k < 2; ++k) {
     V sn[3], wn[3];
     for (int j = 0; j < 3; ++j) {
-      sn[j] = gather(e[k], l.scaled_axes + 3 * j + 0, la) * n[0] +
-              gather(e[k], l.scaled_axes + 3 * j + 1, la) * n[1] +
-              gather(e[k], l.scaled_axes + 3 * j + 2, la) * n[2];
+      sn[j] = s.get(k, F::kScaledAxes + 3 * j + 0) * n[0] +
+              s.get(k, F::kScaledAxes + 3 * j + 1) * n[1] +
+              s.get(k, F::kScaledAxes + 3 * j + 2) * n[2];
       // (W n)_j = sum_i W(j, i) n_i, W = D^-1 R^T column-major: W(j, i) at 3 i + j.
-      wn[j] = gather(e[k], l.inverse_scaled_axes + j + 0, la) * n[0] +
-              gather(e[k], l.inverse_scaled_axes + j + 3, la) * n[1] +
-              gather(e[k], l.inverse_scaled_axes + j + 6, la) * n[2];
+      wn[j] = s.get(k, F::kInverseScaledAxes + j + 0) * n[0] +
+              s.get(k, F::kInverseScaledAxes + j + 3) * n[1] +
+              s.get(k, F::kInverseScaledAxes + j + 6) * n[2];
     }
     sigma[k] = hn::Sqrt(sn[0] * sn[0] + sn[1] * sn[1] + sn[2] * sn[2]);
     alpha[k] = hn::Sqrt(wn[0] * wn[0] + wn[1] * wn[1] + wn[2] * wn[2]);
   }
-  const Extremes ea = extremes(a, l.radii, la), eb = extremes(b, l.radii, la);
+  const Extremes ea = extremes(s, 0), eb = extremes(s, 1);
   const V max_a = ea.max, min_a = ea.min, max_b = eb.max, min_b = eb.min;
   const V slack = con(144 * u) * (max_a + max_b) * hn::Sqrt(length2);
   const M line = length2 * con(1 - 16 * u) > (sigma[0] + sigma[1]) * con(1 + 8 * u) + slack;
-  const V aspect = hn::Max(max_a / min_a, max_b / min_b);
+  const V aspect = hn::Max(s.aspect(0, max_a, min_a), s.aspect(1, max_b, min_b));
   const V delta = con(2) * (con(75 * u) * aspect * con(1 + 4 * u) + con(4 * u));
   const V one = con(1);
   const M segment = (alpha[0] + alpha[1]) * (one - delta) * con(1 - 4 * u) >
@@ -293,24 +346,25 @@ HWY_INLINE V stage_centre_line(const double* a, const double* b, const Lanes& la
 
 /// filtered_quartic's values and magnitudes: stored_frame then rearranged_from_frame, the same
 /// expressions in the same order (batch_quartic_values lets the tests compare them bit for bit).
-HWY_INLINE void tracked_quartic(const double* a, const double* b, const Lanes& la,
-                                const bd::Layout& l, TrackedLanes c[5]) {
+template <class Source>
+HWY_INLINE void tracked_quartic(const Source& s, TrackedLanes c[5]) {
   constexpr double slack = 1.0 + 0x1p-40;  // kMagnitudeSlack of characteristic.cpp
-  TrackedLanes w[3][3], s[3][3], dc[3];
+  TrackedLanes w[3][3], sa[3][3], dc[3];
   for (int i = 0; i < 3; ++i) {
-    const V inv_rb = gather(b, l.inverse_radii + i, la) * con(slack);
-    const V ra = gather(a, l.radii + i, la) * con(slack);
-    const V diff = gather(a, l.center + i, la) - gather(b, l.center + i, la);
+    const V inv_rb = s.get(1, F::kInverseRadii + i) * con(slack);
+    const V ra = s.get(0, F::kRadii + i) * con(slack);
+    const V diff = s.get(0, F::kCenter + i) - s.get(1, F::kCenter + i);
     dc[i] = {diff, hn::Abs(diff)};
     for (int j = 0; j < 3; ++j) {
       // W_B(i, j) with magnitude 1/r_B,i; S_A(j, i) with magnitude r_A,i (column i of S_A).
-      w[i][j] = {gather(b, l.inverse_scaled_axes + i + 3 * j, la), inv_rb};
-      s[j][i] = {gather(a, l.scaled_axes + j + 3 * i, la), ra};
+      w[i][j] = {s.get(1, F::kInverseScaledAxes + i + 3 * j), inv_rb};
+      sa[j][i] = {s.get(0, F::kScaledAxes + j + 3 * i), ra};
     }
   }
   TrackedLanes g[3][3], h[3];
   for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) g[i][j] = w[i][0] * s[0][j] + w[i][1] * s[1][j] + w[i][2] * s[2][j];
+    for (int j = 0; j < 3; ++j)
+      g[i][j] = w[i][0] * sa[0][j] + w[i][1] * sa[1][j] + w[i][2] * sa[2][j];
     h[i] = w[i][0] * dc[0] + w[i][1] * dc[1] + w[i][2] * dc[2];
   }
   const TrackedLanes kappa2 = {con(1), con(1)};
@@ -346,10 +400,10 @@ HWY_INLINE void tracked_quartic(const double* a, const double* b, const Lanes& l
   c[0] = kappa2 * det_s;
 }
 
-HWY_INLINE V stage_double_filter(const double* a, const double* b, const Lanes& la,
-                                 const bd::Layout& l, const bd::Coefficients& coefficients) {
+template <class Source>
+HWY_INLINE V stage_double_filter(const Source& s, const bd::Coefficients& coefficients) {
   TrackedLanes q[5];
-  tracked_quartic(a, b, la, l, q);
+  tracked_quartic(s, q);
   // Bounded{v, Filtered::bound()} with bound = d m (1 + 4u) (double_filter_level).
   BoundedLanes p[4];
   for (int k = 0; k < 4; ++k) {
@@ -399,24 +453,28 @@ HWY_INLINE V stage_double_filter(const double* a, const double* b, const Lanes& 
 
 // ---- the driver ----
 
-/// Lanes for pairs list[i .. i + N), the last one repeated past count.
-HWY_INLINE Lanes lanes_of(const std::size_t* list, std::size_t i, std::size_t count,
-                          std::int64_t stride) {
+/// Index lanes for pairs list[i .. i + N), the last one repeated past count, times `scale`.
+HWY_INLINE hn::Vec<DI> lanes_of(const std::size_t* list, std::size_t i, std::size_t count,
+                                std::int64_t scale) {
   HWY_ALIGN std::int64_t index[bd::kMaxLanes];
   const std::size_t n = hn::Lanes(D());
   for (std::size_t k = 0; k < n; ++k) {
-    index[k] = static_cast<std::int64_t>(list[std::min(i + k, count - 1)]) * stride;
+    index[k] = static_cast<std::int64_t>(list[std::min(i + k, count - 1)]) * scale;
   }
-  return {hn::Load(DI(), index)};
+  return hn::Load(DI(), index);
 }
 
-void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t stride_bytes,
-                       std::size_t n, ClassifyResult* out) {
-  bd::Layout l = bd::layout();
-  l.stride = static_cast<std::int64_t>(stride_bytes / sizeof(double));
+/// The three stages on blocks of pairs, then the scalar escalation. first(all, start, i, count)
+/// is stage 1's source for the block's pairs start + i ...; gathered(list, i, count) the source
+/// of a compacted list's pairs list[i] ...; escalate(pair) the scalar classify of a pair.
+///
+/// kFused: stage 2 runs at once on stage 1's source wherever a lane of the group is undecided
+/// (whole vectors out of columns cost less than gathering the compacted list again), its code
+/// taken where stage 1 had none.
+template <bool kFused, class First, class Gather, class Escalate>
+HWY_INLINE void run_stages(std::size_t n, ClassifyResult* out, const First& first,
+                           const Gather& gathered, const Escalate& escalate) {
   const bd::Coefficients& coefficients = bd::quartic_coefficients();
-  const double* pa = reinterpret_cast<const double*>(a);
-  const double* pb = reinterpret_cast<const double*>(b);
   const std::size_t lanes = hn::Lanes(D());
   constexpr std::size_t kBlock = 256;
   std::size_t all[kBlock], next[kBlock], later[kBlock], scalar[kBlock];
@@ -427,7 +485,15 @@ void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t strid
     std::size_t n_next = 0, n_later = 0, n_scalar = 0;
     for (std::size_t i = 0; i < count; i += lanes) {
       const std::size_t m = std::min(lanes, count - i);
-      store_codes(stage_spheres_boxes(pa, pb, lanes_of(all, i, count, l.stride), l), m, codes);
+      const auto source = first(all, start, i, count);
+      V code = stage_spheres_boxes(source);
+      if (kFused) {
+        const M undecided = code == hn::Zero(D());
+        if (!hn::AllFalse(D(), undecided)) {
+          code = hn::IfThenElse(undecided, stage_centre_line(source), code);
+        }
+      }
+      store_codes(code, m, codes);
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t pair = all[i + k];
         out[pair] = bd::kResults[codes[k]];
@@ -437,9 +503,14 @@ void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t strid
         n_scalar += codes[k] == bd::kEscalate;
       }
     }
+    if (kFused) {
+      std::copy(next, next + n_next, later);
+      n_later = n_next;
+      n_next = 0;
+    }
     for (std::size_t i = 0; i < n_next; i += lanes) {
       const std::size_t m = std::min(lanes, n_next - i);
-      store_codes(stage_centre_line(pa, pb, lanes_of(next, i, n_next, l.stride), l), m, codes);
+      store_codes(stage_centre_line(gathered(next, i, n_next)), m, codes);
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t pair = next[i + k];
         out[pair] = bd::kResults[codes[k]];
@@ -449,9 +520,7 @@ void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t strid
     }
     for (std::size_t i = 0; i < n_later; i += lanes) {
       const std::size_t m = std::min(lanes, n_later - i);
-      store_codes(
-          stage_double_filter(pa, pb, lanes_of(later, i, n_later, l.stride), l, coefficients), m,
-          codes);
+      store_codes(stage_double_filter(gathered(later, i, n_later), coefficients), m, codes);
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t pair = later[i + k];
         out[pair] = bd::kResults[codes[k]];
@@ -459,26 +528,66 @@ void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t strid
         n_scalar += codes[k] == bd::kUndecided;
       }
     }
-    for (std::size_t k = 0; k < n_scalar; ++k) {
-      const std::size_t offset = scalar[k] * stride_bytes;
-      out[scalar[k]] = classify(*bd::at(a, offset), *bd::at(b, offset));
-    }
+    for (std::size_t k = 0; k < n_scalar; ++k) out[scalar[k]] = escalate(scalar[k]);
   }
+}
+
+/// Pairs out of Ellipsoids (arrays of structs, `stride_bytes` apart): every lane gathered.
+void ClassifyBatchImpl(const Ellipsoid* a, const Ellipsoid* b, std::size_t stride_bytes,
+                       std::size_t n, ClassifyResult* out) {
+  const bd::AosOffsets& offsets = bd::aos_offsets();
+  const std::int64_t stride = static_cast<std::int64_t>(stride_bytes / sizeof(double));
+  const Gathered base{{reinterpret_cast<const double*>(a), reinterpret_cast<const double*>(b)},
+                      offsets.field,
+                      hn::Zero(DI())};
+  auto gathered = [&](const std::size_t* list, std::size_t i, std::size_t count) {
+    Gathered g = base;
+    g.index = lanes_of(list, i, count, stride);
+    return g;
+  };
+  auto first = [&](const std::size_t* all, std::size_t, std::size_t i, std::size_t count) {
+    return gathered(all, i, count);
+  };
+  auto escalate = [&](std::size_t pair) {
+    const std::size_t offset = pair * stride_bytes;
+    return classify(*bd::at(a, offset), *bd::at(b, offset));
+  };
+  run_stages<false>(n, out, first, gathered, escalate);
+}
+
+/// Pairs out of columns (EllipsoidColumns): stage 1 loads whole vectors, the later stages
+/// gather their compacted lists out of the columns; an escalated pair's Ellipsoids are rebuilt.
+void ClassifyColumnsImpl(const EllipsoidColumns& a, const EllipsoidColumns& b,
+                         ClassifyResult* out) {
+  const double* base[2] = {a.column(0), b.column(0)};
+  const std::int64_t stride[2] = {static_cast<std::int64_t>(a.column(1) - a.column(0)),
+                                  static_cast<std::int64_t>(b.column(1) - b.column(0))};
+  auto first = [&](const std::size_t*, std::size_t start, std::size_t i, std::size_t) {
+    // Columns are padded to a multiple of kMaxLanes, so a whole vector is there past size().
+    return Dense{{base[0], base[1]}, {stride[0], stride[1]}, start + i};
+  };
+  auto gathered = [&](const std::size_t* list, std::size_t i, std::size_t count) {
+    return ColumnsGathered{{base[0], base[1]}, {stride[0], stride[1]}, lanes_of(list, i, count, 1)};
+  };
+  auto escalate = [&](std::size_t pair) { return classify(a.ellipsoid(pair), b.ellipsoid(pair)); };
+  run_stages<true>(a.size(), out, first, gathered, escalate);
 }
 
 void BatchQuartic(const Ellipsoid* a, const Ellipsoid* b, std::size_t n,
                   Quartic<Tracked<double>>* out) {
-  const bd::Layout& l = bd::layout();
-  const double* pa = reinterpret_cast<const double*>(a);
-  const double* pb = reinterpret_cast<const double*>(b);
+  const bd::AosOffsets& offsets = bd::aos_offsets();
+  const std::int64_t stride = static_cast<std::int64_t>(sizeof(Ellipsoid) / sizeof(double));
   const std::size_t lanes = hn::Lanes(D());
   std::size_t list[bd::kMaxLanes];
   HWY_ALIGN double v[bd::kMaxLanes], m[bd::kMaxLanes];
   for (std::size_t i = 0; i < n; i += lanes) {
     const std::size_t count = std::min(lanes, n - i);
     for (std::size_t k = 0; k < count; ++k) list[k] = i + k;
+    const Gathered g{{reinterpret_cast<const double*>(a), reinterpret_cast<const double*>(b)},
+                     offsets.field,
+                     lanes_of(list, 0, count, stride)};
     TrackedLanes q[5];
-    tracked_quartic(pa, pb, lanes_of(list, 0, count, l.stride), l, q);
+    tracked_quartic(g, q);
     for (int c = 0; c < 5; ++c) {
       hn::Store(q[c].v, D(), v);
       hn::Store(q[c].m, D(), m);
@@ -500,6 +609,7 @@ namespace ovoid {
 
 HWY_EXPORT(ClassifyBatchImpl);
 HWY_EXPORT(BatchQuartic);
+HWY_EXPORT(ClassifyColumnsImpl);
 HWY_EXPORT(TargetName);
 
 void classify_batch(const Ellipsoid* a, const Ellipsoid* b, std::size_t n, ClassifyResult* out) {
@@ -526,6 +636,53 @@ std::vector<ClassifyResult> classify_batch(const std::vector<Ellipsoid>& a,
   std::vector<ClassifyResult> out(a.size());
   classify_batch(a.data(), b.data(), a.size(), out.data());
   return out;
+}
+
+EllipsoidColumns::EllipsoidColumns(const Ellipsoid* e, std::size_t n) : size_(n) {
+  // Padded to a multiple of the widest vector with copies of the last ellipsoid, so that whole
+  // vectors load past size() (their lanes' answers are never stored).
+  padded_ = (n + batch_detail::kMaxLanes - 1) / batch_detail::kMaxLanes * batch_detail::kMaxLanes;
+  data_.resize(static_cast<std::size_t>(kFields) * padded_);
+  for (std::size_t j = 0; j < padded_; ++j) {
+    const Ellipsoid& x = e[std::min(j, n - 1)];
+    double* d = data_.data() + j;
+    auto put = [&](int field, double v) { d[static_cast<std::size_t>(field) * padded_] = v; };
+    for (int i = 0; i < 3; ++i) {
+      put(kCenter + i, x.center()(i));
+      put(kRadii + i, x.radii()(i));
+      put(kBoxHalf + i, x.box_half_extents()(i));
+      put(kInverseRadii + i, x.inverse_radii()(i));
+    }
+    for (int k = 0; k < 9; ++k) {
+      put(kScaledAxes + k, x.scaled_axes().data()[k]);
+      put(kInverseScaledAxes + k, x.inverse_scaled_axes().data()[k]);
+    }
+    put(kOrientation + 0, x.orientation().w());
+    put(kOrientation + 1, x.orientation().x());
+    put(kOrientation + 2, x.orientation().y());
+    put(kOrientation + 3, x.orientation().z());
+    put(kAspect, x.max_radius() / x.min_radius());
+  }
+}
+
+EllipsoidColumns::EllipsoidColumns(const std::vector<Ellipsoid>& e)
+    : EllipsoidColumns(e.data(), e.size()) {}
+
+Ellipsoid EllipsoidColumns::ellipsoid(std::size_t i) const {
+  auto at = [&](int field) { return column(field)[i]; };
+  return Ellipsoid(Eigen::Vector3d(at(kCenter), at(kCenter + 1), at(kCenter + 2)),
+                   Eigen::Quaterniond(at(kOrientation), at(kOrientation + 1), at(kOrientation + 2),
+                                      at(kOrientation + 3)),
+                   Eigen::Vector3d(at(kRadii), at(kRadii + 1), at(kRadii + 2)));
+}
+
+void classify_batch(const EllipsoidColumns& a, const EllipsoidColumns& b, ClassifyResult* out) {
+  if (a.size() != b.size()) {
+    throw std::invalid_argument("classify_batch: columns of " + std::to_string(a.size()) + " and " +
+                                std::to_string(b.size()) + " ellipsoids");
+  }
+  if (a.size() == 0) return;
+  HWY_DYNAMIC_DISPATCH(ClassifyColumnsImpl)(a, b, out);
 }
 
 void batch_quartic_values(const Ellipsoid* a, const Ellipsoid* b, std::size_t n,

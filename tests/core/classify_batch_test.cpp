@@ -53,13 +53,19 @@ int check_against_scalar(const PairSet& set) {
   const Split s = split(set);
   const std::vector<ClassifyResult> batch = ovoid::classify_batch(s.a, s.b);
   REQUIRE(batch.size() == set.pairs.size());
+  // The same pairs in columns (EllipsoidColumns): the other entry point, other loads.
+  const ovoid::EllipsoidColumns ca(s.a), cb(s.b);
+  std::vector<ClassifyResult> columns(s.a.size());
+  ovoid::classify_batch(ca, cb, columns.data());
   int mismatches = 0, vector_decided = 0, decider_differs = 0;
   for (size_t i = 0; i < set.pairs.size(); ++i) {
     const ClassifyResult scalar = ovoid::classify(s.a[i], s.b[i]);
-    if (batch[i].relation != scalar.relation || batch[i].relation != set.pairs[i].truth) {
+    if (batch[i].relation != scalar.relation || batch[i].relation != set.pairs[i].truth ||
+        columns[i].relation != scalar.relation) {
       ++mismatches;
       CAPTURE(set.name, i);
       CHECK(batch[i].relation == scalar.relation);
+      CHECK(columns[i].relation == scalar.relation);
       CHECK(batch[i].relation == set.pairs[i].truth);
     }
     vector_decided +=
@@ -136,6 +142,16 @@ TEST_CASE("classify_batch does not depend on the batch size or a pair's place in
       for (size_t i = 0; i < n; ++i) REQUIRE(out[i].relation == scalar[offset + i].relation);
       // Nothing is written past the n answers.
       REQUIRE(out[n].relation == ovoid::Relation::Touching);
+      // In columns (padded past n with copies of the last pair: never answered for).
+      std::vector<ClassifyResult> in_columns(n + 1, out[n]);
+      const ovoid::EllipsoidColumns ca(s.a.data() + offset, n), cb(s.b.data() + offset, n);
+      REQUIRE(ca.size() == n);
+      ovoid::classify_batch(ca, cb, in_columns.data());
+      for (size_t i = 0; i < n; ++i) {
+        REQUIRE(in_columns[i].relation == scalar[offset + i].relation);
+        REQUIRE(ca.ellipsoid(i).scaled_axes() == s.a[offset + i].scaled_axes());
+      }
+      REQUIRE(in_columns[n].relation == ovoid::Relation::Touching);
     }
   }
 }
@@ -163,11 +179,15 @@ TEST_CASE("the vector double filter's quartic is the scalar filtered quartic bit
   }
 }
 
-TEST_CASE("classify_batch rejects vectors of different lengths", "[classify][batch]") {
+TEST_CASE("classify_batch rejects vectors or columns of different lengths", "[classify][batch]") {
   const std::vector<Ellipsoid> one(
       1,
       Ellipsoid(Eigen::Vector3d::Zero(), Eigen::Quaterniond(1, 0, 0, 0), Eigen::Vector3d(1, 1, 1)));
   CHECK_THROWS_AS(ovoid::classify_batch(one, std::vector<Ellipsoid>{}), std::invalid_argument);
+  std::vector<ClassifyResult> out(1);
+  CHECK_THROWS_AS(
+      ovoid::classify_batch(ovoid::EllipsoidColumns(one), ovoid::EllipsoidColumns(), out.data()),
+      std::invalid_argument);
 }
 
 TEST_CASE("classify_batch_strided reads pairs out of an array of structs", "[classify][batch]") {
@@ -215,8 +235,14 @@ TEST_CASE("every instruction set compiled in gives the scalar answers", "[classi
     CAPTURE(ovoid::classify_batch_target());
     CHECK(std::string(ovoid::classify_batch_target()) == hwy::TargetName(target));
     const std::vector<ClassifyResult> batch = ovoid::classify_batch(s.a, s.b);
+    std::vector<ClassifyResult> columns(s.a.size());
+    ovoid::classify_batch(ovoid::EllipsoidColumns(s.a), ovoid::EllipsoidColumns(s.b),
+                          columns.data());
     int mismatches = 0;
-    for (size_t i = 0; i < scalar.size(); ++i) mismatches += batch[i].relation != scalar[i];
+    for (size_t i = 0; i < scalar.size(); ++i) {
+      mismatches += batch[i].relation != scalar[i];
+      mismatches += columns[i].relation != scalar[i];
+    }
     std::cout << ovoid::classify_batch_target() << ": " << mismatches << " of " << scalar.size()
               << " differ from the scalar classify\n";
     CHECK(mismatches == 0);
