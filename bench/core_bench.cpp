@@ -422,21 +422,30 @@ void print_ratios(const RatioReporter& rep) {
         counter(*g, "false_collide") + counter(*g, "false_separate"),
         g->median_cpu_ns / c->median_cpu_ns);
   }
-  // Issue 15: the batch (SIMD) classify beside the scalar one and FCL, ns a pair.
+  // Issue 15: the batch (SIMD) classify, on Ellipsoids and on columns, beside the scalar one and
+  // FCL, ns a pair.
   std::printf(
-      "\n| set | classify_batch ns a pair (median) | errors | scalar classify ns | scalar / batch "
-      "| "
-      "FCL libccd ns | FCL / batch |\n|---|---|---|---|---|---|---|\n");
+      "\n| set | classify_batch on columns ns a pair (median) | classify_batch on Ellipsoids | "
+      "errors (columns / Ellipsoids) | scalar classify ns | scalar / columns | FCL libccd ns | "
+      "FCL / columns |\n|---|---|---|---|---|---|---|---|\n");
   for (const char* set : {"generic", "near-tangent", "touching"}) {
+    const RatioReporter::Entry* columns = rep.find(std::string("classify_columns/") + set);
     const RatioReporter::Entry* batch = rep.find(std::string("classify_batch/") + set);
     const RatioReporter::Entry* c = rep.find(std::string("classify/") + set);
     const RatioReporter::Entry* f = rep.find(std::string("fcl_collide/libccd/") + set);
-    if (!batch) continue;
-    const double ns = counter(*batch, "ns_per_pair");
-    std::printf("| %s | %.1f | %.0f | %.1f | %.2f | %.1f | %.1f |\n", set, ns,
-                counter(*batch, "false_collide") + counter(*batch, "false_separate"),
+    if (!columns && !batch) continue;
+    auto errors = [](const RatioReporter::Entry* e) {
+      return e ? counter(*e, "false_collide") + counter(*e, "false_separate") : 0;
+    };
+    const double ns = columns ? counter(*columns, "ns_per_pair") : 0;
+    std::printf("| %s | %.1f | %.1f | %.0f / %.0f | %.1f | %.2f | %.1f | %.1f |\n", set, ns,
+                batch ? counter(*batch, "ns_per_pair") : 0, errors(columns), errors(batch),
                 c ? c->median_cpu_ns : 0, c && ns > 0 ? c->median_cpu_ns / ns : 0,
                 f ? f->median_cpu_ns : 0, f && ns > 0 ? f->median_cpu_ns / ns : 0);
+  }
+  if (const RatioReporter::Entry* build = rep.find("classify_columns_build/generic")) {
+    std::printf("\nBuilding the columns of both ellipsoids of a pair: %.1f ns a pair (generic).\n",
+                counter(*build, "ns_per_pair"));
   }
   // Issue 7: what each escalation level costs, on the stress set by kind.
   bool header = false;
