@@ -11,6 +11,11 @@
 //   3. the double filter: the filtered quartic's values and magnitudes (Tracked), its error
 //      coefficients d from the scalar expression (filtered_quartic: they depend only on the
 //      expression's shape, core/filtered.h), then the Sturm signs in Bounded arithmetic.
+// Out of Ellipsoids every lane's data is gathered (one 368-byte struct per lane); out of
+// EllipsoidColumns stage 1 loads whole vectors of consecutive pairs and runs stage 2 at once on
+// the same vectors wherever a lane is left undecided (a group of 8 nearly always has one, and
+// loading whole vectors costs less than gathering the compacted list again), and stage 3 gathers
+// its compacted list out of the columns.
 // Every formula is the scalar one of core/prefilter.cpp, core/characteristic.{h,cpp} and
 // core/roots.cpp, written in the same order with the same rounding rules; the derivations of the
 // error bounds are there, above the scalar code. What is left goes to the scalar classify.

@@ -15,6 +15,11 @@
 // AVX2, AVX-512, ...) and the best one the CPU has is chosen at run time (HWY_DYNAMIC_DISPATCH):
 // the library itself is built without -march=native.
 //
+// Three entry points: arrays of Ellipsoids (each lane's data gathered out of its struct), arrays of
+// structs holding both ellipsoids of a pair (strided), and EllipsoidColumns — the pairs' data in
+// columns, the fastest (on the generic set about 2.5x the scalar classify, against 1.4x out of
+// Ellipsoids; README "Benchmarks").
+//
 // The decided_by of a vector lane is the scalar level whose test it ran (SphereSeparation ...
 // DoubleFilter); an escalated pair's is the scalar classify's. Where a pre-test's sum is near its
 // threshold the vector and scalar sums (whose order Eigen chooses) may round differently and name

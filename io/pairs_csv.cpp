@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -152,24 +153,50 @@ void scan_pairs_csv(NextLine next_line, const std::string& name,
     throw input_error(name, 0, "", "empty file (expected the header '" + pairs_csv_header() + "')");
 }
 
-/// Lines of a stream, each at most kMaxLineBytes long.
+/// Lines of a stream, each at most kMaxLineBytes long, as getline splits them (at '\n'; a last
+/// line without one counts), read in blocks of a few MiB: one read call per block instead of one
+/// per 8 KiB, and each line a view into the block instead of a copy.
 struct StreamLines {
+  static constexpr size_t kBlock = size_t{4} << 20;  // > kMaxLineBytes: a whole line fits
   std::istream& in;
   const std::string& name;
-  std::string buffer;
+  std::vector<char> buffer = std::vector<char>(kBlock);
+  size_t begin = 0, end = 0;
+  bool at_end = false;
   int line = 0;
   bool operator()(std::string_view& out) {
-    if (!std::getline(in, buffer)) {
+    while (true) {
+      const char* first = buffer.data() + begin;
+      const void* newline = std::memchr(first, '\n', end - begin);
+      if (newline || (at_end && begin < end)) {
+        const size_t length =
+            newline ? static_cast<size_t>(static_cast<const char*>(newline) - first) : end - begin;
+        ++line;
+        check_length(length);
+        out = std::string_view(first, length);
+        begin += newline ? length + 1 : length;
+        return true;
+      }
+      if (at_end) return false;
+      // No whole line left in the block: keep the partial one and read on.
+      ++line;
+      check_length(end - begin);
+      --line;
+      std::memmove(buffer.data(), first, end - begin);
+      end -= begin;
+      begin = 0;
+      in.read(buffer.data() + end, static_cast<std::streamsize>(buffer.size() - end));
       if (in.bad()) throw input_error(name, line, "", "read failed");
-      return false;
+      const size_t got = static_cast<size_t>(in.gcount());
+      end += got;
+      at_end = got == 0;
     }
-    ++line;
-    if (buffer.size() > kMaxLineBytes)
+  }
+  void check_length(size_t length) const {
+    if (length > kMaxLineBytes)
       throw input_error(name, line, "",
                         "the line is longer than " + std::to_string(kMaxLineBytes) +
                             " bytes (a pair row is about 400)");
-    out = buffer;
-    return true;
   }
 };
 
@@ -177,7 +204,7 @@ struct StreamLines {
 
 void for_each_pair_row(std::istream& in, const std::string& name,
                        const std::function<void(const PairRow&)>& on_row) {
-  scan_pairs_csv(StreamLines{in, name, {}, 0}, name, on_row);
+  scan_pairs_csv(StreamLines{in, name}, name, on_row);
 }
 
 std::vector<PairRow> parse_pairs_csv(std::string_view text, const std::string& name) {
