@@ -3,8 +3,9 @@
 # pair CSV under /tmp (never in the repository) made by ovoid_make_pairs_csv, for two sets —
 # "separated" (trivially separated pairs: the enclosing spheres decide) and "generic" (the generic
 # set of bench/core_bench.cpp, cycled: every level of the vector filter) — RUNS runs each; prints
-# each run's wall seconds and the median's pairs a second, with the peak resident set
-# (/usr/bin/time -f %M) of the median run.
+# each run's wall and CPU seconds and the median run's pairs a second (wall, and per CPU second:
+# on a shared machine the wall time includes waiting for a core), with its peak resident set
+# (/usr/bin/time -f %M).
 #   bench/classify_throughput.sh [BUILD] [N] [RUNS]
 set -eu
 B=${1:-build}
@@ -20,16 +21,17 @@ for set in separated generic; do
   bytes=$(stat -c %s "$D/$set.csv")
   results=()
   for r in $(seq 1 "$RUNS"); do
-    /usr/bin/time -f '%e %M' -o "$D/time" "$O" classify "$D/$set.csv" >"$D/words" 2>"$D/err"
-    read -r wall rss <"$D/time"
+    /usr/bin/time -f "%e %M %U %S" -o "$D/time" "$O" classify "$D/$set.csv" >"$D/words" 2>"$D/err"
+    read -r wall rss user sys <"$D/time"
     lines=$(wc -l <"$D/words")
     [ "$lines" -eq "$N" ] || { echo "$set: $lines words for $N pairs" >&2; exit 1; }
-    printf '%s run %d: %.2f s wall, peak RSS %d KB\n' "$set" "$r" "$wall" "$rss"
-    results+=("$wall $rss")
+    cpu=$(echo "$user + $sys" | bc -l)
+    printf '%s run %d: %.2f s wall, %.2f s CPU (user + sys), peak RSS %d KB\n' "$set" "$r" "$wall" "$cpu" "$rss"
+    results+=("$wall $rss $cpu")
   done
   median=$(printf '%s\n' "${results[@]}" | sort -n | sed -n "$(( (RUNS + 1) / 2 ))p")
-  read -r wall rss <<<"$median"
-  printf '%s: %d pairs (%.0f MB of CSV), median %.2f s wall: %.0f pairs/s, peak RSS %.1f MB; %s\n' \
+  read -r wall rss cpu <<<"$median"
+  printf '%s: %d pairs (%.0f MB of CSV), median run %.2f s wall: %.0f pairs/s (%.0f a CPU second), peak RSS %.1f MB; classifying: %s\n' \
     "$set" "$N" "$(echo "$bytes / 1000000" | bc -l)" "$wall" "$(echo "$N / $wall" | bc -l)" \
-    "$(echo "$rss / 1024" | bc -l)" "$(sed 's/.*; //' "$D/err")"
+    "$(echo "$N / $cpu" | bc -l)" "$(echo "$rss / 1024" | bc -l)" "$(sed 's/.*; //' "$D/err")"
 done
