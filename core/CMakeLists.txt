@@ -8,6 +8,7 @@ add_library(ovoid_core STATIC
   prefilter.cpp
   classify.cpp
   classify_batch.cpp
+  ellipsoid_columns.cpp
   contact.cpp
   broadphase.cpp
   fit_input.cpp

@@ -146,8 +146,10 @@ inline const Ellipsoid* at(const Ellipsoid* e, std::size_t offset) {
   return reinterpret_cast<const Ellipsoid*>(reinterpret_cast<const char*>(e) + offset);
 }
 
-/// The most double lanes of any target (AVX-512: 8); buffers are sized for it.
+/// The most double lanes of any target (AVX-512: 8); buffers are sized for it. Columns are padded
+/// to a multiple of it, so that whole vectors load past their end.
 constexpr std::size_t kMaxLanes = 16;
+static_assert(EllipsoidColumns::kPadding % kMaxLanes == 0, "columns padded to whole vectors");
 
 }  // namespace batch_detail
 }  // namespace ovoid
@@ -641,44 +643,6 @@ std::vector<ClassifyResult> classify_batch(const std::vector<Ellipsoid>& a,
   std::vector<ClassifyResult> out(a.size());
   classify_batch(a.data(), b.data(), a.size(), out.data());
   return out;
-}
-
-EllipsoidColumns::EllipsoidColumns(const Ellipsoid* e, std::size_t n) : size_(n) {
-  // Padded to a multiple of the widest vector with copies of the last ellipsoid, so that whole
-  // vectors load past size() (their lanes' answers are never stored).
-  padded_ = (n + batch_detail::kMaxLanes - 1) / batch_detail::kMaxLanes * batch_detail::kMaxLanes;
-  data_.resize(static_cast<std::size_t>(kFields) * padded_);
-  for (std::size_t j = 0; j < padded_; ++j) {
-    const Ellipsoid& x = e[std::min(j, n - 1)];
-    double* d = data_.data() + j;
-    auto put = [&](int field, double v) { d[static_cast<std::size_t>(field) * padded_] = v; };
-    for (int i = 0; i < 3; ++i) {
-      put(kCenter + i, x.center()(i));
-      put(kRadii + i, x.radii()(i));
-      put(kBoxHalf + i, x.box_half_extents()(i));
-      put(kInverseRadii + i, x.inverse_radii()(i));
-    }
-    for (int k = 0; k < 9; ++k) {
-      put(kScaledAxes + k, x.scaled_axes().data()[k]);
-      put(kInverseScaledAxes + k, x.inverse_scaled_axes().data()[k]);
-    }
-    put(kOrientation + 0, x.orientation().w());
-    put(kOrientation + 1, x.orientation().x());
-    put(kOrientation + 2, x.orientation().y());
-    put(kOrientation + 3, x.orientation().z());
-    put(kAspect, x.max_radius() / x.min_radius());
-  }
-}
-
-EllipsoidColumns::EllipsoidColumns(const std::vector<Ellipsoid>& e)
-    : EllipsoidColumns(e.data(), e.size()) {}
-
-Ellipsoid EllipsoidColumns::ellipsoid(std::size_t i) const {
-  auto at = [&](int field) { return column(field)[i]; };
-  return Ellipsoid(Eigen::Vector3d(at(kCenter), at(kCenter + 1), at(kCenter + 2)),
-                   Eigen::Quaterniond(at(kOrientation), at(kOrientation + 1), at(kOrientation + 2),
-                                      at(kOrientation + 3)),
-                   Eigen::Vector3d(at(kRadii), at(kRadii + 1), at(kRadii + 2)));
 }
 
 void classify_batch(const EllipsoidColumns& a, const EllipsoidColumns& b, ClassifyResult* out) {

@@ -32,6 +32,7 @@
 #include "core/characteristic.h"
 #include "core/classify.h"
 #include "core/ellipsoid.h"
+#include "core/ellipsoid_columns.h"
 
 namespace ovoid {
 
@@ -48,45 +49,6 @@ void classify_batch_strided(const Ellipsoid* a, const Ellipsoid* b, std::size_t 
 /// The same over two equally long vectors (throws std::invalid_argument when they are not).
 std::vector<ClassifyResult> classify_batch(const std::vector<Ellipsoid>& a,
                                            const std::vector<Ellipsoid>& b);
-
-/// Ellipsoids in columns (a struct of arrays): the stored data the vector levels read (centre,
-/// semi-axes, box half extents, R D and D^-1 R^T column-major, 1/r; core/ellipsoid.h) and the
-/// quaternion, one column per double, ellipsoid i at index i of every column — so that a group of
-/// consecutive pairs loads whole vectors instead of gathering each lane out of a 368-byte
-/// Ellipsoid. Built once from Ellipsoids (a copy of what their constructor computed: the same
-/// doubles, so the same answers); ellipsoid(i) rebuilds one (for the scalar escalation).
-class EllipsoidColumns {
- public:
-  /// Column numbers: centre x y z, semi-axes, box half extents, R D, D^-1 R^T (9 each, the
-  /// Eigen matrices' column-major order), 1/r, quaternion w x y z, aspect ratio.
-  enum Field : int {
-    kCenter = 0,
-    kRadii = 3,
-    kBoxHalf = 6,
-    kScaledAxes = 9,
-    kInverseScaledAxes = 18,
-    kInverseRadii = 27,
-    kOrientation = 30,
-    kAspect = 34,  ///< max_radius() / min_radius(), rounded (the centre-segment test's)
-    kFields = 35,
-  };
-  EllipsoidColumns() = default;
-  EllipsoidColumns(const Ellipsoid* e, std::size_t n);
-  explicit EllipsoidColumns(const std::vector<Ellipsoid>& e);
-
-  std::size_t size() const { return size_; }
-  /// Column `field`: size() values, then padding (copies of the last) to a multiple of 16.
-  const double* column(int field) const {
-    return data_.data() + static_cast<std::size_t>(field) * padded_;
-  }
-  /// Ellipsoid i, constructed from its centre, quaternion and semi-axes (the same as the one
-  /// the columns were copied from).
-  Ellipsoid ellipsoid(std::size_t i) const;
-
- private:
-  std::size_t size_ = 0, padded_ = 0;
-  std::vector<double> data_;
-};
 
 /// out[i] = classify(a.ellipsoid(i), b.ellipsoid(i)) for i < a.size(): classify_batch on pairs in
 /// columns (the fastest entry point). Throws std::invalid_argument when the sizes differ.
