@@ -68,3 +68,8 @@ target_link_libraries(bvh_load_bench PRIVATE ovoid_anim assimp::assimp benchmark
                                              ovoid_warnings)
 target_compile_definitions(bvh_load_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --- end BVH load benchmark ---
+# --- classify throughput (issue 15) ---
+# The pair CSVs that bench/classify_throughput.sh times `ovoid classify` on.
+add_executable(ovoid_make_pairs_csv make_pairs_csv.cpp)
+target_link_libraries(ovoid_make_pairs_csv PRIVATE ovoid_io ovoid_testkit ovoid_core ovoid_warnings)
+# --- end classify throughput ---

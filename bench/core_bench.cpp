@@ -176,6 +176,48 @@ void BM_classify_batch(benchmark::State& state, const std::string& set_name) {
   state.SetLabel(ovoid::classify_batch_target());
 }
 
+// classify_batch on pairs in columns (EllipsoidColumns, built once before timing: their build is
+// BM_columns_build), the whole set per iteration; ns_per_pair as above.
+void BM_classify_columns(benchmark::State& state, const std::string& set_name) {
+  const PairSet& set = pairs_named(set_name);
+  std::vector<Ellipsoid> a, b;
+  for (const auto& p : set.pairs) {
+    a.push_back(p.a);
+    b.push_back(p.b);
+  }
+  const ovoid::EllipsoidColumns ca(a), cb(b);
+  std::vector<ovoid::ClassifyResult> out(a.size());
+  ovoid::classify_batch(ca, cb, out.data());
+  count_errors(state, set, [&](size_t i) { return ovoid::collides(out[i].relation); });
+  for (auto _ : state) {
+    ovoid::classify_batch(ca, cb, out.data());
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(a.size()));
+  state.counters["ns_per_pair"] = benchmark::Counter(
+      static_cast<double>(a.size()) * 1e-9,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(ovoid::classify_batch_target());
+}
+
+// Building the columns of both ellipsoids of every pair of the generic set; ns_per_pair.
+void BM_columns_build(benchmark::State& state) {
+  std::vector<Ellipsoid> a, b;
+  for (const auto& p : generic_pairs().pairs) {
+    a.push_back(p.a);
+    b.push_back(p.b);
+  }
+  for (auto _ : state) {
+    const ovoid::EllipsoidColumns ca(a), cb(b);
+    benchmark::DoNotOptimize(ca.column(0));
+    benchmark::DoNotOptimize(cb.column(0));
+  }
+  state.counters["ns_per_pair"] = benchmark::Counter(
+      static_cast<double>(a.size()) * 1e-9,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_exact_level(benchmark::State& state, const std::string& set_name) {
   const auto& p = pairs_named(set_name).pairs;
   count_errors(state, pairs_named(set_name),
@@ -263,6 +305,11 @@ void register_all() {
     common(benchmark::RegisterBenchmark((std::string("classify_batch/") + set).c_str(),
                                         BM_classify_batch, std::string(set)));
   }
+  for (const char* set : {"generic", "near-tangent", "touching"}) {
+    common(benchmark::RegisterBenchmark((std::string("classify_columns/") + set).c_str(),
+                                        BM_classify_columns, std::string(set)));
+  }
+  common(benchmark::RegisterBenchmark("classify_columns_build/generic", BM_columns_build));
   // What each escalation level costs on the stress set: classify per kind, with the share of
   // pairs each level decided (counters share_*). No FCL here: its default solver did not return on
   // an internally tangent pair of this kind of set (docs/bench.md).
@@ -375,21 +422,30 @@ void print_ratios(const RatioReporter& rep) {
         counter(*g, "false_collide") + counter(*g, "false_separate"),
         g->median_cpu_ns / c->median_cpu_ns);
   }
-  // Issue 15: the batch (SIMD) classify beside the scalar one and FCL, ns a pair.
+  // Issue 15: the batch (SIMD) classify, on Ellipsoids and on columns, beside the scalar one and
+  // FCL, ns a pair.
   std::printf(
-      "\n| set | classify_batch ns a pair (median) | errors | scalar classify ns | scalar / batch "
-      "| "
-      "FCL libccd ns | FCL / batch |\n|---|---|---|---|---|---|---|\n");
+      "\n| set | classify_batch on columns ns a pair (median) | classify_batch on Ellipsoids | "
+      "errors (columns / Ellipsoids) | scalar classify ns | scalar / columns | FCL libccd ns | "
+      "FCL / columns |\n|---|---|---|---|---|---|---|---|\n");
   for (const char* set : {"generic", "near-tangent", "touching"}) {
+    const RatioReporter::Entry* columns = rep.find(std::string("classify_columns/") + set);
     const RatioReporter::Entry* batch = rep.find(std::string("classify_batch/") + set);
     const RatioReporter::Entry* c = rep.find(std::string("classify/") + set);
     const RatioReporter::Entry* f = rep.find(std::string("fcl_collide/libccd/") + set);
-    if (!batch) continue;
-    const double ns = counter(*batch, "ns_per_pair");
-    std::printf("| %s | %.1f | %.0f | %.1f | %.2f | %.1f | %.1f |\n", set, ns,
-                counter(*batch, "false_collide") + counter(*batch, "false_separate"),
+    if (!columns && !batch) continue;
+    auto errors = [](const RatioReporter::Entry* e) {
+      return e ? counter(*e, "false_collide") + counter(*e, "false_separate") : 0;
+    };
+    const double ns = columns ? counter(*columns, "ns_per_pair") : 0;
+    std::printf("| %s | %.1f | %.1f | %.0f / %.0f | %.1f | %.2f | %.1f | %.1f |\n", set, ns,
+                batch ? counter(*batch, "ns_per_pair") : 0, errors(columns), errors(batch),
                 c ? c->median_cpu_ns : 0, c && ns > 0 ? c->median_cpu_ns / ns : 0,
                 f ? f->median_cpu_ns : 0, f && ns > 0 ? f->median_cpu_ns / ns : 0);
+  }
+  if (const RatioReporter::Entry* build = rep.find("classify_columns_build/generic")) {
+    std::printf("\nBuilding the columns of both ellipsoids of a pair: %.1f ns a pair (generic).\n",
+                counter(*build, "ns_per_pair"));
   }
   // Issue 7: what each escalation level costs, on the stress set by kind.
   bool header = false;

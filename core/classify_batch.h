@@ -15,6 +15,11 @@
 // AVX2, AVX-512, ...) and the best one the CPU has is chosen at run time (HWY_DYNAMIC_DISPATCH):
 // the library itself is built without -march=native.
 //
+// Three entry points: arrays of Ellipsoids (each lane's data gathered out of its struct), arrays of
+// structs holding both ellipsoids of a pair (strided), and EllipsoidColumns — the pairs' data in
+// columns, the fastest (on the generic set about 2.5x the scalar classify, against 1.4x out of
+// Ellipsoids; README "Benchmarks").
+//
 // The decided_by of a vector lane is the scalar level whose test it ran (SphereSeparation ...
 // DoubleFilter); an escalated pair's is the scalar classify's. Where a pre-test's sum is near its
 // threshold the vector and scalar sums (whose order Eigen chooses) may round differently and name
@@ -27,6 +32,7 @@
 #include "core/characteristic.h"
 #include "core/classify.h"
 #include "core/ellipsoid.h"
+#include "core/ellipsoid_columns.h"
 
 namespace ovoid {
 
@@ -43,6 +49,10 @@ void classify_batch_strided(const Ellipsoid* a, const Ellipsoid* b, std::size_t 
 /// The same over two equally long vectors (throws std::invalid_argument when they are not).
 std::vector<ClassifyResult> classify_batch(const std::vector<Ellipsoid>& a,
                                            const std::vector<Ellipsoid>& b);
+
+/// out[i] = classify(a.ellipsoid(i), b.ellipsoid(i)) for i < a.size(): classify_batch on pairs in
+/// columns (the fastest entry point). Throws std::invalid_argument when the sizes differ.
+void classify_batch(const EllipsoidColumns& a, const EllipsoidColumns& b, ClassifyResult* out);
 
 /// The vector double filter's coefficients of the rearranged quartic, value and magnitude
 /// (Tracked, core/filtered.h), for tests: they equal filtered_quartic(a[i], b[i])'s v and m bit
