@@ -135,6 +135,12 @@ MotionBound::MotionBound(const Scene& scene, const std::vector<SceneEllipsoid>& 
     similar_[c] = uniform;
     posed_similar_.push_back(uniform && ch.scale > 0 ? 1 : 0);
   }
+  for (const SceneCharacter& ch : scene.characters) {
+    for (const JointTrack& t : ch.clip_data.tracks) {
+      max_key_step_ = std::max({max_key_step_, t.translation.uniform_step, t.rotation.uniform_step,
+                                t.scale.uniform_step});
+    }
+  }
   std::sort(step_times_.begin(), step_times_.end());
   step_times_.erase(std::unique(step_times_.begin(), step_times_.end()), step_times_.end());
 }
@@ -159,16 +165,20 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
   }
   out.resize(chains_.size());
   link_terms_.resize(chains_.size());
+  link_rotation_.resize(chains_.size());
   const double span = tau1 - tau0;
   for (size_t e = 0; e < chains_.size(); ++e) {
     const EllipsoidChain& chain = chains_[e];
     const std::vector<double>& terms = joint_terms_[chain.character];
     std::vector<double>& link = link_terms_[e];
+    std::vector<double>& turn = link_rotation_[e];
     link.resize(chain.links.size());
+    turn.resize(chain.links.size());
     double v = 0.0;
     for (size_t m = 0; m < chain.links.size(); ++m) {
       const ChainLink& l = chain.links[m];
       link[m] = l.g * (terms[4 * l.joint] + terms[4 * l.joint + 1] * l.y);
+      turn[m] = l.g * terms[4 * l.joint + 1] * l.y;
       v += link[m];
     }
     v *= kMotionSafety;
@@ -196,6 +206,7 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
           rotation = std::min(l.g * w * l.y, omega * reach);
         }
         link[m] = l.g * terms[4 * l.joint] + rotation + l.g * terms[4 * l.joint + 2] * l.y;
+        turn[m] = rotation;
         tight += link[m];
       }
       v = std::min(v, kMotionSafety * tight);
@@ -232,6 +243,67 @@ std::pair<double, double> MotionBound::pair_speeds(int i, int j,
     return std::min(kMotionSafety * v, speeds[e]);
   };
   return {below(i, ia), below(j, ib)};
+}
+
+double MotionBound::acceleration(int e, size_t links) const {
+  const EllipsoidChain& chain = chains_[e];
+  const std::vector<double>& terms = joint_terms_[chain.character];
+  const std::vector<double>& link = link_terms_[e];
+  const std::vector<double>& turn = link_rotation_[e];
+  // Σ_j [W_j (|a_j| + 2 ω_j R_j) + ω_j V_{j..b}] (header comment), j over links 0..links-1 (bone
+  // upwards), W_j the ω of the links above j, V_{j..b} the link terms from j down.
+  std::vector<double> below(links);
+  double sum = 0.0;
+  for (size_t m = 0; m < links; ++m) {
+    sum += link[m];
+    below[m] = sum;
+  }
+  double above = 0.0, a = 0.0;
+  for (size_t m = links; m-- > 0;) {
+    const ChainLink& l = chain.links[m];
+    const double omega = terms[4 * l.joint + 3];
+    a += above * (l.g * terms[4 * l.joint] + 2 * turn[m]) + omega * below[m];
+    above += omega;
+  }
+  return kMotionSafety * a;
+}
+
+MotionBound::PairFrame MotionBound::pair_frame(int i, int j) const {
+  const EllipsoidChain& a = chains_[i];
+  const EllipsoidChain& b = chains_[j];
+  PairFrame f;
+  f.links_a = a.links.size();
+  f.links_b = b.links.size();
+  if (a.character == b.character && similar_[a.character]) {
+    size_t ia = a.links.size(), ib = b.links.size();
+    for (size_t k = 0; k < b.links.size() && ia == a.links.size(); ++k) {
+      for (size_t m = 0; m < a.links.size(); ++m) {
+        if (a.links[m].joint == b.links[k].joint) {
+          ia = m;
+          ib = k;
+          break;
+        }
+      }
+    }
+    bool common_scale = false;
+    const std::vector<double>& terms = joint_terms_[a.character];
+    for (size_t m = ia; m < a.links.size(); ++m)
+      common_scale = common_scale || terms[4 * a.links[m].joint + 2] > 0;
+    if (ia < a.links.size() && !common_scale) {  // as pair_speeds
+      f.character = a.character;
+      f.joint = a.links[ia].joint;
+      f.links_a = ia;
+      f.links_b = ib;
+    }
+  }
+  f.taylor = posed_similar_[a.character] && posed_similar_[b.character];
+  for (const auto& side : {std::make_pair(&a, f.links_a), std::make_pair(&b, f.links_b)}) {
+    const std::vector<double>& terms = joint_terms_[side.first->character];
+    for (size_t m = 0; m < side.second; ++m)
+      f.taylor = f.taylor && !(terms[4 * side.first->links[m].joint + 2] > 0);
+  }
+  if (f.taylor) f.acceleration = acceleration(i, f.links_a) + acceleration(j, f.links_b);
+  return f;
 }
 
 }  // namespace ovoid::anim

@@ -29,6 +29,19 @@
 // Pairs on one character: the joints at and above their lowest common joint move both rigidly
 // (pair_speeds), so their relative speed bound leaves those links out.
 //
+// Second order (the sweep's Taylor certificate, sweep.h), characters posed with similarities and
+// no animated scale on the links used: inside a key segment a slerp has a constant body angular
+// velocity ω_b (R(t) = R_k exp(u Θ)), so joint j's world angular velocity w_j = Q_j ω_b and its
+// translation velocity a_j = σ_p Q_p ṫ_j (ṫ_j constant) change only through the rotation of the
+// frames above: |ẇ_j| <= Ω_p ω_j, |ȧ_j| <= Ω_p |a_j|, Ω_p <= W_j = Σ ω_i over j's ancestors in the
+// chain. A point p of the ellipsoid moves with v(p) = Σ_j (a_j + w_j × (p - o_j)), so
+//   |dv/dt| <= Σ_j [W_j (|a_j| + 2 ω_j R_j) + ω_j V_{j..b}],
+// R_j >= |p - o_j| over the interval (the rotation term above divided by ω_j) and V_{j..b} the sum
+// of the link terms from j down to the bone (|v(p) - v(o_j)| <= W_j R_j + V_{j..b}). For a pair on
+// one character the chain is cut at the lowest common joint, whose frame is then the reference
+// (its own motion moves both rigidly). Valid inside one key segment of every channel used: the
+// sweep limits the certificate to the nearest key.
+//
 // Precision: ω is taken from normalised keys, multiplied by kMotionSafety (1 + 1e-3: keys that are
 // unit only to single precision, Eigen's nlerp fallback for nearly equal keys, rounding of the
 // sums); the bound is a speed in file units per second.
@@ -76,6 +89,25 @@ class MotionBound {
   /// L count. Otherwise (two characters, non-uniform or animated common scale) the world speeds.
   std::pair<double, double> pair_speeds(int i, int j, const std::vector<double>& speeds) const;
 
+  /// The frame in which a pair's relative motion is taken for the second-order certificate
+  /// (sweep.h): the pair's lowest common joint when pair_speeds() leaves the links above it out,
+  /// else the world; `links_a`, `links_b` the links of each chain below it (bone upwards).
+  struct PairFrame {
+    bool taylor = false;  ///< both characters posed with similarities, no animated scale used
+    int character = -1;   ///< of the frame joint (-1: the world)
+    int joint = -1;       ///< the frame joint (-1: the world; the placement is static)
+    size_t links_a = 0, links_b = 0;
+    /// After speeds(): bound of |d²x/dt²| in that frame (file units / s²), any point x of either
+    /// ellipsoid over the interval, summed over the pair (header comment, second order).
+    double acceleration = 0.0;
+  };
+  PairFrame pair_frame(int i, int j) const;
+  /// The joints of ellipsoid e's chain, bone upwards (the links of the header comment).
+  int chain_joint(int e, size_t link) const { return chains_[e].links[link].joint; }
+  /// Seconds: the longest key spacing of any uniformly spaced track (clip.cpp snaps sampling
+  /// times within 1e-9 of a key spacing to the key).
+  double max_key_step() const { return max_key_step_; }
+
   /// Offsets from the clips' starts (sorted, unique) at which a STEP channel jumps: the motion
   /// is continuous between them.
   const std::vector<double>& step_times() const { return step_times_; }
@@ -107,8 +139,13 @@ class MotionBound {
   std::vector<char> similar_;  // per character: every scale uniform (rest and keys)
   /// Whether the character is posed with similarities (uniform scales and placement).
   std::vector<char> posed_similar_;
-  mutable std::vector<std::vector<double>> link_terms_;   // scratch: per ellipsoid, per link
-  mutable std::vector<std::vector<double>> joint_terms_;  // scratch: per character, per joint
+  /// The acceleration bound of ellipsoid e's `links` lowest links, after speeds().
+  double acceleration(int e, size_t links) const;
+
+  double max_key_step_ = 0.0;
+  mutable std::vector<std::vector<double>> link_terms_;     // scratch: per ellipsoid, per link
+  mutable std::vector<std::vector<double>> link_rotation_;  // its rotation part, ω_j R_j
+  mutable std::vector<std::vector<double>> joint_terms_;    // scratch: per character, per joint
 };
 
 }  // namespace ovoid::anim

@@ -51,6 +51,45 @@ void add_interval(std::vector<std::pair<double, double>>& list, double t0, doubl
   }
 }
 
+/// Seconds: key times within this of a certificate's instant are taken as at it (the segment after
+/// it ahead, before it behind); the motion of that sliver is paid for in the gap (second order).
+constexpr double kRateSnap = 1e-9;
+
+/// The largest d with g + s d - m d² / 2 > 0 (g > 0, m >= 0): the second-order lower model of
+/// the gap, rounded down.
+double taylor_radius(double g, double s, double m) {
+  if (!(g > 0)) return 0.0;
+  double d;
+  if (m > 0) {
+    const double root = std::sqrt(s * s + 2 * m * g);
+    d = s > 0 ? (s + root) / m : 2 * g / (root - s);
+  } else {
+    d = s < 0 ? g / -s : kInfinity;
+  }
+  return d * (1 - 1e-9);
+}
+
+/// The key segment of `track` in effect just after (ahead) or before clip time t: whether the
+/// channel moves there (i is then the segment); `limit` is lowered to the seconds from t to the
+/// segment's far key.
+template <class Value>
+bool key_segment(const KeyTrack<Value>& track, double t, bool ahead, size_t& i, double& limit) {
+  const std::vector<double>& k = track.times;
+  if (k.size() < 2) return false;
+  const double x = ahead ? t + kRateSnap : t - kRateSnap;
+  if (x < k.front()) {
+    if (ahead) limit = std::min(limit, k.front() - t);
+    return false;
+  }
+  if (x >= k.back()) {
+    if (!ahead) limit = std::min(limit, t - k.back());
+    return false;
+  }
+  i = static_cast<size_t>(std::upper_bound(k.begin(), k.end(), x) - k.begin()) - 1;
+  limit = std::min(limit, ahead ? k[i + 1] - t : t - k[i]);
+  return track.interpolation != Interpolation::Step;
+}
+
 }  // namespace
 
 double SweepEvidence::radius(double va, double vb) const {
@@ -78,6 +117,7 @@ SweepEvidence centre_line_evidence(const Ellipsoid& a, const Ellipsoid& b) {
   if (gap > 0) {
     e.state = SweepState::Separated;
     e.gap = gap;
+    e.normal = d / length;
   }
   return e;
 }
@@ -90,10 +130,16 @@ SweepEvidence contact_evidence(const Ellipsoid& a, const Ellipsoid& b) {
   if (c.scale > 1) {
     // Any unit direction gives a valid slab; the Perram–Wertheim normal is the best one near
     // contact, the centre line sometimes better far away (take the larger).
-    const double gap = std::max(slab_gap(a, b, c.normal), centre_line_evidence(a, b).gap);
-    if (gap > 0) {
+    const SweepEvidence line = centre_line_evidence(a, b);
+    const double gap = slab_gap(a, b, c.normal);
+    if (gap > 0 && gap >= line.gap) {
       e.state = SweepState::Separated;
       e.gap = gap;
+      e.normal = c.normal;
+    } else if (line.gap > 0) {
+      e.state = SweepState::Separated;
+      e.gap = line.gap;
+      e.normal = line.normal;
     }
   } else if (c.scale < 1) {
     const double margin = rounding_margin(a, b) + 0x1p-40 * c.point.norm();
@@ -118,7 +164,7 @@ SweepEvidence contact_evidence(const Ellipsoid& a, const Ellipsoid& b) {
 
 SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepEvidence& e0,
                         const SweepEvidence& e1, double va, double vb, double tolerance,
-                        int max_evaluations) {
+                        int max_evaluations, const PairRefine* refine) {
   SweepOutcome out;
   auto note_deepest = [&](double t, const SweepEvidence& e) {
     if (e.state == SweepState::Overlapping && e.solved &&
@@ -166,8 +212,8 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
   while (!stack.empty() && !done) {
     const Node node = stack.back();
     stack.pop_back();
-    const double lo = node.a + node.ea.radius(va, vb);  // certain up to lo from a
-    const double hi = node.b - node.eb.radius(va, vb);  // and from hi to b
+    const double lo = node.a + node.ea.radius_ahead(va, vb);   // certain up to lo from a
+    const double hi = node.b - node.eb.radius_behind(va, vb);  // and from hi to b
     const bool meet_a = node.ea.state == SweepState::Overlapping;
     const bool meet_b = node.eb.state == SweepState::Overlapping;
     if (meet_a && meet_b &&
@@ -193,9 +239,11 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
     const std::pair<Ellipsoid, Ellipsoid> p = pose(m);
     ++out.evaluations;
     SweepEvidence em = contact_evidence(p.first, p.second);
+    if (refine) (*refine)(m, p.first, p.second, em);
     note_deepest(m, em);
     if (hi - lo <= kSweepLeafFraction * tolerance &&
-        !(em.state == SweepState::Separated && em.radius(va, vb) >= 0.5 * (hi - lo))) {
+        !(em.state == SweepState::Separated &&
+          std::min(em.radius_ahead(va, vb), em.radius_behind(va, vb)) >= 0.5 * (hi - lo))) {
       // A short uncovered part whose middle is not separated by more than V (hi - lo) / 2 (or
       // overlaps): counted as meeting.
       meet(meet_a ? node.a : lo, meet_b ? node.b : hi);
@@ -433,11 +481,32 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
                        tau0 + e0.radius(va, vb) >= tau1 - e1.radius(va, vb);
     SweepOutcome outcome;
     if (!cheap) {
-      if (!e0.solved) e0 = contact_evidence(w0[i], w0[j]);
-      if (!e1.solved) e1 = contact_evidence(w1[i], w1[j]);
-      outcome = sweep_pair(
-          [this, i, j](double t) { return std::make_pair(pose_one(i, t), pose_one(j, t)); }, tau0,
-          tau1, e0, e1, va, vb);
+      // The second-order certificates of the two ends, then the contact solves and the sweep.
+      const MotionBound::PairFrame frame = bound_.pair_frame(i, j);
+      e0.ahead = e0.behind = e1.ahead = e1.behind = 0.0;
+      auto ends_cover = [&] {
+        return e0.state == SweepState::Separated && e1.state == SweepState::Separated &&
+               tau0 + e0.radius_ahead(va, vb) >= tau1 - e1.radius_behind(va, vb);
+      };
+      refine(i, j, frame, va, vb, tau0, tau1, tau0, true, false, w0[i], w0[j], e0);
+      refine(i, j, frame, va, vb, tau0, tau1, tau1, false, true, w1[i], w1[j], e1);
+      if (!ends_cover()) {
+        if (!e0.solved) {
+          e0 = contact_evidence(w0[i], w0[j]);
+          refine(i, j, frame, va, vb, tau0, tau1, tau0, true, false, w0[i], w0[j], e0);
+        }
+        if (!e1.solved) {
+          e1 = contact_evidence(w1[i], w1[j]);
+          refine(i, j, frame, va, vb, tau0, tau1, tau1, false, true, w1[i], w1[j], e1);
+        }
+        const PairRefine hook = [&](double t, const Ellipsoid& a, const Ellipsoid& b,
+                                    SweepEvidence& e) {
+          refine(i, j, frame, va, vb, tau0, tau1, t, true, true, a, b, e);
+        };
+        outcome = sweep_pair(
+            [this, i, j](double t) { return std::make_pair(pose_one(i, t), pose_one(j, t)); }, tau0,
+            tau1, e0, e1, va, vb, kSweepTimeTolerance, kSweepMaxEvaluations, &hook);
+      }
     }
     if (outcome.evaluations == 0) ++stats_.decided_at_ends;
     stats_.evaluations += outcome.evaluations;
@@ -447,6 +516,100 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
       end_tau_[slot] = tau1;
     }
     if (!outcome.meeting.empty() || !outcome.undecided.empty()) record(i, j, outcome);
+  }
+}
+
+void SweepStage::joint_rates(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
+                             Eigen::Vector3d& omega, double& limit) {
+  const SceneCharacter& ch = scene_.characters[c];
+  const JointTrack& track = ch.clip_data.tracks[j];
+  const double t = ch.clip_data.start + tau;
+  velocity.setZero();
+  omega.setZero();
+  size_t i = 0;
+  if (key_segment(track.translation, t, ahead, i, limit)) {
+    velocity = (track.translation.values[i + 1] - track.translation.values[i]) /
+               (track.translation.times[i + 1] - track.translation.times[i]);
+  }
+  if (key_segment(track.rotation, t, ahead, i, limit)) {
+    // The slerp q_i (q_i⁻¹ q_{i+1})^u of the shorter arc: constant body angular velocity
+    // axis · angle / Δt.
+    const Eigen::Quaterniond q0 = track.rotation.values[i].normalized();
+    Eigen::Quaterniond q1 = track.rotation.values[i + 1].normalized();
+    if (q0.coeffs().dot(q1.coeffs()) < 0) q1.coeffs() = -q1.coeffs();
+    const Eigen::Quaterniond d = q0.conjugate() * q1;
+    const double sine = d.vec().norm();
+    if (sine > 0) {
+      const double angle = 2 * std::atan2(sine, d.w());
+      omega = d.vec() * (angle / sine / (track.rotation.times[i + 1] - track.rotation.times[i]));
+    }
+  }
+}
+
+void SweepStage::chain_rates(int e, int top, size_t links, double tau, bool ahead,
+                             Eigen::Vector3d& velocity, Eigen::Vector3d& omega, double& limit) {
+  const int c = ellipsoids_[e].character;
+  const SceneCharacter& ch = scene_.characters[c];
+  Eigen::Quaterniond rotation;
+  Eigen::Vector3d pivot;
+  double scale;
+  if (top < 0) {
+    rotation = ch.rotation.normalized();
+    pivot = ch.translation;
+    scale = ch.scale;
+  } else {
+    const Similarity& f = similar_world(c, top, tau);
+    rotation = f.rotation;
+    pivot = f.translation;
+    scale = f.scale;
+  }
+  // Down the chain from the frame (at rest in it): v(o_j) = v(o_p) + Ω_p × (o_j - o_p) +
+  // σ_p Q_p ṫ_j, Ω_j = Ω_p + Q_j ω_j (motion_bound.h, second order).
+  Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
+  for (size_t m = links; m-- > 0;) {
+    const int j = bound_.chain_joint(e, m);
+    const Similarity& world = similar_world(c, j, tau);
+    Eigen::Vector3d tdot, wb;
+    joint_rates(c, j, tau, ahead, tdot, wb, limit);
+    v += w.cross(world.translation - pivot) + scale * (rotation * tdot);
+    w += world.rotation * wb;
+    rotation = world.rotation;
+    pivot = world.translation;
+    scale = world.scale;
+  }
+  const Eigen::Vector3d centre = pose_one(e, tau).center();
+  velocity = v + w.cross(centre - pivot);
+  omega = w;
+}
+
+void SweepStage::refine(int i, int j, const MotionBound::PairFrame& frame, double va, double vb,
+                        double tau0, double tau1, double tau, bool ahead, bool behind,
+                        const Ellipsoid& a, const Ellipsoid& b, SweepEvidence& e) {
+  if (!frame.taylor || e.state != SweepState::Separated) return;
+  // A key within kRateSnap of tau (or a sampling time snapped to a key, clip.cpp) puts a sliver
+  // of the other segment's motion in: at most 2 (va + vb) that long.
+  const double sliver = kRateSnap + 1e-9 * bound_.max_key_step();
+  const double gap = e.gap - 2 * (va + vb) * sliver;
+  if (!(gap > 0)) return;
+  // The velocities are exact for unit keys; kMotionSafety's share (keys unit to single precision,
+  // Eigen's nlerp fallback, rounding) twice over, of the speed bounds.
+  const double slack = 2 * (kMotionSafety - 1) * (va + vb);
+  for (int side = 0; side < 2; ++side) {
+    const bool forward = side == 0;
+    if (forward ? !ahead : !behind) continue;
+    double limit = forward ? tau1 - tau : tau - tau0;
+    Eigen::Vector3d v_a, w_a, v_b, w_b;
+    chain_rates(i, frame.joint, frame.links_a, tau, forward, v_a, w_a, limit);
+    chain_rates(j, frame.joint, frame.links_b, tau, forward, v_b, w_b, limit);
+    // d/dt of max_A n·x is at most n·v_A(c_A) + |D_A R_Aᵀ (n × Ω_A)| (the ellipsoid's extent
+    // across n × Ω), of min_B n·y at least n·v_B(c_B) - |D_B R_Bᵀ (n × Ω_B)|.
+    const Eigen::Vector3d& n = e.normal;
+    const double along = n.dot(v_b - v_a);
+    const double spin = (a.scaled_axes().transpose() * n.cross(w_a)).norm() +
+                        (b.scaled_axes().transpose() * n.cross(w_b)).norm();
+    const double rate = (forward ? along : -along) - spin - slack;
+    const double r = std::max(0.0, std::min(limit, taylor_radius(gap, rate, frame.acceleration)));
+    (forward ? e.ahead : e.behind) = r;
   }
 }
 

@@ -35,6 +35,7 @@
 // every sampled meeting frame to the times found here.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <utility>
@@ -81,8 +82,16 @@ struct SweepEvidence {
   double margin_carried = 0.0;
   bool solved = false;  ///< the Perram–Wertheim contact was computed (contact valid)
   Contact contact{};    ///< when solved
+  /// Separated: the slab's unit normal (from a towards b) that gives `gap`.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  /// Separated: seconds the separation is certain to last forwards / backwards by the
+  /// second-order (Taylor) certificate of the pair's own velocities (SweepStage; 0: none).
+  double ahead = 0.0, behind = 0.0;
   /// Seconds the state is certain to last either way for speeds va, vb (file units / s).
   double radius(double va, double vb) const;
+  /// Forwards / backwards: the larger of radius() and the second-order certificate.
+  double radius_ahead(double va, double vb) const { return std::max(radius(va, vb), ahead); }
+  double radius_behind(double va, double vb) const { return std::max(radius(va, vb), behind); }
 };
 
 /// The cheap certificate: the separating slab across the centre line (no contact solve).
@@ -103,12 +112,18 @@ struct SweepOutcome {
 /// The pair's poses at time t (seconds): (a, b).
 using PairPose = std::function<std::pair<Ellipsoid, Ellipsoid>(double)>;
 
+/// Adds the second-order radii (SweepEvidence::ahead, behind) to the evidence of the pair's poses
+/// (a, b) at time t.
+using PairRefine = std::function<void(double, const Ellipsoid&, const Ellipsoid&, SweepEvidence&)>;
+
 /// Sweeps one pair over [t0, t1], the pair moving continuously with speeds at most va, vb (file
-/// units per second), from the evidence e0, e1 of its poses at t0 and t1.
+/// units per second), from the evidence e0, e1 of its poses at t0 and t1; `refine`, when given,
+/// adds the second-order radii to the evidence of each pose evaluated.
 SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepEvidence& e0,
                         const SweepEvidence& e1, double va, double vb,
                         double tolerance = kSweepTimeTolerance,
-                        int max_evaluations = kSweepMaxEvaluations);
+                        int max_evaluations = kSweepMaxEvaluations,
+                        const PairRefine* refine = nullptr);
 
 /// Counters of the sweep over a check.
 struct SweepStats {
@@ -167,6 +182,17 @@ class SweepStage {
   void piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
              const std::vector<Ellipsoid>& w1, bool end_is_frame);
   void record(int a, int b, const SweepOutcome& outcome);
+  // The second-order certificate (sweep.cpp, docs/continuous.md): the velocity of ellipsoid e's
+  // centre and its bone's angular velocity at offset tau relative to the frame joint `top` of
+  // character c (-1: the world), over its `links` lowest links, taken on the key segments after
+  // (ahead) or before tau; `limit` is lowered to the seconds to the nearest key of those links.
+  void chain_rates(int e, int top, size_t links, double tau, bool ahead, Eigen::Vector3d& velocity,
+                   Eigen::Vector3d& omega, double& limit);
+  void joint_rates(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
+                   Eigen::Vector3d& omega, double& limit);
+  void refine(int i, int j, const MotionBound::PairFrame& frame, double va, double vb, double tau0,
+              double tau1, double tau, bool ahead, bool behind, const Ellipsoid& a,
+              const Ellipsoid& b, SweepEvidence& e);
 
   const Scene& scene_;
   std::vector<SceneEllipsoid> ellipsoids_;
