@@ -346,6 +346,7 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
       affine_[c].resize(joints);
     }
     joint_tau_[c].assign(joints, std::numeric_limits<double>::quiet_NaN());
+    rates_.emplace_back(joints);
   }
 }
 
@@ -437,6 +438,22 @@ void SweepStage::speeds_between(double tau0, double tau1, std::vector<double>& o
   bound_.speeds(tau0, tau1, out, &ends);
 }
 
+std::vector<SweepEvidence> SweepStage::evidence_at(const std::vector<std::pair<int, int>>& pairs,
+                                                   double tau0, double tau1, double tau) {
+  std::vector<double> speeds;
+  speeds_between(tau0, tau1, speeds);
+  std::vector<SweepEvidence> out;
+  for (const auto& pair : pairs) {
+    const int i = pair.first, j = pair.second;
+    const std::pair<double, double> v = bound_.pair_speeds(i, j, speeds);
+    const MotionBound::PairFrame frame = bound_.pair_frame(i, j);
+    const Ellipsoid a = pose_one(i, tau), b = pose_one(j, tau);
+    out.push_back(contact_evidence(a, b));
+    refine(i, j, frame, v.first, v.second, tau0, tau1, tau, tau<tau1, tau> tau0, a, b, out.back());
+  }
+  return out;
+}
+
 void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
                        const std::vector<Ellipsoid>& w1, bool end_is_frame) {
   if (!(tau1 > tau0)) return;
@@ -521,6 +538,25 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
 
 void SweepStage::joint_rates(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
                              Eigen::Vector3d& omega, double& limit) {
+  JointRates& cached = rates_[c][j];
+  if (cached.tau == tau && cached.ahead == ahead) {
+    velocity = cached.velocity;
+    omega = cached.omega;
+    limit = std::min(limit, cached.limit);
+    return;
+  }
+  cached.tau = tau;
+  cached.ahead = ahead;
+  cached.limit = kInfinity;
+  joint_rates_uncached(c, j, tau, ahead, cached.velocity, cached.omega, cached.limit);
+  velocity = cached.velocity;
+  omega = cached.omega;
+  limit = std::min(limit, cached.limit);
+}
+
+void SweepStage::joint_rates_uncached(int c, int j, double tau, bool ahead,
+                                      Eigen::Vector3d& velocity, Eigen::Vector3d& omega,
+                                      double& limit) {
   const SceneCharacter& ch = scene_.characters[c];
   const JointTrack& track = ch.clip_data.tracks[j];
   const double t = ch.clip_data.start + tau;
@@ -547,7 +583,8 @@ void SweepStage::joint_rates(int c, int j, double tau, bool ahead, Eigen::Vector
 }
 
 void SweepStage::chain_rates(int e, int top, size_t links, double tau, bool ahead,
-                             Eigen::Vector3d& velocity, Eigen::Vector3d& omega, double& limit) {
+                             const Eigen::Vector3d& centre, Eigen::Vector3d& velocity,
+                             Eigen::Vector3d& omega, double& limit) {
   const int c = ellipsoids_[e].character;
   const SceneCharacter& ch = scene_.characters[c];
   Eigen::Quaterniond rotation;
@@ -577,7 +614,6 @@ void SweepStage::chain_rates(int e, int top, size_t links, double tau, bool ahea
     pivot = world.translation;
     scale = world.scale;
   }
-  const Eigen::Vector3d centre = pose_one(e, tau).center();
   velocity = v + w.cross(centre - pivot);
   omega = w;
 }
@@ -599,8 +635,8 @@ void SweepStage::refine(int i, int j, const MotionBound::PairFrame& frame, doubl
     if (forward ? !ahead : !behind) continue;
     double limit = forward ? tau1 - tau : tau - tau0;
     Eigen::Vector3d v_a, w_a, v_b, w_b;
-    chain_rates(i, frame.joint, frame.links_a, tau, forward, v_a, w_a, limit);
-    chain_rates(j, frame.joint, frame.links_b, tau, forward, v_b, w_b, limit);
+    chain_rates(i, frame.joint, frame.links_a, tau, forward, a.center(), v_a, w_a, limit);
+    chain_rates(j, frame.joint, frame.links_b, tau, forward, b.center(), v_b, w_b, limit);
     // d/dt of max_A n·x is at most n·v_A(c_A) + |D_A R_Aᵀ (n × Ω_A)| (the ellipsoid's extent
     // across n × Ω), of min_B n·y at least n·v_B(c_B) - |D_B R_Bᵀ (n × Ω_B)|.
     const Eigen::Vector3d& n = e.normal;

@@ -167,6 +167,11 @@ class SweepStage {
   /// lever arms of the poses at both ends), per scene ellipsoid, file units per second.
   void speeds_between(double tau0, double tau1, std::vector<double>& out);
   const MotionBound& bound() const { return bound_; }
+  /// The evidence the sweep takes for each pair (i, j) at offset tau in [tau0, tau1] (the
+  /// Perram–Wertheim certificate with its second-order radii for that interval), as inside
+  /// sweep_pair; for tests.
+  std::vector<SweepEvidence> evidence_at(const std::vector<std::pair<int, int>>& pairs, double tau0,
+                                         double tau1, double tau);
 
   /// Per pair that met or stayed undecided anywhere, indexed as the pairs were first seen.
   const std::vector<SweptPair>& pairs() const { return pairs_; }
@@ -186,10 +191,23 @@ class SweepStage {
   // centre and its bone's angular velocity at offset tau relative to the frame joint `top` of
   // character c (-1: the world), over its `links` lowest links, taken on the key segments after
   // (ahead) or before tau; `limit` is lowered to the seconds to the nearest key of those links.
-  void chain_rates(int e, int top, size_t links, double tau, bool ahead, Eigen::Vector3d& velocity,
-                   Eigen::Vector3d& omega, double& limit);
+  // `centre`: the ellipsoid's centre at tau.
+  void chain_rates(int e, int top, size_t links, double tau, bool ahead,
+                   const Eigen::Vector3d& centre, Eigen::Vector3d& velocity, Eigen::Vector3d& omega,
+                   double& limit);
+  // A joint's local translation velocity and body angular velocity (cached per joint for the
+  // last offset and side asked).
   void joint_rates(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
                    Eigen::Vector3d& omega, double& limit);
+  void joint_rates_uncached(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
+                            Eigen::Vector3d& omega, double& limit);
+  struct JointRates {
+    double tau = std::numeric_limits<double>::quiet_NaN();
+    bool ahead = false;
+    double limit = 0.0;  // seconds from tau to the nearest key ahead / behind
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+  };
+  std::vector<std::vector<JointRates>> rates_;
   void refine(int i, int j, const MotionBound::PairFrame& frame, double va, double vb, double tau0,
               double tau1, double tau, bool ahead, bool behind, const Ellipsoid& a,
               const Ellipsoid& b, SweepEvidence& e);

@@ -150,3 +150,68 @@ TEST_CASE(
   CHECK(gain > 1.5);      // the posed lever arms tighten the chain's bound somewhere
   UNSCOPED_INFO("largest displacement / bound " << tightest << ", chain / posed " << gain);
 }
+
+TEST_CASE("the second-order separation certificate holds against dense poses on the shared clips",
+          "[anim][sweep][data]") {
+  // The Taylor certificate (sweep.h, motion_bound.h: the pair's own velocities at an instant and
+  // a bound of the accelerations) claims the pair separated for `ahead` seconds after and
+  // `behind` before. Checked on every pair within 1.5 scale of touching at the start, middle and
+  // end of every interval of 2 s of each clip, at 16 instants of each claimed range.
+  const std::string name = GENERATE(as<std::string>{}, "cmu_60_10_salsa_lead_scaled.bvh",
+                                    "cmu_131_02_mj_start_walk_stop.bvh", "boxing_toes.bvh");
+  CAPTURE(name);
+  const Scene scene = scenes_from_clip(ovoid::test::shared_data(name), "").at(0);
+  const std::vector<SceneEllipsoid> ellipsoids = scene_ellipsoids(scene);
+  const double fps = scene.characters[0].clip_data.fps;
+  SweepStage stage(
+      scene, ellipsoids, [](int, int) { return true; }, fps, 0);
+  const int steps = ovoid::test::kSanitizerStride > 1 ? 4 : 16;
+  const int stride = ovoid::test::kSanitizerStride > 1 ? 8 : 1;
+  long claims = 0, beyond_first_order = 0;
+  double reach = 0;  // the largest claimed range / the interval
+  for (int k = 1; k <= static_cast<int>(2 * fps); k += stride) {
+    const double tau0 = (k - 1) / fps, tau1 = k / fps;
+    for (const double tau : {tau0, 0.5 * (tau0 + tau1), tau1}) {
+      const std::vector<Ellipsoid> w = stage.pose_all(tau);
+      std::vector<std::pair<int, int>> pairs;
+      for (int i = 0; i < static_cast<int>(w.size()); ++i) {
+        for (int j = i + 1; j < static_cast<int>(w.size()); ++j) {
+          if (ellipsoids[i].joint == ellipsoids[j].joint) continue;
+          const double s = ovoid::contact(w[i], w[j]).scale;
+          if (s > 1 && s < 1.5) pairs.push_back({i, j});
+        }
+      }
+      std::vector<double> speeds;
+      stage.speeds_between(tau0, tau1, speeds);
+      const std::vector<SweepEvidence> evidence = stage.evidence_at(pairs, tau0, tau1, tau);
+      for (size_t p = 0; p < pairs.size(); ++p) {
+        const SweepEvidence& e = evidence[p];
+        if (e.state != SweepState::Separated) continue;
+        const std::pair<double, double> v =
+            stage.bound().pair_speeds(pairs[p].first, pairs[p].second, speeds);
+        const double first = e.radius(v.first, v.second);
+        for (const double range : {e.ahead, -e.behind}) {
+          if (range == 0) continue;
+          ++claims;
+          if (std::abs(range) > first) ++beyond_first_order;
+          reach = std::max(reach, std::abs(range) * fps);
+          for (int s = 1; s <= steps; ++s) {
+            const double t = tau + range * s / steps;
+            const double scale = ovoid::contact(stage.pose_one(pairs[p].first, t),
+                                                stage.pose_one(pairs[p].second, t))
+                                     .scale;
+            if (!(scale > 1)) {
+              CAPTURE(k, tau, pairs[p].first, pairs[p].second, range, t, scale);
+              CHECK(scale > 1);
+            }
+          }
+        }
+      }
+    }
+  }
+  UNSCOPED_INFO("claims " << claims << ", beyond the first-order radius " << beyond_first_order
+                          << ", largest range / interval " << reach);
+  CHECK(claims > 100);
+  CHECK(beyond_first_order > 100);  // the second order reaches beyond the first somewhere
+  CHECK(reach >= 0.999);            // some claim spans the whole interval
+}
