@@ -19,6 +19,11 @@
 //     (1 - ρ_X) r_min(X) / V_X. x: the Perram–Wertheim contact point. Or a point carried by one
 //     ellipsoid (its centre, which stays in it) at depth m = (1 - ρ) r_min in the other: it stays
 //     in both for |t' - t| < m / (V_A + V_B); the larger radius is taken;
+//   - separated, second order (SweepStage, characters posed with similarities): the pair's exact
+//     velocities at t under the clip's interpolation and a bound M of every point's acceleration
+//     (motion_bound.h) keep the gap above g + s Δ - M Δ² / 2, s the certified rate of the gap
+//     forwards (or backwards); separated until its root, within the key segment
+//     (SweepEvidence::ahead, behind; docs/continuous.md);
 //   - neither (touching, or too close to call): radius 0.
 // Subdivision: an interval whose end certificates cover it is decided; otherwise it is bisected
 // at the middle of its uncovered part, down to kSweepLeafFraction of kSweepTimeTolerance, where
