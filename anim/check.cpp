@@ -192,7 +192,8 @@ struct FrameLoop {
     poser.pose_frame(k, result.fps, options.observe || skin.any());
     tunnels.observe(k, poser.world());
     if (sweep) {
-      if (k > result.first_frame) sweep->interval(k, previous, poser.world());
+      if (k > result.first_frame)
+        sweep->interval(k, previous, poser.world(), &poser.similarities());
       previous = poser.world();
     }
     if (options.observe) options.observe(k, poser.joints(), poser.world());

@@ -78,6 +78,9 @@ class ScenePoser {
   const std::vector<std::vector<Eigen::Affine3d>>& joints() const { return joints_; }
   const std::vector<SceneEllipsoid>& ellipsoids() const { return ellipsoids_; }
   const std::vector<std::string>& names() const { return names_; }
+  /// Per character posed with similarities: the joints' world similarities of the last pose
+  /// (empty for the others).
+  const std::vector<std::vector<Similarity>>& similarities() const { return similarities_; }
 
  private:
   void place(int frame);

@@ -393,9 +393,16 @@ std::vector<Ellipsoid> SweepStage::pose_all(double tau) {
   return out;
 }
 
-void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0,
-                          const std::vector<Ellipsoid>& w1) {
+void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0, const std::vector<Ellipsoid>& w1,
+                          const std::vector<std::vector<Similarity>>* joints1) {
   const double tau0 = (k - 1) / fps_, tau1 = k / fps_;
+  if (joints1) {
+    for (size_t c = 0; c < uniform_.size() && c < joints1->size(); ++c) {
+      if (!uniform_[c] || (*joints1)[c].size() != similar_[c].size()) continue;
+      similar_[c] = (*joints1)[c];
+      joint_tau_[c].assign(similar_[c].size(), tau1);
+    }
+  }
   const std::vector<double>& steps = bound_.step_times();
   auto jump = std::upper_bound(steps.begin(), steps.end(), tau0);
   if (jump == steps.end() || *jump > tau1) {

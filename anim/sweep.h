@@ -161,8 +161,12 @@ class SweepStage {
   SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
              std::function<bool(int, int)> checked, double fps, double start_time);
 
-  /// Sweeps the interval from frame k - 1 to frame k, whose world ellipsoids are w0 and w1.
-  void interval(int k, const std::vector<Ellipsoid>& w0, const std::vector<Ellipsoid>& w1);
+  /// Sweeps the interval from frame k - 1 to frame k, whose world ellipsoids are w0 and w1;
+  /// `joints1`, when given, the joints' world similarities at frame k of the characters posed
+  /// with similarities (ScenePoser::similarities(): the same composition), so that they are not
+  /// posed again.
+  void interval(int k, const std::vector<Ellipsoid>& w0, const std::vector<Ellipsoid>& w1,
+                const std::vector<std::vector<Similarity>>* joints1 = nullptr);
 
   /// The pose of every scene ellipsoid at offset tau (seconds from each clip's start).
   std::vector<Ellipsoid> pose_all(double tau);
