@@ -19,6 +19,11 @@
 //     (1 - ρ_X) r_min(X) / V_X. x: the Perram–Wertheim contact point. Or a point carried by one
 //     ellipsoid (its centre, which stays in it) at depth m = (1 - ρ) r_min in the other: it stays
 //     in both for |t' - t| < m / (V_A + V_B); the larger radius is taken;
+//   - separated, second order (SweepStage, characters posed with similarities): the pair's exact
+//     velocities at t under the clip's interpolation and a bound M of every point's acceleration
+//     (motion_bound.h) keep the gap above g + s Δ - M Δ² / 2, s the certified rate of the gap
+//     forwards (or backwards); separated until its root, within the key segment
+//     (SweepEvidence::ahead, behind; docs/continuous.md);
 //   - neither (touching, or too close to call): radius 0.
 // Subdivision: an interval whose end certificates cover it is decided; otherwise it is bisected
 // at the middle of its uncovered part, down to kSweepLeafFraction of kSweepTimeTolerance, where
@@ -35,6 +40,7 @@
 // every sampled meeting frame to the times found here.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <utility>
@@ -81,8 +87,16 @@ struct SweepEvidence {
   double margin_carried = 0.0;
   bool solved = false;  ///< the Perram–Wertheim contact was computed (contact valid)
   Contact contact{};    ///< when solved
+  /// Separated: the slab's unit normal (from a towards b) that gives `gap`.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  /// Separated: seconds the separation is certain to last forwards / backwards by the
+  /// second-order (Taylor) certificate of the pair's own velocities (SweepStage; 0: none).
+  double ahead = 0.0, behind = 0.0;
   /// Seconds the state is certain to last either way for speeds va, vb (file units / s).
   double radius(double va, double vb) const;
+  /// Forwards / backwards: the larger of radius() and the second-order certificate.
+  double radius_ahead(double va, double vb) const { return std::max(radius(va, vb), ahead); }
+  double radius_behind(double va, double vb) const { return std::max(radius(va, vb), behind); }
 };
 
 /// The cheap certificate: the separating slab across the centre line (no contact solve).
@@ -103,12 +117,18 @@ struct SweepOutcome {
 /// The pair's poses at time t (seconds): (a, b).
 using PairPose = std::function<std::pair<Ellipsoid, Ellipsoid>(double)>;
 
+/// Adds the second-order radii (SweepEvidence::ahead, behind) to the evidence of the pair's poses
+/// (a, b) at time t.
+using PairRefine = std::function<void(double, const Ellipsoid&, const Ellipsoid&, SweepEvidence&)>;
+
 /// Sweeps one pair over [t0, t1], the pair moving continuously with speeds at most va, vb (file
-/// units per second), from the evidence e0, e1 of its poses at t0 and t1.
+/// units per second), from the evidence e0, e1 of its poses at t0 and t1; `refine`, when given,
+/// adds the second-order radii to the evidence of each pose evaluated.
 SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepEvidence& e0,
                         const SweepEvidence& e1, double va, double vb,
                         double tolerance = kSweepTimeTolerance,
-                        int max_evaluations = kSweepMaxEvaluations);
+                        int max_evaluations = kSweepMaxEvaluations,
+                        const PairRefine* refine = nullptr);
 
 /// Counters of the sweep over a check.
 struct SweepStats {
@@ -141,8 +161,12 @@ class SweepStage {
   SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
              std::function<bool(int, int)> checked, double fps, double start_time);
 
-  /// Sweeps the interval from frame k - 1 to frame k, whose world ellipsoids are w0 and w1.
-  void interval(int k, const std::vector<Ellipsoid>& w0, const std::vector<Ellipsoid>& w1);
+  /// Sweeps the interval from frame k - 1 to frame k, whose world ellipsoids are w0 and w1;
+  /// `joints1`, when given, the joints' world similarities at frame k of the characters posed
+  /// with similarities (ScenePoser::similarities(): the same composition), so that they are not
+  /// posed again.
+  void interval(int k, const std::vector<Ellipsoid>& w0, const std::vector<Ellipsoid>& w1,
+                const std::vector<std::vector<Similarity>>* joints1 = nullptr);
 
   /// The pose of every scene ellipsoid at offset tau (seconds from each clip's start).
   std::vector<Ellipsoid> pose_all(double tau);
@@ -152,6 +176,11 @@ class SweepStage {
   /// lever arms of the poses at both ends), per scene ellipsoid, file units per second.
   void speeds_between(double tau0, double tau1, std::vector<double>& out);
   const MotionBound& bound() const { return bound_; }
+  /// The evidence the sweep takes for each pair (i, j) at offset tau in [tau0, tau1] (the
+  /// Perram–Wertheim certificate with its second-order radii for that interval), as inside
+  /// sweep_pair; for tests.
+  std::vector<SweepEvidence> evidence_at(const std::vector<std::pair<int, int>>& pairs, double tau0,
+                                         double tau1, double tau);
 
   /// Per pair that met or stayed undecided anywhere, indexed as the pairs were first seen.
   const std::vector<SweptPair>& pairs() const { return pairs_; }
@@ -167,6 +196,30 @@ class SweepStage {
   void piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
              const std::vector<Ellipsoid>& w1, bool end_is_frame);
   void record(int a, int b, const SweepOutcome& outcome);
+  // The second-order certificate (sweep.cpp, docs/continuous.md): the velocity of ellipsoid e's
+  // centre and its bone's angular velocity at offset tau relative to the frame joint `top` of
+  // character c (-1: the world), over its `links` lowest links, taken on the key segments after
+  // (ahead) or before tau; `limit` is lowered to the seconds to the nearest key of those links.
+  // `centre`: the ellipsoid's centre at tau.
+  void chain_rates(int e, int top, size_t links, double tau, bool ahead,
+                   const Eigen::Vector3d& centre, Eigen::Vector3d& velocity, Eigen::Vector3d& omega,
+                   double& limit);
+  // A joint's local translation velocity and body angular velocity (cached per joint for the
+  // last offset and side asked).
+  void joint_rates(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
+                   Eigen::Vector3d& omega, double& limit);
+  void joint_rates_uncached(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
+                            Eigen::Vector3d& omega, double& limit);
+  struct JointRates {
+    double tau = std::numeric_limits<double>::quiet_NaN();
+    bool ahead = false;
+    double limit = 0.0;  // seconds from tau to the nearest key ahead / behind
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+  };
+  std::vector<std::vector<JointRates>> rates_;
+  void refine(int i, int j, const MotionBound::PairFrame& frame, double va, double vb, double tau0,
+              double tau1, double tau, bool ahead, bool behind, const Ellipsoid& a,
+              const Ellipsoid& b, SweepEvidence& e);
 
   const Scene& scene_;
   std::vector<SceneEllipsoid> ellipsoids_;
