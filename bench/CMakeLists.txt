@@ -61,3 +61,9 @@ target_link_libraries(skin_bench PRIVATE ovoid_skin ovoid_testkit_skin benchmark
                                            ovoid_warnings)
 target_compile_definitions(skin_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # --- end skin benchmarks ---
+# --- continuous peer (issue 14) ---
+# FCL's continuousCollide on every candidate pair-interval of a clip against ovoid's continuous
+# report: build/bench/ccd_peer [--fps F] CLIP... (docs/continuous.md, "Against FCL").
+add_executable(ccd_peer ccd_peer.cpp)
+target_link_libraries(ccd_peer PRIVATE ovoid_anim ovoid_core fcl ovoid_warnings)
+# --- end continuous peer ---
