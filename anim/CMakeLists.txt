@@ -6,6 +6,7 @@ add_library(ovoid_anim STATIC
   skin_tree.cpp
   skin_check.cpp
   skin_stage.cpp
+  skin_sweep.cpp
   skeleton.cpp
   body_model.cpp
   pair_policy.cpp

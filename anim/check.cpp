@@ -115,12 +115,15 @@ struct FrameLoop {
       sweep = std::make_unique<SweepStage>(
           scene, poser.ellipsoids(), [&filter](int i, int j) { return filter.checked(i, j); },
           result.fps, result.start_time);
-      // Pairs on a skin stay sampled: watch only their ellipsoids for tunnelling.
-      std::vector<char> watched(poser.ellipsoids().size(), 0);
-      for (size_t i = 0; i < watched.size(); ++i) {
-        const int c = poser.ellipsoids()[i].character;
-        watched[i] = c < static_cast<int>(skin.on_skin().size()) && skin.on_skin()[c];
+      // Skin pairs still sampled (skin_sweep.h): watch only their ellipsoids for tunnelling.
+      std::vector<char> sampled(scene.characters.size(), 0);
+      if (skin.any()) {
+        skin_sweep = std::make_unique<SkinSweep>(scene, skin, order, result.fps, result.start_time);
+        sampled = skin_sweep->still_sampled();
       }
+      std::vector<char> watched(poser.ellipsoids().size(), 0);
+      for (size_t i = 0; i < watched.size(); ++i)
+        watched[i] = sampled[poser.ellipsoids()[i].character];
       tunnels.watch_only(std::move(watched));
     }
   }
@@ -201,6 +204,7 @@ struct FrameLoop {
     if (skin.any()) {
       skin_pairs(k);
       if (options.observe_skin) options.observe_skin(k, skin.views());
+      if (skin_sweep) skin_sweep->frame(k, poser.joints());
     }
     if (options.observe_contacts) {
       std::sort(frame_contacts.begin(), frame_contacts.end(),
@@ -222,6 +226,7 @@ struct FrameLoop {
   PairSummaries collisions, contacts, near_misses;
   TunnelWatch tunnels;
   std::unique_ptr<SweepStage> sweep;
+  std::unique_ptr<SkinSweep> skin_sweep;
   std::vector<Ellipsoid> previous;
   SweepAndPrune broad;
   std::vector<Aabb> boxes;
@@ -296,6 +301,13 @@ CheckResult check_scene(const Scene& scene, const CheckOptions& options) {
     result.undecided = merge_sweep(*loop.sweep, order, result.tolerance, time_of, result.collisions,
                                    result.contacts);
     result.sweep = loop.sweep->stats();
+    if (loop.skin_sweep) {
+      merge_skin_sweep(loop.skin_sweep->hits(), order, result.tolerance, result.collisions,
+                       result.contacts);
+      result.skin_sweep = loop.skin_sweep->stats();
+      for (std::string& w : loop.skin_sweep->warnings(result.names))
+        result.warnings.push_back(std::move(w));
+    }
     for (const UndecidedPair& u : result.undecided) {
       std::ostringstream w;
       w << "undecided between frames: " << result.names[u.a] << "-" << result.names[u.b] << " in "

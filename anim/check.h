@@ -27,6 +27,7 @@
 #include "anim/pair_filter.h"
 #include "anim/scene.h"
 #include "anim/skin_stage.h"
+#include "anim/skin_sweep.h"
 #include "anim/summary.h"
 #include "anim/sweep.h"
 #include "anim/tolerance.h"
@@ -52,7 +53,8 @@ struct CheckOptions {
   /// Answer every pair on the ellipsoids, also for characters with a skin (skin_stage.h).
   bool proxies = false;
   /// Sampled frames only (--discrete). Otherwise the ellipsoid pairs are also swept between
-  /// consecutive frames under the clip's own interpolation (sweep.h); skin pairs stay sampled.
+  /// consecutive frames under the clip's own interpolation (sweep.h), and a skinned character's
+  /// own skin pairs through their bounding ellipsoids, confirmed on the skin (skin_sweep.h).
   bool discrete = false;
   /// File units: a penetration deeper than this is a collision, a shallower one or a touch a
   /// contact. < 0: the scene's default (tolerance.h).
@@ -102,6 +104,7 @@ struct CheckResult {
   bool continuous = false;               ///< swept between frames (not --discrete)
   std::vector<UndecidedPair> undecided;  ///< continuous: pair times the sweep left undecided
   SweepStats sweep;                      ///< continuous: the sweep's counters
+  SkinSweepStats skin_sweep;             ///< continuous: the skin sweep's (skin_sweep.h)
   long pairs_considered = 0;             ///< pairs not skipped (the brute-force count per frame)
   CheckStats stats;
 

@@ -160,7 +160,15 @@ json report_json(const CheckResult& r, const std::string& path, double clearance
                  {{"pair_intervals", r.sweep.pair_intervals},
                   {"decided_at_ends", r.sweep.decided_at_ends},
                   {"evaluations", r.sweep.evaluations},
-                  {"undecided", r.sweep.undecided}}}}}};
+                  {"undecided", r.sweep.undecided}}},
+                {"skin_sweep",
+                 {{"intervals", r.skin_sweep.intervals},
+                  {"unswept", r.skin_sweep.unswept},
+                  {"pair_intervals", r.skin_sweep.pair_intervals},
+                  {"decided_at_ends", r.skin_sweep.decided_at_ends},
+                  {"meeting", r.skin_sweep.meeting},
+                  {"instants", r.skin_sweep.instants},
+                  {"pair_tests", r.skin_sweep.pair_tests}}}}}};
   if (clearance > 0) {
     json near = json::array();
     for (const PairSummary& p : r.near_misses) {

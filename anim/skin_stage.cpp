@@ -6,6 +6,7 @@
 
 #include "anim/skin.h"
 #include "anim/skin_check.h"
+#include "anim/skin_sweep.h"
 #include "anim/skin_tree.h"
 #include "core/classify.h"
 
@@ -167,6 +168,23 @@ std::vector<std::string> SkinStage::warnings() const {
   for (const Character& c : characters_)
     out.insert(out.end(), c.checker.skin.warnings.begin(), c.checker.skin.warnings.end());
   return out;
+}
+
+// The skin sweep's view of the stage's characters (skin_sweep.h).
+int SkinSweep::characters_of(const SkinStage& stage) {
+  return static_cast<int>(stage.characters_.size());
+}
+int SkinSweep::scene_of(const SkinStage& stage, int x) {
+  return stage.characters_[x].index;
+}
+SkinChecker& SkinSweep::checker(SkinStage& stage, int x) {
+  return stage.characters_[x].checker;
+}
+const std::vector<int>& SkinSweep::names_of(const SkinStage& stage, int x) {
+  return stage.characters_[x].name_of;
+}
+const std::vector<char>& SkinSweep::ignored_of(const SkinStage& stage, int x) {
+  return stage.characters_[x].ignored;
 }
 
 }  // namespace ovoid::anim

@@ -83,6 +83,7 @@ class SkinStage {
   std::vector<SkinFrameView> views() const;
 
  private:
+  friend class SkinSweep;  // skin_sweep.h: the skin pairs between frames
   struct Character;
   /// A region pair across two skinned characters (indices into characters_ and their regions).
   struct CrossPair {

@@ -68,7 +68,7 @@ add_test(NAME "install: outside consumer builds against the installed package"
 # The committed skinned character and its expected results are its generator's output, byte for byte.
 set(ovoid_reach_dir ${CMAKE_CURRENT_BINARY_DIR}/tmp/make_demo_reach)
 add_test(NAME "assets: make_demo_reach writes the committed demo_reach.glb and its expected results"
-         COMMAND sh -c "mkdir -p '${ovoid_reach_dir}' && '$<TARGET_FILE:make_demo_reach>' '${ovoid_reach_dir}' > /dev/null && cmp '${ovoid_reach_dir}/demo_reach.glb' '${PROJECT_SOURCE_DIR}/assets/skinned/demo_reach.glb' && cmp '${ovoid_reach_dir}/demo_reach_expected.json' '${PROJECT_SOURCE_DIR}/assets/skinned/demo_reach_expected.json'")
+         COMMAND sh -c "mkdir -p '${ovoid_reach_dir}' && '$<TARGET_FILE:make_demo_reach>' '${ovoid_reach_dir}' > /dev/null && cmp '${ovoid_reach_dir}/demo_reach.glb' '${PROJECT_SOURCE_DIR}/assets/skinned/demo_reach.glb' && cmp '${ovoid_reach_dir}/demo_reach_expected.json' '${PROJECT_SOURCE_DIR}/assets/skinned/demo_reach_expected.json' && cmp '${ovoid_reach_dir}/demo_swing.glb' '${PROJECT_SOURCE_DIR}/assets/skinned/demo_swing.glb' && cmp '${ovoid_reach_dir}/demo_swing_expected.json' '${PROJECT_SOURCE_DIR}/assets/skinned/demo_swing_expected.json'")
 
 ovoid_test(anim_tests
   anim/skeleton_test.cpp
@@ -117,7 +117,8 @@ ovoid_test(body_tests anim/body_model_test.cpp)
 target_link_libraries(body_tests PRIVATE ovoid_anim)
 target_compile_definitions(body_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 # --- skin (issue 12): the skin layer on analytic shapes, and on the shared characters ---
-ovoid_test(skin_tests anim/skin_test.cpp anim/skin_data_test.cpp anim/skin_asset_test.cpp)
+ovoid_test(skin_tests anim/skin_test.cpp anim/skin_data_test.cpp anim/skin_asset_test.cpp
+           anim/skin_sweep_test.cpp)
 target_link_libraries(skin_tests PRIVATE ovoid_testkit_skin ovoid_skin ovoid_anim PkgConfig::GMPXX)
 target_compile_definitions(skin_tests PRIVATE OVOID_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 # --- end skin ---

@@ -3,6 +3,8 @@
 //   demo_reach.glb            a torso and two arms, meshed capsules with blended weights, one
 //                             glTF 2.0 binary (skin, inverse bind matrices, one animation)
 //   demo_reach_expected.json  the colliding region pairs and their frame intervals
+//   demo_swing.glb, demo_swing_expected.json  the same character crossing only between keys
+//                             (see "the swing" below)
 // Usage: make_demo_reach OUT_DIR   (the committed files are its output for assets/skinned)
 //
 // The character (metres, y up, x to its left, z forward; glTF 2.0 conventions) has six joints:
@@ -262,7 +264,24 @@ struct Buffer {
 
 constexpr int kFloat = 5126, kUnsignedShort = 5123, kUnsignedByte = 5121;
 
-std::vector<std::uint8_t> glb(const Mesh& m) {
+/// An animation: key times (seconds) and, per key, every joint's local rotation.
+struct Animation {
+  std::string name;
+  std::vector<double> times;
+  std::vector<std::vector<Quaterniond>> rotations;
+};
+
+Animation reach_animation() {
+  Animation a;
+  a.name = "reach";
+  for (int k = 0; k < kFrames; ++k) {
+    a.times.push_back(k / kFps);
+    a.rotations.push_back(rotations(k));
+  }
+  return a;
+}
+
+std::vector<std::uint8_t> glb(const Mesh& m, const Animation& animation) {
   Buffer buf;
   std::vector<float> pos;
   std::vector<float> lo(3, 1e30f), hi(3, -1e30f);
@@ -305,17 +324,18 @@ std::vector<std::uint8_t> glb(const Mesh& m) {
   }
   const int a_ibm = buf.add(ibm.data(), ibm.size() * 4, kFloat, kJoints, "MAT4");
   std::vector<float> times;
-  for (int k = 0; k < kFrames; ++k) times.push_back(float(k / kFps));
-  const int a_times = buf.add(times.data(), times.size() * 4, kFloat, kFrames, "SCALAR",
+  for (double t : animation.times) times.push_back(float(t));
+  const int keys = static_cast<int>(times.size());
+  const int a_times = buf.add(times.data(), times.size() * 4, kFloat, keys, "SCALAR",
                               {{"min", {times.front()}}, {"max", {times.back()}}});
   nlohmann::json samplers = nlohmann::json::array(), channels = nlohmann::json::array();
   for (int j : {kRightUpperArm, kRightForeArm, kLeftUpperArm}) {
     std::vector<float> q;
-    for (int k = 0; k < kFrames; ++k) {
-      const Quaterniond r = rotations(k)[j];
+    for (int k = 0; k < keys; ++k) {
+      const Quaterniond r = animation.rotations[k][j];
       q.insert(q.end(), {float(r.x()), float(r.y()), float(r.z()), float(r.w())});
     }
-    const int a_q = buf.add(q.data(), q.size() * 4, kFloat, kFrames, "VEC4");
+    const int a_q = buf.add(q.data(), q.size() * 4, kFloat, keys, "VEC4");
     samplers.push_back({{"input", a_times}, {"output", a_q}, {"interpolation", "LINEAR"}});
     channels.push_back(
         {{"sampler", samplers.size() - 1}, {"target", {{"node", j}, {"path", "rotation"}}}});
@@ -349,7 +369,7 @@ std::vector<std::uint8_t> glb(const Mesh& m) {
          {"inverseBindMatrices", a_ibm},
          {"skeleton", 0},
          {"joints", {0, 1, 2, 3, 4, 5}}}}},
-      {"animations", {{{"name", "reach"}, {"samplers", samplers}, {"channels", channels}}}},
+      {"animations", {{{"name", animation.name}, {"samplers", samplers}, {"channels", channels}}}},
       {"buffers", {{{"byteLength", buf.bytes.size()}}}},
       {"bufferViews", buf.views},
       {"accessors", buf.accessors}};
@@ -381,8 +401,9 @@ struct Capsule {
 };
 
 /// The checked capsules and their world axes at frame k.
-std::vector<std::pair<Capsule, std::pair<Vector3d, Vector3d>>> posed(int k) {
-  const std::vector<Eigen::Affine3d> w = world(rotations(k));
+std::vector<std::pair<Capsule, std::pair<Vector3d, Vector3d>>> posed(
+    const std::vector<Quaterniond>& rotation) {
+  const std::vector<Eigen::Affine3d> w = world(rotation);
   const std::vector<Eigen::Affine3d> bind =
       world(std::vector<Quaterniond>(kJoints, Quaterniond::Identity()));
   auto place = [&](int j, const Vector3d& x) { return Vector3d(w[j] * (bind[j].inverse() * x)); };
@@ -409,7 +430,7 @@ std::vector<std::pair<Capsule, std::pair<Vector3d, Vector3d>>> posed(int k) {
 std::string expected_json() {
   std::vector<int> hits;
   for (int k = 0; k < kFrames; ++k) {
-    const auto caps = posed(k);
+    const auto caps = posed(rotations(k));
     for (size_t i = 0; i < caps.size(); ++i) {
       for (size_t j = i + 1; j < caps.size(); ++j) {
         if (kParent[caps[j].first.joint] == caps[i].first.joint && caps[i].first.joint != kChest)
@@ -447,6 +468,138 @@ std::string expected_json() {
          intervals + "]]}\n    ]\n  }\n}\n";
 }
 
+// --- the swing (issue 14: a crossing only between keys) ---
+//   demo_swing.glb            the same character and mesh, one animation "swing" of three keys
+//                             (0, 0.5 and 1 s): the right arm forward (shoulder yaw 90°), its
+//                             elbow at 100°, 190°, 100°; between the keys the forearm sweeps
+//                             through the chest (the slerp passes 143.75°, where it points at
+//                             the torso's axis) while at each key it is clear
+//   demo_swing_expected.json  the crossing's times in closed form: "capsules" where the two
+//                             capsules overlap (the skin, inscribed, can cross only there) and
+//                             "deep" where they overlap deeper than the mesh's inset (the skin
+//                             must cross there), each to 1e-9 s
+constexpr double kSwingKeys[3] = {0.0, 0.5, 1.0};
+constexpr double kSwingElbow[3] = {100, 190, 100};
+constexpr double kInset = 0.0055;  // the meshes lie at most this far inside their capsules
+
+std::vector<Quaterniond> swing_key(int key) {
+  const double d = kPi / 180;
+  std::vector<Quaterniond> q(kJoints, Quaterniond::Identity());
+  q[kRightUpperArm] = Quaterniond(Eigen::AngleAxisd(90 * d, Vector3d::UnitY()));
+  q[kRightForeArm] = Quaterniond(Eigen::AngleAxisd(kSwingElbow[key] * d, Vector3d::UnitY()));
+  for (Quaterniond& r : q) {
+    r = Quaterniond(float(r.w()), float(r.x()), float(r.y()), float(r.z()));
+    r.normalize();
+  }
+  return q;
+}
+
+Animation swing_animation() {
+  Animation a;
+  a.name = "swing";
+  for (int k = 0; k < 3; ++k) {
+    a.times.push_back(kSwingKeys[k]);
+    a.rotations.push_back(swing_key(k));
+  }
+  return a;
+}
+
+/// The swing's rotations at time t (slerp of the keys, as the file's LINEAR samplers say).
+std::vector<Quaterniond> swing_at(double t) {
+  const int k = t < kSwingKeys[1] ? 0 : 1;
+  const double s = (t - kSwingKeys[k]) / (kSwingKeys[k + 1] - kSwingKeys[k]);
+  const std::vector<Quaterniond> a = swing_key(k), b = swing_key(k + 1);
+  std::vector<Quaterniond> q(kJoints);
+  for (int j = 0; j < kJoints; ++j) q[j] = a[j].slerp(s, b[j]);
+  return q;
+}
+
+/// Per checked capsule pair at time t: the axis distance minus the radii (< 0: overlap).
+std::vector<std::pair<std::string, double>> swing_gaps(double t) {
+  const auto caps = posed(swing_at(t));
+  std::vector<std::pair<std::string, double>> out;
+  for (size_t i = 0; i < caps.size(); ++i) {
+    for (size_t j = i + 1; j < caps.size(); ++j) {
+      if (kParent[caps[j].first.joint] == caps[i].first.joint && caps[i].first.joint != kChest)
+        continue;
+      const double d = segment_distance(caps[i].second.first, caps[i].second.second,
+                                        caps[j].second.first, caps[j].second.second);
+      out.push_back({std::string(caps[i].first.name) + "-" + caps[j].first.name,
+                     d - caps[i].first.radius - caps[j].first.radius});
+    }
+  }
+  return out;
+}
+
+/// The Chest-RightForeArm gap at t.
+double swing_gap(double t) {
+  for (const auto& g : swing_gaps(t))
+    if (g.first == "Chest-RightForeArm") return g.second;
+  fail("no Chest-RightForeArm pair");
+}
+
+/// Where f(t) < 0 on [0, 1], as intervals whose ends are found by bisection to 1e-9 s (a scan
+/// of 1e-4 s finds the sign changes).
+template <class F>
+std::vector<std::pair<double, double>> negative_intervals(F f) {
+  std::vector<std::pair<double, double>> out;
+  auto root = [&](double lo, double hi) {
+    const bool lo_negative = f(lo) < 0;
+    while (hi - lo > 1e-9) {
+      const double mid = 0.5 * (lo + hi);
+      ((f(mid) < 0) == lo_negative ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const int steps = 10000;
+  double start = f(0) < 0 ? 0.0 : -1.0;
+  for (int i = 1; i <= steps; ++i) {
+    const double t0 = double(i - 1) / steps, t1 = double(i) / steps;
+    const bool n0 = f(t0) < 0, n1 = f(t1) < 0;
+    if (!n0 && n1) start = root(t0, t1);
+    if (n0 && !n1) out.push_back({start, root(t0, t1)});
+  }
+  if (f(1.0) < 0) out.push_back({start, 1.0});
+  return out;
+}
+
+std::string swing_expected_json() {
+  for (int k = 0; k < 3; ++k) {
+    for (const auto& g : swing_gaps(kSwingKeys[k])) {
+      if (g.second < kMargin)
+        fail("swing key " + std::to_string(k) + ": " + g.first + " within the margin");
+    }
+  }
+  for (int i = 0; i <= 10000; ++i) {
+    const double t = i / 10000.0;
+    for (const auto& g : swing_gaps(t)) {
+      if (g.first != "Chest-RightForeArm" && g.second < kMargin)
+        fail("swing at " + std::to_string(t) + " s: " + g.first + " comes near");
+    }
+    // The elbow's blended skin (within 0.11 of it) stays clear of the torso.
+    const auto caps = posed(swing_at(t));
+    const Vector3d elbow = caps[2].second.first;
+    if (segment_distance(caps[0].second.first, caps[0].second.second, elbow, elbow) <
+        kTorsoRadius + 0.11 + kMargin)
+      fail("swing at " + std::to_string(t) + " s: the elbow comes near the torso");
+  }
+  const auto capsules = negative_intervals(swing_gap);
+  const auto deep = negative_intervals([](double t) { return swing_gap(t) + kInset; });
+  if (capsules.size() != 2 || deep.size() != 2) fail("the swing does not cross twice");
+  auto list = [](const std::vector<std::pair<double, double>>& v) {
+    std::string out;
+    char buf[64];
+    for (size_t i = 0; i < v.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%s[%.9f, %.9f]", i ? ", " : "", v[i].first, v[i].second);
+      out += buf;
+    }
+    return out;
+  };
+  return "{\n  \"version\": 1,\n  \"fps\": 2,\n  \"frames\": 3,\n  \"a\": \"Chest\",\n  \"b\": "
+         "\"RightForeArm\",\n  \"capsules\": [" +
+         list(capsules) + "],\n  \"deep\": [" + list(deep) + "]\n}\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -456,14 +609,22 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[1];
   const std::string expected = expected_json();
-  const std::vector<std::uint8_t> file = glb(character_mesh());
+  const std::string swing_expected = swing_expected_json();
+  const Mesh mesh = character_mesh();
+  const std::vector<std::uint8_t> file = glb(mesh, reach_animation());
+  const std::vector<std::uint8_t> swing = glb(mesh, swing_animation());
   std::ofstream glb_out(dir + "/demo_reach.glb", std::ios::binary);
   glb_out.write(reinterpret_cast<const char*>(file.data()), std::streamsize(file.size()));
   std::ofstream json_out(dir + "/demo_reach_expected.json");
   json_out << expected;
-  if (!glb_out || !json_out) fail("cannot write into " + dir);
+  std::ofstream swing_out(dir + "/demo_swing.glb", std::ios::binary);
+  swing_out.write(reinterpret_cast<const char*>(swing.data()), std::streamsize(swing.size()));
+  std::ofstream swing_json(dir + "/demo_swing_expected.json");
+  swing_json << swing_expected;
+  if (!glb_out || !json_out || !swing_out || !swing_json) fail("cannot write into " + dir);
   std::cout << "make_demo_reach: wrote " << dir << "/demo_reach.glb (" << file.size()
-            << " bytes) and demo_reach_expected.json\n"
-            << expected;
+            << " bytes), demo_reach_expected.json, demo_swing.glb (" << swing.size()
+            << " bytes) and demo_swing_expected.json\n"
+            << expected << swing_expected;
   return 0;
 }
