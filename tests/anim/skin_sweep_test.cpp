@@ -193,7 +193,7 @@ TEST_CASE("the robot's clean animations stay clean between frames", "[anim][skin
 
 TEST_CASE(
     "Cesium Man: every crossing the sweep reports between frames is the brute force's, "
-    "and a brute force at 10x the frames finds the reported pairs",
+    "and a dense check at 10x the frames finds the reported pairs",
     "[anim][skin][sweep][data]") {
   const std::string path = ovoid::test::shared_data("cesium_man.glb");
   const Scene scene = scenes_from_clip(path, "").front();
