@@ -4,6 +4,7 @@
 #include <climits>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -16,6 +17,7 @@
 #include "anim/skin_check.h"
 #include "anim/skin_tree.h"
 #include "anim/sweep.h"
+#include "core/classify.h"
 #include "core/constant.h"
 #include "core/enclose.h"
 
@@ -43,6 +45,22 @@ std::vector<double> least_scales(const SceneCharacter& ch) {
   return out;
 }
 
+/// True when every joint scale of the character, rest and keys, is uniform (as ScenePoser, which
+/// then poses it with similarities).
+bool uniformly_scaled(const SceneCharacter& ch) {
+  for (const Joint& j : ch.character.skeleton.joints) {
+    if (!has_uniform_scale(j.rest)) return false;
+  }
+  for (const JointTrack& t : ch.clip_data.tracks) {
+    for (const Eigen::Vector3d& v : t.scale.values) {
+      LocalTransform probe;
+      probe.scale = v;
+      if (!has_uniform_scale(probe)) return false;
+    }
+  }
+  return true;
+}
+
 Ellipsoid scaled(const Ellipsoid& e, double k) {
   return Ellipsoid(e.center(), e.orientation(), e.radii() * k);
 }
@@ -59,6 +77,10 @@ struct SkinSweep::Impl {
     std::vector<double> k0, k1;        // per region at the last two frames
     std::vector<double> rho;  // per region: a lower bound of P_r's least semi-axis, any time
     std::vector<Eigen::Vector3d> scratch;  // the skin deformed at an instant
+    bool similar = false;  // posed with similarities (every scale uniform, as ScenePoser)
+    Pose pose;
+    double pose_tau = std::numeric_limits<double>::quiet_NaN();
+    std::vector<Similarity> similarities;  // at pose_tau, when similar
     double joints_tau = std::numeric_limits<double>::quiet_NaN();
     std::vector<Eigen::Affine3d> joints;  // at joints_tau
   };
@@ -66,14 +88,39 @@ struct SkinSweep::Impl {
   Impl(const Scene& s, SkinStage& st, const NameOrder& o, double f, double start)
       : scene(s), stage(st), order(o), fps(f), start_time(start) {}
 
-  const std::vector<Eigen::Affine3d>& joints_at(Swept& w, double tau) {
-    if (w.joints_tau == tau) return w.joints;
+  /// Samples and poses the character at offset tau (cached: the last offset posed).
+  void pose_at(Swept& w, double tau) {
+    if (w.pose_tau == tau) return;
     const SceneCharacter& ch = scene.characters[w.scene];
-    w.joints = forward_kinematics(
-        ch.character.skeleton,
-        sample(ch.character.skeleton, ch.clip_data, ch.clip_data.start + tau), ch.placement());
-    w.joints_tau = tau;
+    sample_into(ch.character.skeleton, ch.clip_data, ch.clip_data.start + tau, w.pose);
+    if (w.similar) {
+      forward_kinematics_similarity(ch.character.skeleton, w.pose,
+                                    Similarity{ch.rotation.normalized(), ch.translation, ch.scale},
+                                    w.similarities);
+    } else {
+      w.joints = forward_kinematics(ch.character.skeleton, w.pose, ch.placement());
+    }
+    w.pose_tau = tau;
+    w.joints_tau = w.similar ? std::numeric_limits<double>::quiet_NaN() : tau;
+  }
+
+  /// The joints' world transforms at offset tau (for deforming the skin).
+  const std::vector<Eigen::Affine3d>& joints_at(Swept& w, double tau) {
+    pose_at(w, tau);
+    if (w.joints_tau != tau) {
+      w.joints.resize(w.similarities.size());
+      for (size_t j = 0; j < w.similarities.size(); ++j) w.joints[j] = w.similarities[j].affine();
+      w.joints_tau = tau;
+    }
     return w.joints;
+  }
+
+  /// Region r's ellipsoid P_r placed at offset tau.
+  Ellipsoid placed_bound(Swept& w, int r, double tau) {
+    pose_at(w, tau);
+    const int j = w.bounds[r].joint;
+    return w.similar ? world_ellipsoid(w.similarities[j], w.bounds[r])
+                     : world_ellipsoid(w.joints[j], w.bounds[r]);
   }
 
   void record_frame(Swept& w, const std::vector<Eigen::Affine3d>& joints) {
@@ -128,6 +175,7 @@ SkinSweep::SkinSweep(const Scene& scene, SkinStage& stage, const NameOrder& orde
     Impl::Swept w;
     w.stage = x;
     w.scene = c;
+    w.similar = uniformly_scaled(ch);
     std::vector<RigEllipsoid>& rig = m.bound_scene->characters[c].rig.ellipsoids;
     rig.clear();
     const std::vector<double> least = least_scales(ch);
@@ -234,12 +282,9 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
     factor[r] = (0.5 * (w.k0[r] + w.k1[r]) + carried * dt / (2 * rho)) * (1 + 1e-9);
     speed[r] = (factor[r] + std::abs(factor[r] - 1)) * vp * (1 + 1e-9);
   }
-  auto placed = [&](int r, double tau) {
-    return scaled(world_ellipsoid(joints_at(w, tau)[w.bounds[r].joint], w.bounds[r]), factor[r]);
-  };
+  auto placed = [&](int r, double tau) { return scaled(placed_bound(w, r, tau), factor[r]); };
   if (observer) {
     observer(w.scene, tau0, tau1, [&](int r, double tau) { return placed(r, tau); });
-    w.joints_tau = std::numeric_limits<double>::quiet_NaN();
   }
   std::vector<Ellipsoid> f0, f1;
   f0.reserve(regions);
@@ -302,7 +347,8 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
     Eigen::Vector3d point, normal;
   };
   std::map<int, std::vector<Seen>> seen;  // per pair index
-  std::vector<int> refitted(regions, -1);
+  std::vector<int> refitted(regions, -1), bounded(regions, -1);
+  std::vector<std::optional<Ellipsoid>> culling(regions);
   for (size_t n = 0; n < instants.size(); ++n) {
     const double tau = instants[n];
     bool deformed = false;
@@ -316,6 +362,17 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
       const int a = c.pairs[t.pair].first, b = c.pairs[t.pair].second;
       std::vector<Seen>& list = seen[t.pair];
       if (!list.empty() && list.back().tau == tau) continue;  // two meeting pieces hold it
+      // First the frames' cull: the regions' certified ellipsoids at this instant (skin_bound.h).
+      for (int r : {a, b}) {
+        if (bounded[r] != static_cast<int>(n)) {
+          culling[r] = bound_region(placed_bound(w, r, tau), skin.regions[r], w.scratch).ellipsoid;
+          bounded[r] = static_cast<int>(n);
+        }
+      }
+      if (classify(*culling[a], *culling[b]).relation == Relation::Separated) {
+        list.push_back({tau, false, 0, {}, {}});
+        continue;
+      }
       for (int r : {a, b}) {
         if (refitted[r] != static_cast<int>(n)) {
           refit(c.trees[r], skin, w.scratch);

@@ -65,7 +65,7 @@ struct SkinSweepStats {
   long decided_at_ends = 0;  ///< of those, bounding ellipsoids apart from the two ends alone
   long meeting = 0;          ///< of those, bounding ellipsoids meeting strictly between frames
   long instants = 0;         ///< skin poses evaluated between frames
-  long pair_tests = 0;       ///< region pairs tested on the triangles at those instants
+  long pair_tests = 0;  ///< region pairs tested on the triangles at those instants (not culled)
 };
 
 /// A region pair whose skin intersects at evaluated instants between frames.
