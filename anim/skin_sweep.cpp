@@ -299,6 +299,7 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
   };
   std::vector<Test> tests;
   std::vector<double> instants;
+  std::vector<std::pair<double, int>> wanted;  // (instant, test): each test at its own instants
   for (size_t p = 0; p < c.pairs.size(); ++p) {
     if (ignored[p]) continue;
     const int a = c.pairs[p].first, b = c.pairs[p].second;
@@ -330,7 +331,10 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
       for (int i = 1; i <= kSkinSweepSamples; ++i)
         at.push_back(m0 + (m1 - m0) * i / (kSkinSweepSamples + 1));
       for (double t : at) {
-        if (t > tau0 + kFrameGap && t < tau1 - kFrameGap) instants.push_back(t);
+        if (t > tau0 + kFrameGap && t < tau1 - kFrameGap) {
+          instants.push_back(t);
+          wanted.push_back({t, static_cast<int>(tests.size()) - 1});
+        }
       }
     }
     stats.meeting += met;
@@ -338,6 +342,8 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
   if (tests.empty()) return;
   std::sort(instants.begin(), instants.end());
   instants.erase(std::unique(instants.begin(), instants.end()), instants.end());
+  std::sort(wanted.begin(), wanted.end());
+  size_t next = 0;
 
   // The skin at each instant: deformed, the tested pairs' trees refitted, exact triangle tests.
   struct Seen {
@@ -352,8 +358,10 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
   for (size_t n = 0; n < instants.size(); ++n) {
     const double tau = instants[n];
     bool deformed = false;
-    for (const Test& t : tests) {
-      if (tau < t.m0 || tau > t.m1) continue;
+    for (; next < wanted.size() && wanted[next].first < tau; ++next) {
+    }
+    for (size_t at = next; at < wanted.size() && wanted[at].first == tau; ++at) {
+      const Test& t = tests[wanted[at].second];
       if (!deformed) {
         deform(skin, joints_at(w, tau), w.scratch);
         ++stats.instants;
@@ -471,7 +479,13 @@ void merge_skin_sweep(const std::vector<SkinBetweenHit>& hits, const NameOrder& 
   };
   for (const SkinBetweenHit& h : hits) {
     for (const SkinBetweenHit::Run& run : h.runs) {
-      std::vector<PairSummary>& list = run.depth > tolerance ? collisions : contacts;
+      // Deep: deeper than the tolerance at an instant between frames, or joined to a sampled
+      // collision frame (as the ellipsoids' episodes, sweep_merge.cpp).
+      bool deep = run.depth > tolerance;
+      if (const PairSummary* c = find(collisions, h.a, h.b)) {
+        for (const auto& t : c->times) deep |= t.first <= run.t1 && t.second >= run.t0;
+      }
+      std::vector<PairSummary>& list = deep ? collisions : contacts;
       PairSummary* p = find(list, h.a, h.b);
       if (!p) {
         PairSummary fresh;

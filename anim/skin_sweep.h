@@ -123,9 +123,10 @@ class SkinSweep {
 };
 
 /// Adds the skin's between-frames hits to the continuous report (after merge_sweep): each run
-/// deeper than `tolerance` somewhere goes to the pair's skin collision entry, the others to its
-/// contact entry (an entry is made, with no frame intervals and deepest_frame -1, when the pair
-/// has none); the entries' deepest instant moves to a deeper one between frames.
+/// deeper than `tolerance` at an instant between frames, or joined to a sampled collision frame,
+/// goes to the pair's skin collision entry, the others to its contact entry (an entry is made,
+/// with no frame intervals and deepest_frame -1, when the pair has none); an entry's deepest
+/// instant moves to a deeper one between frames.
 void merge_skin_sweep(const std::vector<SkinBetweenHit>& hits, const NameOrder& order,
                       double tolerance, std::vector<PairSummary>& collisions,
                       std::vector<PairSummary>& contacts);

@@ -191,6 +191,8 @@ TEST_CASE("report: precision and recall of the ellipsoid-only answer against the
       std::set<Key> flagged;
       ovoid::anim::CheckOptions options;
       options.proxies = proxies;
+      // Frame answers only (observe_contacts): the sweep between frames is not measured here.
+      options.discrete = true;
       std::vector<std::string> names;
       options.observe_contacts = [&](int frame,
                                      const std::vector<ovoid::anim::FrameContact>& contacts) {
