@@ -234,4 +234,24 @@ std::pair<double, double> MotionBound::pair_speeds(int i, int j,
   return {below(i, ia), below(j, ib)};
 }
 
+double MotionBound::speed_below(int i, int joint, const std::vector<double>& speeds) const {
+  const EllipsoidChain& chain = chains_[i];
+  if (!similar_[chain.character]) return speeds[i];
+  size_t at = chain.links.size();
+  for (size_t m = 0; m < chain.links.size(); ++m) {
+    if (chain.links[m].joint == joint) {
+      at = m;
+      break;
+    }
+  }
+  if (at == chain.links.size()) return speeds[i];
+  const std::vector<double>& terms = joint_terms_[chain.character];
+  for (size_t m = at; m < chain.links.size(); ++m) {
+    if (terms[4 * chain.links[m].joint + 2] > 0) return speeds[i];  // a common scale changes
+  }
+  double v = 0.0;
+  for (size_t m = 0; m < at; ++m) v += link_terms_[i][m];
+  return std::min(kMotionSafety * v, speeds[i]);
+}
+
 }  // namespace ovoid::anim

@@ -76,6 +76,13 @@ class MotionBound {
   /// L count. Otherwise (two characters, non-uniform or animated common scale) the world speeds.
   std::pair<double, double> pair_speeds(int i, int j, const std::vector<double>& speeds) const;
 
+  /// After speeds(): a bound of ellipsoid i's speed relative to the frame of `joint` (a joint on
+  /// its chain: the bone or an ancestor) — the links below it only — when its character is posed
+  /// with similarities and no joint at or above `joint` changes scale over the interval (their
+  /// motion is then a similarity of constant scale, which changes no level and scales every
+  /// distance alike); otherwise, or when `joint` is not on the chain, the world speed.
+  double speed_below(int i, int joint, const std::vector<double>& speeds) const;
+
   /// Offsets from the clips' starts (sorted, unique) at which a STEP channel jumps: the motion
   /// is continuous between them.
   const std::vector<double>& step_times() const { return step_times_; }

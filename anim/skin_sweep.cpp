@@ -74,7 +74,9 @@ struct SkinSweep::Impl {
     std::vector<RigEllipsoid> bounds;  // per region: its ellipsoid, smaller axes floored
     std::vector<int> bound_speed;      // per region: index into speeds
     std::vector<int> joint_speed;      // per joint: index into speeds (-1: no bind slot)
-    std::vector<double> k0, k1;        // per region at the last two frames
+    std::vector<int> lca;              // per region: the lowest common joint of its influences
+    std::vector<std::vector<int>> region_joints;  // per region: the joints influencing it
+    std::vector<double> k0, k1;                   // per region at the last two frames
     std::vector<double> rho;  // per region: a lower bound of P_r's least semi-axis, any time
     std::vector<Eigen::Vector3d> scratch;  // the skin deformed at an instant
     bool similar = false;  // posed with similarities (every scale uniform, as ScenePoser)
@@ -210,6 +212,26 @@ SkinSweep::SkinSweep(const Scene& scene, SkinStage& stage, const NameOrder& orde
       synthetic.push_back({c, static_cast<int>(rig.size()), j});
       rig.push_back(e);
     }
+    // Per region: its influencing joints and their lowest common joint with the region's own.
+    const Skeleton& skeleton = ch.character.skeleton;
+    auto common = [&](int x, int y) {
+      std::set<int> up;
+      for (int j = x; j >= 0; j = skeleton.joints[j].parent) up.insert(j);
+      for (int j = y; j >= 0; j = skeleton.joints[j].parent)
+        if (up.count(j)) return j;
+      return -1;
+    };
+    for (size_t r = 0; r < skin.regions.size(); ++r) {
+      std::set<int> influencing;
+      for (int v : skin.regions[r].vertices) {
+        for (int i = skin.influence_begin[v]; i < skin.influence_begin[v + 1]; ++i)
+          influencing.insert(skin.bind_slots[skin.influences[i].slot].joint);
+      }
+      int lca = w.bounds[r].joint;
+      for (int j : influencing) lca = lca < 0 ? -1 : common(lca, j);
+      w.lca.push_back(lca);
+      w.region_joints.emplace_back(influencing.begin(), influencing.end());
+    }
     m.swept.push_back(std::move(w));
     m.still_sampled[c] = 0;
   }
@@ -264,23 +286,31 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
   const double tau0 = (k - 1) / fps, tau1 = k / fps, dt = tau1 - tau0;
   const size_t regions = w.bounds.size();
   // Per region: the factor K_r over the interval and the speed bound of F_r's points.
-  std::vector<double> factor(regions), speed(regions);
+  // Speeds relative to the frame of the region's lowest common joint L_r (MotionBound::
+  // speed_below): the joints at and above it move the region's joint and every influencing joint
+  // by one similarity of constant scale, which changes no level (world speeds otherwise).
+  std::vector<double> factor(regions), spread(regions);
+  std::vector<double> relative(w.joint_speed.size(), 0.0);
   for (size_t r = 0; r < regions; ++r) {
+    const int lca = w.lca[r];
+    for (int j : w.region_joints[r])
+      relative[j] = bound->speed_below(w.joint_speed[j], lca, speeds);
     double vertex_speed = 0;
     for (int v : skin.regions[r].vertices) {
       double s = 0;
       for (int i = skin.influence_begin[v]; i < skin.influence_begin[v + 1]; ++i) {
         const SkinInfluence& in = skin.influences[i];
-        s += std::abs(in.weight) * speeds[w.joint_speed[skin.bind_slots[in.slot].joint]];
+        s += std::abs(in.weight) * relative[skin.bind_slots[in.slot].joint];
       }
       vertex_speed = std::max(vertex_speed, s);
     }
-    const double vp = speeds[w.bound_speed[r]];
+    const double vp = bound->speed_below(w.bound_speed[r], lca, speeds);
     const double kend = std::max(w.k0[r], w.k1[r]);
     const double carried = vertex_speed + (kend + std::abs(kend - 1)) * vp;
     const double rho = w.rho[r];
     factor[r] = (0.5 * (w.k0[r] + w.k1[r]) + carried * dt / (2 * rho)) * (1 + 1e-9);
-    speed[r] = (factor[r] + std::abs(factor[r] - 1)) * vp * (1 + 1e-9);
+    // F_r's points move at most this times P_r's speed (in any frame).
+    spread[r] = (factor[r] + std::abs(factor[r] - 1)) * (1 + 1e-9);
   }
   auto placed = [&](int r, double tau) { return scaled(placed_bound(w, r, tau), factor[r]); };
   if (observer) {
@@ -304,10 +334,14 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
     if (ignored[p]) continue;
     const int a = c.pairs[p].first, b = c.pairs[p].second;
     ++stats.pair_intervals;
+    // The pair's speeds relative to its regions' joints' lowest common joint (pair_speeds).
+    const std::pair<double, double> v =
+        bound->pair_speeds(w.bound_speed[a], w.bound_speed[b], speeds);
+    const double va = spread[a] * v.first, vb = spread[b] * v.second;
     SweepEvidence e0 = centre_line_evidence(f0[a], f0[b]);
     SweepEvidence e1 = centre_line_evidence(f1[a], f1[b]);
     if (e0.state == SweepState::Separated && e1.state == SweepState::Separated &&
-        tau0 + e0.radius(speed[a], speed[b]) >= tau1 - e1.radius(speed[a], speed[b])) {
+        tau0 + e0.radius(va, vb) >= tau1 - e1.radius(va, vb)) {
       ++stats.decided_at_ends;
       continue;
     }
@@ -315,7 +349,7 @@ void SkinSweep::Impl::sweep_interval(Swept& w, int k, const std::set<std::pair<i
     e1 = contact_evidence(f1[a], f1[b]);
     const SweepOutcome out =
         sweep_pair([&](double tau) { return std::make_pair(placed(a, tau), placed(b, tau)); }, tau0,
-                   tau1, e0, e1, speed[a], speed[b]);
+                   tau1, e0, e1, va, vb);
     if (out.evaluations == 0 && out.meeting.empty() && out.undecided.empty())
       ++stats.decided_at_ends;
     std::vector<std::pair<double, double>> meeting = out.meeting;
