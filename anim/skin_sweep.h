@@ -27,9 +27,13 @@
 // in joint j_i's frame), and V_j bounds the speed of any point of joint j's frame within max |y_i|
 // of its origin (MotionBound on that sphere); q_v is a point of K P_r(t), K = max(K_r(t0),
 // K_r(t1)), and a point W(c + K (z - c)) = K W(z) - (K - 1) W(c) of a scaled ellipsoid moves at
-// most (K + |K - 1|) V_P, V_P MotionBound's speed of P_r. F_r's own points move at most (K_r + |K_r
-// - 1|) V_P: the speeds sweep_pair (sweep.h) takes. K_r is multiplied by 1 + 1e-9 for the rounding
-// of the poses.
+// most (K + |K - 1|) V_P, V_P MotionBound's speed of P_r. F_r's own points move at most
+// (K_r + |K_r - 1|) V_P: the speeds sweep_pair (sweep.h) takes. K_r is multiplied by 1 + 1e-9 for
+// the rounding of the poses. All speeds are relative to the frame of the lowest common joint of
+// the region's joint and its influences (MotionBound::speed_below) — for a pair, of the two
+// regions' joints (pair_speeds) — when no joint at or above it changes scale over the interval:
+// the motion above is then a similarity of constant scale, which changes no level and scales
+// every distance, ρ_r included, alike; world speeds otherwise.
 //
 // What it can miss: a skin crossing that happens only at instants not evaluated inside a meeting
 // interval of the bounding ellipsoids (the skin is not certified between the evaluated instants;
