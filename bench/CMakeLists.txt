@@ -73,3 +73,9 @@ target_compile_definitions(bvh_load_bench PRIVATE OVOID_SOURCE_DIR="${PROJECT_SO
 add_executable(ovoid_make_pairs_csv make_pairs_csv.cpp)
 target_link_libraries(ovoid_make_pairs_csv PRIVATE ovoid_io ovoid_testkit ovoid_core ovoid_warnings)
 # --- end classify throughput ---
+# --- continuous peer (issue 14) ---
+# FCL's continuousCollide on every candidate pair-interval of a clip against ovoid's continuous
+# report: build/bench/ccd_peer [--fps F] CLIP... (docs/continuous.md, "Against FCL").
+add_executable(ccd_peer ccd_peer.cpp)
+target_link_libraries(ccd_peer PRIVATE ovoid_anim ovoid_core fcl ovoid_warnings)
+# --- end continuous peer ---
