@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <iostream>
+#include <random>
 #include <vector>
 
 #include "core/characteristic.h"
@@ -246,6 +247,128 @@ TEST_CASE("every instruction set compiled in gives the scalar answers", "[classi
     std::cout << ovoid::classify_batch_target() << ": " << mismatches << " of " << scalar.size()
               << " differ from the scalar classify\n";
     CHECK(mismatches == 0);
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
+TEST_CASE("the square-root-free centre-line test gives no wrong answer at its threshold",
+          "[classify][batch]") {
+  // Premise: the vector centre-line test decides |Δc|² > |S_A^T Δc| + |S_B^T Δc| squared twice
+  // (core/classify_batch.cpp, stage 2), trusting a sign only beyond its derived error bound. Pairs
+  // are placed at the threshold, Δc = t û with t = (|S_A^T û| + |S_B^T û|)(1 + k 2^-52), so that
+  // |Δc|² and the support sum differ by k ulps (k = -4 ... 4), and further out (relative 2^-40,
+  // 2^-30 on either side), where the test should decide. Two kinds:
+  //  - axis-aligned along x (R = I, dyadic radii): the threshold is exact tangency, so the
+  //    relation is known (separated above, touching at, overlapping below);
+  //  - rotated, the centre line along a principal axis of both: tangency at the threshold, to
+  //    rounding (the scalar classify is the oracle);
+  //  - random orientations (seed printed): the slabs touch but the ellipsoids need not (the
+  //    scalar classify is the oracle).
+  // Every instruction set must give the scalar classify's relation on every pair. Scaled by
+  // 2^±115 (inside the pre-tests' range, outside the square-root-free test's: |Δc|² beyond
+  // 2^±220) the lanes take the test with square roots instead, and decide as much.
+  const double scale = GENERATE(1.0, 0x1p-115, 0x1p115);
+  CAPTURE(scale);
+  const std::uint32_t seed = 52001;
+  std::cout << "near-threshold centre-line pairs: seed " << seed << "\n";
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> unit(-1, 1), radius(0.5, 2);
+  auto random_quaternion = [&] {
+    Eigen::Quaterniond q(unit(rng), unit(rng), unit(rng), unit(rng));
+    q.normalize();
+    return q;
+  };
+  const std::array<double, 9> ulps = {-4, -3, -2, -1, 0, 1, 2, 3, 4};
+  const std::array<double, 4> far = {-0x1p-30, -0x1p-40, 0x1p-40, 0x1p-30};
+  Split s;
+  std::vector<int> truth;  // +1 separated, 0 touching, -1 overlapping, 2 unknown (oracle)
+  std::vector<double> offset;
+  auto add = [&](const Ellipsoid& a, const Ellipsoid& b, int t, double rel) {
+    s.a.push_back(Ellipsoid(a.center() * scale, a.orientation(), a.radii() * scale));
+    s.b.push_back(Ellipsoid(b.center() * scale, b.orientation(), b.radii() * scale));
+    truth.push_back(t);
+    offset.push_back(rel);
+  };
+  const Eigen::Quaterniond identity(1, 0, 0, 0);
+  for (const double ra : {0.75, 1.0, 1.5}) {
+    for (const double rb : {0.5, 1.25, 2.5}) {
+      const double t0 = ra + rb;  // exact (dyadic)
+      const Ellipsoid a(Eigen::Vector3d::Zero(), identity, Eigen::Vector3d(ra, 1.5 * ra, 2 * ra));
+      for (const double k : ulps) {
+        // t0 ± k ulps (ulp of t0, exactly representable steps).
+        const double t = t0 + k * std::ldexp(1.0, std::ilogb(t0) - 52);
+        const Ellipsoid b(Eigen::Vector3d(t, 0, 0), identity, Eigen::Vector3d(rb, 2 * rb, rb));
+        add(a, b, k > 0 ? 1 : k == 0 ? 0 : -1, k * 0x1p-52);
+      }
+    }
+  }
+  for (int i = 0; i < 60; ++i) {
+    // Rotated, with the centre line along a principal axis of both (B turned about A's first
+    // axis): the threshold is tangency again, to rounding, and the oracle decides.
+    const Eigen::Quaterniond qa = random_quaternion();
+    const double half = 0.5 * 3.14159 * (unit(rng) + 1);
+    const Eigen::Quaterniond qb = qa * Eigen::Quaterniond(std::cos(half), std::sin(half), 0, 0);
+    const Eigen::Vector3d ra(radius(rng), radius(rng), radius(rng));
+    const Eigen::Vector3d rb(radius(rng), radius(rng), radius(rng));
+    const Ellipsoid a(Eigen::Vector3d::Zero(), qa, ra);
+    const Eigen::Vector3d dir = a.rotation().col(0);
+    const double t0 = ra(0) + rb(0);
+    for (const double k : ulps)
+      add(a, Ellipsoid(dir * (t0 * (1 + k * 0x1p-52)), qb, rb), 2, k * 0x1p-52);
+    for (const double rel : far) add(a, Ellipsoid(dir * (t0 * (1 + rel)), qb, rb), 2, rel);
+  }
+  for (int i = 0; i < 60; ++i) {
+    const Ellipsoid a(Eigen::Vector3d::Zero(), random_quaternion(),
+                      Eigen::Vector3d(radius(rng), radius(rng), radius(rng)));
+    const Eigen::Quaterniond qb = random_quaternion();
+    const Eigen::Vector3d rb(radius(rng), radius(rng), radius(rng));
+    const Eigen::Vector3d dir = Eigen::Vector3d(unit(rng), unit(rng), unit(rng)).normalized();
+    const Ellipsoid b_shape(Eigen::Vector3d::Zero(), qb, rb);
+    const double t0 = (a.scaled_axes().transpose() * dir).norm() +
+                      (b_shape.scaled_axes().transpose() * dir).norm();
+    for (const double k : ulps) {
+      add(a, Ellipsoid(dir * (t0 * (1 + k * 0x1p-52)), qb, rb), 2, k * 0x1p-52);
+    }
+    for (const double rel : far) add(a, Ellipsoid(dir * (t0 * (1 + rel)), qb, rb), 2, rel);
+  }
+  std::vector<ClassifyResult> scalar;
+  for (size_t i = 0; i < s.a.size(); ++i) scalar.push_back(ovoid::classify(s.a[i], s.b[i]));
+  int known = 0;
+  for (size_t i = 0; i < s.a.size(); ++i) {
+    if (truth[i] == 2) continue;
+    const ovoid::Relation expected = truth[i] > 0    ? ovoid::Relation::Separated
+                                     : truth[i] == 0 ? ovoid::Relation::Touching
+                                                     : ovoid::Relation::Overlapping;
+    CAPTURE(i, offset[i]);
+    CHECK(scalar[i].relation == expected);
+    ++known;
+  }
+  CHECK(known == 81);
+  const ovoid::EllipsoidColumns ca(s.a), cb(s.b);
+  for (std::int64_t target : hwy::SupportedAndGeneratedTargets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    CAPTURE(ovoid::classify_batch_target());
+    const std::vector<ClassifyResult> batch = ovoid::classify_batch(s.a, s.b);
+    std::vector<ClassifyResult> columns(s.a.size());
+    ovoid::classify_batch(ca, cb, columns.data());
+    int wrong = 0, line_far = 0, far_above = 0, line_near = 0;
+    for (size_t i = 0; i < s.a.size(); ++i) {
+      wrong += batch[i].relation != scalar[i].relation;
+      wrong += columns[i].relation != scalar[i].relation;
+      const bool by_line = columns[i].decided_by == Decider::CentreLineSeparation;
+      if (std::fabs(offset[i]) < 0x1p-45) {
+        line_near += by_line;
+      } else if (offset[i] > 0) {
+        ++far_above;
+        line_far += by_line;
+      }
+    }
+    std::cout << ovoid::classify_batch_target() << ": " << wrong << " wrong; centre line decided "
+              << line_far << " of " << far_above << " pairs 2^-40 or 2^-30 above the threshold, "
+              << line_near << " within 4 ulps\n";
+    CHECK(wrong == 0);
+    // The test is exercised: beyond its error bound (~1e-14 relative) it decides.
+    CHECK(line_far > 0.9 * far_above);
   }
   hwy::SetSupportedTargetsForTest(0);
 }
