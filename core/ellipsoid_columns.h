@@ -7,11 +7,38 @@
 #pragma once
 
 #include <cstddef>
+#include <new>
 #include <vector>
 
 #include "core/ellipsoid.h"
 
 namespace ovoid {
+
+/// An allocator of storage aligned to `kAlign` bytes (C++17 aligned operator new), so that whole
+/// vectors of the columns never straddle two cache lines.
+template <class T, std::size_t kAlign>
+struct AlignedAllocator {
+  using value_type = T;
+  template <class U>
+  struct rebind {
+    using other = AlignedAllocator<U, kAlign>;
+  };
+  AlignedAllocator() = default;
+  template <class U>
+  AlignedAllocator(const AlignedAllocator<U, kAlign>&) {}
+  T* allocate(std::size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kAlign)));
+  }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t(kAlign)); }
+  template <class U>
+  bool operator==(const AlignedAllocator<U, kAlign>&) const {
+    return true;
+  }
+  template <class U>
+  bool operator!=(const AlignedAllocator<U, kAlign>&) const {
+    return false;
+  }
+};
 
 /// Ellipsoids in columns (a struct of arrays): the stored data the vector levels read (centre,
 /// semi-axes, box half extents, R D and D^-1 R^T column-major, 1/r; core/ellipsoid.h) and the
@@ -41,7 +68,9 @@ class EllipsoidColumns {
   std::size_t size() const { return size_; }
   /// Columns are padded to a multiple of this many values (at least the widest vector's lanes).
   static constexpr std::size_t kPadding = 16;
-  /// Column `field`: size() values, then padding (copies of the last) to a multiple of kPadding.
+  /// Column `field`: size() values, then padding (copies of the last) to a multiple of kPadding;
+  /// every column starts on a 64-byte boundary (a cache line: a vector load of 8 doubles at a
+  /// multiple of 8 pairs touches one line).
   const double* column(int field) const {
     return data_.data() + static_cast<std::size_t>(field) * padded_;
   }
@@ -51,7 +80,7 @@ class EllipsoidColumns {
 
  private:
   std::size_t size_ = 0, padded_ = 0;
-  std::vector<double> data_;
+  std::vector<double, AlignedAllocator<double, 64>> data_;
 };
 
 }  // namespace ovoid
