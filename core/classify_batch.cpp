@@ -315,48 +315,13 @@ HWY_INLINE V stage_spheres_boxes(const Source& s) {
 
 // ---- stage 2: centre line and centre segment (core/prefilter.cpp) ----
 
-// The centre-line test without square roots. With n = c_B - c_A, L = |n|², a = |S_A^T n|²,
-// b = |S_B^T n|² (S = R D), the slab certificate of centre_line_separated, L > √a + √b, is squared
-// twice: L² > a + b + 2√(ab), i.e.
-//   s = L² - a - b > 0  and  t = s² - 4ab > 0
-// (t = (L - √a - √b)(L + √a + √b)(L - √a + √b)(L + √a - √b)). A lane is decided only where both
-// computed signs are certain; otherwise it goes on to the centre segment and the double filter,
-// so the relation is the scalar classify's (the scalar centre_line_separated, with its square
-// roots, stays the reference; the two may name different deciders within ~1e-13 of the threshold).
-//
-// Error bounds (forward analysis, Higham, "Accuracy and Stability of Numerical Algorithms", 2nd
-// ed., §2.1 model fl(x op y) = (x op y)(1 + δ), |δ| <= u, plus an absolute η <= 2^-1075 for an
-// underflowed product; §3.1 (3.5) for the dot products: |fl(x^T y) - x^T y| <= γ_3 |x|^T |y|,
-// γ_k = k u / (1 - k u)). Exact quantities are those of the exact ellipsoids at the stored
-// doubles c, q, r; ρ = max_radius; hats are computed values.
-//   n̂_i = n_i (1 + δ_i) (a difference: no underflow error), so |n̂| <= (1 + u)|n|.
-//   L̂: |L̂ - |n̂|²| <= γ_3 |n̂|² (+ 3η), hence |L̂ - L| <= 6u L.
-//   x̂_j = fl(Σ_i Ŝ_ij n̂_i) with |Ŝ_ij - S_ij| <= 18u r_j (ellipsoid.cpp) and |S_:j| = r_j:
-//     |x̂_j - x_j| <= γ_3 (1.0001) r_j |n| + 18√3 u (1 + u) r_j |n| + u r_j |n| (+ 3η)
-//                 <= 35.4u r_j |n|,   so  |x̂ - x| <= 35.4√3 u ρ |n| <= 61.4u ρ |n|.
-//   â = fl(|x̂|²): ||x̂|² - a| <= 61.4uρ|n| (2ρ|n| + 61.4uρ|n|) <= 122.9u ρ² L, and the rounding
-//     γ_3 |x̂|² <= 3.01u ρ² L, so |â - a| <= 128u ρ_A² L =: E_a (likewise E_b).
-//   P̂ = fl(L̂²): |P̂ - L²| <= u P̂/(1 - u) + 6uL (2 + 6u) L <= 13.04u P̂.
-//   ŝ = fl(fl(P̂ - â) - b̂): |ŝ - s| <= 13.04u P̂ + E_a + E_b + 2.001u (P̂ + â + b̂)
-//     <= 15.05u P̂ + 130.02u Q̂, with Q̂ = fl(fl(ρ_A² + ρ_B²) L̂) >= (ρ_A² + ρ_B²) L (1 - 9.01u);
-//     Ê_S = fl(16u P̂ + 132u Q̂) covers it after its own three roundings.
-//   t̂ = fl(fl(ŝ²) - fl(4â b̂)) where ŝ > Ê_S (the only lanes decided): then |ŝ - s| < ŝ, so
-//     |ŝ² - s²| <= |ŝ - s| (2ŝ + |ŝ - s|) <= 3ŝ Ê_S; 4|âb̂ - ab| <= 4((E_a + E_b)(â + b̂) + E_a E_b)
-//     <= 512.1u Q²; the three roundings add u(1 + u)(ŝ² + 4âb̂) + 2η <= 2.001u ŝ² + 2.01u Q² + 2η,
-//     and 2.001u ŝ <= 2.001u P̂ <= 0.133 Ê_S (ŝ <= P̂ since â, b̂ >= 0). So
-//     |t̂ - t| <= 3.133 ŝ Ê_S + 515.2u Q̂², and Ê_T = fl(4 fl(ŝ Ê_S) + fl(520u fl(Q̂²))) covers it.
-// Range: stage 1 left the lane in in_pretest_range (every semi-axis in [2^-128, 2^128]); the test
-// further requires L̂ in [2^-220, 2^220]. Then P̂ <= 2^440, Q̂ <= 2^477, every product above is at
-// most 2^955 (no overflow) and u Q̂² >= 2^-1005, so the few absolute underflow errors η (each
-// 2^-1075, in n̂_i², Ŝ_ij n̂_i, x̂_j², ŝ², 4âb̂) are far inside the constants' slack. A lane outside
-// that range takes the test with square roots (centre_line_separated's, as before).
 template <class Source>
-HWY_INLINE V stage_centre_line(const Source& s, M considered) {
+HWY_INLINE V stage_centre_line(const Source& s) {
   V n[3];
   for (int i = 0; i < 3; ++i) n[i] = s.get(1, F::kCenter + i) - s.get(0, F::kCenter + i);
   const V length2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2];
-  // |S^T n|² with S = R D stored column-major: (S^T n)_j = sum_i S(i, j) n_i.
-  V sigma2[2], alpha[2];
+  // |S^T n| with S = R D stored column-major: (S^T n)_j = sum_i S(i, j) n_i.
+  V sigma[2], alpha[2];
   for (int k = 0; k < 2; ++k) {
     V sn[3], wn[3];
     for (int j = 0; j < 3; ++j) {
@@ -368,27 +333,13 @@ HWY_INLINE V stage_centre_line(const Source& s, M considered) {
               s.get(k, F::kInverseScaledAxes + j + 3) * n[1] +
               s.get(k, F::kInverseScaledAxes + j + 6) * n[2];
     }
-    sigma2[k] = sn[0] * sn[0] + sn[1] * sn[1] + sn[2] * sn[2];
+    sigma[k] = hn::Sqrt(sn[0] * sn[0] + sn[1] * sn[1] + sn[2] * sn[2]);
     alpha[k] = hn::Sqrt(wn[0] * wn[0] + wn[1] * wn[1] + wn[2] * wn[2]);
   }
   const Extremes ea = extremes(s, 0), eb = extremes(s, 1);
   const V max_a = ea.max, min_a = ea.min, max_b = eb.max, min_b = eb.min;
-  // The square-root-free centre-line test (derivation above).
-  const V p = length2 * length2;
-  const V q = (max_a * max_a + max_b * max_b) * length2;
-  const V big_s = p - sigma2[0] - sigma2[1];
-  const V bound_s = con(16 * u) * p + con(132 * u) * q;
-  const V big_t = big_s * big_s - con(4) * sigma2[0] * sigma2[1];
-  const V bound_t = con(4) * (big_s * bound_s) + con(520 * u) * (q * q);
-  const M safe = hn::And(length2 >= con(0x1p-220), length2 <= con(0x1p220));
-  M line = hn::And(hn::And(big_s > bound_s, big_t > bound_t), safe);
-  if (HWY_UNLIKELY(!hn::AllFalse(D(), hn::AndNot(safe, considered)))) {
-    // centre_line_separated with its square roots, for the lanes outside the range above.
-    const V slack = con(144 * u) * (max_a + max_b) * hn::Sqrt(length2);
-    const M rooted = length2 * con(1 - 16 * u) >
-                     (hn::Sqrt(sigma2[0]) + hn::Sqrt(sigma2[1])) * con(1 + 8 * u) + slack;
-    line = hn::Or(line, hn::AndNot(safe, rooted));
-  }
+  const V slack = con(144 * u) * (max_a + max_b) * hn::Sqrt(length2);
+  const M line = length2 * con(1 - 16 * u) > (sigma[0] + sigma[1]) * con(1 + 8 * u) + slack;
   const V aspect = hn::Max(s.aspect(0, max_a, min_a), s.aspect(1, max_b, min_b));
   const V delta = con(2) * (con(75 * u) * aspect * con(1 + 4 * u) + con(4 * u));
   const V one = con(1);
@@ -546,7 +497,7 @@ HWY_INLINE void run_stages(std::size_t n, ClassifyResult* out, const First& firs
       if (kFused) {
         const M undecided = code == hn::Zero(D());
         if (!hn::AllFalse(D(), undecided)) {
-          code = hn::IfThenElse(undecided, stage_centre_line(source, undecided), code);
+          code = hn::IfThenElse(undecided, stage_centre_line(source), code);
         }
       }
       store_codes(code, m, codes);
@@ -566,7 +517,7 @@ HWY_INLINE void run_stages(std::size_t n, ClassifyResult* out, const First& firs
     }
     for (std::size_t i = 0; i < n_next; i += lanes) {
       const std::size_t m = std::min(lanes, n_next - i);
-      store_codes(stage_centre_line(gathered(next, i, n_next), hn::FirstN(D(), m)), m, codes);
+      store_codes(stage_centre_line(gathered(next, i, n_next)), m, codes);
       for (std::size_t k = 0; k < m; ++k) {
         const std::size_t pair = next[i + k];
         out[pair] = bd::kResults[codes[k]];

@@ -251,22 +251,22 @@ TEST_CASE("every instruction set compiled in gives the scalar answers", "[classi
   hwy::SetSupportedTargetsForTest(0);
 }
 
-TEST_CASE("the square-root-free centre-line test gives no wrong answer at its threshold",
+TEST_CASE("the vector centre-line test gives no wrong answer at its threshold",
           "[classify][batch]") {
-  // Premise: the vector centre-line test decides |Δc|² > |S_A^T Δc| + |S_B^T Δc| squared twice
-  // (core/classify_batch.cpp, stage 2), trusting a sign only beyond its derived error bound. Pairs
-  // are placed at the threshold, Δc = t û with t = (|S_A^T û| + |S_B^T û|)(1 + k 2^-52), so that
-  // |Δc|² and the support sum differ by k ulps (k = -4 ... 4), and further out (relative 2^-40,
-  // 2^-30 on either side), where the test should decide. Two kinds:
+  // Premise: the vector centre-line test (core/classify_batch.cpp, stage 2) decides
+  // |Δc|² > |S_A^T Δc| + |S_B^T Δc| only beyond its derived error bound. Pairs are placed at the
+  // threshold, Δc = t û with t = (|S_A^T û| + |S_B^T û|)(1 + k 2^-52), so that |Δc|² and the
+  // support sum differ by k ulps (k = -4 ... 4), and further out (relative 2^-40, 2^-30 on either
+  // side), where the test should decide. Three kinds:
   //  - axis-aligned along x (R = I, dyadic radii): the threshold is exact tangency, so the
   //    relation is known (separated above, touching at, overlapping below);
   //  - rotated, the centre line along a principal axis of both: tangency at the threshold, to
-  //    rounding (the scalar classify is the oracle);
+  //    rounding (the scalar classify is the oracle); with the error bounds dropped, 8 of these
+  //    were answered wrongly (20 by the square-root-free variant of docs/bench.md);
   //  - random orientations (seed printed): the slabs touch but the ellipsoids need not (the
   //    scalar classify is the oracle).
-  // Every instruction set must give the scalar classify's relation on every pair. Scaled by
-  // 2^±115 (inside the pre-tests' range, outside the square-root-free test's: |Δc|² beyond
-  // 2^±220) the lanes take the test with square roots instead, and decide as much.
+  // Every instruction set must give the scalar classify's relation on every pair, also scaled by
+  // 2^±115 (near the ends of the pre-tests' range, |Δc|² beyond 2^±220).
   const double scale = GENERATE(1.0, 0x1p-115, 0x1p115);
   CAPTURE(scale);
   const std::uint32_t seed = 52001;
