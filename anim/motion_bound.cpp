@@ -215,23 +215,24 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
   }
 }
 
+std::pair<size_t, size_t> MotionBound::common_link(int i, int j) const {
+  const EllipsoidChain& a = chains_[i];
+  const EllipsoidChain& b = chains_[j];
+  for (size_t k = 0; k < b.links.size(); ++k) {
+    for (size_t m = 0; m < a.links.size(); ++m) {
+      if (a.links[m].joint == b.links[k].joint) return {m, k};
+    }
+  }
+  return {a.links.size(), b.links.size()};
+}
+
 std::pair<double, double> MotionBound::pair_speeds(int i, int j,
                                                    const std::vector<double>& speeds) const {
   const EllipsoidChain& a = chains_[i];
   const EllipsoidChain& b = chains_[j];
   const std::pair<double, double> world{speeds[i], speeds[j]};
   if (a.character != b.character || !similar_[a.character]) return world;
-  // The lowest common joint: the first of b's chain (bone upwards) that is on a's chain.
-  size_t ia = a.links.size(), ib = b.links.size();
-  for (size_t k = 0; k < b.links.size() && ia == a.links.size(); ++k) {
-    for (size_t m = 0; m < a.links.size(); ++m) {
-      if (a.links[m].joint == b.links[k].joint) {
-        ia = m;
-        ib = k;
-        break;
-      }
-    }
-  }
+  const auto [ia, ib] = common_link(i, j);
   if (ia == a.links.size()) return world;  // two roots of one skeleton
   const std::vector<double>& terms = joint_terms_[a.character];
   for (size_t m = ia; m < a.links.size(); ++m) {
@@ -275,16 +276,7 @@ MotionBound::PairFrame MotionBound::pair_frame(int i, int j) const {
   f.links_a = a.links.size();
   f.links_b = b.links.size();
   if (a.character == b.character && similar_[a.character]) {
-    size_t ia = a.links.size(), ib = b.links.size();
-    for (size_t k = 0; k < b.links.size() && ia == a.links.size(); ++k) {
-      for (size_t m = 0; m < a.links.size(); ++m) {
-        if (a.links[m].joint == b.links[k].joint) {
-          ia = m;
-          ib = k;
-          break;
-        }
-      }
-    }
+    const auto [ia, ib] = common_link(i, j);
     bool common_scale = false;
     const std::vector<double>& terms = joint_terms_[a.character];
     for (size_t m = ia; m < a.links.size(); ++m)

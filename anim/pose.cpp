@@ -27,7 +27,8 @@ bool same_pose(const Ellipsoid& p, const Ellipsoid& q) {
   return p.center() == q.center() && p.orientation().coeffs() == q.orientation().coeffs();
 }
 
-/// True when every joint scale of the character, rest and keys, is uniform.
+}  // namespace
+
 bool uniformly_scaled(const SceneCharacter& ch) {
   for (const Joint& j : ch.character.skeleton.joints) {
     if (!has_uniform_scale(j.rest)) return false;
@@ -41,8 +42,6 @@ bool uniformly_scaled(const SceneCharacter& ch) {
   }
   return true;
 }
-
-}  // namespace
 
 std::vector<SceneEllipsoid> scene_ellipsoids(const Scene& scene) {
   std::vector<SceneEllipsoid> out;

@@ -55,6 +55,10 @@ class NameOrder {
   std::vector<int> rank_;
 };
 
+/// True when every joint scale of the character, rest and keys, is uniform (has_uniform_scale):
+/// ScenePoser then poses it with similarities, and the sweep's bounds use that.
+bool uniformly_scaled(const SceneCharacter& ch);
+
 class ScenePoser {
  public:
   /// Precondition: scene_ellipsoids(scene) succeeded. `scene` must outlive the poser.

@@ -45,22 +45,6 @@ std::vector<double> least_scales(const SceneCharacter& ch) {
   return out;
 }
 
-/// True when every joint scale of the character, rest and keys, is uniform (as ScenePoser, which
-/// then poses it with similarities).
-bool uniformly_scaled(const SceneCharacter& ch) {
-  for (const Joint& j : ch.character.skeleton.joints) {
-    if (!has_uniform_scale(j.rest)) return false;
-  }
-  for (const JointTrack& t : ch.clip_data.tracks) {
-    for (const Eigen::Vector3d& v : t.scale.values) {
-      LocalTransform probe;
-      probe.scale = v;
-      if (!has_uniform_scale(probe)) return false;
-    }
-  }
-  return true;
-}
-
 Ellipsoid scaled(const Ellipsoid& e, double k) {
   return Ellipsoid(e.center(), e.orientation(), e.radii() * k);
 }

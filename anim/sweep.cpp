@@ -24,25 +24,6 @@ double slab_gap(const Ellipsoid& a, const Ellipsoid& b, const Eigen::Vector3d& n
   return -b.support(-n) - a.support(n) - rounding_margin(a, b);
 }
 
-bool same_uniform_scale(const Eigen::Vector3d& s) {
-  LocalTransform probe;
-  probe.scale = s;
-  return has_uniform_scale(probe);
-}
-
-/// True when every joint scale of the character, rest and keys, is uniform (as ScenePoser).
-bool uniformly_scaled(const SceneCharacter& ch) {
-  for (const Joint& j : ch.character.skeleton.joints) {
-    if (!has_uniform_scale(j.rest)) return false;
-  }
-  for (const JointTrack& t : ch.clip_data.tracks) {
-    for (const Eigen::Vector3d& v : t.scale.values) {
-      if (!same_uniform_scale(v)) return false;
-    }
-  }
-  return true;
-}
-
 void add_interval(std::vector<std::pair<double, double>>& list, double t0, double t1) {
   if (!list.empty() && t0 <= list.back().second) {
     list.back().second = std::max(list.back().second, t1);
