@@ -211,7 +211,9 @@ TEST_CASE("the second-order separation certificate holds against dense poses on 
   }
   UNSCOPED_INFO("claims " << claims << ", beyond the first-order radius " << beyond_first_order
                           << ", largest range / interval " << reach);
-  CHECK(claims > 100);
-  CHECK(beyond_first_order > 100);  // the second order reaches beyond the first somewhere
-  CHECK(reach >= 0.999);            // some claim spans the whole interval
+  // The sanitizer run samples every 8th interval: about an eighth of the claims.
+  const long least = stride > 1 ? 100 / stride : 100;
+  CHECK(claims > least);
+  CHECK(beyond_first_order > least);  // the second order reaches beyond the first somewhere
+  CHECK(reach >= 0.999);              // some claim spans the whole interval
 }
