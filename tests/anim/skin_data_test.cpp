@@ -201,7 +201,9 @@ TEST_CASE("report: precision and recall of the ellipsoid-only answer against the
       };
       names = ovoid::anim::scene_ellipsoid_names(scene);
       // The skin stage may name regions without an ellipsoid after the ellipsoids.
-      const ovoid::anim::CheckResult probe = ovoid::anim::check_scene(scene, {});
+      ovoid::anim::CheckOptions probe_options;
+      probe_options.discrete = true;  // the names only: no sweep between frames
+      const ovoid::anim::CheckResult probe = ovoid::anim::check_scene(scene, probe_options);
       names = probe.names;
       const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, options);
       frames = r.frames;
