@@ -9,6 +9,33 @@
 namespace ovoid::anim {
 namespace {
 
+/// Golden-section search (Kiefer 1953) over [lo, hi] for the least key(f(t)): f evaluated at
+/// most `steps` times, the bracket narrowed until it is `tolerance` wide; returns the better of
+/// the last two points evaluated, (t, f(t)). Not certified: key(f) need not be unimodal.
+template <class F, class Key>
+auto golden_section_min(double lo, double hi, int steps, double tolerance, F&& f, Key key) {
+  const double ratio = 0.5 * (std::sqrt(5.0) - 1);
+  double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
+  auto v1 = f(x1);
+  auto v2 = f(x2);
+  for (int step = 2; step < steps && hi - lo > tolerance; ++step) {
+    if (key(v1) < key(v2)) {
+      hi = x2;
+      x2 = x1;
+      v2 = v1;
+      x1 = hi - ratio * (hi - lo);
+      v1 = f(x1);
+    } else {
+      lo = x1;
+      x1 = x2;
+      v1 = v2;
+      x2 = lo + ratio * (hi - lo);
+      v2 = f(x2);
+    }
+  }
+  return key(v1) < key(v2) ? std::make_pair(x1, v1) : std::make_pair(x2, v2);
+}
+
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 /// Rounding margin of a certificate, file units: 2^-40 (about 9e-13) of the magnitudes involved.
@@ -244,9 +271,8 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
     const double from = forward ? reach : t0, to = forward ? t1 : reach;
     out.meeting.push_back({from, to});
     // The deepest instant of the part (not certified, as SweepStage::deepest_in): a
-    // golden-section search of kSweepSideDeepestSteps poses for the least Perram–Wertheim scale.
-    const double ratio = 0.5 * (std::sqrt(5.0) - 1);
-    double lo = from, hi = to;
+    // golden-section search of kSweepSideDeepestSteps poses for the least Perram–Wertheim scale
+    // (scale_at keeps the deepest pose it sees).
     auto scale_at = [&](double t) {
       const std::pair<Ellipsoid, Ellipsoid> p = pose(t);
       ++out.evaluations;
@@ -257,23 +283,8 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
       if (e.contact.scale < 1) note_deepest(t, e);
       return e.contact.scale;
     };
-    double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
-    double s1 = scale_at(x1), s2 = scale_at(x2);
-    for (int step = 2; step < kSweepSideDeepestSteps && hi - lo > tolerance; ++step) {
-      if (s1 < s2) {
-        hi = x2;
-        x2 = x1;
-        s2 = s1;
-        x1 = hi - ratio * (hi - lo);
-        s1 = scale_at(x1);
-      } else {
-        lo = x1;
-        x1 = x2;
-        s1 = s2;
-        x2 = lo + ratio * (hi - lo);
-        s2 = scale_at(x2);
-      }
-    }
+    golden_section_min(from, to, kSweepSideDeepestSteps, tolerance, scale_at,
+                       [](double scale) { return scale; });
     std::vector<std::pair<double, double>> kept;
     for (const auto& u : undecided) {
       if (u.second > from && u.first < to) {
@@ -662,27 +673,9 @@ std::pair<double, Contact> SweepStage::deepest_in(int a, int b, double t0, doubl
     const double tau = seconds - start_time_;
     return contact(pose_one(a, tau), pose_one(b, tau));
   };
-  // Golden-section search (Kiefer 1953) for the least s on [t0, t1].
-  const double ratio = 0.5 * (std::sqrt(5.0) - 1);
-  double lo = t0, hi = t1;
-  double x1 = hi - ratio * (hi - lo), x2 = lo + ratio * (hi - lo);
-  Contact c1 = scale_at(x1), c2 = scale_at(x2);
-  for (int step = 2; step < kSweepDeepestSteps && hi - lo > kSweepTimeTolerance; ++step) {
-    if (c1.scale < c2.scale) {
-      hi = x2;
-      x2 = x1;
-      c2 = c1;
-      x1 = hi - ratio * (hi - lo);
-      c1 = scale_at(x1);
-    } else {
-      lo = x1;
-      x1 = x2;
-      c1 = c2;
-      x2 = lo + ratio * (hi - lo);
-      c2 = scale_at(x2);
-    }
-  }
-  return c1.scale < c2.scale ? std::make_pair(x1, c1) : std::make_pair(x2, c2);
+  // The least s on [t0, t1].
+  return golden_section_min(t0, t1, kSweepDeepestSteps, kSweepTimeTolerance, scale_at,
+                            [](const Contact& c) { return c.scale; });
 }
 
 }  // namespace ovoid::anim
