@@ -19,10 +19,11 @@
 namespace ovoid::anim {
 namespace {
 
-/// The BVH pre-validator: a tokenizer over the whole text with line numbers, and the grammar
-/// assimp's BVH importer reads (one ROOT, nested JOINTs and End Sites, OFFSET and CHANNELS, then
-/// MOTION, Frames, Frame Time and the rows). Everything assimp would allocate from is checked
-/// against what the file holds before assimp sees it.
+/// The BVH reader and checker: a tokenizer over the whole text with line numbers, and the grammar
+/// of BVH as assimp's importer also reads it (one ROOT, nested JOINTs and End Sites, OFFSET and
+/// CHANNELS, then MOTION, Frames, Frame Time and the rows). With an output it keeps the hierarchy
+/// and the values (read_bvh); without, it only checks (validate_bvh, for the readers that still
+/// hand a BVH to assimp: every count is checked against what the file holds first).
 class BvhValidator {
  public:
   /// out: where the hierarchy and the values go (nullptr: check only).
