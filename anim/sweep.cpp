@@ -329,6 +329,7 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
   similar_.resize(characters);
   joint_tau_.resize(characters);
   uniform_.resize(characters);
+  frames_.resize(characters);
   for (size_t c = 0; c < characters; ++c) {
     const size_t joints = scene.characters[c].character.skeleton.joints.size();
     uniform_[c] = uniformly_scaled(scene.characters[c]);
@@ -339,10 +340,14 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
     }
     joint_tau_[c].assign(joints, std::numeric_limits<double>::quiet_NaN());
     rates_.emplace_back(joints);
+    frames_[c].tau[0] = frames_[c].tau[1] = std::numeric_limits<double>::quiet_NaN();
   }
 }
 
 const Similarity& SweepStage::similar_world(int c, int j, double tau) {
+  const FramePoses& f = frames_[c];
+  if (f.tau[1] == tau) return f.joints[1][j];
+  if (f.tau[0] == tau) return f.joints[0][j];
   if (joint_tau_[c][j] == tau) return similar_[c][j];
   const SceneCharacter& ch = scene_.characters[c];
   const int parent = ch.character.skeleton.joints[j].parent;
@@ -391,8 +396,12 @@ void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0, const std::ve
   if (joints1) {
     for (size_t c = 0; c < uniform_.size() && c < joints1->size(); ++c) {
       if (!uniform_[c] || (*joints1)[c].size() != similar_[c].size()) continue;
-      similar_[c] = (*joints1)[c];
-      joint_tau_[c].assign(similar_[c].size(), tau1);
+      // The frame before stays posed for this interval's certificates at tau0.
+      FramePoses& f = frames_[c];
+      std::swap(f.joints[0], f.joints[1]);
+      f.tau[0] = f.tau[1];
+      f.joints[1] = (*joints1)[c];
+      f.tau[1] = tau1;
     }
   }
   const std::vector<double>& steps = bound_.step_times();
@@ -537,15 +546,14 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
 
 void SweepStage::joint_rates(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
                              Eigen::Vector3d& omega, double& limit) {
-  JointRates& cached = rates_[c][j];
-  if (cached.tau == tau && cached.ahead == ahead) {
+  JointRates& cached = rates_[c][j][ahead ? 1 : 0];
+  if (cached.tau == tau) {
     velocity = cached.velocity;
     omega = cached.omega;
     limit = std::min(limit, cached.limit);
     return;
   }
   cached.tau = tau;
-  cached.ahead = ahead;
   cached.limit = kInfinity;
   joint_rates_uncached(c, j, tau, ahead, cached.velocity, cached.omega, cached.limit);
   velocity = cached.velocity;

@@ -41,6 +41,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <limits>
 #include <utility>
@@ -204,19 +205,18 @@ class SweepStage {
   void chain_rates(int e, int top, size_t links, double tau, bool ahead,
                    const Eigen::Vector3d& centre, Eigen::Vector3d& velocity, Eigen::Vector3d& omega,
                    double& limit);
-  // A joint's local translation velocity and body angular velocity (cached per joint for the
-  // last offset and side asked).
+  // A joint's local translation velocity and body angular velocity (cached per joint and side
+  // for the last offset asked: an interval asks ahead of tau0 and behind tau1).
   void joint_rates(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
                    Eigen::Vector3d& omega, double& limit);
   void joint_rates_uncached(int c, int j, double tau, bool ahead, Eigen::Vector3d& velocity,
                             Eigen::Vector3d& omega, double& limit);
   struct JointRates {
     double tau = std::numeric_limits<double>::quiet_NaN();
-    bool ahead = false;
     double limit = 0.0;  // seconds from tau to the nearest key ahead / behind
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
   };
-  std::vector<std::vector<JointRates>> rates_;
+  std::vector<std::vector<std::array<JointRates, 2>>> rates_;  // [character][joint][ahead]
   void refine(int i, int j, const MotionBound::PairFrame& frame, double va, double vb, double tau0,
               double tau1, double tau, bool ahead, bool behind, const Ellipsoid& a,
               const Ellipsoid& b, SweepEvidence& e);
@@ -243,6 +243,14 @@ class SweepStage {
   std::vector<std::vector<Eigen::Affine3d>> affine_;
   std::vector<std::vector<Similarity>> similar_;
   std::vector<std::vector<double>> joint_tau_;
+  // Per character posed with similarities: the joints at the last two frames (ScenePoser's, given
+  // to interval()), index 1 the newer, so that an interval's certificates at either end pose
+  // nothing; similar_ holds the other offsets.
+  struct FramePoses {
+    std::vector<Similarity> joints[2];
+    double tau[2];
+  };
+  std::vector<FramePoses> frames_;
   std::vector<char> uniform_;
   // The joints' world pivots (characters posed with similarities) at a piece's two ends, for the
   // motion bound's posed lever arms; pivots1_ is kept for the next piece when pivots_tau_ matches.
