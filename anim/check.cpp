@@ -171,7 +171,6 @@ struct FrameLoop {
 
   void ellipsoid_pairs(int k) {
     const std::vector<Ellipsoid>& world = poser.world();
-    boxes_of(world, 0.5 * options.clearance, boxes);
     const std::vector<BoxPair>& candidates = broad.update(boxes);
     result.stats.candidate_pairs += static_cast<long>(candidates.size());
     count_work(k, candidates.size());
@@ -227,9 +226,12 @@ struct FrameLoop {
   void frame(int k) {
     poser.pose_frame(k, result.fps, options.observe || skin.any());
     tunnels.observe(k, poser.world());
+    boxes_of(poser.world(), 0.5 * options.clearance, boxes);
     if (sweep) {
+      // Without a clearance the frame's boxes are the ellipsoids' own: the sweep takes them.
       if (k > result.first_frame)
-        sweep->interval(k, previous, poser.world(), &poser.similarities());
+        sweep->interval(k, previous, poser.world(), &poser.similarities(),
+                        options.clearance > 0 ? nullptr : &boxes);
       previous = poser.world();
     }
     if (options.observe) options.observe(k, poser.joints(), poser.world());

@@ -391,7 +391,9 @@ std::vector<Ellipsoid> SweepStage::pose_all(double tau) {
 }
 
 void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0, const std::vector<Ellipsoid>& w1,
-                          const std::vector<std::vector<Similarity>>* joints1) {
+                          const std::vector<std::vector<Similarity>>* joints1,
+                          const std::vector<Aabb>* boxes1) {
+  if (boxes1 && boxes1->size() != w1.size()) boxes1 = nullptr;
   const double tau0 = (k - 1) / fps_, tau1 = k / fps_;
   if (joints1) {
     for (size_t c = 0; c < uniform_.size() && c < joints1->size(); ++c) {
@@ -407,7 +409,7 @@ void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0, const std::ve
   const std::vector<double>& steps = bound_.step_times();
   auto jump = std::upper_bound(steps.begin(), steps.end(), tau0);
   if (jump == steps.end() || *jump > tau1) {
-    piece(tau0, tau1, w0, w1, true);
+    piece(tau0, tau1, w0, w1, true, boxes1);
     return;
   }
   // STEP channels jump inside: the motion is continuous only between the jumps.
@@ -419,7 +421,7 @@ void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0, const std::ve
     from = *jump;
     if (from < tau1) start = pose_all(from);
   }
-  if (from < tau1) piece(from, tau1, start, w1, true);
+  if (from < tau1) piece(from, tau1, start, w1, true, boxes1);
 }
 
 void SweepStage::pivots_at(double tau, std::vector<std::vector<Eigen::Vector3d>>& out) {
@@ -463,7 +465,8 @@ std::vector<SweepEvidence> SweepStage::evidence_at(const std::vector<std::pair<i
 }
 
 void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
-                       const std::vector<Ellipsoid>& w1, bool end_is_frame) {
+                       const std::vector<Ellipsoid>& w1, bool end_is_frame,
+                       const std::vector<Aabb>* boxes1) {
   if (!(tau1 > tau0)) return;
   if (pivots_tau_ == tau0) {
     std::swap(pivots0_, pivots1_);
@@ -485,7 +488,7 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
   const bool reuse = end_boxes_tau_ == tau0 && end_boxes_.size() == n;
   end_boxes_.resize(n);
   for (size_t i = 0; i < n; ++i) {
-    const Aabb b0 = reuse ? end_boxes_[i] : w0[i].aabb(), b1 = w1[i].aabb();
+    const Aabb b0 = reuse ? end_boxes_[i] : w0[i].aabb(), b1 = boxes1 ? (*boxes1)[i] : w1[i].aabb();
     end_boxes_[i] = b1;
     const double grow = speeds_[i] * (tau1 - tau0) * 0.5 * (1 + 1e-9);
     boxes_[i].min = b0.min.cwiseMin(b1.min).array() - grow;

@@ -165,9 +165,10 @@ class SweepStage {
   /// Sweeps the interval from frame k - 1 to frame k, whose world ellipsoids are w0 and w1;
   /// `joints1`, when given, the joints' world similarities at frame k of the characters posed
   /// with similarities (ScenePoser::similarities(): the same composition), so that they are not
-  /// posed again.
+  /// posed again; `boxes1`, when given, w1's boxes (Ellipsoid::aabb()).
   void interval(int k, const std::vector<Ellipsoid>& w0, const std::vector<Ellipsoid>& w1,
-                const std::vector<std::vector<Similarity>>* joints1 = nullptr);
+                const std::vector<std::vector<Similarity>>* joints1 = nullptr,
+                const std::vector<Aabb>* boxes1 = nullptr);
 
   /// The pose of every scene ellipsoid at offset tau (seconds from each clip's start).
   std::vector<Ellipsoid> pose_all(double tau);
@@ -195,7 +196,8 @@ class SweepStage {
  private:
   struct CharacterPose;
   void piece(double tau0, double tau1, const std::vector<Ellipsoid>& w0,
-             const std::vector<Ellipsoid>& w1, bool end_is_frame);
+             const std::vector<Ellipsoid>& w1, bool end_is_frame,
+             const std::vector<Aabb>* boxes1 = nullptr);
   void record(int a, int b, const SweepOutcome& outcome);
   // The second-order certificate (sweep.cpp, docs/continuous.md): the velocity of ellipsoid e's
   // centre and its bone's angular velocity at offset tau relative to the frame joint `top` of

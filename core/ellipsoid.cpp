@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/constant.h"
@@ -110,11 +111,27 @@ Ellipsoid::Ellipsoid(const Eigen::Vector3d& center, const Eigen::Quaterniond& or
   }
 }
 
+namespace {
+
+/// At most the float below x (std::nextafter(x, -inf)) and at least the float above it, without
+/// libm's call: x ∓ (|x| 2^-52 + the least subnormal). For normal x, |x| 2^-52 is at least one
+/// ulp of x, so the exact difference is at or beyond the neighbouring float and rounding to
+/// nearest cannot come back past it; for x zero or subnormal the least subnormal is one ulp (and
+/// the arithmetic exact).
+double below(double x) {
+  return x - (std::abs(x) * 0x1p-52 + std::numeric_limits<double>::denorm_min());
+}
+double above(double x) {
+  return x + (std::abs(x) * 0x1p-52 + std::numeric_limits<double>::denorm_min());
+}
+
+}  // namespace
+
 Aabb Ellipsoid::aabb() const {
   Aabb box;
   for (int i = 0; i < 3; ++i) {
-    box.min(i) = std::nextafter(center_(i) - box_half_(i), -HUGE_VAL);
-    box.max(i) = std::nextafter(center_(i) + box_half_(i), HUGE_VAL);
+    box.min(i) = below(center_(i) - box_half_(i));
+    box.max(i) = above(center_(i) + box_half_(i));
   }
   return box;
 }

@@ -5,6 +5,8 @@
 #include <gmpxx.h>
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "core/error.h"
@@ -114,6 +116,38 @@ TEST_CASE("the bounding box contains the exact ellipsoid and is tight", "[ellips
       const Aabb box = e.aabb();
       REQUIRE(box.min(i) < e.center()(i) - std::sqrt(extent2.get_d()) * (1 - 1e-12));
       REQUIRE(box.max(i) > e.center()(i) + std::sqrt(extent2.get_d()) * (1 - 1e-12));
+      // Exactly: the rounded box holds centre ∓ the stored half extent.
+      REQUIRE(mpq_class(box.min(i)) <= mpq_class(e.center()(i)) - stored);
+      REQUIRE(mpq_class(box.max(i)) >= mpq_class(e.center()(i)) + stored);
+    }
+  }
+}
+
+TEST_CASE(
+    "the bounding box is rounded outwards at zero and subnormal and power-of-two and extreme ends",
+    "[ellipsoid]") {
+  const double tiny = std::numeric_limits<double>::denorm_min();
+  const double centres[] = {0.0,  tiny,   -tiny,   1.0,   -1.0,   0x1p-1022, 3 * tiny,
+                            0.75, 0x1p20, -0x1p20, 1e300, -1e300, 0.1,       -0.3};
+  const double radii[] = {1.0, 0.25, 0x1p-500, 1e-150, 0.1, 1e100};
+  for (const double c : centres) {
+    for (const double r : radii) {
+      CAPTURE(c, r);
+      const Ellipsoid e(Eigen::Vector3d(c, -c, c), Eigen::Quaterniond::Identity(),
+                        Eigen::Vector3d(r, r, r));
+      const Aabb box = e.aabb();
+      for (int i = 0; i < 3; ++i) {
+        const mpq_class centre(e.center()(i)), half(e.box_half_extents()(i));
+        REQUIRE(mpq_class(box.min(i)) <= centre - half);
+        REQUIRE(mpq_class(box.max(i)) >= centre + half);
+        // At least one float beyond the rounded end, and not far beyond it.
+        const double lo = e.center()(i) - e.box_half_extents()(i);
+        const double hi = e.center()(i) + e.box_half_extents()(i);
+        REQUIRE(box.min(i) <= std::nextafter(lo, -HUGE_VAL));
+        REQUIRE(box.max(i) >= std::nextafter(hi, HUGE_VAL));
+        REQUIRE(box.min(i) >= lo - 4 * (std::abs(lo) * 0x1p-52 + tiny));
+        REQUIRE(box.max(i) <= hi + 4 * (std::abs(hi) * 0x1p-52 + tiny));
+      }
     }
   }
 }
