@@ -59,8 +59,8 @@ namespace ovoid::anim {
 /// Seconds: the sweep locates the start and end of a contact to within this.
 inline constexpr double kSweepTimeTolerance = 1e-6;
 /// The uncovered part of an interval is counted as meeting once it is shorter than this fraction
-/// of the tolerance (so that a start or end lands well within the tolerance).
-inline constexpr double kSweepLeafFraction = 1.0 / 64;
+/// of the tolerance (so that a start or end lands within the tolerance, with room for a graze).
+inline constexpr double kSweepLeafFraction = 1.0 / 4;
 /// Seconds: a piece of an interval that overlaps at both ends and is at most this long is
 /// counted as meeting throughout (a separation that brief inside a contact is not resolved).
 inline constexpr double kSweepContactGap = 1e-4;
