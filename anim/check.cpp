@@ -171,7 +171,16 @@ struct FrameLoop {
 
   void ellipsoid_pairs(int k) {
     const std::vector<Ellipsoid>& world = poser.world();
-    const std::vector<BoxPair>& candidates = broad.update(boxes);
+    // Continuous: the sweep's pairs over the interval ending here hold the frame's (its swept
+    // boxes hold the frame's boxes); only those whose frame boxes overlap are the frame's.
+    const std::vector<BoxPair>* swept =
+        sweep && k > result.first_frame ? sweep->frame_candidates(k / result.fps) : nullptr;
+    if (swept) {
+      frame_candidates.clear();
+      for (const BoxPair& p : *swept)
+        if (boxes_overlap(boxes[p.a], boxes[p.b])) frame_candidates.push_back(p);
+    }
+    const std::vector<BoxPair>& candidates = swept ? frame_candidates : broad.update(boxes);
     result.stats.candidate_pairs += static_cast<long>(candidates.size());
     count_work(k, candidates.size());
     checked_pairs.clear();
@@ -273,6 +282,7 @@ struct FrameLoop {
   std::unique_ptr<SkinSweep> skin_sweep;
   std::vector<Ellipsoid> previous;
   SweepAndPrune broad;
+  std::vector<BoxPair> frame_candidates;  // continuous: the frame's, from the sweep's
   std::vector<Aabb> boxes;
   std::vector<FrameContact> frame_contacts;
   const std::string scene_path;

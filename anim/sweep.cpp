@@ -495,7 +495,11 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     boxes_[i].max = b0.max.cwiseMax(b1.max).array() + grow;
   }
   end_boxes_tau_ = tau1;
-  for (const BoxPair& pair : broad_.update(boxes_)) {
+  const std::vector<BoxPair>& swept = broad_.update(boxes_);
+  // Each swept box holds its ellipsoid's box at tau1: these pairs hold the frame's overlapping
+  // boxes (frame_candidates()).
+  frame_candidates_tau_ = end_is_frame && boxes1 ? tau1 : std::numeric_limits<double>::quiet_NaN();
+  for (const BoxPair& pair : swept) {
     const int i = std::min(pair.a, pair.b), j = std::max(pair.a, pair.b);
     if (!checked_(i, j)) continue;
     const size_t slot = static_cast<size_t>(i) * n + static_cast<size_t>(j);

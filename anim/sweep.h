@@ -191,6 +191,13 @@ class SweepStage {
   /// unimodal), as (time, contact).
   std::pair<double, Contact> deepest_in(int a, int b, double t0, double t1);
   const SweepStats& stats() const { return stats_; }
+  /// After interval(k, ...) given `boxes1`: the pairs whose swept boxes over the interval's last
+  /// piece overlap, a superset of those whose boxes at frame k (boxes1) overlap, so that the
+  /// frame's broad phase need not run; nullptr when that piece did not end at frame k (offset
+  /// tau, seconds from the clips' starts) or had no boxes1.
+  const std::vector<BoxPair>* frame_candidates(double tau) const {
+    return frame_candidates_tau_ == tau ? &broad_.pairs() : nullptr;
+  }
   double start_time() const { return start_time_; }
 
  private:
@@ -233,6 +240,7 @@ class SweepStage {
   std::vector<Aabb> end_boxes_;  // the boxes of the last piece's end poses, at end_boxes_tau_
   double end_boxes_tau_ = std::numeric_limits<double>::quiet_NaN();
   SweepAndPrune broad_;
+  double frame_candidates_tau_ = std::numeric_limits<double>::quiet_NaN();
   std::vector<SweptPair> pairs_;
   std::vector<int> pair_index_;  // per slot i * n + j (i < j): index into pairs_, or -1
   // Evidence at the last interval's end, per slot, valid when its tau matches.

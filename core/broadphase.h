@@ -43,6 +43,8 @@ class SweepAndPrune {
   /// The overlapping pairs of `boxes`, a < b in each, in no particular order. The number of boxes
   /// may change between calls (the kept order is then rebuilt).
   const std::vector<BoxPair>& update(const std::vector<Aabb>& boxes);
+  /// The last update's pairs.
+  const std::vector<BoxPair>& pairs() const { return pairs_; }
 
  private:
   std::vector<int> order_;

@@ -3,6 +3,7 @@
 // around it, a sampled meeting frame — or is shorter than one such frame plus the tolerance.
 #include <catch2/catch.hpp>
 #include <map>
+#include <tuple>
 
 #include "anim/check.h"
 #include "anim/scene.h"
@@ -216,4 +217,38 @@ TEST_CASE("the second-order separation certificate holds against dense poses on 
   CHECK(claims > least);
   CHECK(beyond_first_order > least);  // the second order reaches beyond the first somewhere
   CHECK(reach >= 0.999);              // some claim spans the whole interval
+}
+
+TEST_CASE("the continuous check's frames are the discrete check's: same candidates and answers",
+          "[anim][sweep][data]") {
+  // Continuous mode takes each frame's broad phase from the sweep's swept boxes (the frame's
+  // boxes filtered from them): the frame-level work and answers must be the discrete check's.
+  const std::string name = GENERATE(as<std::string>{}, "cmu_01_01_forward_jumps.bvh",
+                                    "cmu_131_02_mj_start_walk_stop.bvh",
+                                    "cmu_60_10_salsa_lead_scaled.bvh", "boxing_toes.bvh");
+  CAPTURE(name);
+  const Scene scene = scenes_from_clip(ovoid::test::shared_data(name), "").at(0);
+  CheckOptions options;
+  options.last_frame = ovoid::test::kSanitizerStride > 1 ? 119 : 599;
+  CheckOptions discrete = options;
+  discrete.discrete = true;
+  const CheckResult c = check_scene(scene, options), d = check_scene(scene, discrete);
+  REQUIRE(c.continuous);
+  CHECK(c.stats.candidate_pairs == d.stats.candidate_pairs);
+  CHECK(c.stats.classified == d.stats.classified);
+  CHECK(c.stats.contacts == d.stats.contacts);
+  CHECK(c.stats.decided_by == d.stats.decided_by);
+  // Every pair's sampled frames, collision or contact, as the discrete check found them.
+  auto frames = [&](const CheckResult& r) {
+    std::map<std::tuple<std::string, std::string, int>, std::vector<std::pair<int, int>>> out;
+    for (const auto* list : {&r.collisions, &r.contacts}) {
+      const int kind = list == &r.collisions ? 0 : 1;
+      for (const PairSummary& p : *list) {
+        if (!p.intervals.empty()) out[{r.names[p.a], r.names[p.b], kind}] = p.intervals;
+      }
+    }
+    return out;
+  };
+  CHECK(frames(c) == frames(d));
+  CHECK(d.stats.candidate_pairs > 0);
 }
