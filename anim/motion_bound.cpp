@@ -43,10 +43,14 @@ double channel_speed(const std::vector<double>* times, const std::vector<double>
   // or before t0, or the first) to the last whose start is before t1.
   const size_t n = k.size();
   size_t i0 = hint;
+  auto holds = [&](size_t i) { return i + 1 < n && k[i] <= t0 && k[i + 1] > t0; };
   if (t0 < k.front()) {
     i0 = 0;
-  } else if (!(i0 + 1 < n && k[i0] <= t0 && k[i0 + 1] > t0)) {
-    i0 = static_cast<size_t>(std::upper_bound(k.begin(), k.end(), t0) - k.begin()) - 1;
+  } else if (!holds(i0)) {
+    // The next segment (t0 on the key that ended the last one: frames at the keys), else search.
+    i0 = holds(i0 + 1)
+             ? i0 + 1
+             : static_cast<size_t>(std::upper_bound(k.begin(), k.end(), t0) - k.begin()) - 1;
   }
   hint = i0;
   double v = 0.0;
