@@ -151,6 +151,12 @@ MotionBound::MotionBound(const Scene& scene, const std::vector<SceneEllipsoid>& 
 
 void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
                          const PosedEnds* ends) const {
+  loose_speeds(tau0, tau1, out);
+  if (!ends) return;
+  for (size_t e = 0; e < chains_.size(); ++e) tighten(static_cast<int>(e), tau1 - tau0, *ends, out);
+}
+
+void MotionBound::loose_speeds(double tau0, double tau1, std::vector<double>& out) const {
   for (size_t c = 0; c < joints_.size(); ++c) {
     const double t0 = starts_[c] + tau0, t1 = starts_[c] + tau1;
     std::vector<double>& terms = joint_terms_[c];
@@ -170,7 +176,6 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
   out.resize(chains_.size());
   link_terms_.resize(chains_.size());
   link_rotation_.resize(chains_.size());
-  const double span = tau1 - tau0;
   for (size_t e = 0; e < chains_.size(); ++e) {
     const EllipsoidChain& chain = chains_[e];
     const std::vector<double>& terms = joint_terms_[chain.character];
@@ -185,38 +190,45 @@ void MotionBound::speeds(double tau0, double tau1, std::vector<double>& out,
       turn[m] = l.g * terms[4 * l.joint + 1] * l.y;
       v += link[m];
     }
-    v *= kMotionSafety;
-    if (ends && posed_similar_[chain.character]) {
-      // The posed lever arms (header comment): ω_j min(G_j s_j Y_j, (L_0 + L_1) / 2 + V span).
-      const Ellipsoid& a = (*ends->world0)[e];
-      const Ellipsoid& b = (*ends->world1)[e];
-      const std::vector<Eigen::Vector3d>& o0 = (*ends->pivots0)[chain.character];
-      const std::vector<Eigen::Vector3d>& o1 = (*ends->pivots1)[chain.character];
-      const std::vector<JointMotion>& motion = joints_[chain.character];
-      double tight = 0.0;
-      const double norm0 = a.center().norm(), norm1 = b.center().norm();
-      for (size_t m = 0; m < chain.links.size(); ++m) {
-        const ChainLink& l = chain.links[m];
-        const double omega = terms[4 * l.joint + 3];
-        const double w = omega * motion[l.joint].max_scale;  // ω_j s_j
-        double rotation = 0.0;
-        if (omega > 0) {
-          const double l0 = (a.center() - o0[l.joint]).norm() + a.max_radius();
-          const double l1 = (b.center() - o1[l.joint]).norm() + b.max_radius();
-          // Rounding of the positions: 2^-40 of their magnitudes (|o_j| <= |c| + L), far below
-          // kMotionSafety's share.
-          const double round = 0x1p-39 * (norm0 + norm1 + l0 + l1);
-          const double reach = 0.5 * (l0 + l1) + v * span + round;
-          rotation = std::min(l.g * w * l.y, omega * reach);
-        }
-        link[m] = l.g * terms[4 * l.joint] + rotation + l.g * terms[4 * l.joint + 2] * l.y;
-        turn[m] = rotation;
-        tight += link[m];
-      }
-      v = std::min(v, kMotionSafety * tight);
-    }
-    out[e] = v;
+    out[e] = v * kMotionSafety;
   }
+}
+
+void MotionBound::tighten(int e, double span, const PosedEnds& ends,
+                          std::vector<double>& out) const {
+  const EllipsoidChain& chain = chains_[e];
+  if (!posed_similar_[chain.character]) return;
+  // The posed lever arms (header comment): ω_j min(G_j s_j Y_j, (L_0 + L_1) / 2 + V span).
+  const std::vector<double>& terms = joint_terms_[chain.character];
+  std::vector<double>& link = link_terms_[e];
+  std::vector<double>& turn = link_rotation_[e];
+  const double v = out[e];
+  const Ellipsoid& a = (*ends.world0)[e];
+  const Ellipsoid& b = (*ends.world1)[e];
+  const std::vector<Eigen::Vector3d>& o0 = (*ends.pivots0)[chain.character];
+  const std::vector<Eigen::Vector3d>& o1 = (*ends.pivots1)[chain.character];
+  const std::vector<JointMotion>& motion = joints_[chain.character];
+  double tight = 0.0;
+  const double norm0 = a.center().norm(), norm1 = b.center().norm();
+  for (size_t m = 0; m < chain.links.size(); ++m) {
+    const ChainLink& l = chain.links[m];
+    const double omega = terms[4 * l.joint + 3];
+    const double w = omega * motion[l.joint].max_scale;  // ω_j s_j
+    double rotation = 0.0;
+    if (omega > 0) {
+      const double l0 = (a.center() - o0[l.joint]).norm() + a.max_radius();
+      const double l1 = (b.center() - o1[l.joint]).norm() + b.max_radius();
+      // Rounding of the positions: 2^-40 of their magnitudes (|o_j| <= |c| + L), far below
+      // kMotionSafety's share.
+      const double round = 0x1p-39 * (norm0 + norm1 + l0 + l1);
+      const double reach = 0.5 * (l0 + l1) + v * span + round;
+      rotation = std::min(l.g * w * l.y, omega * reach);
+    }
+    link[m] = l.g * terms[4 * l.joint] + rotation + l.g * terms[4 * l.joint + 2] * l.y;
+    turn[m] = rotation;
+    tight += link[m];
+  }
+  out[e] = std::min(v, kMotionSafety * tight);
 }
 
 std::pair<size_t, size_t> MotionBound::common_link(int i, int j) const {

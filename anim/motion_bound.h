@@ -81,6 +81,11 @@ class MotionBound {
   /// characters posed with similarities use the posed lever arms where smaller.
   void speeds(double tau0, double tau1, std::vector<double>& speeds,
               const PosedEnds* ends = nullptr) const;
+  /// speeds() in two steps, so that only the ellipsoids that need it pay for the posed lever
+  /// arms: loose_speeds() is speeds() without `ends`; tighten(e, tau1 - tau0, ends, speeds) then
+  /// lowers speeds[e] (and the link terms pair_speeds() reads) to speeds()'s with `ends`.
+  void loose_speeds(double tau0, double tau1, std::vector<double>& speeds) const;
+  void tighten(int e, double span, const PosedEnds& ends, std::vector<double>& speeds) const;
 
   /// For a pair of ellipsoids (i, j), after speeds(): bounds of their speeds relative to the
   /// frame of their lowest common joint L when both are on one character posed with similarities

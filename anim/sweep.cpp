@@ -480,28 +480,47 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
   ends.pivots1 = &pivots1_;
   ends.world0 = &w0;
   ends.world1 = &w1;
-  bound_.speeds(tau0, tau1, speeds_, &ends);
+  // The speed bounds without the posed lever arms first: their swept boxes hold the tight ones,
+  // so the pairs they give hold every pair to sweep; only the ellipsoids in those pairs are
+  // tightened (MotionBound::tighten), and a pair is swept when its tight boxes overlap — the
+  // pairs of MotionBound::speeds() with `ends`, for less.
+  bound_.loose_speeds(tau0, tau1, speeds_);
   const size_t n = ellipsoids_.size();
   boxes_.resize(n);
+  hull_.resize(n);
   // Every point at time t is within V min(t - t0, t1 - t) <= V (t1 - t0) / 2 of its position at
   // t0 or at t1: the hull of the two boxes grown by that much holds the swept ellipsoid.
   const bool reuse = end_boxes_tau_ == tau0 && end_boxes_.size() == n;
   end_boxes_.resize(n);
-  for (size_t i = 0; i < n; ++i) {
-    const Aabb b0 = reuse ? end_boxes_[i] : w0[i].aabb(), b1 = boxes1 ? (*boxes1)[i] : w1[i].aabb();
-    end_boxes_[i] = b1;
+  auto swept_box = [&](size_t i) {
     const double grow = speeds_[i] * (tau1 - tau0) * 0.5 * (1 + 1e-9);
-    boxes_[i].min = b0.min.cwiseMin(b1.min).array() - grow;
-    boxes_[i].max = b0.max.cwiseMax(b1.max).array() + grow;
+    boxes_[i].min = hull_[i].min.array() - grow;
+    boxes_[i].max = hull_[i].max.array() + grow;
+  };
+  for (size_t i = 0; i < n; ++i) {
+    const Aabb b0 = reuse ? end_boxes_[i] : w0[i].aabb();
+    const Aabb b1 = boxes1 ? (*boxes1)[i] : w1[i].aabb();
+    end_boxes_[i] = b1;
+    hull_[i].min = b0.min.cwiseMin(b1.min);
+    hull_[i].max = b0.max.cwiseMax(b1.max);
+    swept_box(i);
   }
   end_boxes_tau_ = tau1;
   const std::vector<BoxPair>& swept = broad_.update(boxes_);
   // Each swept box holds its ellipsoid's box at tau1: these pairs hold the frame's overlapping
   // boxes (frame_candidates()).
   frame_candidates_tau_ = end_is_frame && boxes1 ? tau1 : std::numeric_limits<double>::quiet_NaN();
+  tight_.assign(n, 0);
   for (const BoxPair& pair : swept) {
     const int i = std::min(pair.a, pair.b), j = std::max(pair.a, pair.b);
     if (!checked_(i, j)) continue;
+    for (const int e : {i, j}) {
+      if (tight_[e]) continue;
+      tight_[e] = 1;
+      bound_.tighten(e, tau1 - tau0, ends, speeds_);
+      swept_box(static_cast<size_t>(e));
+    }
+    if (!boxes_overlap(boxes_[i], boxes_[j])) continue;
     const size_t slot = static_cast<size_t>(i) * n + static_cast<size_t>(j);
     ++stats_.pair_intervals;
     SweepEvidence e0 =

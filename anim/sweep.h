@@ -237,6 +237,8 @@ class SweepStage {
   MotionBound bound_;
   std::vector<double> speeds_;
   std::vector<Aabb> boxes_;
+  std::vector<Aabb> hull_;       // per ellipsoid: the hull of its boxes at the piece's two ends
+  std::vector<char> tight_;      // per ellipsoid: its speed bound tightened for this piece
   std::vector<Aabb> end_boxes_;  // the boxes of the last piece's end poses, at end_boxes_tau_
   double end_boxes_tau_ = std::numeric_limits<double>::quiet_NaN();
   SweepAndPrune broad_;
