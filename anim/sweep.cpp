@@ -191,6 +191,7 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
   struct Node {
     double a, b;
     SweepEvidence ea, eb;
+    bool bisect = false;  // the last split (regula falsi) kept more than half: bisect this one
   };
   // A pair-interval separated (or unknown) at one end and overlapping at the other is swept from
   // the separated end only: the first meeting instant found from there (to the tolerance) and
@@ -216,7 +217,7 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
   };
   std::vector<std::pair<double, double>> undecided;
   std::vector<Node> stack;
-  stack.push_back({t0, t1, e0, e1});
+  stack.push_back({t0, t1, e0, e1, false});
   while (!stack.empty() && !done) {
     const Node node = stack.back();
     stack.pop_back();
@@ -243,26 +244,44 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
       if (meet_b) meet(hi, node.b);
       continue;
     }
-    const double m = 0.5 * (lo + hi);
+    const bool leaf = hi - lo <= kSweepLeafFraction * tolerance;
+    double m = 0.5 * (lo + hi);
+    bool falsi = false;
+    if (!leaf && !node.bisect && meet_a != meet_b && node.ea.solved && node.eb.solved &&
+        node.ea.contact.scale != node.eb.contact.scale) {
+      // One end apart, the other overlapping: regula falsi on the Perram–Wertheim scale, s(t) = 1
+      // where they touch, kept inside the uncovered part. Where that keeps more than half of the
+      // part, its next split is a bisection (at most twice bisection's poses).
+      const double sa = node.ea.contact.scale, sb = node.eb.contact.scale;
+      const double x = node.a + (node.b - node.a) * ((sa - 1) / (sa - sb));
+      const double margin = 1e-3 * (hi - lo);
+      if (x > lo + margin && x < hi - margin) {
+        m = x;
+        falsi = true;
+      }
+    }
     const std::pair<Ellipsoid, Ellipsoid> p = pose(m);
     ++out.evaluations;
     SweepEvidence em = contact_evidence(p.first, p.second);
     if (refine) (*refine)(m, p.first, p.second, em);
     note_deepest(m, em);
-    if (hi - lo <= kSweepLeafFraction * tolerance &&
-        !(em.state == SweepState::Separated &&
-          std::min(em.radius_ahead(va, vb), em.radius_behind(va, vb)) >= 0.5 * (hi - lo))) {
+    if (leaf && !(em.state == SweepState::Separated &&
+                  std::min(em.radius_ahead(va, vb), em.radius_behind(va, vb)) >= 0.5 * (hi - lo))) {
       // A short uncovered part whose middle is not separated by more than V (hi - lo) / 2 (or
       // overlaps): counted as meeting.
       meet(meet_a ? node.a : lo, meet_b ? node.b : hi);
       continue;
     }
+    const bool over_m = em.state == SweepState::Overlapping;
+    // After a regula falsi split, the part that still has one end apart and one overlapping.
+    const bool left_bisect = falsi && over_m != meet_a && m - lo > 0.5 * (hi - lo);
+    const bool right_bisect = falsi && over_m != meet_b && hi - m > 0.5 * (hi - lo);
     if (backward) {
-      stack.push_back({node.a, m, node.ea, em});
-      stack.push_back({m, node.b, std::move(em), node.eb});
+      stack.push_back({node.a, m, node.ea, em, left_bisect});
+      stack.push_back({m, node.b, std::move(em), node.eb, right_bisect});
     } else {
-      stack.push_back({m, node.b, em, node.eb});
-      stack.push_back({node.a, m, node.ea, std::move(em)});
+      stack.push_back({m, node.b, em, node.eb, right_bisect});
+      stack.push_back({node.a, m, node.ea, std::move(em), left_bisect});
     }
   }
   if (forward || backward) {
@@ -283,8 +302,20 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
       if (e.contact.scale < 1) note_deepest(t, e);
       return e.contact.scale;
     };
-    golden_section_min(from, to, kSweepSideDeepestSteps, tolerance, scale_at,
-                       [](double scale) { return scale; });
+    // First two probes, beside the overlapping (sampled) end and half-way: when the pair is
+    // shallower at both, the part deepens towards that end and its deepest instant is taken as
+    // the end's (the common case, a contact entered or left within the interval); else the search.
+    const SweepEvidence& end = forward ? e1 : e0;
+    auto at = [&](double fraction) {
+      return forward ? to - fraction * (to - from) : from + fraction * (to - from);
+    };
+    const bool deepens = end.solved && to > from &&
+                         scale_at(at(kSweepSideProbe)) >= end.contact.scale &&
+                         scale_at(at(0.5)) >= end.contact.scale;
+    if (!deepens) {
+      golden_section_min(from, to, kSweepSideDeepestSteps, tolerance, scale_at,
+                         [](double scale) { return scale; });
+    }
     std::vector<std::pair<double, double>> kept;
     for (const auto& u : undecided) {
       if (u.second > from && u.first < to) {

@@ -72,6 +72,9 @@ inline constexpr double kSweepStepGap = 1e-8;
 /// Poses of the golden-section search for the deepest instant of the meeting part of a
 /// pair-interval overlapping at one end only (swept from its separated end).
 inline constexpr int kSweepSideDeepestSteps = 10;
+/// Where, as a fraction of that part from its overlapping end, a first pose (and a second
+/// half-way) tells whether the part deepens towards that end (then the search is not run).
+inline constexpr double kSweepSideProbe = 0.01;
 /// Poses of the golden-section search for the deepest instant of a contact interval.
 inline constexpr int kSweepDeepestSteps = 24;
 

@@ -67,6 +67,39 @@ TEST_CASE("two spheres translating meet at the closed-form times", "[anim][sweep
   CHECK(out.deepest_time == Approx(5 / v).margin(0.05 / v));
 }
 
+TEST_CASE("a contact entered within an interval reports its deepest instant, also inside it",
+          "[anim][sweep]") {
+  // Sphere A (radius 1) at x(t), B (radius 1) at the origin; they touch where x = 2. The pair is
+  // apart at t = 0 and overlaps at t = 1: the interval is swept from t = 0 only.
+  SECTION("deepening towards the overlapping end: the end is the deepest") {
+    // x = 3 - 1.5 t: depth 2 - x grows to 0.5 at t = 1; contact from t = 2/3.
+    const PairPose pose = [](double t) {
+      return std::make_pair(sphere({3 - 1.5 * t, 0, 0}, 1), sphere({0, 0, 0}, 1));
+    };
+    const SweepOutcome out = sweep_all(pose, 0, 1, 1.5, 0);
+    REQUIRE(out.meeting.size() == 1);
+    CHECK(out.meeting[0].first <= 2.0 / 3);
+    CHECK(out.meeting[0].first >= 2.0 / 3 - kSweepTimeTolerance);
+    CHECK(out.meeting[0].second == 1);
+    CHECK(out.deepest_time == 1);
+    CHECK(out.deepest.scale == Approx(0.75));  // s = |x| / 2 for two unit spheres
+  }
+  SECTION("deepest inside the interval: found there, not at the sampled end") {
+    // x = 3 - 9 t + 7.5 t²: contact from t = (9 - √51) / 15, deepest at t = 0.6 (x = 0.3, depth
+    // 1.7), x = 1.5 at t = 1 (depth 0.5); |dx/dt| <= 9.
+    const PairPose pose = [](double t) {
+      return std::make_pair(sphere({3 - 9 * t + 7.5 * t * t, 0, 0}, 1), sphere({0, 0, 0}, 1));
+    };
+    const SweepOutcome out = sweep_all(pose, 0, 1, 9, 0);
+    REQUIRE(out.meeting.size() == 1);
+    const double enter = (9 - std::sqrt(51.0)) / 15;
+    CHECK(out.meeting[0].first <= enter);
+    CHECK(out.meeting[0].first >= enter - kSweepTimeTolerance);
+    CHECK(out.deepest_time == Approx(0.6).margin(0.03));
+    CHECK(out.deepest.scale < 0.2);  // s(0.6) = 0.15; s(1) = 0.75
+  }
+}
+
 TEST_CASE("two spheres passing apart are proved separated, a graze gives a tolerance-wide touch",
           "[anim][sweep]") {
   SECTION("miss by 0.01") {
