@@ -3,11 +3,11 @@
 #include <catch2/catch.hpp>
 #include <iostream>
 
+#include "anim/check.h"
 #include "anim/import.h"
 #include "anim/report.h"
 #include "anim/rig.h"
 #include "anim/scene.h"
-#include "anim/check.h"
 #include "tests/support/shared_data.h"
 
 TEST_CASE("the shared clips and characters load and check", "[anim][data]") {
@@ -21,8 +21,12 @@ TEST_CASE("the shared clips and characters load and check", "[anim][data]") {
   const ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(path);
   REQUIRE(!scene.characters[0].rig.ellipsoids.empty());
   ovoid::anim::CheckOptions options;
-  // Keep the test fast: the first 400 frames (the benchmarks run whole clips).
-  options.last_frame = std::min(399, scene.characters[0].clip_data.frame_count() - 1);
+  // Keep the test fast: the first 400 frames (the benchmarks run whole clips); under the
+  // sanitizers the first 1 / kSanitizerStride of those (67 of a long clip, 8 of Cesium Man's 48),
+  // which run the same import, rig, frame loop, sweep and skin stage on every clip (the skinned
+  // ones cost ~0.7 s a frame there).
+  options.last_frame = std::min(399, scene.characters[0].clip_data.frame_count() - 1) /
+                       ovoid::test::kSanitizerStride;
   const ovoid::anim::CheckResult r = ovoid::anim::check_scene(scene, options);
   CHECK(r.frames == options.last_frame + 1);
   CHECK(r.pairs_considered > 0);
