@@ -225,22 +225,30 @@ TEST_CASE("a file with several animations is checked whole, one report per anima
   REQUIRE(list.exit_code == 0);
   CHECK_THAT(list.out, Catch::Matchers::Contains("14 animations"));
   CHECK_THAT(list.out, Catch::Matchers::Contains("12  'Wave'  1.833 s  45 keys"));
+  // Under the sanitizers every run checks the first 8 frames of each animation (--frames 0:7;
+  // the shortest has 11): the same multi-animation path, its 14 skin sweeps ~6x shorter (the
+  // whole file took ~6 min there). The Release run checks every frame.
+  const bool sparse = ovoid::test::kSanitizerStride > 1;
+  const std::string range = sparse ? " --frames 0:7" : "";
   const fs::path wave_json = temp_dir() / "wave.json", index_json = temp_dir() / "index.json";
-  run_ovoid("check '" + robot + "' --animation Wave --json '" + wave_json.string() + "'");
-  run_ovoid("check '" + robot + "' --animation 12 --json '" + index_json.string() + "'");
+  run_ovoid("check '" + robot + "' --animation Wave" + range + " --json '" + wave_json.string() +
+            "'");
+  run_ovoid("check '" + robot + "' --animation 12" + range + " --json '" + index_json.string() +
+            "'");
   const nlohmann::json wave = nlohmann::json::parse(slurp(wave_json));
   CHECK(wave["animation"] == "Wave");
-  CHECK(wave["frames"] == 45);
+  CHECK(wave["frames"] == (sparse ? 8 : 45));
   nlohmann::json by_index = nlohmann::json::parse(slurp(index_json));
   nlohmann::json wave_copy = wave;
   wave_copy["stats"].erase("seconds");
   by_index["stats"].erase("seconds");
   CHECK(by_index == wave_copy);
   const fs::path all_json = temp_dir() / "all.json";
-  run_ovoid("check '" + robot + "' --json '" + all_json.string() + "'");
+  run_ovoid("check '" + robot + "'" + range + " --json '" + all_json.string() + "'");
   const nlohmann::json all = nlohmann::json::parse(slurp(all_json));
   REQUIRE(all["animations"].size() == 14);
   CHECK(all["animations"][12]["animation"] == "Wave");
+  CHECK(all["animations"][12]["frames"] == wave["frames"]);
   CHECK(all["animations"][12]["collisions"] == wave["collisions"]);
 }
 
