@@ -181,8 +181,14 @@ TEST_CASE("the robot's clean animations stay clean between frames", "[anim][skin
   for (const char* animation :
        {"Death", "Idle", "No", "Sitting", "Standing", "ThumbsUp", "Wave", "Yes"}) {
     const Scene scene = scenes_from_clip(robot, animation).front();
-    const CheckResult r = check_scene(scene, {});
+    // Under the sanitizers the first 1 / kSanitizerStride of each animation's frames (at least
+    // 2: one swept interval), the same sweep on every animation; every frame in Release.
+    CheckOptions options;
+    options.last_frame =
+        (scene.characters[0].clip_data.frame_count() - 1) / ovoid::test::kSanitizerStride;
+    const CheckResult r = check_scene(scene, options);
     INFO(animation);
+    CHECK(r.frames == options.last_frame + 1);
     CHECK(r.continuous);
     CHECK(r.collisions.empty());
     CHECK(r.contacts.empty());
