@@ -171,12 +171,9 @@ TEST_CASE("the shared skinned characters' bounding ellipsoids hold the skin betw
           "[anim][skin][sweep][data]") {
   const std::string cesium = ovoid::test::shared_data("cesium_man.glb");
   const std::string robot = ovoid::test::shared_data("robot_expressive.glb");
-  // Under the sanitizers one instant (the middle) of each interval instead of 7 and 3: the same
-  // bounds on the same intervals, fewer deformed skins.
-  const bool sparse = ovoid::test::kSanitizerStride > 1;
-  CHECK(check_bounds_hold(scenes_from_clip(cesium, "").front(), 0.5 * 24, sparse ? 2 : 8) > 0);
+  CHECK(check_bounds_hold(scenes_from_clip(cesium, "").front(), 0.5 * 24, 8) > 0);
   for (const char* animation : {"Wave", "Dance"})
-    CHECK(check_bounds_hold(scenes_from_clip(robot, animation).front(), 10, sparse ? 2 : 4) > 0);
+    CHECK(check_bounds_hold(scenes_from_clip(robot, animation).front(), 10, 4) > 0);
 }
 
 TEST_CASE("the robot's clean animations stay clean between frames", "[anim][skin][sweep][data]") {
