@@ -25,8 +25,10 @@
 //     forwards (or backwards); separated until its root, within the key segment
 //     (SweepEvidence::ahead, behind; docs/continuous.md);
 //   - neither (touching, or too close to call): radius 0.
-// Subdivision: an interval whose end certificates cover it is decided; otherwise it is bisected
-// at the middle of its uncovered part, down to kSweepLeafFraction of kSweepTimeTolerance, where
+// Subdivision: an interval whose end certificates cover it is decided; otherwise it is split at
+// the middle of its uncovered part (apart at one end and overlapping at the other: at the regula
+// falsi point of the Perram–Wertheim scale, bisecting after a split that kept more than half),
+// down to kSweepLeafFraction of kSweepTimeTolerance, where
 // the uncovered part is counted as meeting (conservative: it is within V times that of contact,
 // or in contact); meeting pieces closer than kSweepTimeTolerance are merged. A pair-interval that
 // overlaps at both its ends (the samples) is counted as meeting throughout: a brief separation
