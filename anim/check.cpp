@@ -174,7 +174,7 @@ struct FrameLoop {
     // Continuous: the sweep's pairs over the interval ending here hold the frame's (its swept
     // boxes hold the frame's boxes); only those whose frame boxes overlap are the frame's.
     const std::vector<BoxPair>* swept =
-        sweep && k > result.first_frame ? sweep->frame_candidates(k / result.fps) : nullptr;
+        sweep && k > result.first_frame ? sweep->frame_candidates(k) : nullptr;
     if (swept) {
       frame_candidates.clear();
       for (const BoxPair& p : *swept)

@@ -198,10 +198,10 @@ class SweepStage {
   const SweepStats& stats() const { return stats_; }
   /// After interval(k, ...) given `boxes1`: the pairs whose swept boxes over the interval's last
   /// piece overlap, a superset of those whose boxes at frame k (boxes1) overlap, so that the
-  /// frame's broad phase need not run; nullptr when that piece did not end at frame k (offset
-  /// tau, seconds from the clips' starts) or had no boxes1.
-  const std::vector<BoxPair>* frame_candidates(double tau) const {
-    return frame_candidates_tau_ == tau ? &broad_.pairs() : nullptr;
+  /// frame's broad phase need not run; nullptr when that piece did not end at frame k or had no
+  /// boxes1.
+  const std::vector<BoxPair>* frame_candidates(int k) const {
+    return frame_candidates_tau_ == k / fps_ ? &broad_.pairs() : nullptr;
   }
   double start_time() const { return start_time_; }
 
