@@ -115,7 +115,7 @@ struct FrameLoop {
     if (!options.discrete) {
       sweep = std::make_unique<SweepStage>(
           scene, poser.ellipsoids(), [&filter](int i, int j) { return filter.checked(i, j); },
-          result.fps, result.start_time);
+          result.fps, result.start_time, name_ranks());
       // Skin pairs still sampled (skin_sweep.h): watch only their ellipsoids for tunnelling.
       std::vector<char> sampled(scene.characters.size(), 0);
       if (skin.any()) {
@@ -157,16 +157,31 @@ struct FrameLoop {
       const size_t begin = count * t / threads, end = count * (t + 1) / threads;
       for (size_t i = begin; i < end; ++i) {
         const CheckedPair& p = checked_pairs[i];
-        narrow.answer(p.slot, k, p.a, p.b, world, poser.changed(), part_stats[t]);
+        narrow.answer(p.slot, k, p.a, p.b, world, poser.changed(), part_stats[t],
+                      known_contact(k, p.a, p.b));
       }
     });
     for (const CheckStats& s : part_stats) {
       result.stats.reused += s.reused;
       result.stats.classified += s.classified;
       result.stats.contacts += s.contacts;
+      result.stats.contacts_known += s.contacts_known;
       for (size_t d = 0; d < s.decided_by.size(); ++d)
         result.stats.decided_by[d] += s.decided_by[d];
     }
+  }
+
+  /// Continuous: the sweep's contact of pair (a, b) at frame k, solved on the same ellipsoids
+  /// in the same order (SweepStage::frame_contact), or nullptr.
+  const Contact* known_contact(int k, int a, int b) const {
+    return sweep && k > result.first_frame ? sweep->frame_contact(k, a, b) : nullptr;
+  }
+
+  /// Per scene ellipsoid, its name's rank: the sweep takes each pair in the report's order.
+  std::vector<int> name_ranks() const {
+    std::vector<int> rank(n);
+    for (size_t i = 0; i < n; ++i) rank[i] = order.rank(static_cast<int>(i));
+    return rank;
   }
 
   void ellipsoid_pairs(int k) {
@@ -194,9 +209,9 @@ struct FrameLoop {
     for (const CheckedPair& p : checked_pairs) {
       const int a = p.a, b = p.b;
       // In parallel the answers are in the cache for frame k already; answer() returns them.
-      const PairAnswer& answer =
-          parallel ? narrow.cached(p.slot)
-                   : narrow.answer(p.slot, k, a, b, world, poser.changed(), result.stats);
+      const PairAnswer& answer = parallel ? narrow.cached(p.slot)
+                                          : narrow.answer(p.slot, k, a, b, world, poser.changed(),
+                                                          result.stats, known_contact(k, a, b));
       if (answer.colliding()) {
         meet(k, a, b, answer.relation, answer.contact, false);
       } else if (answer.near) {

@@ -11,7 +11,8 @@ NarrowPhase::NarrowPhase(size_t pairs, double clearance)
 
 const PairAnswer& NarrowPhase::answer(size_t slot, int k, int a, int b,
                                       const std::vector<Ellipsoid>& world,
-                                      const std::vector<char>& changed, CheckStats& stats) {
+                                      const std::vector<char>& changed, CheckStats& stats,
+                                      const Contact* known) {
   PairAnswer& entry = cache_[slot];
   if (entry.frame == k - 1 && !changed[a] && !changed[b]) {
     ++stats.reused;
@@ -29,8 +30,9 @@ const PairAnswer& NarrowPhase::answer(size_t slot, int k, int a, int b,
         classify(grown(world[a], half_clearance_), grown(world[b], half_clearance_)).relation);
   }
   if (entry.colliding() || entry.near) {
-    entry.contact = contact(world[a], world[b]);
+    entry.contact = known ? *known : contact(world[a], world[b]);
     ++stats.contacts;
+    if (known) ++stats.contacts_known;
   }
   return entry;
 }

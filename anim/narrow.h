@@ -29,7 +29,8 @@ struct CheckStats {
   long candidate_pairs = 0;                      ///< broad-phase pairs summed over frames
   long classified = 0;                           ///< classify calls
   long reused = 0;                               ///< answers reused from the previous frame
-  long contacts = 0;                             ///< contact-function calls
+  long contacts = 0;                             ///< pairs given a contact (solved or known)
+  long contacts_known = 0;                       ///< of those, taken from the sweep's
   std::array<long, kDeciderCount> decided_by{};  ///< classify calls per deciding level
   double seconds = 0.0;                          ///< wall time of the loop (posing to summaries)
   SkinStats skin;                                ///< the skin stage's counters (skin_stage.h)
@@ -56,8 +57,11 @@ class NarrowPhase {
 
   /// The answer for candidate pair (a, b), a before b by name, whose index is `slot`, at frame
   /// k, for the world ellipsoids `world` of which `changed` says which moved since frame k - 1.
+  /// `known`, when given, is contact(world[a], world[b]) already solved (the sweep's at frame k,
+  /// SweepStage::frame_contact): taken instead of solving it again.
   const PairAnswer& answer(size_t slot, int k, int a, int b, const std::vector<Ellipsoid>& world,
-                           const std::vector<char>& changed, CheckStats& stats);
+                           const std::vector<char>& changed, CheckStats& stats,
+                           const Contact* known = nullptr);
   /// The answer last computed for `slot` (by answer()).
   const PairAnswer& cached(size_t slot) const { return cache_[slot]; }
 

@@ -344,14 +344,17 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
 }
 
 SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
-                       std::function<bool(int, int)> checked, double fps, double start_time)
+                       std::function<bool(int, int)> checked, double fps, double start_time,
+                       std::vector<int> rank)
     : scene_(scene),
       ellipsoids_(ellipsoids),
       checked_(std::move(checked)),
       fps_(fps),
       start_time_(start_time),
+      rank_(std::move(rank)),
       bound_(scene, ellipsoids) {
   const size_t n = ellipsoids_.size();
+  if (rank_.size() != n) rank_.clear();
   pair_index_.assign(n * n, -1);
   end_evidence_.resize(n * n);
   end_tau_.assign(n * n, std::numeric_limits<double>::quiet_NaN());
@@ -543,16 +546,19 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
   frame_candidates_tau_ = end_is_frame && boxes1 ? tau1 : std::numeric_limits<double>::quiet_NaN();
   tight_.assign(n, 0);
   for (const BoxPair& pair : swept) {
-    const int i = std::min(pair.a, pair.b), j = std::max(pair.a, pair.b);
-    if (!checked_(i, j)) continue;
-    for (const int e : {i, j}) {
+    const int lo = std::min(pair.a, pair.b), hi = std::max(pair.a, pair.b);
+    if (!checked_(lo, hi)) continue;
+    for (const int e : {lo, hi}) {
       if (tight_[e]) continue;
       tight_[e] = 1;
       bound_.tighten(e, tau1 - tau0, ends, speeds_);
       swept_box(static_cast<size_t>(e));
     }
-    if (!boxes_overlap(boxes_[i], boxes_[j])) continue;
-    const size_t slot = static_cast<size_t>(i) * n + static_cast<size_t>(j);
+    if (!boxes_overlap(boxes_[lo], boxes_[hi])) continue;
+    const size_t slot = static_cast<size_t>(lo) * n + static_cast<size_t>(hi);
+    // The pair in the stage's order: its evidence, contacts and record are (i, j)'s.
+    const bool keep = rank_.empty() || rank_[lo] < rank_[hi];
+    const int i = keep ? lo : hi, j = keep ? hi : lo;
     ++stats_.pair_intervals;
     SweepEvidence e0 =
         end_tau_[slot] == tau0 ? end_evidence_[slot] : centre_line_evidence(w0[i], w0[j]);
@@ -731,6 +737,16 @@ void SweepStage::record(int a, int b, const SweepOutcome& outcome) {
     p.deepest_time = start_time_ + outcome.deepest_time;
     p.deepest = outcome.deepest;
   }
+}
+
+const Contact* SweepStage::frame_contact(int k, int a, int b) const {
+  const size_t n = ellipsoids_.size();
+  const int lo = std::min(a, b), hi = std::max(a, b);
+  const size_t slot = static_cast<size_t>(lo) * n + static_cast<size_t>(hi);
+  const bool kept = rank_.empty() || rank_[lo] < rank_[hi];
+  if ((kept ? lo : hi) != a || !(end_tau_[slot] == k / fps_) || !end_evidence_[slot].solved)
+    return nullptr;
+  return &end_evidence_[slot].contact;
 }
 
 std::pair<double, Contact> SweepStage::deepest_in(int a, int b, double t0, double t1) {

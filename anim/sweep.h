@@ -147,7 +147,9 @@ struct SweepStats {
 /// What the sweep found for one pair over the whole check (times in seconds of clip time of
 /// the first character, like CheckResult::time_of).
 struct SweptPair {
-  int a = -1, b = -1;  ///< scene ellipsoid indices (any order)
+  /// Scene ellipsoid indices, a before b in the stage's order (SweepStage's `rank`: the report's
+  /// name order in a check); `deepest` is contact(a, b), its normal from a towards b.
+  int a = -1, b = -1;
   std::vector<std::pair<double, double>> meeting;
   std::vector<std::pair<double, double>> undecided;
   bool has_deepest = false;  ///< whether deepest_time and deepest are set
@@ -163,9 +165,13 @@ struct UndecidedPair {
 
 class SweepStage {
  public:
-  /// `checked(i, j)`: whether the frame loop answers pair (i, j) on its ellipsoids.
+  /// `checked(i, j)`: whether the frame loop answers pair (i, j) on its ellipsoids. `rank`: per
+  /// scene ellipsoid, its place in the order pairs are taken in (a pair (i, j) is swept as
+  /// (i, j) when rank[i] < rank[j]: NameOrder::rank, so that each pair's contacts are the
+  /// report's, a before b by name); empty: index order.
   SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& ellipsoids,
-             std::function<bool(int, int)> checked, double fps, double start_time);
+             std::function<bool(int, int)> checked, double fps, double start_time,
+             std::vector<int> rank = {});
 
   /// Sweeps the interval from frame k - 1 to frame k, whose world ellipsoids are w0 and w1;
   /// `joints1`, when given, the joints' world similarities at frame k of the characters posed
@@ -203,6 +209,10 @@ class SweepStage {
   const std::vector<BoxPair>* frame_candidates(int k) const {
     return frame_candidates_tau_ == k / fps_ ? &broad_.pairs() : nullptr;
   }
+  /// After interval(k, ...): contact(w1[a], w1[b]) of frame k's ellipsoids when the sweep
+  /// solved it for pair (a, b) in that order at frame k (a pair that overlaps there always is),
+  /// so that the frame's narrow phase need not solve it again; else nullptr.
+  const Contact* frame_contact(int k, int a, int b) const;
   double start_time() const { return start_time_; }
 
  private:
@@ -239,6 +249,7 @@ class SweepStage {
   std::vector<SceneEllipsoid> ellipsoids_;
   std::function<bool(int, int)> checked_;
   double fps_, start_time_;
+  std::vector<int> rank_;
   MotionBound bound_;
   std::vector<double> speeds_;
   std::vector<Aabb> boxes_;

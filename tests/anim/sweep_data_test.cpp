@@ -237,6 +237,11 @@ TEST_CASE("the continuous check's frames are the discrete check's: same candidat
   CHECK(c.stats.candidate_pairs == d.stats.candidate_pairs);
   CHECK(c.stats.classified == d.stats.classified);
   CHECK(c.stats.contacts == d.stats.contacts);
+  // The frames' contacts the sweep solved at the frame already are taken from it, not solved
+  // again (the answers below are the same all the same).
+  CHECK(d.stats.contacts_known == 0);
+  CHECK(c.stats.contacts_known > 0);
+  CHECK(c.stats.contacts_known <= c.stats.contacts);
   CHECK(c.stats.decided_by == d.stats.decided_by);
   // Every pair's sampled frames, collision or contact, as the discrete check found them.
   auto frames = [&](const CheckResult& r) {

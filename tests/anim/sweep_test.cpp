@@ -281,6 +281,16 @@ TEST_CASE("a two-key arm whose slerp passes through the torso is found between t
   CHECK(p.deepest_time < leave);
   CHECK(p.min_scale < 1);
   CHECK(c.undecided.empty());
+  // The deepest instant's contact is the pair's in report order, ForeArm (a) then Torso (b),
+  // though the torso comes first in the scene: Perram–Wertheim's, from a towards b.
+  const double phi = kKeyAngle * p.deepest_time;
+  const Ellipsoid fore(Eigen::Vector3d(4 - 3 * std::sin(phi), 3.5 - 3 * std::cos(phi), 0),
+                       Eigen::Quaterniond::Identity(), 0.25 * Eigen::Vector3d(3, 6, 2));
+  const Ellipsoid torso(Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity(), {3, 6, 2});
+  const Contact expected = contact(fore, torso);
+  CHECK(p.min_scale == Approx(expected.scale).epsilon(1e-9));
+  CHECK(p.normal.dot(expected.normal) > 1 - 1e-9);
+  CHECK((p.point - expected.point).norm() < 1e-9);
 }
 
 TEST_CASE("the motion bound exceeds every displacement of the ellipsoids' points",
@@ -313,4 +323,52 @@ TEST_CASE("the motion bound exceeds every displacement of the ellipsoids' points
     }
   }
   CHECK(tightest > 0.3);  // the bound is not vacuous: within a factor of about 3 of the motion
+}
+
+TEST_CASE("the sweep takes each pair in the given order: its deepest contact is a's towards b",
+          "[anim][sweep]") {
+  // The report lists a pair a before b by name and its contact from a towards b; the sweep's
+  // deepest instant goes into that entry, so the stage must solve it in that order, whatever the
+  // scene order (here the torso comes before the forearm).
+  const Scene scene = two_key_arm();
+  const std::vector<SceneEllipsoid> ellipsoids = scene_ellipsoids(scene);
+  auto index_of = [&](const std::string& name) {
+    for (size_t i = 0; i < ellipsoids.size(); ++i)
+      if (scene.characters[0].rig.ellipsoids[ellipsoids[i].ellipsoid].name == name)
+        return static_cast<int>(i);
+    return -1;
+  };
+  const int torso = index_of("Torso"), fore = index_of("ForeArm");
+  REQUIRE(torso >= 0);
+  REQUIRE(fore > torso);
+  const bool reversed = GENERATE(false, true);
+  CAPTURE(reversed);
+  std::vector<int> rank(ellipsoids.size());
+  for (size_t i = 0; i < rank.size(); ++i)
+    rank[i] = reversed ? static_cast<int>(rank.size() - 1 - i) : static_cast<int>(i);
+  SweepStage stage(
+      scene, ellipsoids,
+      [&](int i, int j) { return std::min(i, j) == torso && std::max(i, j) == fore; }, 1, 0, rank);
+  const std::vector<Ellipsoid> w1 = stage.pose_all(1);
+  stage.interval(1, stage.pose_all(0), w1);
+  REQUIRE(stage.pairs().size() == 1);
+  const SweptPair& p = stage.pairs()[0];
+  CHECK(p.a == (reversed ? fore : torso));
+  CHECK(p.b == (reversed ? torso : fore));
+  REQUIRE(p.has_deepest);
+  const Contact expected =
+      contact(stage.pose_one(p.a, p.deepest_time), stage.pose_one(p.b, p.deepest_time));
+  CHECK(p.deepest.scale == Approx(expected.scale).epsilon(1e-12));
+  CHECK(p.deepest.normal.dot(expected.normal) > 1 - 1e-12);
+  CHECK((p.deepest.point - expected.point).norm() < 1e-9);
+  // The contact solved at the frame (t = 1), offered to the narrow phase, is that frame's, in
+  // that order only.
+  const Contact* at_frame = stage.frame_contact(1, p.a, p.b);
+  REQUIRE(at_frame != nullptr);
+  const Contact direct = contact(w1[p.a], w1[p.b]);
+  CHECK(at_frame->scale == direct.scale);
+  CHECK(at_frame->normal == direct.normal);
+  CHECK(at_frame->point == direct.point);
+  CHECK(stage.frame_contact(1, p.b, p.a) == nullptr);
+  CHECK(stage.frame_contact(2, p.a, p.b) == nullptr);
 }
