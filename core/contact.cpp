@@ -61,6 +61,12 @@ Contact contact(const Ellipsoid& a, const Ellipsoid& b) {
         hi = t;
       }
       double next = d2 < 0 ? t - d1 / d2 : 0.5 * (lo + hi);
+      if (d2 < 0 && std::fabs(next - t) <= kContactLambdaTolerance) {
+        // Converged: a step this small may round onto the bracket's end t itself (the iterates
+        // approach from one side), which is no reason to restart by bisection.
+        if (next > lo && next < hi) t = next;
+        break;
+      }
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
       done = std::fabs(next - t) <= kContactLambdaTolerance || hi - lo <= kContactLambdaTolerance;
       t = next;

@@ -2,7 +2,9 @@
 // on both scaled surfaces with opposite normals, and the tangent plane separates separated pairs.
 #include "core/contact.h"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "core/tolerances.h"
 #include "tests/core/sets.h"
@@ -62,6 +64,41 @@ TEST_CASE("concentric ellipsoids have contact scale zero", "[contact]") {
   CHECK(c.scale == 0);
   CHECK(c.depth > 0);
   CHECK(c.normal.norm() == Approx(1));
+}
+
+}  // namespace ovoid
+
+namespace ovoid {
+
+TEST_CASE("the contact scale is the maximum of the Perram–Wertheim function, found by Newton",
+          "[contact]") {
+  // An independent oracle: F(λ) = λ(1 - λ) rᵀ ((1 - λ) Σ_A + λ Σ_B)⁻¹ r in world coordinates
+  // (Perram & Wertheim 1985, eq. 2.8; Σ = M Mᵀ of the scaled axes) is concave on [0, 1], so a
+  // ternary search brackets its maximum to rounding; s² = max F. The solver's own iteration works
+  // in A's eigenframe instead and must agree — in Newton's few steps: a converged step that
+  // rounds onto the bracket's end once restarted by bisection (about 50 steps).
+  long iterations = 0;
+  int pairs = 0;
+  double worst = 0;
+  for (const testkit::LabelledPair& p : test::generic_pairs().pairs) {
+    const Eigen::Matrix3d sa = p.a.scaled_axes() * p.a.scaled_axes().transpose();
+    const Eigen::Matrix3d sb = p.b.scaled_axes() * p.b.scaled_axes().transpose();
+    const Eigen::Vector3d r = p.b.center() - p.a.center();
+    auto f = [&](double l) { return l * (1 - l) * r.dot(((1 - l) * sa + l * sb).ldlt().solve(r)); };
+    double lo = 0, hi = 1;
+    for (int k = 0; k < 200; ++k) {
+      const double m1 = lo + (hi - lo) / 3, m2 = hi - (hi - lo) / 3;
+      (f(m1) < f(m2) ? lo : hi) = f(m1) < f(m2) ? m1 : m2;
+    }
+    const double best = f(0.5 * (lo + hi));
+    const Contact c = contact(p.a, p.b);
+    REQUIRE(c.converged);
+    if (best > 0) worst = std::max(worst, std::abs(c.scale * c.scale - best) / best);
+    iterations += c.iterations;
+    ++pairs;
+  }
+  CHECK(worst < 1e-10);
+  CHECK(static_cast<double>(iterations) / pairs < 10);
 }
 
 }  // namespace ovoid
