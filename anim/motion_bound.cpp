@@ -234,12 +234,15 @@ void MotionBound::tighten(int e, double span, const PosedEnds& ends,
 std::pair<size_t, size_t> MotionBound::common_link(int i, int j) const {
   const EllipsoidChain& a = chains_[i];
   const EllipsoidChain& b = chains_[j];
-  for (size_t k = 0; k < b.links.size(); ++k) {
-    for (size_t m = 0; m < a.links.size(); ++m) {
-      if (a.links[m].joint == b.links[k].joint) return {m, k};
-    }
-  }
-  return {a.links.size(), b.links.size()};
+  // Both chains run up to a root of one skeleton, so they share a tail: walk it from the root
+  // ends; its lowest joint is the common one.
+  const size_t na = a.links.size(), nb = b.links.size();
+  size_t shared = 0;
+  while (shared < na && shared < nb &&
+         a.links[na - 1 - shared].joint == b.links[nb - 1 - shared].joint)
+    ++shared;
+  if (shared == 0) return {na, nb};
+  return {na - shared, nb - shared};
 }
 
 std::pair<double, double> MotionBound::pair_speeds(int i, int j,

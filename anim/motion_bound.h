@@ -125,7 +125,8 @@ class MotionBound {
 
  private:
   /// The lowest common joint of ellipsoids i and j (one character): its index on each chain (bone
-  /// upwards) — the first link of j's chain that is on i's — or the chains' lengths when none is.
+  /// upwards) — the first link of j's chain that is on i's — or the chains' lengths when none is
+  /// (two roots of one skeleton).
   std::pair<size_t, size_t> common_link(int i, int j) const;
   struct Channel {
     const std::vector<double>* times = nullptr;  // key times (clip seconds)
