@@ -13,7 +13,7 @@
 // (overlapping or touching, depth -1 as the bound: today's `ovoid check` default).
 //
 // Usage: ovoid_body_measure [--tolerance-fraction F] [--girth-scale K] [--part NAME=K]... [--pairs]
-// [--geometry] CLIP.bvh...
+// [--geometry] [--joints K,K,...] CLIP.bvh...
 //   prints one Markdown row per clip: clip, frames, stature (file units), frames with a collision
 //   before / after (and %); --pairs lists the colliding pairs after, with their frame counts.
 //   --geometry: instead, a body-model-free audit of the clip's own skeleton: per frame, how close
@@ -23,6 +23,9 @@
 //   5th-percentile waist depth / 2 is .054 H (men, 18.8 of 175.6 cm; BODY.md §2), the wrist radius
 //   .015 H. Prints the shoulder joints' half-distance in the rest pose, the smallest approach, its
 //   frame, and the frames closer than .03/.05/.07 H.
+//   --joints K,K,...: instead, the world position of every joint (End Sites left out) at those
+//   frames, one "frame name x y z" line each (file units), as check_scene poses them — to compare
+//   with an independent reader (docs/tools/blender_bvh_joints.py, docs/tools/compare_joints.py).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -201,11 +204,26 @@ void print_geometry(const std::string& path, const Character& c, const Clip& cli
               shoulders, nearest, at, below[0], below[1], below[2]);
 }
 
+/// --joints (see the header).
+void print_joints(const Character& c, const Clip& clip, const std::vector<int>& frames) {
+  const Skeleton& s = c.skeleton;
+  for (const int k : frames) {
+    const std::vector<Eigen::Affine3d> w =
+        forward_kinematics(s, sample(s, clip, clip.start + k / clip.fps));
+    for (int j = 0; j < s.size(); ++j) {
+      if (c.is_end_site[j]) continue;
+      const Eigen::Vector3d x = w[j].translation();
+      std::printf("%d %s %.9g %.9g %.9g\n", k, s.joints[j].name.c_str(), x.x(), x.y(), x.z());
+    }
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   double fraction = 0.01 / 1.75;
   bool list_pairs = false, geometry = false;
+  std::vector<int> joint_frames;
   ovoid::anim::BodyMeasurements measurements;
   std::vector<std::string> clips;
   for (int i = 1; i < argc; ++i) {
@@ -223,9 +241,23 @@ int main(int argc, char** argv) {
       list_pairs = true;
     } else if (a == "--geometry") {
       geometry = true;
+    } else if (a == "--joints" && i + 1 < argc) {
+      std::string list = argv[++i];
+      for (size_t at = 0; at < list.size();) {
+        const size_t comma = std::min(list.find(',', at), list.size());
+        joint_frames.push_back(std::atoi(list.substr(at, comma - at).c_str()));
+        at = comma + 1;
+      }
     } else {
       clips.push_back(a);
     }
+  }
+  if (!joint_frames.empty()) {
+    for (const std::string& path : clips) {
+      const Character c = import_character(path);
+      print_joints(c, select_clip(c, ""), joint_frames);
+    }
+    return 0;
   }
   if (geometry) {
     std::printf(
