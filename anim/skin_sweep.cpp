@@ -69,6 +69,10 @@ struct SkinSweep::Impl {
     std::vector<Similarity> similarities;  // at pose_tau, when similar
     double joints_tau = std::numeric_limits<double>::quiet_NaN();
     std::vector<Eigen::Affine3d> joints;  // at joints_tau
+    // Per joint: its world transform at chain_tau[j], posed up its chain only (placed_bound).
+    std::vector<double> chain_tau;
+    std::vector<Similarity> chain_similar;
+    std::vector<Eigen::Affine3d> chain_affine;
   };
 
   Impl(const Scene& s, SkinStage& st, const NameOrder& o, double f, double start)
@@ -101,12 +105,43 @@ struct SkinSweep::Impl {
     return w.joints;
   }
 
+  /// Joint j's world transform at offset tau: the whole pose's when it is at tau, else posed up
+  /// j's chain only (cached per joint for the last offset) with the composition of
+  /// forward_kinematics_similarity / forward_kinematics, so the same transform bit for bit. A
+  /// sweep between frames places two regions at each instant: their chains, not every joint.
+  const Similarity& similar_joint(Swept& w, int j, double tau) {
+    if (w.pose_tau == tau) return w.similarities[j];
+    if (w.chain_tau[j] == tau) return w.chain_similar[j];
+    const SceneCharacter& ch = scene.characters[w.scene];
+    const int parent = ch.character.skeleton.joints[j].parent;
+    const Similarity root{ch.rotation.normalized(), ch.translation, ch.scale};
+    const Similarity p = parent < 0 ? root : similar_joint(w, parent, tau);
+    const LocalTransform local =
+        sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau);
+    Similarity& out = w.chain_similar[j];
+    out.rotation = p.rotation * local.rotation;
+    out.translation = p.translation + p.scale * (p.rotation * local.translation);
+    out.scale = p.scale * local.scale.x();
+    w.chain_tau[j] = tau;
+    return out;
+  }
+  const Eigen::Affine3d& affine_joint(Swept& w, int j, double tau) {
+    if (w.pose_tau == tau && w.joints_tau == tau) return w.joints[j];
+    if (w.chain_tau[j] == tau) return w.chain_affine[j];
+    const SceneCharacter& ch = scene.characters[w.scene];
+    const int parent = ch.character.skeleton.joints[j].parent;
+    const Eigen::Affine3d p = parent < 0 ? ch.placement() : affine_joint(w, parent, tau);
+    w.chain_affine[j] = p * to_affine(sample_joint(ch.character.skeleton, ch.clip_data, j,
+                                                   ch.clip_data.start + tau));
+    w.chain_tau[j] = tau;
+    return w.chain_affine[j];
+  }
+
   /// Region r's ellipsoid P_r placed at offset tau.
   Ellipsoid placed_bound(Swept& w, int r, double tau) {
-    pose_at(w, tau);
     const int j = w.bounds[r].joint;
-    return w.similar ? world_ellipsoid(w.similarities[j], w.bounds[r])
-                     : world_ellipsoid(w.joints[j], w.bounds[r]);
+    return w.similar ? world_ellipsoid(similar_joint(w, j, tau), w.bounds[r])
+                     : world_ellipsoid(affine_joint(w, j, tau), w.bounds[r]);
   }
 
   void record_frame(Swept& w, const std::vector<Eigen::Affine3d>& joints) {
@@ -162,6 +197,13 @@ SkinSweep::SkinSweep(const Scene& scene, SkinStage& stage, const NameOrder& orde
     w.stage = x;
     w.scene = c;
     w.similar = uniformly_scaled(ch);
+    const size_t joint_count = ch.character.skeleton.joints.size();
+    w.chain_tau.assign(joint_count, std::numeric_limits<double>::quiet_NaN());
+    if (w.similar) {
+      w.chain_similar.resize(joint_count);
+    } else {
+      w.chain_affine.resize(joint_count);
+    }
     std::vector<RigEllipsoid>& rig = m.bound_scene->characters[c].rig.ellipsoids;
     rig.clear();
     const std::vector<double> least = least_scales(ch);
