@@ -26,15 +26,7 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("bad-input");
-}
-fs::path write_file(const std::string& name, const std::string& text) {
-  return ovoid::test::write_text_file(temp_dir(), name, text);
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
+constexpr ovoid::test::CliDir kCli{"bad-input"};
 
 /// Deterministic binary garbage (no "ply"/"HIERARCHY"/"{" magic at the start).
 std::string garbage(std::size_t size, std::uint32_t seed) {
@@ -102,14 +94,14 @@ struct Case {
 };
 
 void run_cases(const std::vector<Case>& cases) {
-  write_file("good.bvh", good_bvh());
+  kCli.write("good.bvh", good_bvh());
   int index = 0;
   for (const Case& c : cases) {
-    const fs::path file = c.missing ? temp_dir() / c.file : write_file(c.file, c.content);
-    const fs::path output = temp_dir() / ("output-" + std::to_string(index++) + ".json");
+    const fs::path file = c.missing ? kCli.path() / c.file : kCli.write(c.file, c.content);
+    const fs::path output = kCli.path() / ("output-" + std::to_string(index++) + ".json");
     const std::string output_option = c.command == "rig" ? " --out '" : " --json '";
-    const Run r = run_ovoid(c.command + " '" + file.string() + "' " + c.options + output_option +
-                            output.string() + "'");
+    const Run r = kCli.run(c.command + " '" + file.string() + "' " + c.options + output_option +
+                           output.string() + "'");
     CAPTURE(c.name, c.command, c.file, r.err);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
@@ -124,7 +116,7 @@ void run_cases(const std::vector<Case>& cases) {
 }  // namespace
 
 TEST_CASE("bad scene files: exit 2, file and key named, no output", "[cli][bad-input]") {
-  write_file("noframes.bvh", bvh("Frames: 0\nFrame Time: 0.1\n"));
+  kCli.write("noframes.bvh", bvh("Frames: 0\nFrame Time: 0.1\n"));
   // 1,800 extra ellipsoids on each of six characters: 10,812 in the scene (limit 10,000), and
   // 3,600 on one character (limit 2,000).
   std::string many;
@@ -463,8 +455,8 @@ TEST_CASE("bad meshes for fit: exit 2, file and line or vertex named, no output"
 }
 
 TEST_CASE("bad options: exit 2, the option named, no output", "[cli][bad-input]") {
-  write_file("tetrahedron.obj", kTetrahedron);
-  write_file("pairs.csv",
+  kCli.write("tetrahedron.obj", kTetrahedron);
+  kCli.write("pairs.csv",
              "ax,ay,az,aqw,aqx,aqy,aqz,ara,arb,arc,bx,by,bz,bqw,bqx,bqy,bqz,bra,brb,brc\n"
              "0,0,0,1,0,0,0,1,1,1,2,0,0,1,0,0,0,1,1,1\n");
   const std::string clip = good_bvh();
@@ -511,12 +503,12 @@ TEST_CASE("bad options: exit 2, the option named, no output", "[cli][bad-input]"
        {"nan.csv:2", "arc"}},
   });
   // rig without --out, and a --json path that cannot be written: nothing on stdout either.
-  const fs::path good = temp_dir() / "good.bvh";
-  const Run rig = run_ovoid("rig '" + good.string() + "'");
+  const fs::path good = kCli.path() / "good.bvh";
+  const Run rig = kCli.run("rig '" + good.string() + "'");
   CHECK(rig.exit_code == 2);
   CHECK_THAT(rig.err, Catch::Matchers::Contains("--out"));
-  const fs::path tetrahedron = temp_dir() / "tetrahedron.obj";
-  const Run fit = run_ovoid("fit '" + tetrahedron.string() + "' --json /proc/ovoid/fit.json");
+  const fs::path tetrahedron = kCli.path() / "tetrahedron.obj";
+  const Run fit = kCli.run("fit '" + tetrahedron.string() + "' --json /proc/ovoid/fit.json");
   CHECK(fit.exit_code == 2);
   CHECK(fit.out.empty());
   CHECK_THAT(fit.err, Catch::Matchers::Contains("/proc/ovoid/fit.json"));

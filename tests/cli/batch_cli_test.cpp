@@ -19,12 +19,7 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("batch-cli");
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
+constexpr ovoid::test::CliDir kCli{"batch-cli"};
 
 std::string quoted(const fs::path& p) {
   return "'" + p.string() + "'";
@@ -58,7 +53,7 @@ struct Library {
   fs::path clap = kClips / "demo_clap.bvh", walk = kClips / "demo_walk.bvh", bad, folder;
   std::vector<fs::path> expanded;  ///< the files in the order the run must report them
   Library() {
-    const fs::path dir = temp_dir() / "library";
+    const fs::path dir = kCli.path() / "library";
     fs::remove_all(dir);
     fs::create_directories(dir / "folder" / "sub");
     bad = ovoid::test::write_text_file(dir, "bad.bvh", "HIERARCHY\nROOT Hips\n{\n OFFSET 0 x 0\n");
@@ -78,9 +73,9 @@ struct Library {
 TEST_CASE("check of several files: each JSON line is the file's one-file report, in input order",
           "[cli][check][batch]") {
   const Library lib;
-  const fs::path lines_path = temp_dir() / "lines.jsonl";
+  const fs::path lines_path = kCli.path() / "lines.jsonl";
   const Run batch =
-      run_ovoid("check " + lib.arguments() + " --jobs 2 --json-lines " + quoted(lines_path));
+      kCli.run("check " + lib.arguments() + " --jobs 2 --json-lines " + quoted(lines_path));
   INFO(batch.err);
   CHECK(batch.exit_code == 2);  // the bad file, reported at the end; the others still ran
   const std::vector<std::string> lines = split_lines(slurp(lines_path));
@@ -92,9 +87,9 @@ TEST_CASE("check of several files: each JSON line is the file's one-file report,
     const nlohmann::json line = nlohmann::json::parse(lines[i]);
     CHECK(lines[i] == line.dump());  // compact, one line
     CHECK(line["file"] == file.string());
-    const fs::path one_json = temp_dir() / "one.json";
+    const fs::path one_json = kCli.path() / "one.json";
     fs::remove(one_json);
-    const Run one = run_ovoid("check " + quoted(file) + " --json " + quoted(one_json));
+    const Run one = kCli.run("check " + quoted(file) + " --json " + quoted(one_json));
     if (file == lib.bad) {
       REQUIRE(one.exit_code == 2);
       const std::string prefix = "ovoid check: error: ";
@@ -115,9 +110,9 @@ TEST_CASE("check of several files: each JSON line is the file's one-file report,
 
 TEST_CASE("check of several files gives the same bytes for every --jobs N", "[cli][check][batch]") {
   const Library lib;
-  const fs::path one = temp_dir() / "jobs1.jsonl", two = temp_dir() / "jobs2.jsonl";
-  const Run a = run_ovoid("check " + lib.arguments() + " --jobs 1 --json-lines " + quoted(one));
-  const Run b = run_ovoid("check " + lib.arguments() + " --jobs 2 --json-lines " + quoted(two));
+  const fs::path one = kCli.path() / "jobs1.jsonl", two = kCli.path() / "jobs2.jsonl";
+  const Run a = kCli.run("check " + lib.arguments() + " --jobs 1 --json-lines " + quoted(one));
+  const Run b = kCli.run("check " + lib.arguments() + " --jobs 2 --json-lines " + quoted(two));
   CHECK(a.exit_code == 2);
   CHECK(b.exit_code == 2);
   CHECK(a.out == b.out);
@@ -131,13 +126,13 @@ TEST_CASE("check of several files gives the same bytes for every --jobs N", "[cl
 TEST_CASE("check of several files exits 1 on a collision in any file, 0 when none",
           "[cli][check][batch]") {
   const fs::path walk = kClips / "demo_walk.bvh", clap = kClips / "demo_clap.bvh";
-  REQUIRE(run_ovoid("check " + quoted(walk)).exit_code == 0);
-  REQUIRE(run_ovoid("check " + quoted(clap)).exit_code == 1);
-  CHECK(run_ovoid("check " + quoted(walk) + " " + quoted(walk)).exit_code == 0);
-  CHECK(run_ovoid("check " + quoted(walk) + " " + quoted(clap) + " --jobs 2").exit_code == 1);
+  REQUIRE(kCli.run("check " + quoted(walk)).exit_code == 0);
+  REQUIRE(kCli.run("check " + quoted(clap)).exit_code == 1);
+  CHECK(kCli.run("check " + quoted(walk) + " " + quoted(walk)).exit_code == 0);
+  CHECK(kCli.run("check " + quoted(walk) + " " + quoted(clap) + " --jobs 2").exit_code == 1);
   // --json-lines - puts the lines on stdout and the text on stderr; the same file twice is two
   // lines.
-  const Run to_stdout = run_ovoid("check " + quoted(walk) + " " + quoted(walk) + " --json-lines -");
+  const Run to_stdout = kCli.run("check " + quoted(walk) + " " + quoted(walk) + " --json-lines -");
   CHECK(to_stdout.exit_code == 0);
   CHECK(split_lines(to_stdout.out).size() == 2);
   CHECK(to_stdout.err.find("frames 0:") != std::string::npos);
@@ -152,21 +147,21 @@ TEST_CASE("check refuses the one-file options with several files, before any out
         std::string("--dump-ellipsoids e.csv"), std::string("--html page"),
         std::string("--baseline old.json"), std::string("--junit j.xml")}) {
     CAPTURE(option);
-    const Run r = run_ovoid(two + " " + option);
+    const Run r = kCli.run(two + " " + option);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(r.err.find("option '" + option.substr(0, option.find(' ')) + "': only for one file") !=
           std::string::npos);
   }
-  const Run json = run_ovoid("check " + quoted(kClips) + " --json out.json");
+  const Run json = kCli.run("check " + quoted(kClips) + " --json out.json");
   CHECK(json.exit_code == 2);
   CHECK(json.err.find("use --json-lines PATH") != std::string::npos);
-  const Run jobs = run_ovoid(two + " --jobs 0");
+  const Run jobs = kCli.run(two + " --jobs 0");
   CHECK(jobs.exit_code == 2);
   CHECK(jobs.err.find("option '--jobs'") != std::string::npos);
-  const fs::path empty = temp_dir() / "empty";
+  const fs::path empty = kCli.path() / "empty";
   fs::create_directories(empty);
-  const Run none = run_ovoid("check " + quoted(empty));
+  const Run none = kCli.run("check " + quoted(empty));
   CHECK(none.exit_code == 2);
   CHECK(none.err.find(empty.string() + ": the folder holds no file") != std::string::npos);
 }

@@ -22,12 +22,7 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("bench-cli");
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
+constexpr ovoid::test::CliDir kCli{"bench-cli"};
 
 bool have_gnuplot() {
   return std::system("gnuplot --version > /dev/null 2>&1") == 0;
@@ -48,14 +43,14 @@ const std::set<std::string> kSets = {
 
 TEST_CASE("bench writes results, summary, plots and JSON whose counts agree with the oracle",
           "[cli][bench]") {
-  const fs::path out = temp_dir() / "study";
+  const fs::path out = kCli.path() / "study";
   fs::remove_all(out);
   const fs::path json = out / "results.json";
   // The body study without the shared characters (each skipped with a line), so that the run
   // takes seconds whether ../shared/data is there or not (the child inherits the environment).
-  ::setenv("OVOID_SHARED_DATA", (temp_dir() / "no-shared-data").c_str(), 1);
-  const Run r = run_ovoid("bench --quick --pairs 28 --repetitions 3 --out " + out.string() +
-                          " --json " + json.string());
+  ::setenv("OVOID_SHARED_DATA", (kCli.path() / "no-shared-data").c_str(), 1);
+  const Run r = kCli.run("bench --quick --pairs 28 --repetitions 3 --out " + out.string() +
+                         " --json " + json.string());
   ::unsetenv("OVOID_SHARED_DATA");
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
@@ -188,12 +183,12 @@ TEST_CASE("bench rejects bad options with exit code 2 and nothing on stdout", "[
                            "bench --out x --pairs ten", "bench --out x --repetitions -1",
                            "bench --out x --fast", "bench --out x extra"}) {
     CAPTURE(args);
-    const Run r = run_ovoid(args);
+    const Run r = kCli.run(args);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(r.err.find("ovoid bench: ") == 0);
   }
-  const Run help = run_ovoid("bench --help");
+  const Run help = kCli.run("bench --help");
   CHECK(help.exit_code == 0);
   CHECK(help.out.find("usage: ovoid bench") == 0);
 }

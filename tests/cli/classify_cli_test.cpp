@@ -23,15 +23,7 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("cli");
-}
-fs::path write_file(const std::string& name, const std::string& text) {
-  return ovoid::test::write_text_file(temp_dir(), name, text);
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
+constexpr ovoid::test::CliDir kCli{"cli"};
 
 const std::string kHeader = ovoid::cli::pairs_csv_header() + "\n";
 // Separated, touching (spheres 1 and 1 at distance 2), overlapping, contained.
@@ -45,32 +37,32 @@ const std::string kGood = kHeader +
 }  // namespace
 
 TEST_CASE("classify prints one word per pair", "[cli]") {
-  const fs::path file = write_file("good.csv", kGood);
-  const Run r = run_ovoid("classify " + file.string());
+  const fs::path file = kCli.write("good.csv", kGood);
+  const Run r = kCli.run("classify " + file.string());
   CHECK(r.exit_code == 0);
   CHECK(r.out == "separated\ntouching\noverlapping\noverlapping\n");
   CHECK(r.err.find("4 pairs") != std::string::npos);
 }
 
 TEST_CASE("classify accepts every method and rejects unknown ones", "[cli]") {
-  const fs::path file = write_file("good.csv", kGood);
+  const fs::path file = kCli.write("good.csv", kGood);
   for (const char* m : {"certified", "cofactor-sturm", "cofactor-descartes", "rearranged-sturm",
                         "rearranged-descartes", "contact-function"}) {
     CAPTURE(m);
-    const Run r = run_ovoid(std::string("classify --method ") + m + " " + file.string());
+    const Run r = kCli.run(std::string("classify --method ") + m + " " + file.string());
     CHECK(r.exit_code == 0);
     CHECK(std::count(r.out.begin(), r.out.end(), '\n') == 4);
   }
-  const Run bad = run_ovoid("classify --method fastest " + file.string());
+  const Run bad = kCli.run("classify --method fastest " + file.string());
   CHECK(bad.exit_code == 2);
   CHECK(bad.out.empty());
   CHECK(bad.err.find("unknown method 'fastest'") != std::string::npos);
 }
 
 TEST_CASE("classify writes JSON with version 1", "[cli]") {
-  const fs::path file = write_file("good.csv", kGood);
-  const fs::path json = temp_dir() / "out.json";
-  const Run r = run_ovoid("classify --json " + json.string() + " " + file.string());
+  const fs::path file = kCli.write("good.csv", kGood);
+  const fs::path json = kCli.path() / "out.json";
+  const Run r = kCli.run("classify --json " + json.string() + " " + file.string());
   REQUIRE(r.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(slurp(json));
   CHECK(doc["version"] == 1);
@@ -116,35 +108,35 @@ TEST_CASE("bad input is an error naming the line and field, with exit code 2 and
   };
   for (const Case& c : cases) {
     CAPTURE(c.name);
-    const fs::path file = write_file("bad.csv", c.text);
-    const Run r = run_ovoid("classify " + file.string());
+    const fs::path file = kCli.write("bad.csv", c.text);
+    const Run r = kCli.run("classify " + file.string());
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(r.err.find(file.string() + c.message) != std::string::npos);
     INFO(r.err);
   }
-  const Run missing = run_ovoid("classify " + (temp_dir() / "no-such-file.csv").string());
+  const Run missing = kCli.run("classify " + (kCli.path() / "no-such-file.csv").string());
   CHECK(missing.exit_code == 2);
   CHECK(missing.err.find("no-such-file.csv: cannot open") != std::string::npos);
 }
 
 TEST_CASE("options are checked and every subcommand has --help", "[cli]") {
-  const Run unknown = run_ovoid("classify --fast x.csv");
+  const Run unknown = kCli.run("classify --fast x.csv");
   CHECK(unknown.exit_code == 2);
   CHECK(unknown.err.find("unknown option '--fast'") != std::string::npos);
-  CHECK(run_ovoid("classify").exit_code == 2);
-  CHECK(run_ovoid("frobnicate").exit_code == 2);
+  CHECK(kCli.run("classify").exit_code == 2);
+  CHECK(kCli.run("frobnicate").exit_code == 2);
   for (const char* command : {"classify", "demo"}) {
     CAPTURE(command);
-    const Run help = run_ovoid(std::string(command) + " --help");
+    const Run help = kCli.run(std::string(command) + " --help");
     CHECK(help.exit_code == 0);
     CHECK(help.out.find(std::string("usage: ovoid ") + command) == 0);
   }
 }
 
 TEST_CASE("the demo runs and its certified answers are the expected ones", "[cli]") {
-  const fs::path out = temp_dir() / "demo";
-  const Run r = run_ovoid("demo --out " + out.string());
+  const fs::path out = kCli.path() / "demo";
+  const Run r = kCli.run("demo --out " + out.string());
   CHECK(r.exit_code == 0);
   CHECK(fs::exists(out / "classify.json"));
   CHECK(r.out == slurp(out / "classify.txt"));
@@ -220,9 +212,9 @@ TEST_CASE("classify answers the scalar classify's words row by row on a mixed fi
   CHECK(counts[0] > 300);
   CHECK(counts[1] > 50);
   CHECK(counts[2] > 300);
-  const fs::path file = write_file("mixed.csv", text);
-  const fs::path json = temp_dir() / "mixed.json";
-  const Run r = run_ovoid("classify --json " + json.string() + " " + file.string());
+  const fs::path file = kCli.write("mixed.csv", text);
+  const fs::path json = kCli.path() / "mixed.json";
+  const Run r = kCli.run("classify --json " + json.string() + " " + file.string());
   REQUIRE(r.exit_code == 0);
   CHECK(r.out == expected);
   const nlohmann::json doc = nlohmann::json::parse(slurp(json));
@@ -257,8 +249,8 @@ TEST_CASE("classify answers the scalar classify's words row by row on a mixed fi
     for (const auto& b : bad) {
       CAPTURE(b.row);
       const fs::path bad_file =
-          write_file("mixed-bad.csv", text + b.row + "\n" + text.substr(kHeader.size()));
-      const Run e = run_ovoid("classify " + bad_file.string());
+          kCli.write("mixed-bad.csv", text + b.row + "\n" + text.substr(kHeader.size()));
+      const Run e = kCli.run("classify " + bad_file.string());
       CHECK(e.exit_code == 2);
       CHECK(e.out.empty());
       CHECK(e.err.find(bad_file.string() + ":" + std::to_string(line) + ": " + b.message) !=

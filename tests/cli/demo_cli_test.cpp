@@ -14,14 +14,12 @@ namespace fs = std::filesystem;
 
 using ovoid::test::Run;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("demo-cli");
-}
+constexpr ovoid::test::CliDir kCli{"demo-cli"};
 
 /// A copy of the shipped pairs, clips and skinned character under `name`, with
 /// clips/demo_expected.json replaced.
 fs::path assets_with_expected(const std::string& name, const std::string& expected) {
-  const fs::path assets = temp_dir() / name;
+  const fs::path assets = kCli.path() / name;
   fs::remove_all(assets);
   fs::create_directories(assets);
   const fs::path source = fs::path(OVOID_SOURCE_DIR) / "assets";
@@ -35,7 +33,7 @@ fs::path assets_with_expected(const std::string& name, const std::string& expect
 /// `ovoid demo` with OVOID_ASSETS set to `assets` (the child inherits this process's environment).
 Run run_demo(const fs::path& assets) {
   ::setenv("OVOID_ASSETS", assets.c_str(), 1);
-  const Run r = ovoid::test::run_ovoid(temp_dir(), "demo --out " + (temp_dir() / "out").string());
+  const Run r = kCli.run("demo --out " + (kCli.path() / "out").string());
   ::unsetenv("OVOID_ASSETS");
   return r;
 }

@@ -28,18 +28,7 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("figures-cli");
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = temp_dir() / name;
-  fs::remove_all(dir);
-  return dir;
-}
+constexpr ovoid::test::CliDir kCli{"figures-cli"};
 
 const char* const kMeshFigures = "fig03,fig16,fig17,fig18,fig19,fig20,fig22,fig23";
 const char* const kMeshFiles[] = {"fig03-arm.png",
@@ -80,9 +69,9 @@ const nlohmann::json& entry(const nlohmann::json& doc, const std::string& id) {
 /// Runs the mesh figures at 160x120 with the given --data folder; checks every file is written
 /// and drawn on; returns the run and the JSON.
 std::pair<Run, nlohmann::json> mesh_figures(const fs::path& data, const std::string& name) {
-  const fs::path out = fresh_dir(name), json = temp_dir() / (name + ".json");
-  const Run r = run_ovoid("figures --out " + out.string() + " --only " + kMeshFigures +
-                          " --size 160x120 --data " + data.string() + " --json " + json.string());
+  const fs::path out = kCli.fresh(name), json = kCli.path() / (name + ".json");
+  const Run r = kCli.run("figures --out " + out.string() + " --only " + kMeshFigures +
+                         " --size 160x120 --data " + data.string() + " --json " + json.string());
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   for (const char* file : kMeshFiles) {
@@ -141,7 +130,7 @@ TEST_CASE("figures 3 and 16-23 from the shared meshes: drawn, noted, fig 16 hold
 
 TEST_CASE("figures 3 and 16-23 without the shared data: the stand-ins are named and drawn",
           "[cli][figures]") {
-  const fs::path empty = fresh_dir("no-data");
+  const fs::path empty = kCli.fresh("no-data");
   fs::create_directories(empty);
   const auto [r, doc] = mesh_figures(empty, "stand-ins");
   for (const char* id : {"fig03", "fig16", "fig17", "fig18", "fig19", "fig20", "fig22", "fig23"}) {
@@ -159,12 +148,12 @@ TEST_CASE("figures 3 and 16-23 without the shared data: the stand-ins are named 
 
 TEST_CASE("the charts are the benchmark study's plots, copied under the figures' names",
           "[cli][figures]") {
-  const fs::path bench = fresh_dir("bench"), out = fresh_dir("charts");
+  const fs::path bench = kCli.fresh("bench"), out = kCli.fresh("charts");
   fs::create_directories(bench);
   std::ofstream(bench / "runtime_vs_error.png", std::ios::binary) << "plot one";
   std::ofstream(bench / "error_vs_epsilon.png", std::ios::binary) << "plot two";
-  const Run r = run_ovoid("figures --out " + out.string() + " --only chart1,chart2 --bench " +
-                          bench.string());
+  const Run r =
+      kCli.run("figures --out " + out.string() + " --only chart1,chart2 --bench " + bench.string());
   REQUIRE(r.exit_code == 0);
   CHECK(slurp(out / "chart1-runtime-vs-error.png") == "plot one");
   CHECK(slurp(out / "chart2-error-vs-epsilon.png") == "plot two");
@@ -172,9 +161,9 @@ TEST_CASE("the charts are the benchmark study's plots, copied under the figures'
         std::string::npos);
   // A folder without the study's plots is an error before anything is written.
   fs::remove(bench / "error_vs_epsilon.png");
-  const fs::path none = fresh_dir("no-charts");
-  const Run bad = run_ovoid("figures --out " + none.string() + " --only chart1,chart2 --bench " +
-                            bench.string());
+  const fs::path none = kCli.fresh("no-charts");
+  const Run bad = kCli.run("figures --out " + none.string() + " --only chart1,chart2 --bench " +
+                           bench.string());
   CHECK(bad.exit_code == 2);
   CHECK(bad.out.empty());
   CHECK(bad.err.find("error_vs_epsilon.png is missing") != std::string::npos);

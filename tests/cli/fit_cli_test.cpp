@@ -26,15 +26,7 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("fit_cli");
-}
-fs::path write_file(const std::string& name, const std::string& text) {
-  return ovoid::test::write_text_file(temp_dir(), name, text);
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
+constexpr ovoid::test::CliDir kCli{"fit_cli"};
 
 // An irregular octahedron-like closed mesh with an interior vertex (on an inner triangle, since
 // assimp drops unreferenced OBJ vertices).
@@ -113,7 +105,7 @@ double written_level(const nlohmann::json& m, const Eigen::Vector3d& x) {
 void check_holds_as_written(const fs::path& mesh) {
   const std::vector<Eigen::Vector3d> vertices = obj_vertices_as_written(slurp(mesh));
   REQUIRE(vertices.size() >= 4);
-  const Run r = run_ovoid("fit --json - " + mesh.string());
+  const Run r = kCli.run("fit --json - " + mesh.string());
   REQUIRE(r.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(r.out);
   REQUIRE(doc.at("methods").size() == 6);
@@ -153,7 +145,7 @@ TEST_CASE("every ellipsoid as the JSON writes it holds every vertex as the OBJ w
     text +=
         "f " + std::to_string(i) + " " + std::to_string(i + 1) + " " + std::to_string(i + 2) + "\n";
   }
-  check_holds_as_written(write_file("seventeen_digits.obj", text));
+  check_holds_as_written(kCli.write("seventeen_digits.obj", text));
 }
 
 TEST_CASE("every ellipsoid as written holds the shared meshes' vertices as written",
@@ -163,8 +155,8 @@ TEST_CASE("every ellipsoid as written holds the shared meshes' vertices as writt
 }
 
 TEST_CASE("fit prints one row per method with volumes as ratios to the MVEE", "[cli][fit]") {
-  const fs::path mesh = write_file("mesh.obj", kMesh);
-  const Run r = run_ovoid("fit " + mesh.string());
+  const fs::path mesh = kCli.write("mesh.obj", kMesh);
+  const Run r = kCli.run("fit " + mesh.string());
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("mesh units") != std::string::npos);
   for (const char* name : kMethodNames) {
@@ -176,19 +168,19 @@ TEST_CASE("fit prints one row per method with volumes as ratios to the MVEE", "[
 
 TEST_CASE("fit --json writes the documented keys and every ellipsoid holds every vertex",
           "[cli][fit]") {
-  const fs::path mesh = write_file("mesh.obj", kMesh);
+  const fs::path mesh = kCli.write("mesh.obj", kMesh);
   const std::vector<Eigen::Vector3d> vertices = ovoid::anim::import_mesh(mesh.string()).vertices;
   SECTION("all methods, JSON to stdout (no table then)") {
-    const Run r = run_ovoid("fit --json - " + mesh.string());
+    const Run r = kCli.run("fit --json - " + mesh.string());
     REQUIRE(r.exit_code == 0);
     const nlohmann::json doc = nlohmann::json::parse(r.out);
     check_json(doc, vertices, 6);
     for (size_t i = 0; i < 6; ++i) CHECK(doc["methods"][i]["method"] == kMethodNames[i]);
   }
   SECTION("one method, JSON to a file, table on stdout") {
-    const fs::path json = temp_dir() / "fit.json";
+    const fs::path json = kCli.path() / "fit.json";
     fs::remove(json);
-    const Run r = run_ovoid("fit --method weighted --json " + json.string() + " " + mesh.string());
+    const Run r = kCli.run("fit --method weighted --json " + json.string() + " " + mesh.string());
     REQUIRE(r.exit_code == 0);
     CHECK(r.out.find("weighted") != std::string::npos);
     const nlohmann::json doc = nlohmann::json::parse(slurp(json));
@@ -200,24 +192,24 @@ TEST_CASE("fit --json writes the documented keys and every ellipsoid holds every
 TEST_CASE("fit rejects bad input with exit code 2 and nothing on stdout", "[cli][fit]") {
   const auto fails = [](const std::string& arguments, const std::string& message) {
     CAPTURE(arguments);
-    const Run r = run_ovoid(arguments);
+    const Run r = kCli.run(arguments);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(r.err.find(message) != std::string::npos);
   };
-  const fs::path mesh = write_file("mesh.obj", kMesh);
-  fails("fit " + (temp_dir() / "missing.obj").string(), "missing.obj: cannot open");
-  fails("fit " + write_file("empty.obj", "").string(), "empty.obj: cannot read");
-  fails("fit " + write_file("garbage.ply", "not a ply file at all\n").string(),
+  const fs::path mesh = kCli.write("mesh.obj", kMesh);
+  fails("fit " + (kCli.path() / "missing.obj").string(), "missing.obj: cannot open");
+  fails("fit " + kCli.write("empty.obj", "").string(), "empty.obj: cannot read");
+  fails("fit " + kCli.write("garbage.ply", "not a ply file at all\n").string(),
         "garbage.ply: cannot read");
-  fails("fit " + write_file("garbage.3ds", std::string(500, 'x')).string(),
+  fails("fit " + kCli.write("garbage.3ds", std::string(500, 'x')).string(),
         "garbage.3ds: cannot read");
-  fails("fit " + write_file("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n")
+  fails("fit " + kCli.write("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\n")
                      .string(),
         "coordinate is not finite (got nan 1 0)");
   fails(
       "fit " +
-          write_file("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n").string(),
+          kCli.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n").string(),
       "coplanar or collinear");
   fails("fit --method fastest " + mesh.string(), "unknown method 'fastest'");
   fails("fit", "MESH");
@@ -225,7 +217,7 @@ TEST_CASE("fit rejects bad input with exit code 2 and nothing on stdout", "[cli]
 }
 
 TEST_CASE("fit --help documents the methods", "[cli][fit]") {
-  const Run r = run_ovoid("fit --help");
+  const Run r = kCli.run("fit --help");
   CHECK(r.exit_code == 0);
   for (const char* name : kMethodNames) CHECK(r.out.find(name) != std::string::npos);
 }
@@ -233,10 +225,10 @@ TEST_CASE("fit --help documents the methods", "[cli][fit]") {
 TEST_CASE("fit of a shared multi-object mesh encloses every vertex, node transforms applied",
           "[cli][fit][data]") {
   const std::string jeep = ovoid::test::shared_data("jeep_psionic.3ds");
-  const Run r = run_ovoid("fit --json - " + jeep);
+  const Run r = kCli.run("fit --json - " + jeep);
   REQUIRE(r.exit_code == 0);
   check_json(nlohmann::json::parse(r.out), ovoid::anim::import_mesh(jeep).vertices, 6);
-  const Run parts = run_ovoid("fit --parts --method mvee --json - " + jeep);
+  const Run parts = kCli.run("fit --parts --method mvee --json - " + jeep);
   REQUIRE(parts.exit_code == 0);
   CHECK(nlohmann::json::parse(parts.out).at("parts").size() == 7);
 }

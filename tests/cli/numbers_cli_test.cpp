@@ -13,12 +13,7 @@ namespace fs = std::filesystem;
 
 using ovoid::test::Run;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("numbers-cli");
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
+constexpr ovoid::test::CliDir kCli{"numbers-cli"};
 
 }  // namespace
 
@@ -44,8 +39,8 @@ TEST_CASE("classify reads every finite double, subnormals included", "[cli][numb
     text += row[0] + "\n";
     expected += row[1] + "\n";
   }
-  const fs::path file = ovoid::test::write_text_file(temp_dir(), "subnormal.csv", text);
-  const Run r = run_ovoid("classify " + file.string());
+  const fs::path file = kCli.write("subnormal.csv", text);
+  const Run r = kCli.run("classify " + file.string());
   INFO(r.err);
   CHECK(r.exit_code == 0);
   CHECK(r.out == expected);
@@ -53,9 +48,9 @@ TEST_CASE("classify reads every finite double, subnormals included", "[cli][numb
 
 TEST_CASE("classify calls out of range only what is beyond the largest double", "[cli][number]") {
   const fs::path file = ovoid::test::write_text_file(
-      temp_dir(), "huge.csv",
+      kCli.path(), "huge.csv",
       ovoid::cli::pairs_csv_header() + "\n1e400,0,0,1,0,0,0,1,1,1,2,0,0,1,0,0,0,1,1,1\n");
-  const Run r = run_ovoid("classify " + file.string());
+  const Run r = kCli.run("classify " + file.string());
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Catch::Matchers::Contains(file.string() +
@@ -66,7 +61,7 @@ TEST_CASE("classify calls out of range only what is beyond the largest double", 
 TEST_CASE("numeric options read subnormals as numbers", "[cli][number]") {
   // --clearance 5e-324 was "expected a number": std::stod throws out_of_range on underflow.
   const std::string clip = std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_walk.bvh";
-  const Run r = run_ovoid("check " + clip + " --clearance 5e-324");
+  const Run r = kCli.run("check " + clip + " --clearance 5e-324");
   INFO(r.err);
   CHECK(r.exit_code != 2);
   CHECK_THAT(r.err, !Catch::Matchers::Contains("expected a number"));

@@ -14,19 +14,11 @@ namespace fs = std::filesystem;
 
 using ovoid::test::Run;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("outputs-cli");
-}
-fs::path write_file(const std::string& name, const std::string& text) {
-  return ovoid::test::write_text_file(temp_dir(), name, text);
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
+constexpr ovoid::test::CliDir kCli{"outputs-cli"};
 
 /// A path under a regular file: no folder can be made there, even as root.
 std::string unwritable(const std::string& name) {
-  return (write_file("blocker", "a file, not a folder\n") / name).string();
+  return (kCli.write("blocker", "a file, not a folder\n") / name).string();
 }
 
 const std::string kPairs = ovoid::cli::pairs_csv_header() +
@@ -35,7 +27,7 @@ const std::string kPairs = ovoid::cli::pairs_csv_header() +
 
 void fails_before_printing(const std::string& arguments, const std::string& path) {
   CAPTURE(arguments);
-  const Run r = run_ovoid(arguments);
+  const Run r = kCli.run(arguments);
   INFO(r.err);
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
@@ -51,7 +43,7 @@ TEST_CASE("an output that cannot be written is an error before anything is print
   SECTION("classify --json") {
     // Before, the words went to stdout and then the JSON failed (exit 2).
     const std::string json = unwritable("x.json");
-    fails_before_printing("classify --json " + json + " " + write_file("p.csv", kPairs).string(),
+    fails_before_printing("classify --json " + json + " " + kCli.write("p.csv", kPairs).string(),
                           json);
   }
   SECTION("check --json and --dump-joints") {
@@ -74,8 +66,8 @@ TEST_CASE("an output that cannot be written is an error before anything is print
 TEST_CASE("a check that fails after its outputs are opened leaves no output file",
           "[cli][outputs]") {
   const std::string clip = std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_walk.bvh";
-  const fs::path json = temp_dir() / "late.json";
-  const Run r = run_ovoid("check " + clip + " --frames 0:100000 --json " + json.string());
+  const fs::path json = kCli.path() / "late.json";
+  const Run r = kCli.run("check " + clip + " --frames 0:100000 --json " + json.string());
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Matchers::Contains("--frames"));
   CHECK_FALSE(fs::exists(json));
@@ -83,17 +75,17 @@ TEST_CASE("a check that fails after its outputs are opened leaves no output file
 
 TEST_CASE("bad input creates no output file", "[cli][outputs]") {
   // Opening outputs first must not come before validating the input.
-  const fs::path json = temp_dir() / "never.json";
+  const fs::path json = kCli.path() / "never.json";
   fs::remove(json);
   const Run r =
-      run_ovoid("classify --json " + json.string() + " " +
-                write_file("bad.csv", ovoid::cli::pairs_csv_header() + "\n1,2\n").string());
+      kCli.run("classify --json " + json.string() + " " +
+               kCli.write("bad.csv", ovoid::cli::pairs_csv_header() + "\n1,2\n").string());
   CHECK(r.exit_code == 2);
   CHECK_FALSE(fs::exists(json));
-  const fs::path scene = temp_dir() / "never-scene.json";
+  const fs::path scene = kCli.path() / "never-scene.json";
   fs::remove(scene);
   const Run rig =
-      run_ovoid("rig " + (temp_dir() / "missing.bvh").string() + " --out " + scene.string());
+      kCli.run("rig " + (kCli.path() / "missing.bvh").string() + " --out " + scene.string());
   CHECK(rig.exit_code == 2);
   CHECK_FALSE(fs::exists(scene));
 }

@@ -22,18 +22,7 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("render-cli");
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = temp_dir() / name;
-  fs::remove_all(dir);
-  return dir;
-}
+constexpr ovoid::test::CliDir kCli{"render-cli"};
 
 // Separated, touching (unit spheres at distance 2), overlapping.
 const std::string kPairs = ovoid::cli::pairs_csv_header() +
@@ -43,7 +32,7 @@ const std::string kPairs = ovoid::cli::pairs_csv_header() +
                            "0,0,0,1,0,0,0,1,1,1, 1.5,0,0,0.3,0.4,0,0.1,1,0.5,0.5\n";
 
 fs::path write_pairs(const std::string& text) {
-  const fs::path p = temp_dir() / "pairs.csv";
+  const fs::path p = kCli.path() / "pairs.csv";
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }
@@ -78,12 +67,12 @@ bool bluish(const std::array<std::uint8_t, 3>& p) {
 }  // namespace
 
 TEST_CASE("render draws each pair in the colour of its certified relation", "[cli][render]") {
-  const fs::path csv = write_pairs(kPairs), out = fresh_dir("pairs"),
-                 json = temp_dir() / "render.json";
-  const Run classify = run_ovoid("classify " + csv.string());
+  const fs::path csv = write_pairs(kPairs), out = kCli.fresh("pairs"),
+                 json = kCli.path() / "render.json";
+  const Run classify = kCli.run("classify " + csv.string());
   REQUIRE(classify.exit_code == 0);
-  const Run r = run_ovoid("render " + csv.string() + " --out " + out.string() +
-                          " --size 160x120 --json " + json.string());
+  const Run r = kCli.run("render " + csv.string() + " --out " + out.string() +
+                         " --size 160x120 --json " + json.string());
   REQUIRE(r.exit_code == 0);
   const std::vector<std::string> words = lines_of(classify.out), lines = lines_of(r.out);
   REQUIRE(words == std::vector<std::string>{"separated", "touching", "overlapping"});
@@ -108,12 +97,12 @@ TEST_CASE("render draws each pair in the colour of its certified relation", "[cl
 
 TEST_CASE("render gives the same image through either context provider", "[cli][render]") {
   const fs::path csv = write_pairs(kPairs);
-  const fs::path a = fresh_dir("osmesa"), b = fresh_dir("egl");
-  REQUIRE(run_ovoid("render " + csv.string() + " --out " + a.string() +
-                    " --size 160x120 --context osmesa")
+  const fs::path a = kCli.fresh("osmesa"), b = kCli.fresh("egl");
+  REQUIRE(kCli.run("render " + csv.string() + " --out " + a.string() +
+                   " --size 160x120 --context osmesa")
               .exit_code == 0);
   REQUIRE(
-      run_ovoid("render " + csv.string() + " --out " + b.string() + " --size 160x120 --context egl")
+      kCli.run("render " + csv.string() + " --out " + b.string() + " --size 160x120 --context egl")
           .exit_code == 0);
   for (const char* name : {"pair-001.png", "pair-002.png", "pair-003.png"}) {
     CAPTURE(name);
@@ -125,7 +114,7 @@ TEST_CASE("render gives the same image through either context provider", "[cli][
 }
 
 TEST_CASE("render and figures reject bad options and input with exit code 2", "[cli][render]") {
-  const fs::path csv = write_pairs(kPairs), out = fresh_dir("bad");
+  const fs::path csv = write_pairs(kPairs), out = kCli.fresh("bad");
   struct Case {
     std::string arguments;
     const char* message;
@@ -145,14 +134,14 @@ TEST_CASE("render and figures reject bad options and input with exit code 2", "[
   };
   for (const Case& c : cases) {
     CAPTURE(c.arguments);
-    const Run r = run_ovoid(c.arguments);
+    const Run r = kCli.run(c.arguments);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(r.err.find(c.message) != std::string::npos);
   }
   // A bad row: the error names the line and field, and nothing is drawn.
   const fs::path bad = write_pairs(kPairs + "0,0,0,1,0,0,0,1,0,1,5,0,0,1,0,0,0,1,2,3\n");
-  const Run r = run_ovoid("render " + bad.string() + " --out " + out.string());
+  const Run r = kCli.run("render " + bad.string() + " --out " + out.string());
   CHECK(r.exit_code == 2);
   CHECK(r.out.empty());
   CHECK(r.err.find(":5: field 'arb'") != std::string::npos);
@@ -160,9 +149,9 @@ TEST_CASE("render and figures reject bad options and input with exit code 2", "[
 }
 
 TEST_CASE("figures are written under their figures' names", "[cli][render]") {
-  const fs::path out = fresh_dir("figures");
-  const Run r = run_ovoid("figures --out " + out.string() +
-                          " --only fig24,fig25,fig26,contact --size 160x120");
+  const fs::path out = kCli.fresh("figures");
+  const Run r = kCli.run("figures --out " + out.string() +
+                         " --only fig24,fig25,fig26,contact --size 160x120");
   REQUIRE(r.exit_code == 0);
   const std::vector<std::string> lines = lines_of(r.out);
   REQUIRE(lines.size() == 4);
@@ -184,8 +173,8 @@ TEST_CASE("figures are written under their figures' names", "[cli][render]") {
   CHECK(fraction(field, reddish) > 0.01);
   CHECK(fraction(field, bluish) > 0.01);
   // --only draws just the named figures.
-  const fs::path some = fresh_dir("some-figures");
-  REQUIRE(run_ovoid("figures --out " + some.string() + " --only fig26 --size 160x120").exit_code ==
+  const fs::path some = kCli.fresh("some-figures");
+  REQUIRE(kCli.run("figures --out " + some.string() + " --only fig26 --size 160x120").exit_code ==
           0);
   CHECK(fs::exists(some / "fig26-spheres.png"));
   CHECK_FALSE(fs::exists(some / "fig24-ellipsoids.png"));

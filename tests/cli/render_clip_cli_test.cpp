@@ -31,18 +31,7 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("render-clip");
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = temp_dir() / name;
-  fs::remove_all(dir);
-  return dir;
-}
+constexpr ovoid::test::CliDir kCli{"render-clip"};
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -92,7 +81,7 @@ std::set<std::string> colliding_in_check(const nlohmann::json& check, int frame)
 }
 
 nlohmann::json check_report(const std::string& clip) {
-  const Run r = run_ovoid("check '" + clip + "' --json -");
+  const Run r = kCli.run("check '" + clip + "' --json -");
   REQUIRE(r.exit_code == 1);  // the arm swing interpenetrates
   return nlohmann::json::parse(r.out);
 }
@@ -108,10 +97,9 @@ TEST_CASE("a rendered frame agrees with check: the limbs drawn red are the colli
   REQUIRE(expected.size() >= 2);
 
   // The whole frame: red and blue limbs both drawn.
-  const fs::path whole = fresh_dir("whole"), json = temp_dir() / "whole.json";
-  const Run r =
-      run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
-                whole.string() + " --size 240x180 --no-labels --json " + json.string());
+  const fs::path whole = kCli.fresh("whole"), json = kCli.path() / "whole.json";
+  const Run r = kCli.run("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
+                         whole.string() + " --size 240x180 --no-labels --json " + json.string());
   REQUIRE(r.exit_code == 0);
   char file[32];
   std::snprintf(file, sizeof file, "frame-%05d.png", frame);
@@ -136,10 +124,10 @@ TEST_CASE("a rendered frame agrees with check: the limbs drawn red are the colli
   std::set<std::string> red;
   for (const std::string& name : names) {
     CAPTURE(name);
-    const fs::path alone = fresh_dir("alone-" + name);
-    REQUIRE(run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --only " +
-                      name + " --out " + alone.string() +
-                      " --size 240x180 --supersample 1 --no-labels")
+    const fs::path alone = kCli.fresh("alone-" + name);
+    REQUIRE(kCli.run("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --only " +
+                     name + " --out " + alone.string() +
+                     " --size 240x180 --supersample 1 --no-labels")
                 .exit_code == 0);
     const ovoid::render::Image limb = ovoid::render::read_png((alone / file).string());
     const long pixels = count(limb, drawn), reds = count(limb, reddish);
@@ -155,9 +143,9 @@ TEST_CASE("a frame with no collision has no red pixel, and framing does not depe
           "[cli][render][clip]") {
   const nlohmann::json check = check_report(kArmSwing);
   REQUIRE(colliding_in_check(check, 1).empty());
-  const fs::path one = fresh_dir("one"), two = fresh_dir("two");
+  const fs::path one = kCli.fresh("one"), two = kCli.fresh("two");
   const Run r =
-      run_ovoid("render '" + kArmSwing + "' --frame 1 --out " + one.string() + " --size 240x180");
+      kCli.run("render '" + kArmSwing + "' --frame 1 --out " + one.string() + " --size 240x180");
   REQUIRE(r.exit_code == 0);
   CHECK(r.out == (one / "frame-00001.png").string() + " free\n");
   CHECK(r.err.find("no contact sheet") != std::string::npos);
@@ -167,7 +155,7 @@ TEST_CASE("a frame with no collision has no red pixel, and framing does not depe
   CHECK(count(image, bluish) > 100);
   // The same frame drawn as part of a range: the same bytes (one camera for the whole clip).
   REQUIRE(
-      run_ovoid("render '" + kArmSwing + "' --frames 0:2 --out " + two.string() + " --size 240x180")
+      kCli.run("render '" + kArmSwing + "' --frames 0:2 --out " + two.string() + " --size 240x180")
           .exit_code == 0);
   CHECK(slurp(two / "frame-00001.png") == slurp(one / "frame-00001.png"));
   CHECK(fs::exists(two / "frame-00000.png"));
@@ -179,9 +167,9 @@ TEST_CASE(
     "render --all reports per frame the pairs check reports, and the contact sheet tiles them",
     "[cli][render][clip]") {
   const nlohmann::json check = check_report(kArmSwing);
-  const fs::path out = fresh_dir("all"), json = temp_dir() / "all.json";
-  const Run r = run_ovoid("render '" + kArmSwing + "' --all --out " + out.string() +
-                          " --size 96x72 --supersample 1 --no-labels --json " + json.string());
+  const fs::path out = kCli.fresh("all"), json = kCli.path() / "all.json";
+  const Run r = kCli.run("render '" + kArmSwing + "' --all --out " + out.string() +
+                         " --size 96x72 --supersample 1 --no-labels --json " + json.string());
   REQUIRE(r.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(slurp(json));
   const int frames = check["frames"];
@@ -233,7 +221,7 @@ TEST_CASE(
 
 TEST_CASE("render of a clip rejects bad input with exit code 2 and writes nothing",
           "[cli][render][clip]") {
-  const fs::path out = fresh_dir("bad");
+  const fs::path out = kCli.fresh("bad");
   const std::string clip = "'" + kArmSwing + "' --out " + out.string();
   struct Case {
     std::string arguments;
@@ -255,7 +243,7 @@ TEST_CASE("render of a clip rejects bad input with exit code 2 and writes nothin
   };
   for (const Case& c : cases) {
     CAPTURE(c.arguments);
-    const Run r = run_ovoid(c.arguments);
+    const Run r = kCli.run(c.arguments);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(r.err.find(c.message) != std::string::npos);
@@ -266,16 +254,16 @@ TEST_CASE("render of a clip rejects bad input with exit code 2 and writes nothin
 TEST_CASE("render uses the scene's camera unless --camera is given, and --bones draws bones",
           "[cli][render][clip]") {
   // demo_arm_swing.json says "camera": {"preset": "front"}.
-  const fs::path plain = fresh_dir("plain"), front = fresh_dir("front"), iso = fresh_dir("iso"),
-                 bones = fresh_dir("bones");
+  const fs::path plain = kCli.fresh("plain"), front = kCli.fresh("front"), iso = kCli.fresh("iso"),
+                 bones = kCli.fresh("bones");
   const std::string frame = " --frame 30 --size 160x120 --supersample 1 --out ";
-  REQUIRE(run_ovoid("render '" + kArmSwing + "'" + frame + plain.string()).exit_code == 0);
-  REQUIRE(run_ovoid("render '" + kArmSwing + "'" + frame + front.string() + " --camera front")
+  REQUIRE(kCli.run("render '" + kArmSwing + "'" + frame + plain.string()).exit_code == 0);
+  REQUIRE(kCli.run("render '" + kArmSwing + "'" + frame + front.string() + " --camera front")
               .exit_code == 0);
   REQUIRE(
-      run_ovoid("render '" + kArmSwing + "'" + frame + iso.string() + " --camera iso").exit_code ==
+      kCli.run("render '" + kArmSwing + "'" + frame + iso.string() + " --camera iso").exit_code ==
       0);
-  REQUIRE(run_ovoid("render '" + kArmSwing + "'" + frame + bones.string() + " --bones").exit_code ==
+  REQUIRE(kCli.run("render '" + kArmSwing + "'" + frame + bones.string() + " --bones").exit_code ==
           0);
   const std::string file = "frame-00030.png";
   CHECK(slurp(plain / file) == slurp(front / file));
@@ -290,13 +278,13 @@ TEST_CASE("render uses the scene's camera unless --camera is given, and --bones 
   CHECK(count(with, dark_grey) > count(without, dark_grey) + 20);
 
   // A bad camera in the scene file: exit 2 naming the file and key, nothing written.
-  const fs::path scene = temp_dir() / "bad-camera.json", out = fresh_dir("bad-camera");
+  const fs::path scene = kCli.path() / "bad-camera.json", out = kCli.fresh("bad-camera");
   nlohmann::json doc = nlohmann::json::parse(slurp(kArmSwing));
   doc["characters"][0]["clip"] = std::string(OVOID_SOURCE_DIR) + "/assets/clips/" +
                                  doc["characters"][0]["clip"].get<std::string>();
   doc["camera"] = {{"preset", "fisheye"}};
   std::ofstream(scene) << doc.dump(2);
-  const Run r = run_ovoid("render '" + scene.string() + "' --frame 0 --out " + out.string());
+  const Run r = kCli.run("render '" + scene.string() + "' --frame 0 --out " + out.string());
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("bad-camera.json: key 'camera.preset'") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
@@ -317,14 +305,14 @@ TEST_CASE("check rejects the scene cameras that render rejects", "[cli][render][
       std::make_pair(nlohmann::json{{"up", {0, 0, 1}}}, std::string("camera.position")));
   CAPTURE(camera.dump(), key);
   doc["camera"] = camera;
-  const fs::path scene = temp_dir() / "bad-camera-check.json";
+  const fs::path scene = kCli.path() / "bad-camera-check.json";
   std::ofstream(scene) << doc.dump(2);
   const std::string expected = "bad-camera-check.json: key '" + key + "'";
-  const Run check = run_ovoid("check '" + scene.string() + "'");
+  const Run check = kCli.run("check '" + scene.string() + "'");
   CHECK(check.exit_code == 2);
   CHECK(check.err.find(expected) != std::string::npos);
-  const fs::path out = fresh_dir("bad-camera-check");
-  const Run render = run_ovoid("render '" + scene.string() + "' --frame 0 --out " + out.string());
+  const fs::path out = kCli.fresh("bad-camera-check");
+  const Run render = kCli.run("render '" + scene.string() + "' --frame 0 --out " + out.string());
   CHECK(render.exit_code == 2);
   CHECK(render.err.find(expected) != std::string::npos);
 }
@@ -344,14 +332,14 @@ TEST_CASE("a scene's camera presets are the renderer's presets", "[cli][render][
 }
 
 TEST_CASE("render --fps samples the clip as check --fps does", "[cli][render][clip]") {
-  const Run check = run_ovoid("check '" + kArmSwing + "' --fps 60 --json -");
+  const Run check = kCli.run("check '" + kArmSwing + "' --fps 60 --json -");
   REQUIRE(check.exit_code == 1);
   const nlohmann::json report = nlohmann::json::parse(check.out);
   const int frames = report["frames"];
   REQUIRE(frames == 121);  // 2 s at 60 fps
-  const fs::path out = fresh_dir("fps"), json = temp_dir() / "fps.json";
-  REQUIRE(run_ovoid("render '" + kArmSwing + "' --fps 60 --frames 0:120 --out " + out.string() +
-                    " --size 32x24 --supersample 1 --json " + json.string())
+  const fs::path out = kCli.fresh("fps"), json = kCli.path() / "fps.json";
+  REQUIRE(kCli.run("render '" + kArmSwing + "' --fps 60 --frames 0:120 --out " + out.string() +
+                   " --size 32x24 --supersample 1 --json " + json.string())
               .exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(slurp(json));
   REQUIRE(doc["images"].size() == 121);
@@ -368,16 +356,16 @@ TEST_CASE("render --fps samples the clip as check --fps does", "[cli][render][cl
     CHECK(got == expected);
   }
   CHECK(doc["images"][120]["time"].get<double>() == Approx(2.0));
-  const Run beyond = run_ovoid("render '" + kArmSwing + "' --fps 60 --frame 121 --out " +
-                               fresh_dir("fps-bad").string());
+  const Run beyond = kCli.run("render '" + kArmSwing + "' --fps 60 --frame 121 --out " +
+                              kCli.fresh("fps-bad").string());
   CHECK(beyond.exit_code == 2);
   CHECK(beyond.err.find("frame 121 is beyond the clip (frames 0:120, 121 at 60 fps)") !=
         std::string::npos);
-  const Run negative = run_ovoid("render '" + kArmSwing + "' --fps -3 --frame 1 --out " +
-                                 fresh_dir("fps-bad").string());
+  const Run negative = kCli.run("render '" + kArmSwing + "' --fps -3 --frame 1 --out " +
+                                kCli.fresh("fps-bad").string());
   CHECK(negative.exit_code == 2);
   CHECK(negative.err.find("option '--fps'") != std::string::npos);
-  CHECK_FALSE(fs::exists(temp_dir() / "fps-bad"));
+  CHECK_FALSE(fs::exists(kCli.path() / "fps-bad"));
 }
 
 // --- skinned characters: the deformed skin, coloured by the skin's answer ------------------------
@@ -409,7 +397,7 @@ std::string frame_file(int frame) {
 TEST_CASE("render draws a skinned character as its skin, red where check reports a skin collision",
           "[cli][render][clip][skin][data]") {
   const std::string man = ovoid::test::shared_data("cesium_man.glb");
-  const Run c = run_ovoid("check '" + man + "' --json -");
+  const Run c = kCli.run("check '" + man + "' --json -");
   REQUIRE(c.exit_code == 1);
   const nlohmann::json check = nlohmann::json::parse(c.out);
   REQUIRE(!check["collisions"].empty());
@@ -422,9 +410,9 @@ TEST_CASE("render draws a skinned character as its skin, red where check reports
   const int frame = deepest["deepest_frame"];
   CAPTURE(frame, deepest.dump());
 
-  const fs::path skin = fresh_dir("skin-collision");
-  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(frame) + " --out " +
-                    skin.string() + " --size 240x180")
+  const fs::path skin = kCli.fresh("skin-collision");
+  REQUIRE(kCli.run("render '" + man + "' --frame " + std::to_string(frame) + " --out " +
+                   skin.string() + " --size 240x180")
               .exit_code == 0);
   const ovoid::render::Image image = ovoid::render::read_png((skin / frame_file(frame)).string());
   CHECK(count(image, drawn) > 2000);  // the skin is drawn, not a few ellipsoids' outlines
@@ -432,9 +420,9 @@ TEST_CASE("render draws a skinned character as its skin, red where check reports
   CHECK(count(image, bluer) == 0);    // no ellipsoid without --ellipsoids
 
   // --ellipsoids adds the regions' ellipsoids, translucent: the free ones blue over the skin.
-  const fs::path with = fresh_dir("skin-ellipsoids");
-  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(frame) + " --ellipsoids" +
-                    " --out " + with.string() + " --size 240x180")
+  const fs::path with = kCli.fresh("skin-ellipsoids");
+  REQUIRE(kCli.run("render '" + man + "' --frame " + std::to_string(frame) + " --ellipsoids" +
+                   " --out " + with.string() + " --size 240x180")
               .exit_code == 0);
   const ovoid::render::Image both = ovoid::render::read_png((with / frame_file(frame)).string());
   CHECK(count(both, bluer) > 500);
@@ -444,7 +432,7 @@ TEST_CASE("render draws a skinned character as its skin, red where check reports
 TEST_CASE("render of a skin frame with no collision and no contact has no red or amber pixel",
           "[cli][render][clip][skin][data]") {
   const std::string man = ovoid::test::shared_data("cesium_man.glb");
-  const Run c = run_ovoid("check '" + man + "' --json -");
+  const Run c = kCli.run("check '" + man + "' --json -");
   const nlohmann::json check = nlohmann::json::parse(c.out);
   const std::set<int> collisions = frames_in(check, "collisions"),
                       contacts = frames_in(check, "contacts");
@@ -454,9 +442,9 @@ TEST_CASE("render of a skin frame with no collision and no contact has no red or
   }
   REQUIRE(clean >= 0);
   CAPTURE(clean);
-  const fs::path out = fresh_dir("skin-clean"), json = temp_dir() / "skin-clean.json";
-  REQUIRE(run_ovoid("render '" + man + "' --frame " + std::to_string(clean) + " --out " +
-                    out.string() + " --size 240x180 --json " + json.string())
+  const fs::path out = kCli.fresh("skin-clean"), json = kCli.path() / "skin-clean.json";
+  REQUIRE(kCli.run("render '" + man + "' --frame " + std::to_string(clean) + " --out " +
+                   out.string() + " --size 240x180 --json " + json.string())
               .exit_code == 0);
   CHECK(nlohmann::json::parse(slurp(json))["images"][0]["state"] == "free");
   const ovoid::render::Image image = ovoid::render::read_png((out / frame_file(clean)).string());
@@ -533,13 +521,13 @@ TEST_CASE("render writes words by default: the caption and the pairs, nothing wi
   }
   const nlohmann::json check = check_report(kArmSwing);
   const int frame = check["collisions"][0]["deepest_frame"];
-  const fs::path with = fresh_dir("labels-on"), without = fresh_dir("labels-off");
-  const fs::path json = temp_dir() / "labels.json";
-  REQUIRE(run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
-                    with.string() + " --size 320x240 --json " + json.string())
+  const fs::path with = kCli.fresh("labels-on"), without = kCli.fresh("labels-off");
+  const fs::path json = kCli.path() / "labels.json";
+  REQUIRE(kCli.run("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
+                   with.string() + " --size 320x240 --json " + json.string())
               .exit_code == 0);
-  REQUIRE(run_ovoid("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
-                    without.string() + " --size 320x240 --no-labels")
+  REQUIRE(kCli.run("render '" + kArmSwing + "' --frame " + std::to_string(frame) + " --out " +
+                   without.string() + " --size 320x240 --no-labels")
               .exit_code == 0);
   CHECK(nlohmann::json::parse(slurp(json))["labels"] == true);
   char file[32];
@@ -556,8 +544,8 @@ TEST_CASE("render writes words by default: the caption and the pairs, nothing wi
   }
   CHECK(caption > 100);
   CHECK(elsewhere > 50);  // the colliding pairs' names beside their contact points
-  const Run both = run_ovoid("render '" + kArmSwing + "' --frame 1 --out " +
-                             fresh_dir("labels-both").string() + " --labels --no-labels");
+  const Run both = kCli.run("render '" + kArmSwing + "' --frame 1 --out " +
+                            kCli.fresh("labels-both").string() + " --labels --no-labels");
   CHECK(both.exit_code == 2);
   CHECK(both.err.find("'--no-labels'") != std::string::npos);
 }
@@ -595,9 +583,9 @@ TEST_CASE("the follow camera keeps a walking character over half the frame high,
   // Drawn: the character's rows of ink fill at least half of every frame's height; the fixed
   // whole-clip framing leaves it small.
   const auto fill = [&](const std::string& camera) {
-    const fs::path out = fresh_dir("follow-" + camera);
-    const Run r = run_ovoid("render '" + clip + "' --fps 10 --all --size 320x240 --no-labels " +
-                            "--camera " + camera + " --out " + out.string());
+    const fs::path out = kCli.fresh("follow-" + camera);
+    const Run r = kCli.run("render '" + clip + "' --fps 10 --all --size 320x240 --no-labels " +
+                           "--camera " + camera + " --out " + out.string());
     REQUIRE(r.exit_code == 0);
     double lowest = 1;
     for (std::size_t k = 0; k < cameras.size(); ++k) {
@@ -634,18 +622,18 @@ TEST_CASE("render --time draws the instant: a colliding frame's time is collidin
   REQUIRE(free_frame > 0);
   for (const int k : {colliding, free_frame}) {
     CAPTURE(k);
-    const fs::path dir = fresh_dir("time");
+    const fs::path dir = kCli.fresh("time");
     std::ostringstream t;
     t.precision(17);
     t << start + k / fps;
-    const Run r = run_ovoid("render '" + kArmSwing + "' --time " + t.str() + " --out " +
-                            dir.string() + " --size 160x120");
+    const Run r = kCli.run("render '" + kArmSwing + "' --time " + t.str() + " --out " +
+                           dir.string() + " --size 160x120");
     REQUIRE(r.exit_code == 0);
     const bool says_colliding = r.out.find("colliding") != std::string::npos;
     CHECK(says_colliding == (k == colliding));
   }
   const Run bad =
-      run_ovoid("render '" + kArmSwing + "' --time 1e9 --out " + fresh_dir("time-bad").string());
+      kCli.run("render '" + kArmSwing + "' --time 1e9 --out " + kCli.fresh("time-bad").string());
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("--time") != std::string::npos);
 }

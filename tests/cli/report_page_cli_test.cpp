@@ -17,6 +17,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr ovoid::test::CliDir kPage{"report-page"}, kDemo{"report-page-demo"};
+
 const std::string kArmSwing = std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_arm_swing.json";
 
 std::vector<std::smatch> matches(const std::string& text, const std::regex& pattern) {
@@ -31,11 +33,9 @@ std::vector<std::smatch> matches(const std::string& text, const std::regex& patt
 
 TEST_CASE("check --html writes a page whose rows are the JSON's pairs and whose pictures decode",
           "[cli][check][html]") {
-  const fs::path tmp = ovoid::test::process_temp_dir("report-page");
-  const fs::path dir = tmp / "page", json = tmp / "report.json";
-  fs::remove_all(dir);
-  const ovoid::test::Run r = ovoid::test::run_ovoid(
-      tmp, "check '" + kArmSwing + "' --html " + dir.string() + " --json " + json.string());
+  const fs::path dir = kPage.fresh("page"), json = kPage.path() / "report.json";
+  const ovoid::test::Run r =
+      kPage.run("check '" + kArmSwing + "' --html " + dir.string() + " --json " + json.string());
   REQUIRE(r.exit_code == 1);  // the arm swing collides
   CHECK(r.err.find("report page " + (dir / "index.html").string()) != std::string::npos);
   const nlohmann::json doc = nlohmann::json::parse(ovoid::test::slurp(json));
@@ -79,10 +79,8 @@ TEST_CASE("a timeline's bars span their frames' times and its thin bars the cont
 }
 
 TEST_CASE("demo writes a report page for its clips and prints its path", "[cli][demo][html]") {
-  const fs::path tmp = ovoid::test::process_temp_dir("report-page-demo");
-  const fs::path out = tmp / "demo";
-  fs::remove_all(out);
-  const ovoid::test::Run r = ovoid::test::run_ovoid(tmp, "demo --out " + out.string());
+  const fs::path out = kDemo.fresh("demo");
+  const ovoid::test::Run r = kDemo.run("demo --out " + out.string());
   REQUIRE(r.exit_code == 0);
   const fs::path index = out / "report" / "index.html";
   CHECK(r.err.find("report page " + index.string()) != std::string::npos);

@@ -70,4 +70,38 @@ inline Run run_ovoid_capped(const std::filesystem::path& dir, const std::string&
   return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
+/// One CLI test file's folder, OVOID_TEST_TMP/<prefix>-<pid> (process_temp_dir), and the runs of
+/// the binary in it. Each call makes the folder again, so a test may remove it. A file declares
+/// one at namespace scope: `constexpr ovoid::test::CliDir kCli{"check-cli"};`.
+class CliDir {
+ public:
+  explicit constexpr CliDir(const char* prefix) : prefix_(prefix) {}
+
+  /// The folder, created.
+  std::filesystem::path path() const { return process_temp_dir(prefix_); }
+
+  /// path()/name holding `text`.
+  std::filesystem::path write(const std::string& name, const std::string& text) const {
+    return write_text_file(path(), name, text);
+  }
+
+  /// path()/name, removed (with all it holds) and not made again.
+  std::filesystem::path fresh(const std::string& name) const {
+    const std::filesystem::path dir = path() / name;
+    std::filesystem::remove_all(dir);
+    return dir;
+  }
+
+  /// run_ovoid in path().
+  Run run(const std::string& arguments) const { return run_ovoid(path(), arguments); }
+
+  /// run_ovoid_capped in path().
+  Run run_capped(const std::string& arguments, int seconds = 60) const {
+    return run_ovoid_capped(path(), arguments, seconds);
+  }
+
+ private:
+  const char* prefix_;
+};
+
 }  // namespace ovoid::test
