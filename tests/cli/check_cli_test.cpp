@@ -12,6 +12,7 @@
 
 #include "tests/support/cli_run.h"
 #include "tests/support/shared_data.h"
+#include "tests/support/swing_clip.h"
 
 namespace {
 
@@ -20,45 +21,14 @@ namespace fs = std::filesystem;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("check-cli");
-}
-fs::path write_file(const std::string& name, const std::string& text) {
-  return ovoid::test::write_text_file(temp_dir(), name, text);
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
-
-/// Hips, spine, head and two arms (BVH root position channels replace the root OFFSET). The arms
-/// swing down by 110° over 5 frames, into the torso (colliding) or by 20° (clean).
-std::string clip_text(bool colliding) {
-  std::string text =
-      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 90 0\n CHANNELS 6 Xposition Yposition Zposition "
-      "Zrotation Xrotation Yrotation\n"
-      " JOINT Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
-      "  JOINT Head\n  {\n   OFFSET 0 50 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   End "
-      "Site\n   {\n    OFFSET 0 20 0\n   }\n  }\n"
-      "  JOINT LeftArm\n  {\n   OFFSET 25 45 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   "
-      "End Site\n   {\n    OFFSET 50 0 0\n   }\n  }\n"
-      "  JOINT RightArm\n  {\n   OFFSET -25 45 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   "
-      "End Site\n   {\n    OFFSET -50 0 0\n   }\n  }\n"
-      " }\n}\nMOTION\nFrames: 5\nFrame Time: 0.1\n";
-  for (int f = 0; f < 5; ++f) {
-    // LeftArm Z rotation goes from 0 down to -110 degrees (towards the hips), RightArm mirrored.
-    const double z = colliding ? -110.0 * f / 4 : -20.0 * f / 4;
-    text +=
-        "0 0 0 0 0 0 0 0 0 0 0 0 " + std::to_string(z) + " 0 0 " + std::to_string(-z) + " 0 0\n";
-  }
-  return text;
-}
+constexpr ovoid::test::CliDir kCli{"check-cli"};
 
 }  // namespace
 
 TEST_CASE("check exits 1 on interpenetration and writes the JSON report", "[cli][check]") {
-  const fs::path clip = write_file("swing.bvh", clip_text(true));
-  const fs::path json_path = temp_dir() / "report.json";
-  const Run r = run_ovoid("check '" + clip.string() + "' --json '" + json_path.string() + "'");
+  const fs::path clip = kCli.write("swing.bvh", ovoid::test::swing_clip(true));
+  const fs::path json_path = kCli.path() / "report.json";
+  const Run r = kCli.run("check '" + clip.string() + "' --json '" + json_path.string() + "'");
   CAPTURE(r.out, r.err);
   REQUIRE(r.exit_code == 1);
   CHECK_THAT(r.out, Catch::Matchers::Contains("colliding pairs"));
@@ -86,7 +56,7 @@ TEST_CASE("check exits 1 on interpenetration and writes the JSON report", "[cli]
   }
   CHECK(doc["skipped"].is_array());
   CHECK(doc["warnings"].is_array());
-  const Run again = run_ovoid("check '" + clip.string() + "' --json -");
+  const Run again = kCli.run("check '" + clip.string() + "' --json -");
   nlohmann::json first = doc, second = nlohmann::json::parse(again.out);
   first.erase("stats");
   second.erase("stats");
@@ -94,24 +64,24 @@ TEST_CASE("check exits 1 on interpenetration and writes the JSON report", "[cli]
 }
 
 TEST_CASE("check exits 0 on a clean clip, and honours --frames and --fps", "[cli][check]") {
-  const fs::path clip = write_file("calm.bvh", clip_text(false));
-  const Run r = run_ovoid("check '" + clip.string() + "'");
+  const fs::path clip = kCli.write("calm.bvh", ovoid::test::swing_clip(false));
+  const Run r = kCli.run("check '" + clip.string() + "'");
   CAPTURE(r.out, r.err);
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.out, Catch::Matchers::Contains("no interpenetration"));
-  const Run sub = run_ovoid("check '" + clip.string() + "' --frames 1:2 --json -");
+  const Run sub = kCli.run("check '" + clip.string() + "' --frames 1:2 --json -");
   REQUIRE(sub.exit_code == 0);
   CHECK(nlohmann::json::parse(sub.out)["frames"] == 2);
-  const Run fast = run_ovoid("check '" + clip.string() + "' --fps 40 --json -");
+  const Run fast = kCli.run("check '" + clip.string() + "' --fps 40 --json -");
   REQUIRE(fast.exit_code == 0);
   CHECK(nlohmann::json::parse(fast.out)["frames"] == 17);  // 0.4 s at 40 fps, both ends
 }
 
 TEST_CASE("check dumps joints and ellipsoids as CSV", "[cli][check]") {
-  const fs::path clip = write_file("calm.bvh", clip_text(false));
-  const fs::path joints = temp_dir() / "joints.csv", ellipsoids = temp_dir() / "ellipsoids.csv";
-  const Run r = run_ovoid("check '" + clip.string() + "' --frames 0:1 --dump-joints '" +
-                          joints.string() + "' --dump-ellipsoids '" + ellipsoids.string() + "'");
+  const fs::path clip = kCli.write("calm.bvh", ovoid::test::swing_clip(false));
+  const fs::path joints = kCli.path() / "joints.csv", ellipsoids = kCli.path() / "ellipsoids.csv";
+  const Run r = kCli.run("check '" + clip.string() + "' --frames 0:1 --dump-joints '" +
+                         joints.string() + "' --dump-ellipsoids '" + ellipsoids.string() + "'");
   REQUIRE(r.exit_code == 0);
   const std::string j = slurp(joints), e = slurp(ellipsoids);
   CHECK(j.rfind("frame,joint,x,y,z\n", 0) == 0);
@@ -122,45 +92,45 @@ TEST_CASE("check dumps joints and ellipsoids as CSV", "[cli][check]") {
 }
 
 TEST_CASE("check reports bad input with exit code 2 and nothing on stdout", "[cli][check]") {
-  const Run missing = run_ovoid("check /nonexistent/clip.bvh");
+  const Run missing = kCli.run("check /nonexistent/clip.bvh");
   CHECK(missing.exit_code == 2);
   CHECK(missing.out.empty());
   CHECK_THAT(missing.err, Catch::Matchers::Contains("/nonexistent/clip.bvh"));
 
-  const fs::path garbage = write_file("garbage.bvh", "HIERARCHY\nROOT {{{ nonsense\n");
-  const Run bad = run_ovoid("check '" + garbage.string() + "'");
+  const fs::path garbage = kCli.write("garbage.bvh", "HIERARCHY\nROOT {{{ nonsense\n");
+  const Run bad = kCli.run("check '" + garbage.string() + "'");
   CHECK(bad.exit_code == 2);
   CHECK(bad.out.empty());
 
-  write_file("calm.bvh", clip_text(false));
+  kCli.write("calm.bvh", ovoid::test::swing_clip(false));
   const fs::path unknown =
-      write_file("unknown.json",
+      kCli.write("unknown.json",
                  "{\"version\": 1, \"characters\": [{\"clip\": \"calm.bvh\", \"colour\": 1}]}");
-  const Run key = run_ovoid("check '" + unknown.string() + "'");
+  const Run key = kCli.run("check '" + unknown.string() + "'");
   CHECK(key.exit_code == 2);
   CHECK(key.out.empty());
   CHECK_THAT(key.err, Catch::Matchers::Contains("characters[0].colour"));
 
   const fs::path bone =
-      write_file("bone.json",
+      kCli.write("bone.json",
                  "{\"version\": 1, \"characters\": [{\"clip\": \"calm.bvh\", \"ellipsoids\": "
                  "{\"LeftFoot\": {\"radii\": [1, 1, 1]}}}]}");
-  const Run missing_bone = run_ovoid("check '" + bone.string() + "'");
+  const Run missing_bone = kCli.run("check '" + bone.string() + "'");
   CHECK(missing_bone.exit_code == 2);
   CHECK_THAT(missing_bone.err, Catch::Matchers::Contains("LeftFoot"));
 
-  const fs::path clip = temp_dir() / "calm.bvh";
-  CHECK(run_ovoid("check '" + clip.string() + "' --frames 3:99").exit_code == 2);
-  CHECK(run_ovoid("check '" + clip.string() + "' --frames x").exit_code == 2);
-  CHECK(run_ovoid("check '" + clip.string() + "' --fps -3").exit_code == 2);
-  CHECK(run_ovoid("check '" + clip.string() + "' --bogus").exit_code == 2);
-  CHECK(run_ovoid("check").exit_code == 2);
+  const fs::path clip = kCli.path() / "calm.bvh";
+  CHECK(kCli.run("check '" + clip.string() + "' --frames 3:99").exit_code == 2);
+  CHECK(kCli.run("check '" + clip.string() + "' --frames x").exit_code == 2);
+  CHECK(kCli.run("check '" + clip.string() + "' --fps -3").exit_code == 2);
+  CHECK(kCli.run("check '" + clip.string() + "' --bogus").exit_code == 2);
+  CHECK(kCli.run("check").exit_code == 2);
 }
 
 TEST_CASE("rig writes an editable scene that checks like the clip", "[cli][rig]") {
-  const fs::path clip = write_file("swing.bvh", clip_text(true));
-  const fs::path scene = temp_dir() / "rigs" / "swing_rig.json";
-  const Run r = run_ovoid("rig '" + clip.string() + "' --out '" + scene.string() + "'");
+  const fs::path clip = kCli.write("swing.bvh", ovoid::test::swing_clip(true));
+  const fs::path scene = kCli.path() / "rigs" / "swing_rig.json";
+  const Run r = kCli.run("rig '" + clip.string() + "' --out '" + scene.string() + "'");
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(slurp(scene));
@@ -168,22 +138,22 @@ TEST_CASE("rig writes an editable scene that checks like the clip", "[cli][rig]"
   CHECK(doc["characters"][0]["generate_rig"] == false);
   CHECK(doc["characters"][0]["clip"] == "../swing.bvh");
   CHECK(doc["characters"][0]["ellipsoids"].contains("LeftArm"));
-  const Run from_clip = run_ovoid("check '" + clip.string() + "' --json -");
-  const Run from_scene = run_ovoid("check '" + scene.string() + "' --json -");
+  const Run from_clip = kCli.run("check '" + clip.string() + "' --json -");
+  const Run from_scene = kCli.run("check '" + scene.string() + "' --json -");
   REQUIRE(from_scene.exit_code == from_clip.exit_code);
   CHECK(nlohmann::json::parse(from_clip.out)["collisions"] ==
         nlohmann::json::parse(from_scene.out)["collisions"]);
-  CHECK(run_ovoid("rig '" + clip.string() + "'").exit_code == 2);  // --out is required
+  CHECK(kCli.run("rig '" + clip.string() + "'").exit_code == 2);  // --out is required
 }
 
 TEST_CASE("check --clearance lists near misses without changing the exit code", "[cli][check]") {
-  const fs::path clip = write_file("calm.bvh", clip_text(false));
-  const Run plain = run_ovoid("check '" + clip.string() + "' --json -");
+  const fs::path clip = kCli.write("calm.bvh", ovoid::test::swing_clip(false));
+  const Run plain = kCli.run("check '" + clip.string() + "' --json -");
   REQUIRE(plain.exit_code == 0);
   CHECK_FALSE(nlohmann::json::parse(plain.out).contains("near_misses"));
   // The arms (25 cm from the spine, 50 cm long) pass close to the head and torso: a clearance of
   // 30 cm catches some pairs, a clearance of 0.001 cm none of those that 30 cm does not.
-  const Run wide = run_ovoid("check '" + clip.string() + "' --clearance 30 --json -");
+  const Run wide = kCli.run("check '" + clip.string() + "' --clearance 30 --json -");
   CAPTURE(wide.out, wide.err);
   REQUIRE(wide.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(wide.out);
@@ -193,27 +163,27 @@ TEST_CASE("check --clearance lists near misses without changing the exit code", 
     CHECK(m["a"].get<std::string>() < m["b"].get<std::string>());
     CHECK(m["min_scale"].get<double>() > 1.0);  // separated
   }
-  const Run narrow = run_ovoid("check '" + clip.string() + "' --clearance 0.001 --json -");
+  const Run narrow = kCli.run("check '" + clip.string() + "' --clearance 0.001 --json -");
   CHECK(nlohmann::json::parse(narrow.out)["near_misses"].size() <= doc["near_misses"].size());
-  CHECK(run_ovoid("check '" + clip.string() + "' --clearance 0").exit_code == 2);
+  CHECK(kCli.run("check '" + clip.string() + "' --clearance 0").exit_code == 2);
 }
 
 TEST_CASE("check --list names a file's animations and --animation picks one by name or index",
           "[cli][check][animation]") {
-  const fs::path clip = write_file("one.bvh", clip_text(true));
-  const Run list = run_ovoid("check '" + clip.string() + "' --list");
+  const fs::path clip = kCli.write("one.bvh", ovoid::test::swing_clip(true));
+  const Run list = kCli.run("check '" + clip.string() + "' --list");
   CHECK(list.exit_code == 0);
   CHECK_THAT(list.out, Catch::Matchers::Contains("1 animation\n"));
   CHECK_THAT(list.out, Catch::Matchers::Contains("0.400 s  5 keys"));
-  const Run by_index = run_ovoid("check '" + clip.string() + "' --animation 0");
+  const Run by_index = kCli.run("check '" + clip.string() + "' --animation 0");
   CHECK(by_index.exit_code == 1);
-  const Run missing = run_ovoid("check '" + clip.string() + "' --animation 1");
+  const Run missing = kCli.run("check '" + clip.string() + "' --animation 1");
   CHECK(missing.exit_code == 2);
   CHECK(missing.out.empty());
   CHECK_THAT(missing.err, Catch::Matchers::Contains("one.bvh: --animation '1': no animation"));
-  const fs::path scene = write_file(
+  const fs::path scene = kCli.write(
       "s.json", "{\"version\": 1, \"characters\": [{\"clip\": \"" + clip.string() + "\"}]}");
-  const Run on_scene = run_ovoid("check '" + scene.string() + "' --animation 0");
+  const Run on_scene = kCli.run("check '" + scene.string() + "' --animation 0");
   CHECK(on_scene.exit_code == 2);
   CHECK_THAT(on_scene.err, Catch::Matchers::Contains("is a scene file"));
 }
@@ -221,7 +191,7 @@ TEST_CASE("check --list names a file's animations and --animation picks one by n
 TEST_CASE("a file with several animations is checked whole, one report per animation",
           "[cli][check][animation][data]") {
   const std::string robot = ovoid::test::shared_data("robot_expressive.glb");
-  const Run list = run_ovoid("check '" + robot + "' --list");
+  const Run list = kCli.run("check '" + robot + "' --list");
   REQUIRE(list.exit_code == 0);
   CHECK_THAT(list.out, Catch::Matchers::Contains("14 animations"));
   CHECK_THAT(list.out, Catch::Matchers::Contains("12  'Wave'  1.833 s  45 keys"));
@@ -230,11 +200,11 @@ TEST_CASE("a file with several animations is checked whole, one report per anima
   // whole file took ~6 min there). The Release run checks every frame.
   const bool sparse = ovoid::test::kSanitizerStride > 1;
   const std::string range = sparse ? " --frames 0:7" : "";
-  const fs::path wave_json = temp_dir() / "wave.json", index_json = temp_dir() / "index.json";
-  run_ovoid("check '" + robot + "' --animation Wave" + range + " --json '" + wave_json.string() +
-            "'");
-  run_ovoid("check '" + robot + "' --animation 12" + range + " --json '" + index_json.string() +
-            "'");
+  const fs::path wave_json = kCli.path() / "wave.json", index_json = kCli.path() / "index.json";
+  kCli.run("check '" + robot + "' --animation Wave" + range + " --json '" + wave_json.string() +
+           "'");
+  kCli.run("check '" + robot + "' --animation 12" + range + " --json '" + index_json.string() +
+           "'");
   const nlohmann::json wave = nlohmann::json::parse(slurp(wave_json));
   CHECK(wave["animation"] == "Wave");
   CHECK(wave["frames"] == (sparse ? 8 : 45));
@@ -243,8 +213,8 @@ TEST_CASE("a file with several animations is checked whole, one report per anima
   wave_copy["stats"].erase("seconds");
   by_index["stats"].erase("seconds");
   CHECK(by_index == wave_copy);
-  const fs::path all_json = temp_dir() / "all.json";
-  run_ovoid("check '" + robot + "'" + range + " --json '" + all_json.string() + "'");
+  const fs::path all_json = kCli.path() / "all.json";
+  kCli.run("check '" + robot + "'" + range + " --json '" + all_json.string() + "'");
   const nlohmann::json all = nlohmann::json::parse(slurp(all_json));
   REQUIRE(all["animations"].size() == 14);
   CHECK(all["animations"][12]["animation"] == "Wave");
@@ -255,11 +225,11 @@ TEST_CASE("a file with several animations is checked whole, one report per anima
 TEST_CASE("check's report says 'pair' and 'frame' for one and no empty 'decided by'",
           "[cli][check]") {
   const std::string clips = std::string(OVOID_SOURCE_DIR) + "/assets/clips/";
-  const Run clap = run_ovoid("check '" + clips + "demo_clap.json'");
+  const Run clap = kCli.run("check '" + clips + "demo_clap.json'");
   CAPTURE(clap.out, clap.err);
   REQUIRE(clap.exit_code == 1);
   CHECK_THAT(clap.out, Catch::Matchers::Contains("1 colliding pair in 9 frames:"));
-  const Run walk = run_ovoid("check '" + clips + "demo_walk.json'");
+  const Run walk = kCli.run("check '" + clips + "demo_walk.json'");
   CAPTURE(walk.out, walk.err);
   REQUIRE(walk.exit_code == 0);
   CHECK_THAT(walk.out, Catch::Matchers::Contains("no interpenetration"));

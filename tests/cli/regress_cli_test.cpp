@@ -14,6 +14,7 @@
 #include "render/image.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/junit_schema.h"
+#include "tests/support/swing_clip.h"
 
 namespace {
 
@@ -23,17 +24,7 @@ using nlohmann::json;
 using ovoid::test::Run;
 using ovoid::test::slurp;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("regress-cli");
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid(temp_dir(), arguments);
-}
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = temp_dir() / name;
-  fs::remove_all(dir);
-  return dir;
-}
+constexpr ovoid::test::CliDir kCli{"regress-cli"};
 std::string q(const fs::path& p) {
   return "'" + p.string() + "'";
 }
@@ -45,7 +36,7 @@ const std::string kRange = " --frames 10:30 --size 200x150 ";
 /// demo_arm_swing (scene and clip) copied into DIR; with head_tilt != 0 the Head joint's Z
 /// rotation (the BVH's tenth channel) of frame kChangedFrame is turned by that many degrees.
 fs::path arm_swing_copy(const std::string& dir, double head_tilt) {
-  const fs::path out = temp_dir() / dir;
+  const fs::path out = kCli.path() / dir;
   fs::create_directories(out);
   fs::copy_file(kClips / "demo_arm_swing.json", out / "demo_arm_swing.json",
                 fs::copy_options::overwrite_existing);
@@ -106,9 +97,9 @@ ovoid::test::XmlDocument junit_file(const fs::path& path) {
 /// The reference frames, rendered once per test process.
 const fs::path& references() {
   static const fs::path dir = [] {
-    const fs::path ref = fresh_dir("ref");
+    const fs::path ref = kCli.fresh("ref");
     const Run r =
-        run_ovoid("render " + q(arm_swing_copy("original", 0)) + kRange + "--out " + q(ref));
+        kCli.run("render " + q(arm_swing_copy("original", 0)) + kRange + "--out " + q(ref));
     INFO(r.err);
     REQUIRE(r.exit_code == 0);
     return ref;
@@ -120,11 +111,11 @@ const fs::path& references() {
 
 TEST_CASE("render --compare: the same clip rendered twice matches every frame",
           "[cli][render][compare]") {
-  const fs::path out = fresh_dir("again"), report = temp_dir() / "again.json",
-                 junit = temp_dir() / "again.xml";
+  const fs::path out = kCli.fresh("again"), report = kCli.path() / "again.json",
+                 junit = kCli.path() / "again.xml";
   const Run r =
-      run_ovoid("render " + q(arm_swing_copy("original", 0)) + kRange + "--out " + q(out) +
-                " --compare " + q(references()) + " --json " + q(report) + " --junit " + q(junit));
+      kCli.run("render " + q(arm_swing_copy("original", 0)) + kRange + "--out " + q(out) +
+               " --compare " + q(references()) + " --json " + q(report) + " --junit " + q(junit));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
   CHECK(r.out.find("differs") == std::string::npos);
@@ -144,10 +135,10 @@ TEST_CASE(
     "the changed bone",
     "[cli][render][compare]") {
   const fs::path changed = arm_swing_copy("tilted", 20.0);
-  const fs::path out = fresh_dir("tilted-out"), report = temp_dir() / "tilted.json",
-                 junit = temp_dir() / "tilted.xml";
-  const Run r = run_ovoid("render " + q(changed) + kRange + "--out " + q(out) + " --compare " +
-                          q(references()) + " --json " + q(report) + " --junit " + q(junit));
+  const fs::path out = kCli.fresh("tilted-out"), report = kCli.path() / "tilted.json",
+                 junit = kCli.path() / "tilted.xml";
+  const Run r = kCli.run("render " + q(changed) + kRange + "--out " + q(out) + " --compare " +
+                         q(references()) + " --json " + q(report) + " --junit " + q(junit));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 1);
   CHECK(r.out.find("frame 20: differs: ") != std::string::npos);
@@ -167,11 +158,11 @@ TEST_CASE(
   // Where the change is: the head alone, drawn in the original and the changed frame 20 (the
   // same camera: it frames the whole clip). Every highlighted diff pixel lies on one of the two
   // heads (within a pixel, for antialiased edges), and there are some.
-  const fs::path head_old = fresh_dir("head-old"), head_new = fresh_dir("head-new");
+  const fs::path head_old = kCli.fresh("head-old"), head_new = kCli.fresh("head-new");
   const std::string only = " --frame 20 --size 200x150 --only Head --out ";
-  REQUIRE(run_ovoid("render " + q(arm_swing_copy("original", 0)) + only + q(head_old)).exit_code ==
+  REQUIRE(kCli.run("render " + q(arm_swing_copy("original", 0)) + only + q(head_old)).exit_code ==
           0);
-  REQUIRE(run_ovoid("render " + q(changed) + only + q(head_new)).exit_code == 0);
+  REQUIRE(kCli.run("render " + q(changed) + only + q(head_new)).exit_code == 0);
   const auto a = ovoid::render::read_png((head_old / frame_file(20)).string());
   const auto b = ovoid::render::read_png((head_new / frame_file(20)).string());
   const auto diff = ovoid::render::read_png((out / "diff-00020.png").string());
@@ -201,12 +192,12 @@ TEST_CASE(
 }
 
 TEST_CASE("render --compare: a missing reference fails and is named", "[cli][render][compare]") {
-  const fs::path partial = fresh_dir("partial");
+  const fs::path partial = kCli.fresh("partial");
   fs::copy(references(), partial);
   fs::remove(partial / frame_file(15));
-  const fs::path out = fresh_dir("partial-out"), report = temp_dir() / "partial.json";
-  const Run r = run_ovoid("render " + q(arm_swing_copy("original", 0)) + kRange + "--out " +
-                          q(out) + " --compare " + q(partial) + " --json " + q(report));
+  const fs::path out = kCli.fresh("partial-out"), report = kCli.path() / "partial.json";
+  const Run r = kCli.run("render " + q(arm_swing_copy("original", 0)) + kRange + "--out " + q(out) +
+                         " --compare " + q(partial) + " --json " + q(report));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 1);
   CHECK(r.out.find("frame 15: missing reference " + (partial / frame_file(15)).string()) !=
@@ -223,7 +214,7 @@ TEST_CASE("render --compare: the pixel tolerance and the differing fraction at t
   // A reference 5 levels off in one channel of a 10 × 10 block: it differs at tolerance 4, not at
   // 5 or 6; at tolerance 4 the fraction 100 / (200 × 150) passes exactly at that maximum.
   constexpr int kLevels = 5;
-  const fs::path shifted = fresh_dir("shifted");
+  const fs::path shifted = kCli.fresh("shifted");
   fs::create_directories(shifted);
   ovoid::render::Image image = ovoid::render::read_png((references() / frame_file(12)).string());
   for (int y = 50; y < 60; ++y) {
@@ -244,11 +235,11 @@ TEST_CASE("render --compare: the pixel tolerance and the differing fraction at t
   for (const Edge& e : {Edge{kLevels - 1, "0", 1}, Edge{kLevels, "0", 0}, Edge{kLevels + 1, "0", 0},
                         Edge{kLevels - 1, exact.str(), 0}, Edge{kLevels - 1, "0.0033", 1}}) {
     CAPTURE(e.levels, e.max_differing);
-    const fs::path out = fresh_dir("edge-out");
-    const Run r = run_ovoid("render " + q(arm_swing_copy("original", 0)) +
-                            " --frame 12 --size 200x150 --out " + q(out) + " --compare " +
-                            q(shifted) + " --pixel-tolerance " + std::to_string(e.levels) +
-                            " --max-differing " + e.max_differing);
+    const fs::path out = kCli.fresh("edge-out");
+    const Run r = kCli.run("render " + q(arm_swing_copy("original", 0)) +
+                           " --frame 12 --size 200x150 --out " + q(out) + " --compare " +
+                           q(shifted) + " --pixel-tolerance " + std::to_string(e.levels) +
+                           " --max-differing " + e.max_differing);
     INFO(r.out << r.err);
     CHECK(r.exit_code == e.exit_code);
     if (e.exit_code == 1) {
@@ -261,65 +252,41 @@ TEST_CASE("render --compare: the pixel tolerance and the differing fraction at t
 
 TEST_CASE("render --compare rejects bad options with exit code 2", "[cli][render][compare]") {
   const std::string clip = q(arm_swing_copy("original", 0));
-  const fs::path out = fresh_dir("bad-out");
+  const fs::path out = kCli.fresh("bad-out");
   for (const std::string& options :
-       {std::string(" --compare ") + q(temp_dir() / "no-such-folder"),
+       {std::string(" --compare ") + q(kCli.path() / "no-such-folder"),
         " --compare " + q(references()) + " --pixel-tolerance 256",
         " --compare " + q(references()) + " --pixel-tolerance -1",
         " --compare " + q(references()) + " --max-differing 1.5",
         std::string(" --pixel-tolerance 3"), std::string(" --junit x.xml")}) {
     CAPTURE(options);
-    const Run r = run_ovoid("render " + clip + " --frame 1 --size 64x48 --out " + q(out) + options);
+    const Run r = kCli.run("render " + clip + " --frame 1 --size 64x48 --out " + q(out) + options);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
   }
-  const Run same = run_ovoid("render " + clip + " --frame 1 --size 64x48 --out " + q(references()) +
-                             " --compare " + q(references()));
+  const Run same = kCli.run("render " + clip + " --frame 1 --size 64x48 --out " + q(references()) +
+                            " --compare " + q(references()));
   CHECK(same.exit_code == 2);
   CHECK(same.err.find("the reference folder is the output folder") != std::string::npos);
 }
 
-namespace {
-
-/// Hips, spine, head and two arms; the arms swing down by 110° over 5 frames, into the torso
-/// (colliding), or by 20° (clean) — as tests/cli/check_cli_test.cpp's clip.
-std::string swing_clip(bool colliding) {
-  std::string text =
-      "HIERARCHY\nROOT Hips\n{\n OFFSET 0 90 0\n CHANNELS 6 Xposition Yposition Zposition "
-      "Zrotation Xrotation Yrotation\n"
-      " JOINT Spine\n {\n  OFFSET 0 10 0\n  CHANNELS 3 Zrotation Xrotation Yrotation\n"
-      "  JOINT Head\n  {\n   OFFSET 0 50 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   End "
-      "Site\n   {\n    OFFSET 0 20 0\n   }\n  }\n"
-      "  JOINT LeftArm\n  {\n   OFFSET 25 45 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   "
-      "End Site\n   {\n    OFFSET 50 0 0\n   }\n  }\n"
-      "  JOINT RightArm\n  {\n   OFFSET -25 45 0\n   CHANNELS 3 Zrotation Xrotation Yrotation\n   "
-      "End Site\n   {\n    OFFSET -50 0 0\n   }\n  }\n"
-      " }\n}\nMOTION\nFrames: 5\nFrame Time: 0.1\n";
-  for (int f = 0; f < 5; ++f) {
-    const double z = colliding ? -110.0 * f / 4 : -20.0 * f / 4;
-    text +=
-        "0 0 0 0 0 0 0 0 0 0 0 0 " + std::to_string(z) + " 0 0 " + std::to_string(-z) + " 0 0\n";
-  }
-  return text;
-}
-
-}  // namespace
-
 TEST_CASE("check --baseline and diff: new collisions fail, fixed ones pass, identical is no change",
           "[cli][diff]") {
-  const fs::path dir = temp_dir() / "swing";
+  const fs::path dir = kCli.path() / "swing";
   fs::create_directories(dir);
   // The same file name for both versions, as a re-exported clip has.
   fs::create_directories(dir / "v1");
   fs::create_directories(dir / "v2");
-  const fs::path clean = ovoid::test::write_text_file(dir / "v1", "swing.bvh", swing_clip(false));
-  const fs::path hurt = ovoid::test::write_text_file(dir / "v2", "swing.bvh", swing_clip(true));
+  const fs::path clean =
+      ovoid::test::write_text_file(dir / "v1", "swing.bvh", ovoid::test::swing_clip(false));
+  const fs::path hurt =
+      ovoid::test::write_text_file(dir / "v2", "swing.bvh", ovoid::test::swing_clip(true));
   const fs::path base = dir / "base.json", now = dir / "now.json";
-  REQUIRE(run_ovoid("check " + q(clean) + " --json " + q(base)).exit_code == 0);
+  REQUIRE(kCli.run("check " + q(clean) + " --json " + q(base)).exit_code == 0);
 
   const fs::path junit = dir / "check.xml";
-  const Run check = run_ovoid("check " + q(hurt) + " --baseline " + q(base) + " --json " + q(now) +
-                              " --junit " + q(junit));
+  const Run check = kCli.run("check " + q(hurt) + " --baseline " + q(base) + " --json " + q(now) +
+                             " --junit " + q(junit));
   INFO(check.out << check.err);
   CHECK(check.exit_code == 1);
   CHECK(check.out.find("REGRESSION") != std::string::npos);
@@ -327,8 +294,8 @@ TEST_CASE("check --baseline and diff: new collisions fail, fixed ones pass, iden
   REQUIRE_FALSE(report["collisions"].empty());
 
   const fs::path diff_json = dir / "diff.json", diff_junit = dir / "diff.xml";
-  const Run diff = run_ovoid("diff " + q(base) + " " + q(now) + " --json " + q(diff_json) +
-                             " --junit " + q(diff_junit));
+  const Run diff = kCli.run("diff " + q(base) + " " + q(now) + " --json " + q(diff_json) +
+                            " --junit " + q(diff_junit));
   INFO(diff.out << diff.err);
   CHECK(diff.exit_code == 1);
   const json d = json::parse(slurp(diff_json));
@@ -356,21 +323,21 @@ TEST_CASE("check --baseline and diff: new collisions fail, fixed ones pass, iden
     }
   }
 
-  const Run back = run_ovoid("diff " + q(now) + " " + q(base) + " --json -");
+  const Run back = kCli.run("diff " + q(now) + " " + q(base) + " --json -");
   CHECK(back.exit_code == 0);
   const json fixed = json::parse(back.out);
   CHECK(fixed["regression"] == false);
   CHECK(fixed["animations"][0]["counts"]["fixed_collisions"] == changes.size());
   CHECK(fixed["animations"][0]["counts"]["new_collisions"] == 0);
 
-  const Run same = run_ovoid("diff " + q(now) + " " + q(now));
+  const Run same = kCli.run("diff " + q(now) + " " + q(now));
   CHECK(same.exit_code == 0);
   CHECK(same.out.find(": no change") != std::string::npos);
-  CHECK(run_ovoid("check " + q(clean) + " --baseline " + q(now)).exit_code == 0);
+  CHECK(kCli.run("check " + q(clean) + " --baseline " + q(now)).exit_code == 0);
 
   // Without a baseline, the JUnit case fails on the collisions themselves.
   const fs::path plain = dir / "plain.xml";
-  CHECK(run_ovoid("check " + q(hurt) + " --junit " + q(plain)).exit_code == 1);
+  CHECK(kCli.run("check " + q(hurt) + " --junit " + q(plain)).exit_code == 1);
   const ovoid::test::XmlDocument doc = junit_file(plain);
   const auto failures = doc.root->all("failure");
   REQUIRE(failures.size() == 1);
@@ -381,11 +348,12 @@ TEST_CASE("check --baseline and diff: new collisions fail, fixed ones pass, iden
 }
 
 TEST_CASE("diff and check --baseline reject what is not a report with exit code 2", "[cli][diff]") {
-  const fs::path dir = temp_dir() / "bad-diff";
+  const fs::path dir = kCli.path() / "bad-diff";
   fs::create_directories(dir);
   const fs::path good = dir / "good.json";
-  const fs::path clip = ovoid::test::write_text_file(dir, "swing.bvh", swing_clip(false));
-  REQUIRE(run_ovoid("check " + q(clip) + " --json " + q(good)).exit_code == 0);
+  const fs::path clip =
+      ovoid::test::write_text_file(dir, "swing.bvh", ovoid::test::swing_clip(false));
+  REQUIRE(kCli.run("check " + q(clip) + " --json " + q(good)).exit_code == 0);
   const fs::path not_json = ovoid::test::write_text_file(dir, "broken.json", "{\"version\": 1,");
   const fs::path not_report =
       ovoid::test::write_text_file(dir, "other.json", "{\"version\": 1, \"methods\": []}");
@@ -401,7 +369,7 @@ TEST_CASE("diff and check --baseline reject what is not a report with exit code 
         Case{"check " + q(clip) + " --baseline " + q(not_report), "other.json: field 'collisions'"},
         Case{"check " + q(clip) + " --depth-tolerance 1", "only with --baseline"}}) {
     CAPTURE(c.arguments);
-    const Run r = run_ovoid(c.arguments);
+    const Run r = kCli.run(c.arguments);
     CHECK(r.exit_code == 2);
     CHECK(r.out.empty());
     CHECK(r.err.find(c.message) != std::string::npos);
