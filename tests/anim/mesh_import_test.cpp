@@ -15,6 +15,7 @@
 #include "core/error.h"
 #include "core/fit.h"
 #include "tests/support/exact_enclosure.h"
+#include "tests/support/gltf_bytes.h"
 #include "tests/support/shared_data.h"
 
 // assimp 5.2's STL reader leaks two objects (2,464 bytes) when it throws on the truncated facet of
@@ -37,22 +38,6 @@ fs::path write_file(const std::string& name, const std::string& text) {
   return p;
 }
 
-std::string base64(const std::string& bytes) {
-  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    const uint32_t b0 = static_cast<unsigned char>(bytes[i]);
-    const uint32_t b1 = i + 1 < bytes.size() ? static_cast<unsigned char>(bytes[i + 1]) : 0;
-    const uint32_t b2 = i + 2 < bytes.size() ? static_cast<unsigned char>(bytes[i + 2]) : 0;
-    const uint32_t v = (b0 << 16) | (b1 << 8) | b2;
-    out += table[(v >> 18) & 63];
-    out += table[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? table[v & 63] : '=';
-  }
-  return out;
-}
-
 // A glTF 2.0 file with one tetrahedron mesh placed twice: under a parent node translated by
 // (10, 0, 0) with a child scaled by 2, and by a root node translated by (0, 5, 0).
 std::string tetrahedron_gltf() {
@@ -67,7 +52,7 @@ std::string tetrahedron_gltf() {
             {"name": "other", "mesh": 0, "translation": [0, 5, 0]}],
   "meshes": [{"name": "tetra", "primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
   "buffers": [{"byteLength": 72, "uri": "data:application/octet-stream;base64,)" +
-         base64(bytes) + R"("}],
+         ovoid::test::base64(bytes) + R"("}],
   "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 24}],
   "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 1]},
                 {"bufferView": 1, "componentType": 5123, "count": 12, "type": "SCALAR"}]})";

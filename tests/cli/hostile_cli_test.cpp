@@ -11,31 +11,22 @@
 #include <vector>
 
 #include "core/ellipsoid.h"
+#include "tests/support/cli_checks.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/exact_enclosure.h"
+#include "tests/support/gltf_bytes.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using ovoid::test::fails;
 using ovoid::test::Run;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("hostile_cli");
-}
-std::string write_file(const std::string& name, const std::string& text) {
-  return ovoid::test::write_text_file(temp_dir(), name, text).string();
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid_capped(temp_dir(), arguments);
-}
+constexpr ovoid::test::CliDir kCli{"hostile_cli"};
 
-/// Exit 2, nothing on stdout, every `wanted` piece in the message.
-void fails(const std::string& arguments, const std::vector<std::string>& wanted) {
-  const Run r = run_ovoid(arguments);
-  CAPTURE(arguments, r.err, r.exit_code);
-  CHECK(r.exit_code == 2);
-  CHECK(r.out.empty());
-  for (const std::string& w : wanted) CHECK(r.err.find(w) != std::string::npos);
+/// kCli.write's path as text: every case joins it into a command line.
+std::string write_file(const std::string& name, const std::string& text) {
+  return kCli.write(name, text).string();
 }
 
 /// Hips and a child Arm, 2 frames, the Frame Time as written.
@@ -47,31 +38,11 @@ std::string bvh_with_frame_time(const std::string& frame_time) {
          frame_time + "\n0 0 0 0 0 0\n10 0 0 0 0 0\n";
 }
 
-std::string base64(const std::string& bytes) {
-  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    uint32_t v = static_cast<uint32_t>(static_cast<uint8_t>(bytes[i])) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<uint32_t>(static_cast<uint8_t>(bytes[i + 1])) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<uint8_t>(bytes[i + 2]);
-    out += kDigits[(v >> 18) & 63];
-    out += kDigits[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
-  }
-  return out;
-}
-
 /// A three-node chain glTF whose animation translates the root at the key times given (under 1 KB
 /// for three keys): the 2*10^6 s clip of the issue.
 std::string long_gltf(const std::vector<float>& times) {
   const size_t n = times.size();
-  std::string bytes(n * 16, '\0');
-  std::memcpy(&bytes[0], times.data(), n * 4);
-  for (size_t k = 0; k < n; ++k) {
-    const float t[3] = {0.0f, 1.0f + 0.1f * static_cast<float>(k), 0.0f};
-    std::memcpy(&bytes[n * 4 + k * 12], t, 12);
-  }
+  const std::string bytes = ovoid::test::key_bytes(times);
   const nlohmann::json doc = {
       {"asset", {{"version", "2.0"}}},
       {"scene", 0},
@@ -82,7 +53,7 @@ std::string long_gltf(const std::vector<float>& times) {
         {{"name", "hand"}, {"translation", {0, 1, 0}}}}},
       {"buffers",
        {{{"byteLength", bytes.size()},
-         {"uri", "data:application/octet-stream;base64," + base64(bytes)}}}},
+         {"uri", "data:application/octet-stream;base64," + ovoid::test::base64(bytes)}}}},
       {"bufferViews",
        {{{"buffer", 0}, {"byteLength", 4 * n}},
         {{"buffer", 0}, {"byteOffset", 4 * n}, {"byteLength", 12 * n}}}},
@@ -140,7 +111,7 @@ std::string stl_of(const Tetra& t) {
 /// The ellipsoids of `ovoid fit FILE --method all --json -`; each must hold every vertex of t as
 /// written, exactly (rational arithmetic, tests/support/exact_enclosure.h).
 void fits_hold(const std::string& file, const Tetra& t) {
-  const Run r = run_ovoid("fit " + file + " --method all --json -");
+  const Run r = kCli.run_capped("fit " + file + " --method all --json -");
   CAPTURE(file, r.err);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(r.out);
@@ -175,19 +146,19 @@ std::string clap_scene(const std::string& name, const std::string& key_json) {
 TEST_CASE("a check whose work passes --max-work is refused at once, naming the figure",
           "[cli][hostile]") {
   const std::string clip = write_file("long.gltf", long_gltf({0.0f, 1.0f, 2e6f}));
-  const std::string json = (temp_dir() / "long_report.json").string();
-  fails("check " + clip + " --json " + json,
+  const std::string json = (kCli.path() / "long_report.json").string();
+  fails(kCli, "check " + clip + " --json " + json,
         {"long.gltf: 60000001 frames (0:60000000 at 30 fps) x 2 units a frame",
          "about 1.2e+08 units of work, more than --max-work (1e+08", "raise --max-work"});
   CHECK(!fs::exists(json));
   // Within the cap: the same clip's first frames, and the whole clip with the cap raised to what
   // the figure says is needed is accepted by the estimate (checked here on a part only).
-  const Run part = run_ovoid("check " + clip + " --frames 0:100 --json -");
+  const Run part = kCli.run_capped("check " + clip + " --frames 0:100 --json -");
   CHECK(part.exit_code == 0);
   CHECK(nlohmann::json::parse(part.out)["frames"] == 101);
-  fails("check " + clip + " --frames 0:100 --max-work 100",
+  fails(kCli, "check " + clip + " --frames 0:100 --max-work 100",
         {"long.gltf: 101 frames (0:100 at 30 fps) x 2 units a frame", "--max-work (100"});
-  fails("check " + clip + " --max-work 0", {"option '--max-work'", "must be >= 1"});
+  fails(kCli, "check " + clip + " --max-work 0", {"option '--max-work'", "must be >= 1"});
 }
 
 TEST_CASE("a BVH Frame Time outside 1e-6 s to 3600 s is an error naming its line",
@@ -196,11 +167,12 @@ TEST_CASE("a BVH Frame Time outside 1e-6 s to 3600 s is an error naming its line
   for (const char* t : {"1e39", "1e-300", "3601", "9e-7"}) {
     const std::string clip = write_file(std::string("ft_") + t + ".bvh", bvh_with_frame_time(t));
     CAPTURE(t);
-    fails("check " + clip, {"ft_" + std::string(t) + ".bvh:18: field 'Frame Time'",
-                            "must be from 1e-06 s", std::string("(got ") + t + ")"});
+    fails(kCli, "check " + clip,
+          {"ft_" + std::string(t) + ".bvh:18: field 'Frame Time'", "must be from 1e-06 s",
+           std::string("(got ") + t + ")"});
   }
-  const Run ok =
-      run_ovoid("check " + write_file("ft_ok.bvh", bvh_with_frame_time("3600")) + " --json -");
+  const Run ok = kCli.run_capped("check " + write_file("ft_ok.bvh", bvh_with_frame_time("3600")) +
+                                 " --json -");
   CHECK(ok.exit_code == 0);
 }
 
@@ -217,23 +189,24 @@ TEST_CASE("far-away meshes are fitted in double or refused with the precision na
     fits_hold(write_file(stem + ".off", off_of(t)), t);
     fits_hold(write_file(stem + ".ply", ply_of(t)), t);
     fits_hold(write_file(stem + ".obj", obj_of(t)), t);
-    fails("fit " + write_file(stem + ".stl", stl_of(t)),
+    fails(kCli, "fit " + write_file(stem + ".stl", stl_of(t)),
           {stem + ".stl: vertices up to", "assimp reads this format in single precision",
            "OBJ, OFF or ASCII PLY"});
   }
   // An ASCII PLY whose vertices lack z went to assimp, which leaked its scene (fuzz_mesh).
   std::string no_z = ply_of(tetra_at("0", "1"));
   no_z.replace(no_z.find("property double z"), 17, "property double w");
-  fails("fit " + write_file("no_z.ply", no_z),
+  fails(kCli, "fit " + write_file("no_z.ply", no_z),
         {"no_z.ply:3: field 'element vertex': the vertices need scalar properties x, y and z"});
   std::string twice = ply_of(tetra_at("0", "1"));
   twice.replace(twice.find("element vertex"), 0, "format ascii 1.0\n");
-  fails("fit " + write_file("twice.ply", twice), {"twice.ply:3: field 'format': given twice"});
+  fails(kCli, "fit " + write_file("twice.ply", twice),
+        {"twice.ply:3: field 'format': given twice"});
   const Tetra far = tetra_at("1000000000000000", "1000000000000001");
   for (const std::string& file :
        {write_file("tetra_1e15.off", off_of(far)), write_file("tetra_1e15.obj", obj_of(far))}) {
-    const std::string json = (temp_dir() / "far_fit.json").string();
-    fails("fit " + file + " --json " + json,
+    const std::string json = (kCli.path() / "far_fit.json").string();
+    fails(kCli, "fit " + file + " --json " + json,
           {"tetra_1e15.", "double precision rounds them by up to", "move them nearer the origin"});
     CHECK(!fs::exists(json));
   }
@@ -244,15 +217,18 @@ TEST_CASE("far-away meshes are fitted in double or refused with the precision na
 // file said inf.
 TEST_CASE("meshes beyond the fits' range are refused with the range named", "[cli][hostile][fit]") {
   const std::string rows = "0 0 0\n1e200 0 0\n0 1e200 0\n0 0 1e200\n";
-  fails("fit " +
+  fails(kCli,
+        "fit " +
             write_file("huge.off", "OFF\n4 4 6\n" + rows + "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
         {"huge.off: mesh 'huge.off': fit: points: they lie up to 1e+200 from the origin",
          "outside 1e-100 to 1e+100", "rescale the mesh"});
-  fails("fit " + write_file("tiny.off",
+  fails(kCli,
+        "fit " + write_file("tiny.off",
                             "OFF\n4 4 6\n0 0 0\n1e-200 0 0\n0 1e-200 0\n0 0 1e-200\n"
                             "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"),
         {"tiny.off: mesh 'tiny.off': fit: points:", "outside 1e-100 to 1e+100"});
-  fails("fit " + write_file("huge.stl",
+  fails(kCli,
+        "fit " + write_file("huge.stl",
                             "solid t\nfacet normal 0 0 0\nouter loop\nvertex 0 0 0\n"
                             "vertex 1e200 0 0\nvertex 0 1e200 0\nendloop\nendfacet\n"
                             "endsolid t\n"),
@@ -263,14 +239,15 @@ TEST_CASE("meshes beyond the fits' range are refused with the range named", "[cl
 TEST_CASE("a scene placement far beyond its ellipsoids' size is an error naming the key",
           "[cli][hostile][scene]") {
   // 1e20 cm: the world centres round to multiples of 16384 cm; both collisions vanished.
-  fails("check " + clap_scene("far.json", "\"placement\": {\"translation\": [1e20, 0, 0]}"),
+  fails(kCli, "check " + clap_scene("far.json", "\"placement\": {\"translation\": [1e20, 0, 0]}"),
         {"far.json: key 'characters[0].placement.translation'", "a translation of 1e+20",
          "place the characters nearer the origin"});
   // 1e6 cm away, the same answer as at the origin.
-  const Run near = run_ovoid(
+  const Run near = kCli.run_capped(
       "check " + clap_scene("near.json", "\"placement\": {\"translation\": [1e6, 0, 0]}") +
       " --json -");
-  const Run origin = run_ovoid("check " + clap_scene("origin.json", "\"scale\": 1") + " --json -");
+  const Run origin =
+      kCli.run_capped("check " + clap_scene("origin.json", "\"scale\": 1") + " --json -");
   REQUIRE(near.exit_code == origin.exit_code);
   const nlohmann::json a = nlohmann::json::parse(near.out), b = nlohmann::json::parse(origin.out);
   REQUIRE(a["collisions"].size() == b["collisions"].size());
@@ -282,14 +259,15 @@ TEST_CASE("a scene placement far beyond its ellipsoids' size is an error naming 
 TEST_CASE("a scene scale outside 1e-9 to 1e9 is an error naming the key", "[cli][hostile][scene]") {
   // --clearance 1e308 was "ellipsoid: semi-axes must be finite" without the option: the boxes
   // grown by it overflow, and every pair is a near miss (the clap still collides: exit 1).
-  const Run wide =
-      run_ovoid("check " + clap_scene("wide.json", "\"scale\": 1") + " --clearance 1e308 --json -");
+  const Run wide = kCli.run_capped("check " + clap_scene("wide.json", "\"scale\": 1") +
+                                   " --clearance 1e308 --json -");
   CHECK(wide.exit_code == 1);
   CHECK(!nlohmann::json::parse(wide.out)["near_misses"].empty());
   // 1e300 printed depth 'inf' with exit 1; 1e-200 an infinite quaternion without the key.
   for (const char* scale : {"1e300", "1e-200"}) {
     CAPTURE(scale);
-    fails("check " + clap_scene(std::string("scale_") + scale + ".json",
+    fails(kCli,
+          "check " + clap_scene(std::string("scale_") + scale + ".json",
                                 std::string("\"scale\": ") + scale),
           {"key 'characters[0].scale'", "must be from 1e-09 to 1e+09"});
   }
@@ -305,8 +283,8 @@ TEST_CASE("render draws pairs of any finite size", "[cli][hostile][render]") {
                  "0,0,0,1,0,0,0,1e-300,1e-300,1e-300,3e-300,0,0,1,0,0,0,1e-300,1e-300,1e-300\n"
                  "0,0,0,1,0,0,0,1e-300,1e-300,1e-300,1.5e-300,0,0,1,0,0,0,1e-300,1e-300,1e-300\n"
                  "1e300,0,0,1,0,0,0,1e299,1e299,1e299,1.3e300,0,0,1,0,0,0,1e299,1e299,1e299\n");
-  const std::string out = (temp_dir() / "tiny_out").string();
-  const Run r = run_ovoid("render " + csv + " --out " + out + " --json -");
+  const std::string out = (kCli.path() / "tiny_out").string();
+  const Run r = kCli.run_capped("render " + csv + " --out " + out + " --json -");
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(r.out);

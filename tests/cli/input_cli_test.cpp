@@ -13,30 +13,17 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/cli_checks.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/gltf_bytes.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using ovoid::test::fails;
 using ovoid::test::Run;
 
-fs::path temp_dir() {
-  return ovoid::test::process_temp_dir("input_cli");
-}
-fs::path write_file(const std::string& name, const std::string& text) {
-  return ovoid::test::write_text_file(temp_dir(), name, text);
-}
-Run run_ovoid(const std::string& arguments) {
-  return ovoid::test::run_ovoid_capped(temp_dir(), arguments);
-}
-
-void fails(const std::string& arguments, const std::vector<std::string>& wanted) {
-  const Run r = run_ovoid(arguments);
-  CAPTURE(arguments, r.err, r.exit_code);
-  CHECK(r.exit_code == 2);
-  CHECK(r.out.empty());
-  for (const std::string& w : wanted) CHECK(r.err.find(w) != std::string::npos);
-}
+constexpr ovoid::test::CliDir kCli{"input_cli"};
 
 std::string tetra_ply(const std::string& last_face) {
   return "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
@@ -68,39 +55,13 @@ nlohmann::json comparable(const std::string& out) {
   return doc;
 }
 
-std::string base64(const std::string& bytes) {
-  static const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    uint32_t v = static_cast<uint8_t>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<uint8_t>(bytes[i + 1]) << 8;
-    if (i + 2 < bytes.size()) v |= static_cast<uint8_t>(bytes[i + 2]);
-    out += kDigits[(v >> 18) & 63];
-    out += kDigits[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kDigits[(v >> 6) & 63] : '=';
-    out += i + 2 < bytes.size() ? kDigits[v & 63] : '=';
-  }
-  return out;
-}
-
-/// The buffer of animated_gltf: key times, then one translation (3 floats) per key.
-std::string key_bytes(const std::vector<float>& times) {
-  std::string bytes(times.size() * 16, '\0');
-  std::memcpy(bytes.data(), times.data(), times.size() * 4);
-  for (size_t k = 0; k < times.size(); ++k) {
-    const float t[3] = {0.0f, 1.0f + 0.1f * static_cast<float>(k), 0.0f};
-    std::memcpy(bytes.data() + times.size() * 4 + k * 12, t, 12);
-  }
-  return bytes;
-}
-
 /// A three-node glTF (a chain "root", "arm", "hand"), "root" and "arm" translated by the animation
 /// "wave" at the key times given; the buffer a data: URI (GLB: no URI, the BIN chunk).
 nlohmann::json animated_gltf(const std::vector<float>& times, bool glb = false) {
-  const std::string bytes = key_bytes(times);
+  const std::string bytes = ovoid::test::key_bytes(times);
   const size_t n = times.size();
   nlohmann::json buffer = {{"byteLength", bytes.size()}};
-  if (!glb) buffer["uri"] = "data:application/octet-stream;base64," + base64(bytes);
+  if (!glb) buffer["uri"] = "data:application/octet-stream;base64," + ovoid::test::base64(bytes);
   return {{"asset", {{"version", "2.0"}}},
           {"scene", 0},
           {"scenes", {{{"nodes", {0}}}}},
@@ -140,7 +101,7 @@ std::string glb(const nlohmann::json& doc, std::string bin) {
 }
 
 void passes(const std::string& arguments) {
-  const Run r = run_ovoid(arguments);
+  const Run r = kCli.run_capped(arguments);
   CAPTURE(arguments, r.err);
   CHECK(r.exit_code == 0);
 }
@@ -149,21 +110,23 @@ void passes(const std::string& arguments) {
 // A face indexing a vertex that does not exist: assimp passes the index on, and ovoid's mesh
 // builder read past its array (a segfault for 999999, a wrong volume for 7); OFF's accepted both.
 TEST_CASE("mesh faces must index vertices of the file", "[cli][input]") {
-  fails("fit " + write_file("far.ply", tetra_ply("3 1 2 999999")).string(),
+  fails(kCli, "fit " + kCli.write("far.ply", tetra_ply("3 1 2 999999")).string(),
         {"far.ply:17", "not the index of a vertex", "999999"});
-  fails("fit " + write_file("near.ply", tetra_ply("3 1 2 7")).string(),
+  fails(kCli, "fit " + kCli.write("near.ply", tetra_ply("3 1 2 7")).string(),
         {"near.ply:17", "not the index of a vertex"});
-  fails("fit " + write_file("near.off", tetra_off("3 1 2 99")).string(),
+  fails(kCli, "fit " + kCli.write("near.off", tetra_off("3 1 2 99")).string(),
         {"near.off:10", "face 3", "'99'"});
-  fails("fit " + write_file("far.off", tetra_off("3 1 2 99999999")).string(),
+  fails(kCli, "fit " + kCli.write("far.off", tetra_off("3 1 2 99999999")).string(),
         {"far.off:10", "'99999999'"});
-  CHECK(run_ovoid("fit " + write_file("good.ply", tetra_ply("3 1 2 3")).string()).exit_code == 0);
-  CHECK(run_ovoid("fit " + write_file("good.off", tetra_off("3 1 2 3")).string()).exit_code == 0);
+  CHECK(kCli.run_capped("fit " + kCli.write("good.ply", tetra_ply("3 1 2 3")).string()).exit_code ==
+        0);
+  CHECK(kCli.run_capped("fit " + kCli.write("good.off", tetra_off("3 1 2 3")).string()).exit_code ==
+        0);
 }
 
 // A list count of 4e9 made assimp reserve it: std::bad_alloc, no line.
 TEST_CASE("a PLY list count larger than its line is an error naming the line", "[cli][input]") {
-  fails("fit " + write_file("count.ply", tetra_ply("4000000000 1 2 3")).string(),
+  fails(kCli, "fit " + kCli.write("count.ply", tetra_ply("4000000000 1 2 3")).string(),
         {"count.ply:17", "list count '4000000000'"});
 }
 
@@ -174,13 +137,14 @@ TEST_CASE("a BVH is validated whatever its name", "[cli][input]") {
   for (int i = 1; i < 30000; ++i) deep += "JOINT J" + std::to_string(i) + "\n{\nOFFSET 0 1 0\n";
   for (int i = 0; i < 30000; ++i) deep += "}\n";
   deep += "MOTION\nFrames: 1\nFrame Time: 0.5\n0\n";
-  fails("check " + write_file("clip.txt", deep).string(), {"clip.txt:", "nested deeper than"});
-  fails("fit " + write_file("deep", deep).string(), {"deep:", "nested deeper than"});
+  fails(kCli, "check " + kCli.write("clip.txt", deep).string(),
+        {"clip.txt:", "nested deeper than"});
+  fails(kCli, "fit " + kCli.write("deep", deep).string(), {"deep:", "nested deeper than"});
   // The same valid clip answers the same under both names (End Sites are not bones).
   const Run bvh =
-      run_ovoid("check --json - " + write_file("arm.bvh", two_joint_bvh("Arm")).string());
+      kCli.run_capped("check --json - " + kCli.write("arm.bvh", two_joint_bvh("Arm")).string());
   const Run txt =
-      run_ovoid("check --json - " + write_file("arm.txt", two_joint_bvh("Arm")).string());
+      kCli.run_capped("check --json - " + kCli.write("arm.txt", two_joint_bvh("Arm")).string());
   CHECK(bvh.exit_code == txt.exit_code);
   REQUIRE(bvh.exit_code == 0);
   CHECK(comparable(bvh.out) == comparable(txt.out));
@@ -188,7 +152,7 @@ TEST_CASE("a BVH is validated whatever its name", "[cli][input]") {
 
 // Two joints named alike: assimp applied the second's motion to the first.
 TEST_CASE("duplicate BVH joint names are an error naming both lines", "[cli][input]") {
-  fails("check " + write_file("twice.bvh", two_joint_bvh("Hips")).string(),
+  fails(kCli, "check " + kCli.write("twice.bvh", two_joint_bvh("Hips")).string(),
         {"twice.bvh:6", "'Hips' is used twice (lines 2 and 6)"});
 }
 
@@ -200,7 +164,7 @@ TEST_CASE("a BVH with a UTF-8 byte order mark or CR-only line ends reads as its 
   std::string cr = lf;
   for (char& c : cr) c = c == '\n' ? '\r' : c;
   const auto report = [](const std::string& name, const std::string& text) {
-    const Run r = run_ovoid("check --json - " + write_file(name, text).string());
+    const Run r = kCli.run_capped("check --json - " + kCli.write(name, text).string());
     CAPTURE(name, r.err);
     CHECK(r.exit_code == 0);
     return r.exit_code == 0 ? comparable(r.out) : nlohmann::json();
@@ -214,46 +178,47 @@ TEST_CASE("a BVH with a UTF-8 byte order mark or CR-only line ends reads as its 
 // A buffer "uri": "/etc/passwd" or "../../../../etc/passwd" was read as animation data (exit 0).
 // External URIs resolve inside the asset's folder, to regular files; data: URIs are checked.
 TEST_CASE("glTF external URIs must stay inside the asset's folder", "[cli][input][gltf]") {
-  const fs::path folder = temp_dir() / "asset";
+  const fs::path folder = kCli.path() / "asset";
   fs::create_directories(folder / "sub");
-  const std::string bytes = key_bytes({0.0f, 0.5f});
+  const std::string bytes = ovoid::test::key_bytes({0.0f, 0.5f});
   std::ofstream(folder / "keys.bin", std::ios::binary) << bytes;
   const auto with_uri = [&](const std::string& name, const std::string& uri) {
     nlohmann::json doc = animated_gltf({0.0f, 0.5f});
     doc["buffers"][0]["uri"] = uri;
-    return write_file("asset/" + name, doc.dump()).string();
+    return kCli.write("asset/" + name, doc.dump()).string();
   };
   passes("check " + with_uri("inside.gltf", "keys.bin"));
   passes("check " + with_uri("inside_dot.gltf", "sub/../keys.bin"));
-  fails("check " + with_uri("abs.gltf", "/etc/passwd"),
+  fails(kCli, "check " + with_uri("abs.gltf", "/etc/passwd"),
         {"abs.gltf: buffers[0].uri", "'/etc/passwd' is an absolute path"});
-  fails("check " + with_uri("up.gltf", "../../../../etc/passwd"),
+  fails(kCli, "check " + with_uri("up.gltf", "../../../../etc/passwd"),
         {"up.gltf: buffers[0].uri", "points outside the asset's folder"});
-  fails("check " + with_uri("up_pct.gltf", "%2e%2e/%2e%2e/%2e%2e/%2e%2e/etc/passwd"),
+  fails(kCli, "check " + with_uri("up_pct.gltf", "%2e%2e/%2e%2e/%2e%2e/%2e%2e/etc/passwd"),
         {"up_pct.gltf: buffers[0].uri", "outside the asset's folder"});
   // assimp reads a glTF under any name: the same checks, by content.
-  fails("check " + with_uri("up.txt", "../../../../etc/passwd"),
+  fails(kCli, "check " + with_uri("up.txt", "../../../../etc/passwd"),
         {"up.txt: buffers[0].uri", "points outside the asset's folder"});
-  fails("check " + with_uri("up", "../../../../etc/passwd"),
+  fails(kCli, "check " + with_uri("up", "../../../../etc/passwd"),
         {"up: buffers[0].uri", "points outside the asset's folder"});
-  fails("check " + with_uri("scheme.gltf", "file:///etc/passwd"),
+  fails(kCli, "check " + with_uri("scheme.gltf", "file:///etc/passwd"),
         {"scheme.gltf: buffers[0].uri", "URI scheme"});
-  fails("check " + with_uri("dir.gltf", "sub"), {"dir.gltf: buffers[0].uri", "not a regular file"});
+  fails(kCli, "check " + with_uri("dir.gltf", "sub"),
+        {"dir.gltf: buffers[0].uri", "not a regular file"});
   std::error_code ec;
   fs::remove(folder / "passwd", ec);
   fs::create_symlink("/etc/passwd", folder / "passwd");
-  fails("check " + with_uri("link.gltf", "passwd"),
+  fails(kCli, "check " + with_uri("link.gltf", "passwd"),
         {"link.gltf: buffers[0].uri", "resolves outside the asset's folder"});
   nlohmann::json image = animated_gltf({0.0f, 0.5f});
   image["images"] = {{{"uri", "/dev/zero"}}};
-  fails("check " + write_file("asset/image.gltf", image.dump()).string(),
+  fails(kCli, "check " + kCli.write("asset/image.gltf", image.dump()).string(),
         {"image.gltf: images[0].uri", "absolute path"});
   // data: URIs: base64, the payload's length that of the buffer.
   nlohmann::json short_data = animated_gltf({0.0f, 0.5f});
   short_data["buffers"][0]["byteLength"] = 64;
-  fails("check " + write_file("asset/short.gltf", short_data.dump()).string(),
+  fails(kCli, "check " + kCli.write("asset/short.gltf", short_data.dump()).string(),
         {"short.gltf: buffers[0].uri", "holds 32 bytes but byteLength is 64"});
-  fails("check " + with_uri("b64.gltf", "data:application/octet-stream;base64,A*AA"),
+  fails(kCli, "check " + with_uri("b64.gltf", "data:application/octet-stream;base64,A*AA"),
         {"b64.gltf: buffers[0].uri", "not valid base64"});
 }
 
@@ -261,78 +226,80 @@ TEST_CASE("glTF external URIs must stay inside the asset's folder", "[cli][input
 // suitable reader found". The header and chunks are checked against the file first.
 TEST_CASE("GLB header and chunk lengths are checked against the file", "[cli][input][gltf]") {
   const std::vector<float> times = {0.0f, 0.5f};
-  const std::string good = glb(animated_gltf(times, true), key_bytes(times));
-  passes("check " + write_file("good.glb", good).string());
+  const std::string good = glb(animated_gltf(times, true), ovoid::test::key_bytes(times));
+  passes("check " + kCli.write("good.glb", good).string());
   std::string huge = good;
   const std::string claim = le32(0x7ffffff0);
   huge.replace(12, 4, claim);
-  fails("check " + write_file("huge.glb", huge).string(),
+  fails(kCli, "check " + kCli.write("huge.glb", huge).string(),
         {"huge.glb: GLB chunk 0", "length 2147483632 runs past the end of the file"});
   std::string length = good;
   length.replace(8, 4, le32(0x7ffffff0));
-  fails("check " + write_file("length.glb", length).string(),
+  fails(kCli, "check " + kCli.write("length.glb", length).string(),
         {"length.glb: GLB header", "is not the file size"});
   std::string version = good;
   version.replace(4, 4, le32(1));
-  fails("check " + write_file("v1.glb", version).string(), {"v1.glb: GLB header", "version 1"});
+  fails(kCli, "check " + kCli.write("v1.glb", version).string(),
+        {"v1.glb: GLB header", "version 1"});
   std::string odd = good;
   odd.replace(12, 4, le32(static_cast<uint32_t>(good.size() - 20 - 1)));
-  fails("check " + write_file("odd.glb", odd).string(),
+  fails(kCli, "check " + kCli.write("odd.glb", odd).string(),
         {"odd.glb: GLB chunk 0", "not a multiple of 4"});
   // A GLB under another name is read as a GLB (assimp detects it by its magic).
-  fails("check " + write_file("huge.bin", huge).string(), {"huge.bin: GLB chunk 0"});
+  fails(kCli, "check " + kCli.write("huge.bin", huge).string(), {"huge.bin: GLB chunk 0"});
 }
 
 // Decreasing key times, an out-of-range sampler, "MAGIC" interpolation and children [-1] were
 // accepted; a 100,000-node chain crashed assimp's recursion.
 TEST_CASE("glTF animations and nodes must be valid", "[cli][input][gltf]") {
-  passes("check " + write_file("ok.gltf", animated_gltf({0.0f, 0.5f, 1.0f}).dump()).string());
-  fails("check " + write_file("equal.gltf", animated_gltf({0.0f, 0.5f, 0.5f}).dump()).string(),
+  passes("check " + kCli.write("ok.gltf", animated_gltf({0.0f, 0.5f, 1.0f}).dump()).string());
+  fails(kCli,
+        "check " + kCli.write("equal.gltf", animated_gltf({0.0f, 0.5f, 0.5f}).dump()).string(),
         {"equal.gltf: animations[0] 'wave': channels[0]", "input accessors[0]",
          "key time 2 (0.500000 s) is not after key time 1", "strictly increasing"});
-  fails("check " + write_file("down.gltf", animated_gltf({0.0f, 1.0f, 0.5f}).dump()).string(),
+  fails(kCli, "check " + kCli.write("down.gltf", animated_gltf({0.0f, 1.0f, 0.5f}).dump()).string(),
         {"down.gltf: animations[0] 'wave': channels[0]", "key time 2"});
   nlohmann::json sampler = animated_gltf({0.0f, 0.5f});
   sampler["animations"][0]["channels"][0]["sampler"] = 5;
-  fails("check " + write_file("sampler.gltf", sampler.dump()).string(),
+  fails(kCli, "check " + kCli.write("sampler.gltf", sampler.dump()).string(),
         {"sampler.gltf: animations[0] 'wave': channels[0].sampler",
          "5 is not an index of animations[0].samplers (1 entries)"});
   nlohmann::json magic = animated_gltf({0.0f, 0.5f});
   magic["animations"][0]["samplers"][0]["interpolation"] = "MAGIC";
-  fails("check " + write_file("magic.gltf", magic.dump()).string(),
+  fails(kCli, "check " + kCli.write("magic.gltf", magic.dump()).string(),
         {"magic.gltf: animations[0] 'wave': samplers[0].interpolation",
          "'MAGIC' is not LINEAR, STEP or CUBICSPLINE"});
   nlohmann::json minus = animated_gltf({0.0f, 0.5f});
   minus["nodes"][0]["children"] = {-1};
-  fails("check " + write_file("minus.gltf", minus.dump()).string(),
+  fails(kCli, "check " + kCli.write("minus.gltf", minus.dump()).string(),
         {"minus.gltf: nodes[0].children[0]", "-1 is not an index of nodes (3 entries)"});
   nlohmann::json past = animated_gltf({0.0f, 0.5f});
   past["nodes"][0]["children"] = {7};
-  fails("check " + write_file("past.gltf", past.dump()).string(),
+  fails(kCli, "check " + kCli.write("past.gltf", past.dump()).string(),
         {"past.gltf: nodes[0].children[0]", "7 is not an index of nodes"});
   nlohmann::json cycle = animated_gltf({0.0f, 0.5f});
   cycle["nodes"][1]["children"] = {0};
-  fails("check " + write_file("cycle.gltf", cycle.dump()).string(),
+  fails(kCli, "check " + kCli.write("cycle.gltf", cycle.dump()).string(),
         {"cycle.gltf: nodes[", "cycle"});
   nlohmann::json chain = animated_gltf({0.0f, 0.5f});
   for (int i = 1; i < 100000; ++i) {
     chain["nodes"][i] = {{"name", "n" + std::to_string(i)}};
     if (i + 1 < 100000) chain["nodes"][i]["children"] = {i + 1};
   }
-  fails("check " + write_file("chain.gltf", chain.dump()).string(),
+  fails(kCli, "check " + kCli.write("chain.gltf", chain.dump()).string(),
         {"chain.gltf: nodes[", "nested deeper than 1000 levels"});
 }
 
 // `render --all --fps 1e8` on a 0.5 s clip: 5*10^7 frames (under check's 10^8 cap), 3.8 GB in
 // 16 s, then std::bad_alloc. render draws at most anim::kMaxRenderFrames (10,000) frames.
 TEST_CASE("ovoid render draws at most 10,000 frames", "[cli][input][render]") {
-  const std::string clip = write_file("render.bvh", two_joint_bvh("Arm")).string();
-  const std::string out = (temp_dir() / "render_out").string();
-  fails("render " + clip + " --out " + out + " --all --fps 1e8",
+  const std::string clip = kCli.write("render.bvh", two_joint_bvh("Arm")).string();
+  const std::string out = (kCli.path() / "render_out").string();
+  fails(kCli, "render " + clip + " --out " + out + " --all --fps 1e8",
         {"option '--all': 50000001 frames to draw (frames 0:50000000 at 1e+08 fps)",
          "more than ovoid render draws (10000)", "--frames A:B"});
   CHECK(!fs::exists(out));
-  fails("render " + clip + " --out " + out + " --frames 0:10000 --fps 1e8",
+  fails(kCli, "render " + clip + " --out " + out + " --frames 0:10000 --fps 1e8",
         {"option '--frames': 10001 frames to draw"});
   passes("render " + clip + " --out " + out + " --all --fps 4");
 }
