@@ -15,17 +15,19 @@
 #include "anim/scene.h"
 #include "core/classify.h"
 #include "tests/support/shared_data.h"
+#include "tests/support/two_bone_arm.h"
 
 namespace {
 
 using namespace ovoid::anim;
 
-// The two-bone arm. A torso ellipsoid T with radii D = (3, 6, 2) at the origin; a shoulder at
-// (4, 5, 0); upper arm 3 long down to the elbow, forearm 3 long. The shoulder turns the arm inward
-// by φ about z (rotation Rz(-φ)) and the elbow turns back by Rz(+φ), so the forearm stays
-// vertical: its ellipsoid, radii k·D with k = 1/4 and axes aligned with T's, is T scaled by k and
-// moved to c(φ) = (4 - 3 sin φ, 3.5 - 3 cos φ, 0). Two aligned ellipsoids E and c + kE meet iff
-// c ∈ E - kE = (1 + k)E, i.e. iff |D⁻¹ c(φ)| <= 1 + k — the hand computation below.
+// The two-bone arm (tests/support/two_bone_arm.h). A torso ellipsoid T with radii D = (3, 6, 2) at
+// the origin; a shoulder at (4, 5, 0); upper arm 3 long down to the elbow, forearm 3 long. The
+// shoulder turns the arm inward by φ about z (rotation Rz(-φ)) and the elbow turns back by Rz(+φ),
+// so the forearm stays vertical: its ellipsoid, radii k·D with k = 1/4 and axes aligned with T's,
+// is T scaled by k and moved to c(φ) = (4 - 3 sin φ, 3.5 - 3 cos φ, 0). Two aligned ellipsoids E
+// and c + kE meet iff c ∈ E - kE = (1 + k)E, i.e. iff |D⁻¹ c(φ)| <= 1 + k — the hand computation
+// below.
 constexpr double kFps = 30.0;
 constexpr int kFrames = 61;
 constexpr double kMaxAngle = 60.0 * M_PI / 180.0;
@@ -43,50 +45,9 @@ double forearm_gap(int frame) {
 }
 
 Scene arm_scene(const Eigen::Vector3d& translation, const Eigen::Quaterniond& rotation) {
-  SceneCharacter c;
-  c.name = "arm";
-  c.translation = translation;
-  c.rotation = rotation;
-  Skeleton& s = c.character.skeleton;
-  auto add = [&](const std::string& name, int parent, const Eigen::Vector3d& offset) {
-    Joint j;
-    j.name = name;
-    j.parent = parent;
-    j.rest.translation = offset;
-    s.joints.push_back(j);
-  };
-  add("Torso", -1, {0, 0, 0});
-  add("Shoulder", 0, {4, 5, 0});
-  add("Elbow", 1, {0, -3, 0});
-  add("EndSite_Elbow", 2, {0, -3, 0});
-  c.character.is_bone = {1, 1, 1, 0};
-  c.character.is_end_site = {0, 0, 0, 1};
-  Clip& clip = c.clip_data;
-  clip.fps = kFps;
-  clip.duration = (kFrames - 1) / kFps;
-  clip.tracks.resize(4);
-  for (int k = 0; k < kFrames; ++k) {
-    const double t = k / kFps, phi = fold_angle(k);
-    clip.tracks[1].rotation.times.push_back(t);
-    clip.tracks[1].rotation.values.push_back(
-        Eigen::Quaterniond(Eigen::AngleAxisd(-phi, Eigen::Vector3d::UnitZ())));
-    clip.tracks[2].rotation.times.push_back(t);
-    clip.tracks[2].rotation.values.push_back(
-        Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ())));
-  }
-  c.clip_data = clip;
-  RigEllipsoid torso{"Torso", 0, {0, 0, 0}, Eigen::Quaterniond::Identity(), {3, 6, 2}};
-  RigEllipsoid upper{"UpperArm", 1, {0, -1.5, 0}, Eigen::Quaterniond::Identity(), {0.2, 1.6, 0.2}};
-  RigEllipsoid fore{"ForeArm",
-                    2,
-                    {0, -1.5, 0},
-                    Eigen::Quaterniond::Identity(),
-                    kScale * Eigen::Vector3d(3, 6, 2)};
-  c.rig.ellipsoids = {torso, upper, fore};
-  Scene scene;
-  scene.path = "arm";
-  scene.characters.push_back(c);
-  return scene;
+  std::vector<ovoid::test::ArmKey> keys;
+  for (int k = 0; k < kFrames; ++k) keys.push_back({k / kFps, fold_angle(k)});
+  return ovoid::test::two_bone_arm(kFps, (kFrames - 1) / kFps, keys, kScale, translation, rotation);
 }
 
 const PairSummary* find_pair(const CheckResult& r, const std::string& a, const std::string& b) {

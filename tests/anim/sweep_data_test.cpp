@@ -8,6 +8,7 @@
 #include "anim/check.h"
 #include "anim/scene.h"
 #include "anim/sweep.h"
+#include "tests/support/moved_point.h"
 #include "tests/support/shared_data.h"
 
 namespace {
@@ -27,6 +28,21 @@ std::map<std::pair<std::string, std::string>, Times> times_by_pair(const CheckRe
   }
   return out;
 }
+
+/// A shared clip's first scene, its ellipsoids, and a sweep stage over every pair of them at the
+/// clip's rate; skips the test (exit 77) when the clip is absent.
+struct ClipStage {
+  Scene scene;
+  std::vector<SceneEllipsoid> ellipsoids;
+  double fps;
+  SweepStage stage;
+  explicit ClipStage(const std::string& name)
+      : scene(scenes_from_clip(ovoid::test::shared_data(name), "").at(0)),
+        ellipsoids(scene_ellipsoids(scene)),
+        fps(scene.characters[0].clip_data.fps),
+        stage(
+            scene, ellipsoids, [](int, int) { return true; }, fps, 0) {}
+};
 
 bool inside(const Times& times, double t, double slack) {
   for (const auto& i : times) {
@@ -108,32 +124,22 @@ TEST_CASE(
   const std::string name = GENERATE(as<std::string>{}, "cmu_01_01_forward_jumps.bvh",
                                     "cmu_60_10_salsa_lead_scaled.bvh", "boxing_toes.bvh");
   CAPTURE(name);
-  const Scene scene = scenes_from_clip(ovoid::test::shared_data(name), "").at(0);
-  const std::vector<SceneEllipsoid> ellipsoids = scene_ellipsoids(scene);
-  const double fps = scene.characters[0].clip_data.fps;
-  SweepStage stage(
-      scene, ellipsoids, [](int, int) { return true; }, fps, 0);
+  ClipStage clip(name);
   std::vector<double> v, chain;
   double tightest = 0, gain = 0;
   long checked = 0;
   const int steps = ovoid::test::kSanitizerStride > 1 ? 4 : 16;  // 4 under the sanitizers
-  for (int k = 1; k <= static_cast<int>(2 * fps); ++k) {
-    const double tau0 = (k - 1) / fps, tau1 = k / fps, dt = (tau1 - tau0) / steps;
-    stage.speeds_between(tau0, tau1, v);
-    stage.bound().speeds(tau0, tau1, chain);
-    std::vector<Ellipsoid> p = stage.pose_all(tau0);
+  for (int k = 1; k <= static_cast<int>(2 * clip.fps); ++k) {
+    const double tau0 = (k - 1) / clip.fps, tau1 = k / clip.fps, dt = (tau1 - tau0) / steps;
+    clip.stage.speeds_between(tau0, tau1, v);
+    clip.stage.bound().speeds(tau0, tau1, chain);
+    std::vector<Ellipsoid> p = clip.stage.pose_all(tau0);
     for (int s = 1; s <= steps; ++s) {
-      const std::vector<Ellipsoid> q = stage.pose_all(s == steps ? tau1 : tau0 + s * dt);
+      const std::vector<Ellipsoid> q = clip.stage.pose_all(s == steps ? tau1 : tau0 + s * dt);
       for (size_t i = 0; i < p.size(); ++i) {
         CHECK(v[i] <= chain[i]);
         for (int axis = -1; axis < 3; ++axis) {
-          const Eigen::Vector3d a =
-              axis < 0 ? p[i].center()
-                       : Eigen::Vector3d(p[i].center() + p[i].scaled_axes().col(axis));
-          const Eigen::Vector3d b =
-              axis < 0 ? q[i].center()
-                       : Eigen::Vector3d(q[i].center() + q[i].scaled_axes().col(axis));
-          const double moved = (b - a).norm();
+          const double moved = ovoid::test::moved_point(p[i], q[i], axis);
           ++checked;
           if (!(moved <= v[i] * dt)) {
             CAPTURE(k, s, i, axis, moved, v[i] * dt);
@@ -161,45 +167,41 @@ TEST_CASE("the second-order separation certificate holds against dense poses on 
   const std::string name = GENERATE(as<std::string>{}, "cmu_60_10_salsa_lead_scaled.bvh",
                                     "cmu_131_02_mj_start_walk_stop.bvh", "boxing_toes.bvh");
   CAPTURE(name);
-  const Scene scene = scenes_from_clip(ovoid::test::shared_data(name), "").at(0);
-  const std::vector<SceneEllipsoid> ellipsoids = scene_ellipsoids(scene);
-  const double fps = scene.characters[0].clip_data.fps;
-  SweepStage stage(
-      scene, ellipsoids, [](int, int) { return true; }, fps, 0);
+  ClipStage clip(name);
   const int steps = ovoid::test::kSanitizerStride > 1 ? 4 : 16;
   const int stride = ovoid::test::kSanitizerStride > 1 ? 8 : 1;
   long claims = 0, beyond_first_order = 0;
   double reach = 0;  // the largest claimed range / the interval
-  for (int k = 1; k <= static_cast<int>(2 * fps); k += stride) {
-    const double tau0 = (k - 1) / fps, tau1 = k / fps;
+  for (int k = 1; k <= static_cast<int>(2 * clip.fps); k += stride) {
+    const double tau0 = (k - 1) / clip.fps, tau1 = k / clip.fps;
     for (const double tau : {tau0, 0.5 * (tau0 + tau1), tau1}) {
-      const std::vector<Ellipsoid> w = stage.pose_all(tau);
+      const std::vector<Ellipsoid> w = clip.stage.pose_all(tau);
       std::vector<std::pair<int, int>> pairs;
       for (int i = 0; i < static_cast<int>(w.size()); ++i) {
         for (int j = i + 1; j < static_cast<int>(w.size()); ++j) {
-          if (ellipsoids[i].joint == ellipsoids[j].joint) continue;
+          if (clip.ellipsoids[i].joint == clip.ellipsoids[j].joint) continue;
           const double s = ovoid::contact(w[i], w[j]).scale;
           if (s > 1 && s < 1.5) pairs.push_back({i, j});
         }
       }
       std::vector<double> speeds;
-      stage.speeds_between(tau0, tau1, speeds);
-      const std::vector<SweepEvidence> evidence = stage.evidence_at(pairs, tau0, tau1, tau);
+      clip.stage.speeds_between(tau0, tau1, speeds);
+      const std::vector<SweepEvidence> evidence = clip.stage.evidence_at(pairs, tau0, tau1, tau);
       for (size_t p = 0; p < pairs.size(); ++p) {
         const SweepEvidence& e = evidence[p];
         if (e.state != SweepState::Separated) continue;
         const std::pair<double, double> v =
-            stage.bound().pair_speeds(pairs[p].first, pairs[p].second, speeds);
+            clip.stage.bound().pair_speeds(pairs[p].first, pairs[p].second, speeds);
         const double first = e.radius(v.first, v.second);
         for (const double range : {e.ahead, -e.behind}) {
           if (range == 0) continue;
           ++claims;
           if (std::abs(range) > first) ++beyond_first_order;
-          reach = std::max(reach, std::abs(range) * fps);
+          reach = std::max(reach, std::abs(range) * clip.fps);
           for (int s = 1; s <= steps; ++s) {
             const double t = tau + range * s / steps;
-            const double scale = ovoid::contact(stage.pose_one(pairs[p].first, t),
-                                                stage.pose_one(pairs[p].second, t))
+            const double scale = ovoid::contact(clip.stage.pose_one(pairs[p].first, t),
+                                                clip.stage.pose_one(pairs[p].second, t))
                                      .scale;
             if (!(scale > 1)) {
               CAPTURE(k, tau, pairs[p].first, pairs[p].second, range, t, scale);

@@ -6,6 +6,8 @@
 #include "anim/motion_bound.h"
 #include "anim/sweep.h"
 #include "core/classify.h"
+#include "tests/support/moved_point.h"
+#include "tests/support/two_bone_arm.h"
 
 namespace {
 
@@ -183,11 +185,12 @@ TEST_CASE("a sphere orbiting through an ellipsoid meets it where the exact test 
 
 namespace {
 
-// The two-bone arm of check_test.cpp with two keys only: the shoulder turns the arm inward by φ
-// (Rz(-φ)) and the elbow back (Rz(+φ)), so that the forearm ellipsoid, the torso's (3, 6, 2)
-// scaled by k = 1/4, has centre c(φ) = (4 - 3 sin φ, 3.5 - 3 cos φ, 0) and meets the torso iff
-// |D⁻¹ c(φ)| <= 1 + k. Keys φ = 0 at t = 0 and φ = 170° at t = 1 (1 fps): both clear, and slerp
-// turns each joint at constant speed, φ(t) = 170° t, through poses inside the torso.
+// The two-bone arm of check_test.cpp (tests/support/two_bone_arm.h) with two keys only: the
+// shoulder turns the arm inward by φ (Rz(-φ)) and the elbow back (Rz(+φ)), so that the forearm
+// ellipsoid, the torso's (3, 6, 2) scaled by k = 1/4, has centre c(φ) = (4 - 3 sin φ, 3.5 - 3 cos
+// φ, 0) and meets the torso iff |D⁻¹ c(φ)| <= 1 + k. Keys φ = 0 at t = 0 and φ = 170° at t = 1 (1
+// fps): both clear, and slerp turns each joint at constant speed, φ(t) = 170° t, through poses
+// inside the torso.
 constexpr double kKeyAngle = 170.0 * M_PI / 180.0;
 
 double arm_gap(double phi) {
@@ -196,44 +199,7 @@ double arm_gap(double phi) {
 }
 
 Scene two_key_arm() {
-  SceneCharacter c;
-  c.name = "arm";
-  Skeleton& s = c.character.skeleton;
-  auto add = [&](const std::string& name, int parent, const Eigen::Vector3d& offset) {
-    Joint j;
-    j.name = name;
-    j.parent = parent;
-    j.rest.translation = offset;
-    s.joints.push_back(j);
-  };
-  add("Torso", -1, {0, 0, 0});
-  add("Shoulder", 0, {4, 5, 0});
-  add("Elbow", 1, {0, -3, 0});
-  add("EndSite_Elbow", 2, {0, -3, 0});
-  c.character.is_bone = {1, 1, 1, 0};
-  c.character.is_end_site = {0, 0, 0, 1};
-  Clip& clip = c.clip_data;
-  clip.fps = 1;
-  clip.duration = 1;
-  clip.tracks.resize(4);
-  for (int k = 0; k < 2; ++k) {
-    const double phi = k * kKeyAngle;
-    clip.tracks[1].rotation.times.push_back(k);
-    clip.tracks[1].rotation.values.push_back(
-        Eigen::Quaterniond(Eigen::AngleAxisd(-phi, Eigen::Vector3d::UnitZ())));
-    clip.tracks[2].rotation.times.push_back(k);
-    clip.tracks[2].rotation.values.push_back(
-        Eigen::Quaterniond(Eigen::AngleAxisd(phi, Eigen::Vector3d::UnitZ())));
-  }
-  RigEllipsoid torso{"Torso", 0, {0, 0, 0}, Eigen::Quaterniond::Identity(), {3, 6, 2}};
-  RigEllipsoid upper{"UpperArm", 1, {0, -1.5, 0}, Eigen::Quaterniond::Identity(), {0.2, 1.6, 0.2}};
-  RigEllipsoid fore{
-      "ForeArm", 2, {0, -1.5, 0}, Eigen::Quaterniond::Identity(), 0.25 * Eigen::Vector3d(3, 6, 2)};
-  c.rig.ellipsoids = {torso, upper, fore};
-  Scene scene;
-  scene.path = "arm";
-  scene.characters.push_back(c);
-  return scene;
+  return ovoid::test::two_bone_arm(1, 1, {{0, 0}, {1, kKeyAngle}}, 0.25);
 }
 
 /// The root of arm_gap on [lo, hi] (its sign changes there), by bisection.
@@ -310,13 +276,7 @@ TEST_CASE("the motion bound exceeds every displacement of the ellipsoids' points
     const std::vector<Ellipsoid> p = stage.pose_all(k * dt), q = stage.pose_all((k + 1) * dt);
     for (size_t i = 0; i < p.size(); ++i) {
       for (int axis = -1; axis < 3; ++axis) {
-        const Eigen::Vector3d a =
-            axis < 0 ? p[i].center()
-                     : Eigen::Vector3d(p[i].center() + p[i].scaled_axes().col(axis));
-        const Eigen::Vector3d b =
-            axis < 0 ? q[i].center()
-                     : Eigen::Vector3d(q[i].center() + q[i].scaled_axes().col(axis));
-        const double moved = (b - a).norm();
+        const double moved = ovoid::test::moved_point(p[i], q[i], axis);
         CHECK(moved <= v[i] * dt);
         if (v[i] > 0) tightest = std::max(tightest, moved / (v[i] * dt));
       }
