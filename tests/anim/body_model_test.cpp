@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <map>
 
@@ -333,6 +334,66 @@ TEST_CASE("the scene's body measurements and pair patterns", "[anim][scene][data
                     Catch::Matchers::Contains("characters[0].body.height"));
 }
 
+namespace {
+
+/// The joints' world similarities in `pose`.
+std::vector<Similarity> world_of(const Skeleton& skeleton, const Pose& pose) {
+  std::vector<Similarity> w;
+  forward_kinematics_similarity(skeleton, pose, Similarity{}, w);
+  return w;
+}
+
+/// The rig's ellipsoids in `pose`.
+std::vector<ovoid::Ellipsoid> posed_of(const Skeleton& skeleton, const Rig& rig, const Pose& pose) {
+  const std::vector<Similarity> w = world_of(skeleton, pose);
+  std::vector<ovoid::Ellipsoid> out;
+  for (const RigEllipsoid& e : rig.ellipsoids) out.push_back(world_ellipsoid(w[e.joint], e));
+  return out;
+}
+
+struct Injected {
+  int injected = 0, caught = 0;
+};
+
+/// The injection loop of the IK tests below: for the 20 frames from each of a quarter, half and
+/// three quarters of `clip`, the sampled pose changed by `inject`; CHECKs in every such frame that
+/// some pair (i, j) with in_a(i) and in_b(j), checked by pair_policy and not colliding in the rest
+/// pose, collides deeper than `tolerance`. Returns how many frames were injected and caught.
+Injected check_injected_frames(const Character& c, const Clip& clip, const Rig& rig,
+                               double tolerance, const std::function<void(Pose&)>& inject,
+                               const std::function<bool(int)>& in_a,
+                               const std::function<bool(int)>& in_b) {
+  const int n = static_cast<int>(rig.ellipsoids.size());
+  const PairPolicy policy = pair_policy(c, rig);
+  const std::vector<ovoid::Ellipsoid> rest = posed_of(c.skeleton, rig, rest_pose(c.skeleton));
+  Injected out;
+  const int frames = clip.frame_count();
+  for (int start : {frames / 4, frames / 2, 3 * frames / 4}) {
+    for (int k = start; k < start + 20 && k < frames; ++k) {
+      Pose pose;
+      sample_into(c.skeleton, clip, clip.start + k / clip.fps, pose);
+      inject(pose);
+      const std::vector<ovoid::Ellipsoid> e = posed_of(c.skeleton, rig, pose);
+      ++out.injected;
+      bool found = false;
+      for (int i = 0; i < n && !found; ++i) {
+        for (int j = 0; j < n && !found; ++j) {
+          if (!(in_a(i) && in_b(j)) || policy.rule(i, j) != PairRule::Checked) continue;
+          if (ovoid::collides(ovoid::classify(rest[i], rest[j]).relation)) continue;
+          found = ovoid::collides(ovoid::classify(e[i], e[j]).relation) &&
+                  ovoid::contact(e[i], e[j]).depth > tolerance;
+        }
+      }
+      CAPTURE(k);
+      CHECK(found);
+      out.caught += found;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE(
     "a wrist driven into the torso by IK is a collision of that arm with the torso in every "
     "injected frame",
@@ -361,51 +422,25 @@ TEST_CASE(
   const BodyModel model = build_body_model(c);
   REQUIRE(model.rig.body_model);
   const Rig& rig = model.rig;
-  const int n = static_cast<int>(rig.ellipsoids.size());
-  const PairPolicy policy = pair_policy(c, rig);
   const int shoulder = *c.skeleton.find_joint(arm.shoulder);
   const int elbow = *c.skeleton.find_joint(arm.elbow);
   const int wrist = *c.skeleton.find_joint(arm.wrist);
   const int thorax = index_of_part(rig, BodyPart::Chest);
   const double tolerance = 0.01 / 1.75 * model.height;
-  auto posed = [&](const Pose& pose) {
-    std::vector<Similarity> w;
-    forward_kinematics_similarity(c.skeleton, pose, Similarity{}, w);
-    std::vector<ovoid::Ellipsoid> out;
-    for (const RigEllipsoid& e : rig.ellipsoids) out.push_back(world_ellipsoid(w[e.joint], e));
-    return out;
-  };
-  const std::vector<ovoid::Ellipsoid> rest = posed(rest_pose(c.skeleton));
   auto torso = [&](int i) {
     const BodyPart p = rig.ellipsoids[i].part;
     return p == BodyPart::Chest || p == BodyPart::Spine || p == BodyPart::Pelvis;
   };
   auto left_arm = [&](int i) { return c.skeleton.is_ancestor(elbow, rig.ellipsoids[i].joint); };
-  int injected = 0, caught = 0;
-  const int frames = clip.frame_count();
-  for (int start : {frames / 4, frames / 2, 3 * frames / 4}) {
-    for (int k = start; k < start + 20 && k < frames; ++k) {
-      Pose pose;
-      sample_into(c.skeleton, clip, clip.start + k / clip.fps, pose);
-      ovoid::test::reach(c.skeleton, pose, shoulder, elbow, wrist, posed(pose)[thorax].center());
-      const std::vector<ovoid::Ellipsoid> e = posed(pose);
-      ++injected;
-      bool found = false;
-      for (int i = 0; i < n && !found; ++i) {
-        for (int j = 0; j < n && !found; ++j) {
-          if (!(left_arm(i) && torso(j)) || policy.rule(i, j) != PairRule::Checked) continue;
-          if (ovoid::collides(ovoid::classify(rest[i], rest[j]).relation)) continue;
-          found = ovoid::collides(ovoid::classify(e[i], e[j]).relation) &&
-                  ovoid::contact(e[i], e[j]).depth > tolerance;
-        }
-      }
-      CAPTURE(k);
-      CHECK(found);
-      caught += found;
-    }
-  }
-  std::cout << arm.clip << ": " << caught << " of " << injected << " injected frames caught\n";
-  CHECK(injected == 60);
+  const Injected r = check_injected_frames(
+      c, clip, rig, tolerance,
+      [&](Pose& pose) {
+        ovoid::test::reach(c.skeleton, pose, shoulder, elbow, wrist,
+                           posed_of(c.skeleton, rig, pose)[thorax].center());
+      },
+      left_arm, torso);
+  std::cout << arm.clip << ": " << r.caught << " of " << r.injected << " injected frames caught\n";
+  CHECK(r.injected == 60);
 }
 
 TEST_CASE("check's pair filter skips what the pair rules skip, with their reasons",
@@ -450,47 +485,18 @@ TEST_CASE(
   const Clip clip = select_clip(c, "");
   const BodyModel model = build_body_model(c);
   const Rig& rig = model.rig;
-  const int n = static_cast<int>(rig.ellipsoids.size());
-  const PairPolicy policy = pair_policy(c, rig);
   const int hip = *c.skeleton.find_joint(leg.hip), knee = *c.skeleton.find_joint(leg.knee);
   const int other = *c.skeleton.find_joint(leg.other_knee);
   const int other_hip = c.skeleton.joints[other].parent;
   const double tolerance = 0.01 / 1.75 * model.height;
-  auto world = [&](const Pose& pose) {
-    std::vector<Similarity> w;
-    forward_kinematics_similarity(c.skeleton, pose, Similarity{}, w);
-    return w;
-  };
-  auto posed = [&](const Pose& pose) {
-    const std::vector<Similarity> w = world(pose);
-    std::vector<ovoid::Ellipsoid> out;
-    for (const RigEllipsoid& e : rig.ellipsoids) out.push_back(world_ellipsoid(w[e.joint], e));
-    return out;
-  };
-  const std::vector<ovoid::Ellipsoid> rest = posed(rest_pose(c.skeleton));
   auto on = [&](int root, int i) { return c.skeleton.is_ancestor(root, rig.ellipsoids[i].joint); };
-  int caught = 0, injected = 0;
-  const int frames = clip.frame_count();
-  for (int start : {frames / 4, frames / 2, 3 * frames / 4}) {
-    for (int k = start; k < start + 20 && k < frames; ++k) {
-      Pose pose;
-      sample_into(c.skeleton, clip, clip.start + k / clip.fps, pose);
-      ovoid::test::aim(c.skeleton, pose, hip, knee, world(pose)[other].translation);
-      const std::vector<ovoid::Ellipsoid> e = posed(pose);
-      bool found = false;
-      for (int i = 0; i < n && !found; ++i) {
-        for (int j = 0; j < n && !found; ++j) {
-          if (!(on(hip, i) && on(other_hip, j)) || policy.rule(i, j) != PairRule::Checked) continue;
-          if (ovoid::collides(ovoid::classify(rest[i], rest[j]).relation)) continue;
-          found = ovoid::collides(ovoid::classify(e[i], e[j]).relation) &&
-                  ovoid::contact(e[i], e[j]).depth > tolerance;
-        }
-      }
-      CAPTURE(k);
-      CHECK(found);
-      caught += found;
-      ++injected;
-    }
-  }
-  std::cout << leg.clip << ": " << caught << " of " << injected << " injected knee frames caught\n";
+  const Injected r = check_injected_frames(
+      c, clip, rig, tolerance,
+      [&](Pose& pose) {
+        ovoid::test::aim(c.skeleton, pose, hip, knee,
+                         world_of(c.skeleton, pose)[other].translation);
+      },
+      [&](int i) { return on(hip, i); }, [&](int i) { return on(other_hip, i); });
+  std::cout << leg.clip << ": " << r.caught << " of " << r.injected
+            << " injected knee frames caught\n";
 }
