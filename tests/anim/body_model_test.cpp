@@ -357,12 +357,15 @@ struct Injected {
 
 /// The injection loop of the IK tests below: for the 20 frames from each of a quarter, half and
 /// three quarters of `clip`, the sampled pose changed by `inject`; CHECKs in every such frame that
-/// some pair (i, j) with in_a(i) and in_b(j), checked by pair_policy and not colliding in the rest
-/// pose, collides deeper than `tolerance`. Returns how many frames were injected and caught.
-Injected check_injected_frames(const Character& c, const Clip& clip, const Rig& rig,
-                               double tolerance, const std::function<void(Pose&)>& inject,
+/// some pair (i, j) of the model's ellipsoids with in_a(i) and in_b(j), checked by pair_policy and
+/// not colliding in the rest pose, collides deeper than the contact tolerance (1 cm on 1.75 m of
+/// stature). Returns how many frames were injected and caught.
+Injected check_injected_frames(const Character& c, const Clip& clip, const BodyModel& model,
+                               const std::function<void(Pose&)>& inject,
                                const std::function<bool(int)>& in_a,
                                const std::function<bool(int)>& in_b) {
+  const Rig& rig = model.rig;
+  const double tolerance = 0.01 / 1.75 * model.height;
   const int n = static_cast<int>(rig.ellipsoids.size());
   const PairPolicy policy = pair_policy(c, rig);
   const std::vector<ovoid::Ellipsoid> rest = posed_of(c.skeleton, rig, rest_pose(c.skeleton));
@@ -426,14 +429,13 @@ TEST_CASE(
   const int elbow = *c.skeleton.find_joint(arm.elbow);
   const int wrist = *c.skeleton.find_joint(arm.wrist);
   const int thorax = index_of_part(rig, BodyPart::Chest);
-  const double tolerance = 0.01 / 1.75 * model.height;
   auto torso = [&](int i) {
     const BodyPart p = rig.ellipsoids[i].part;
     return p == BodyPart::Chest || p == BodyPart::Spine || p == BodyPart::Pelvis;
   };
   auto left_arm = [&](int i) { return c.skeleton.is_ancestor(elbow, rig.ellipsoids[i].joint); };
   const Injected r = check_injected_frames(
-      c, clip, rig, tolerance,
+      c, clip, model,
       [&](Pose& pose) {
         ovoid::test::reach(c.skeleton, pose, shoulder, elbow, wrist,
                            posed_of(c.skeleton, rig, pose)[thorax].center());
@@ -488,10 +490,9 @@ TEST_CASE(
   const int hip = *c.skeleton.find_joint(leg.hip), knee = *c.skeleton.find_joint(leg.knee);
   const int other = *c.skeleton.find_joint(leg.other_knee);
   const int other_hip = c.skeleton.joints[other].parent;
-  const double tolerance = 0.01 / 1.75 * model.height;
   auto on = [&](int root, int i) { return c.skeleton.is_ancestor(root, rig.ellipsoids[i].joint); };
   const Injected r = check_injected_frames(
-      c, clip, rig, tolerance,
+      c, clip, model,
       [&](Pose& pose) {
         ovoid::test::aim(c.skeleton, pose, hip, knee,
                          world_of(c.skeleton, pose)[other].translation);
