@@ -15,8 +15,8 @@
 #include "core/error.h"
 #include "core/fit.h"
 #include "tests/support/exact_enclosure.h"
-#include "tests/support/gltf_bytes.h"
 #include "tests/support/shared_data.h"
+#include "tests/support/small_gltf.h"
 
 // assimp 5.2's STL reader leaks two objects (2,464 bytes) when it throws on the truncated facet of
 // "garbage.stl" below: a third-party leak, seen under -fsanitize=address. LeakSanitizer reads this

@@ -14,7 +14,7 @@
 #include "tests/support/cli_checks.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/exact_enclosure.h"
-#include "tests/support/gltf_bytes.h"
+#include "tests/support/small_gltf.h"
 
 namespace {
 
@@ -41,30 +41,7 @@ std::string bvh_with_frame_time(const std::string& frame_time) {
 /// A three-node chain glTF whose animation translates the root at the key times given (under 1 KB
 /// for three keys): the 2*10^6 s clip of the issue.
 std::string long_gltf(const std::vector<float>& times) {
-  const size_t n = times.size();
-  const std::string bytes = ovoid::test::key_bytes(times);
-  const nlohmann::json doc = {
-      {"asset", {{"version", "2.0"}}},
-      {"scene", 0},
-      {"scenes", {{{"nodes", {0}}}}},
-      {"nodes",
-       {{{"name", "root"}, {"children", {1}}},
-        {{"name", "arm"}, {"children", {2}}, {"translation", {0, 1, 0}}},
-        {{"name", "hand"}, {"translation", {0, 1, 0}}}}},
-      {"buffers",
-       {{{"byteLength", bytes.size()},
-         {"uri", "data:application/octet-stream;base64," + ovoid::test::base64(bytes)}}}},
-      {"bufferViews",
-       {{{"buffer", 0}, {"byteLength", 4 * n}},
-        {{"buffer", 0}, {"byteOffset", 4 * n}, {"byteLength", 12 * n}}}},
-      {"accessors",
-       {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "SCALAR"}},
-        {{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}}}},
-      {"animations",
-       {{{"name", "wave"},
-         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}}}},
-         {"samplers", {{{"input", 0}, {"output", 1}, {"interpolation", "LINEAR"}}}}}}}};
-  return doc.dump();
+  return ovoid::test::chain_gltf(times, 1).dump();
 }
 
 /// The unit corner tetrahedron (0,0,0), (1,0,0), (0,1,0), (0,0,1) moved by x0 along x, written

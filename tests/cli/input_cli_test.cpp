@@ -15,7 +15,7 @@
 
 #include "tests/support/cli_checks.h"
 #include "tests/support/cli_run.h"
-#include "tests/support/gltf_bytes.h"
+#include "tests/support/small_gltf.h"
 
 namespace {
 
@@ -58,30 +58,7 @@ nlohmann::json comparable(const std::string& out) {
 /// A three-node glTF (a chain "root", "arm", "hand"), "root" and "arm" translated by the animation
 /// "wave" at the key times given; the buffer a data: URI (GLB: no URI, the BIN chunk).
 nlohmann::json animated_gltf(const std::vector<float>& times, bool glb = false) {
-  const std::string bytes = ovoid::test::key_bytes(times);
-  const size_t n = times.size();
-  nlohmann::json buffer = {{"byteLength", bytes.size()}};
-  if (!glb) buffer["uri"] = "data:application/octet-stream;base64," + ovoid::test::base64(bytes);
-  return {{"asset", {{"version", "2.0"}}},
-          {"scene", 0},
-          {"scenes", {{{"nodes", {0}}}}},
-          {"nodes",
-           {{{"name", "root"}, {"children", {1}}},
-            {{"name", "arm"}, {"children", {2}}, {"translation", {0, 1, 0}}},
-            {{"name", "hand"}, {"translation", {0, 1, 0}}}}},
-          {"buffers", {buffer}},
-          {"bufferViews",
-           {{{"buffer", 0}, {"byteLength", 4 * n}},
-            {{"buffer", 0}, {"byteOffset", 4 * n}, {"byteLength", 12 * n}}}},
-          {"accessors",
-           {{{"bufferView", 0}, {"componentType", 5126}, {"count", n}, {"type", "SCALAR"}},
-            {{"bufferView", 1}, {"componentType", 5126}, {"count", n}, {"type", "VEC3"}}}},
-          {"animations",
-           {{{"name", "wave"},
-             {"channels",
-              {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "translation"}}}},
-               {{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}}},
-             {"samplers", {{{"input", 0}, {"output", 1}, {"interpolation", "LINEAR"}}}}}}}};
+  return ovoid::test::chain_gltf(times, 2, glb);
 }
 
 std::string le32(uint32_t v) {
