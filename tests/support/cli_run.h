@@ -1,16 +1,15 @@
 // Running the real `ovoid` binary from a CLI test: its exit code, stdout and stderr. Each test
-// process gets its own folder under OVOID_TEST_TMP (ctest runs test cases in parallel processes).
-// The including target defines OVOID_EXE (the binary) and OVOID_TEST_TMP.
+// process gets its own folder under OVOID_TEST_TMP (tests/support/temp_files.h). The including
+// target defines OVOID_EXE (the binary) and OVOID_TEST_TMP.
 #pragma once
 
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "tests/support/temp_files.h"
 
 namespace ovoid::test {
 
@@ -18,28 +17,6 @@ struct Run {
   int exit_code;
   std::string out, err;
 };
-
-inline std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// OVOID_TEST_TMP/<prefix>-<pid>, created.
-inline std::filesystem::path process_temp_dir(const std::string& prefix) {
-  const std::filesystem::path dir =
-      std::filesystem::path(OVOID_TEST_TMP) / (prefix + "-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-inline std::filesystem::path write_text_file(const std::filesystem::path& dir,
-                                             const std::string& name, const std::string& text) {
-  const std::filesystem::path p = dir / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
 
 /// Runs `OVOID_EXE arguments` through the shell, stdout and stderr captured in files of `dir`.
 /// No ulimit -v: the sanitizer build reserves terabytes of address space for its shadow.
@@ -70,27 +47,11 @@ inline Run run_ovoid_capped(const std::filesystem::path& dir, const std::string&
   return Run{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
-/// One CLI test file's folder, OVOID_TEST_TMP/<prefix>-<pid> (process_temp_dir), and the runs of
-/// the binary in it. Each call makes the folder again, so a test may remove it. A file declares
-/// one at namespace scope: `constexpr ovoid::test::CliDir kCli{"check-cli"};`.
-class CliDir {
+/// A CLI test file's TempDir and the runs of the binary in it. A file declares one at namespace
+/// scope: `constexpr ovoid::test::CliDir kCli{"check-cli"};`.
+class CliDir : public TempDir {
  public:
-  explicit constexpr CliDir(const char* prefix) : prefix_(prefix) {}
-
-  /// The folder, created.
-  std::filesystem::path path() const { return process_temp_dir(prefix_); }
-
-  /// path()/name holding `text`.
-  std::filesystem::path write(const std::string& name, const std::string& text) const {
-    return write_text_file(path(), name, text);
-  }
-
-  /// path()/name, removed (with all it holds) and not made again.
-  std::filesystem::path fresh(const std::string& name) const {
-    const std::filesystem::path dir = path() / name;
-    std::filesystem::remove_all(dir);
-    return dir;
-  }
+  explicit constexpr CliDir(const char* prefix) : TempDir(prefix) {}
 
   /// run_ovoid in path().
   Run run(const std::string& arguments) const { return run_ovoid(path(), arguments); }
@@ -99,9 +60,6 @@ class CliDir {
   Run run_capped(const std::string& arguments, int seconds = 60) const {
     return run_ovoid_capped(path(), arguments, seconds);
   }
-
- private:
-  const char* prefix_;
 };
 
 }  // namespace ovoid::test
