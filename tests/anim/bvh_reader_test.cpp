@@ -8,8 +8,6 @@
 // file with the quirks: channel orders per joint, six channels on a non-root joint with the
 // rotations first, a joint with position channels only, a CHANNELS line after a child joint, a
 // byte order mark and CR-only line ends.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -25,18 +23,13 @@
 #include "anim/skeleton.h"
 #include "core/error.h"
 #include "tests/support/shared_data.h"
+#include "tests/support/temp_files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("bvh-reader-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
-}
+constexpr ovoid::test::TempDir kTmp{"bvh-reader"};
 
 /// The reference: joints (End Sites named as ovoid and assimp name them) and world positions.
 struct RefJoint {
@@ -230,7 +223,7 @@ TEST_CASE("the BVH reader's quirks match the reference: orders, six channels, po
       "1.5 0.9 -2.25 10 20 30 5 -15 25 0.01 1.3 -0.02 33 -47 12.5 90 45 -30 0.3 0.1 -0.2\r"
       "1.6 0.95 -2.2 -170 89.9 179 45 45 45 0.03 1.2 0.01 -90 90 -90 0.1 0.2 0.3 0.31 0.11 -0.21\r"
       "1.7 1.0 -2.1 359 -361 720 0 0 0 0 0 0 1e-3 -1e-3 2.5e1 12 13 14 0.32 0.12 -0.22\r";
-  const std::string path = write_temp("quirks.bvh", text);
+  const std::string path = kTmp.write("quirks.bvh", text);
   CHECK(relative_fk_error(path) <= 1e-12);
   const ovoid::anim::Character c = ovoid::anim::import_character(path);
   CHECK(c.clips.at(0).fps == 120.0);  // 0.0083333 is 1/120 to its digits (frame_rate_of)
@@ -252,12 +245,12 @@ TEST_CASE("a BVH joint that lists a channel twice, or two CHANNELS lines, is an 
            "0 0 0\n";
   };
   const std::string twice =
-      write_temp("twice.bvh", bvh("CHANNELS 3 Xrotation Yrotation Xrotation"));
+      kTmp.write("twice.bvh", bvh("CHANNELS 3 Xrotation Yrotation Xrotation"));
   CHECK_THROWS_WITH(ovoid::anim::import_character(twice),
                     Catch::Contains("twice.bvh:5: field 'Hips.CHANNELS'") &&
                         Catch::Contains("'Xrotation' listed twice"));
   const std::string two_lines =
-      write_temp("two_lines.bvh", bvh("CHANNELS 2 Xrotation Yrotation\n CHANNELS 1 Zrotation"));
+      kTmp.write("two_lines.bvh", bvh("CHANNELS 2 Xrotation Yrotation\n CHANNELS 1 Zrotation"));
   CHECK_THROWS_WITH(ovoid::anim::import_character(two_lines),
                     Catch::Contains("two_lines.bvh:6: field 'Hips.CHANNELS'") &&
                         Catch::Contains("a second CHANNELS line"));

@@ -1,6 +1,4 @@
 // The frame loop against analytic answers and against brute force.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -15,6 +13,7 @@
 #include "anim/scene.h"
 #include "core/classify.h"
 #include "tests/support/shared_data.h"
+#include "tests/support/temp_files.h"
 #include "tests/support/two_bone_arm.h"
 
 namespace {
@@ -203,13 +202,10 @@ TEST_CASE("broad phase and skips give brute force's pairs in a two-character sce
           "[anim][step][data]") {
   const std::string lead = ovoid::test::shared_data("cmu_60_10_salsa_lead_scaled.bvh");
   const std::string follow = ovoid::test::shared_data("cmu_61_10_salsa_follow_scaled.bvh");
-  const std::filesystem::path dir =
-      std::filesystem::path(OVOID_TEST_TMP) / ("anim-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "salsa.json").string();
-  std::ofstream(path)
-      << "{\"version\": 1, \"units\": \"m\", \"characters\": [{\"name\": \"lead\", \"clip\": \""
-      << lead << "\"}, {\"name\": \"follow\", \"clip\": \"" << follow << "\"}]}";
+  const std::string path = ovoid::test::TempDir("anim").write(
+      "salsa.json",
+      "{\"version\": 1, \"units\": \"m\", \"characters\": [{\"name\": \"lead\", \"clip\": \"" +
+          lead + "\"}, {\"name\": \"follow\", \"clip\": \"" + follow + "\"}]}");
   const Scene scene = load_scene(path);
   CHECK(compare_with_brute_force(scene, 600, 700) == 101);
 }

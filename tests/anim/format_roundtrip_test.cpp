@@ -8,8 +8,6 @@
 // ("Unable to resolve library reference ...-input") nor its binary FBX ("FBX-Tokenize ... block
 // offset is out of range"); ovoid must then report an error naming the file, and the same motion if
 // it reads.
-#include <unistd.h>
-
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
@@ -22,6 +20,7 @@
 #include "anim/import.h"
 #include "anim/skeleton.h"
 #include "core/error.h"
+#include "tests/support/temp_files.h"
 
 namespace {
 
@@ -32,8 +31,7 @@ const std::string kClip = std::string(OVOID_ASSETS_DIR) + "/clips/demo_arm_swing
 
 /// Writes kClip through assimp's exporter `format` into the test's temporary folder.
 std::string export_clip(const std::string& format, const std::string& file_name) {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("roundtrip-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const fs::path dir = ovoid::test::process_temp_dir("roundtrip");
   Assimp::Importer importer;
   REQUIRE(importer.ReadFile(kClip, 0) != nullptr);
   // assimp's FBX exporter writes the children of the scene's root node, not the root itself (the

@@ -1,13 +1,12 @@
 // glTF interpolation modes, which assimp 5.2 drops: STEP is honoured from the file's own JSON,
 // CUBICSPLINE is reported.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
 #include "anim/clip.h"
 #include "anim/import.h"
+#include "tests/support/temp_files.h"
 
 namespace {
 
@@ -35,11 +34,7 @@ const char* kGltf = R"({
 }  // namespace
 
 TEST_CASE("glTF STEP samplers are honoured and CUBICSPLINE ones are reported", "[anim][gltf]") {
-  const std::filesystem::path dir =
-      std::filesystem::path(OVOID_TEST_TMP) / ("anim-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "interpolation.gltf").string();
-  std::ofstream(path) << kGltf;
+  const std::string path = ovoid::test::TempDir("anim").write("interpolation.gltf", kGltf).string();
   const ovoid::anim::Character c = ovoid::anim::import_character(path);
   REQUIRE(c.clips.size() == 1);
   const ovoid::anim::Clip& clip = c.clips[0];

@@ -2,8 +2,6 @@
 // ZXY, ZYX and XYZ (BVH composes a joint's rotations in the order its CHANNELS line lists them:
 // R = R_first · R_second · R_third acting on column vectors), CRLF files, mixed orders in one
 // file, a header frame count that disagrees with the rows, and sampling between frames.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +12,7 @@
 #include "anim/import.h"
 #include "anim/skeleton.h"
 #include "core/error.h"
+#include "tests/support/temp_files.h"
 
 namespace {
 
@@ -21,13 +20,7 @@ namespace fs = std::filesystem;
 using Catch::Matchers::WithinAbs;
 using ovoid::anim::Character;
 
-std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("anim-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
-}
+constexpr ovoid::test::TempDir kTmp{"anim"};
 
 /// A root with 6 channels (position, then rotations in `order`) and a child 1 unit along +z
 /// with 3 rotation channels in `order`, then an end site 1 unit along +z of the child.
@@ -69,7 +62,7 @@ TEST_CASE("BVH forward kinematics matches hand-computed positions for three rota
     // Child joint at (1,2,3) + (1,0,0) = (2,2,3). The child's rotation is the identity (all 0),
     // so the end site (0,0,1) in the child's frame is rotated by the root's R: (1,0,0) again.
     const Character c = ovoid::anim::import_character(
-        write_temp("zxy.bvh", chain_bvh("ZXY", "1 2 3 90 90 0 0 0 0")));
+        kTmp.write("zxy.bvh", chain_bvh("ZXY", "1 2 3 90 90 0 0 0 0")));
     require_near(joint_position(c, "Child", 0), {2, 2, 3});
     require_near(joint_position(c, "EndSite_Child", 0), {3, 2, 3});
   }
@@ -78,7 +71,7 @@ TEST_CASE("BVH forward kinematics matches hand-computed positions for three rota
     // Child at (1,1,3). Child rotation Z=90 (only): end site (0,0,1) → Rz (0,0,1) → root R:
     // Rx (0,0,1) → (0,-1,0) → Ry → (0,-1,0): end at (1,0,3).
     const Character c = ovoid::anim::import_character(
-        write_temp("zyx.bvh", chain_bvh("ZYX", "1 2 3 0 90 90 90 0 0")));
+        kTmp.write("zyx.bvh", chain_bvh("ZYX", "1 2 3 0 90 90 90 0 0")));
     require_near(joint_position(c, "Child", 0), {1, 1, 3});
     require_near(joint_position(c, "EndSite_Child", 0), {1, 0, 3});
   }
@@ -87,13 +80,13 @@ TEST_CASE("BVH forward kinematics matches hand-computed positions for three rota
     // Child: X=0, Y=0, Z=90: Rz (0,0,1) → (0,0,1); root R: Ry → (1,0,0), Rx → (1,0,0): end (3,2,3).
     // Order matters here: as ZYX the same numbers would give Rz(90)... on the root instead.
     const Character c = ovoid::anim::import_character(
-        write_temp("xyz.bvh", chain_bvh("XYZ", "1 2 3 90 90 0 0 0 90")));
+        kTmp.write("xyz.bvh", chain_bvh("XYZ", "1 2 3 90 90 0 0 0 90")));
     require_near(joint_position(c, "Child", 0), {2, 2, 3});
     require_near(joint_position(c, "EndSite_Child", 0), {3, 2, 3});
     // A non-commuting case for the child: X=90 then Y=90 on (0,0,1): Ry → (1,0,0), Rx → (1,0,0);
     // Y then X would give Rx → (0,-1,0), Ry → (0,-1,0). Root identity at the origin.
     const Character d = ovoid::anim::import_character(
-        write_temp("xyz2.bvh", chain_bvh("XYZ", "0 0 0 0 0 0 90 90 0")));
+        kTmp.write("xyz2.bvh", chain_bvh("XYZ", "0 0 0 0 0 0 90 90 0")));
     require_near(joint_position(d, "EndSite_Child", 0), {1, 0, 1});
   }
 }
@@ -108,8 +101,8 @@ TEST_CASE("BVH with CRLF line endings and mixed rotation orders loads like its L
       "0 0 0 0 0 0 0 0 0\n0 0 0 30 40 50 60 70 80\n";
   std::string crlf;
   for (char ch : lf) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
-  const Character a = ovoid::anim::import_character(write_temp("lf.bvh", lf));
-  const Character b = ovoid::anim::import_character(write_temp("crlf.bvh", crlf));
+  const Character a = ovoid::anim::import_character(kTmp.write("lf.bvh", lf));
+  const Character b = ovoid::anim::import_character(kTmp.write("crlf.bvh", crlf));
   REQUIRE(a.skeleton.size() == b.skeleton.size());
   require_near(joint_position(b, "EndSite_Arm", 0.1), joint_position(a, "EndSite_Arm", 0.1));
   // Hand-computed: the root's R = Rz(30) Ry(40) Rx(50) applied to the arm's world offset, and
@@ -133,12 +126,12 @@ TEST_CASE("BVH with CRLF line endings and mixed rotation orders loads like its L
 TEST_CASE("a BVH header frame count that disagrees with the rows is a warning", "[anim][bvh]") {
   std::string text = chain_bvh("ZXY", "0 0 0 0 0 0 0 0 0", 3);
   text += "0 0 0 0 0 0 0 0 0\n";  // a fourth row under "Frames: 3"
-  const Character c = ovoid::anim::import_character(write_temp("extra_row.bvh", text));
+  const Character c = ovoid::anim::import_character(kTmp.write("extra_row.bvh", text));
   REQUIRE(c.clips.at(0).warnings.size() == 1);
   CHECK_THAT(c.clips.at(0).warnings[0],
              Catch::Matchers::Contains("Frames: 3") && Catch::Matchers::Contains("4 motion rows"));
   const Character clean = ovoid::anim::import_character(
-      write_temp("clean.bvh", chain_bvh("ZXY", "0 0 0 0 0 0 0 0 0", 3)));
+      kTmp.write("clean.bvh", chain_bvh("ZXY", "0 0 0 0 0 0 0 0 0", 3)));
   CHECK(clean.clips.at(0).warnings.empty());
 }
 
@@ -147,7 +140,7 @@ TEST_CASE("sampling between frames interpolates positions linearly and rotations
   // Frame 0: root at x = 0, child rotation Z = 0; frame 1 (t = 0.5 s): x = 2, Z = 90.
   std::string text = chain_bvh("ZXY", "0 0 0 0 0 0 0 0 0", 2);
   text.replace(text.rfind("0 0 0 0 0 0 0 0 0"), 17, "2 0 0 0 0 0 90 0 0");
-  const Character c = ovoid::anim::import_character(write_temp("interp.bvh", text));
+  const Character c = ovoid::anim::import_character(kTmp.write("interp.bvh", text));
   // At t = 0.25 s: root x = 1; child rotated 45° about z (slerp at half way), its end site (0,0,1)
   // unchanged by a z rotation: end at (1, 0, 2). Use an x offset to see the rotation: the child
   // joint itself sits at (1, 0, 1).
@@ -162,13 +155,13 @@ TEST_CASE("sampling between frames interpolates positions linearly and rotations
 TEST_CASE("import errors name the file", "[anim][bvh]") {
   CHECK_THROWS_WITH(ovoid::anim::import_character("/nonexistent/clip.bvh"),
                     Catch::Matchers::Contains("/nonexistent/clip.bvh"));
-  const std::string garbage = write_temp("garbage.bvh", "this is not a motion file\n");
+  const std::string garbage = kTmp.write("garbage.bvh", "this is not a motion file\n");
   CHECK_THROWS_AS(ovoid::anim::import_character(garbage), ovoid::InputError);
 }
 
 TEST_CASE("parents come before their children in the flattened skeleton", "[anim][skeleton]") {
   const Character c =
-      ovoid::anim::import_character(write_temp("order.bvh", chain_bvh("ZYX", "0 0 0 0 0 0 0 0 0")));
+      ovoid::anim::import_character(kTmp.write("order.bvh", chain_bvh("ZYX", "0 0 0 0 0 0 0 0 0")));
   for (int j = 0; j < c.skeleton.size(); ++j) CHECK(c.skeleton.joints[j].parent < j);
   CHECK(c.is_bone[*c.skeleton.find_joint("Root")]);
   CHECK(c.is_end_site[*c.skeleton.find_joint("EndSite_Child")]);
@@ -208,7 +201,7 @@ TEST_CASE("a BVH frame time reads as the whole rate its digits round", "[anim][b
     return text;
   };
   const Character thirty =
-      ovoid::anim::import_character(write_temp("thirty.bvh", with_time("0.0333333")));
+      ovoid::anim::import_character(kTmp.write("thirty.bvh", with_time("0.0333333")));
   CHECK(thirty.clips.at(0).fps == 30.0);
   CHECK(thirty.clips.at(0).frame_count() == 3);
   const std::vector<double>& times =

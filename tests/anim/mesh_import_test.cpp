@@ -1,8 +1,6 @@
 // anim::import_mesh (assimp): triangulation, node transforms, welding and clear errors on small
 // files written here; and, on the shared meshes ([data]), every fit method's exact enclosure of
 // every vertex with the volume ratios to the MVEE written to the test log.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstring>
@@ -17,6 +15,7 @@
 #include "tests/support/exact_enclosure.h"
 #include "tests/support/shared_data.h"
 #include "tests/support/small_gltf.h"
+#include "tests/support/temp_files.h"
 
 // assimp 5.2's STL reader leaks two objects (2,464 bytes) when it throws on the truncated facet of
 // "garbage.stl" below: a third-party leak, seen under -fsanitize=address. LeakSanitizer reads this
@@ -29,14 +28,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path write_file(const std::string& name, const std::string& text) {
-  // One folder per process: ctest -j runs the test cases in parallel processes.
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("mesh_import-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const fs::path p = dir / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
-}
+constexpr ovoid::test::TempDir kTmp{"mesh_import"};
 
 // A glTF 2.0 file with one tetrahedron mesh placed twice: under a parent node translated by
 // (10, 0, 0) with a child scaled by 2, and by a root node translated by (0, 5, 0).
@@ -106,7 +98,7 @@ void check_every_method_encloses(const ovoid::anim::ImportedMesh& mesh, bool pri
 
 TEST_CASE("import_mesh triangulates polygons and welds corners", "[anim][mesh]") {
   SECTION("OBJ quads") {
-    const fs::path p = write_file(
+    const fs::path p = kTmp.write(
         "cube.obj",
         "v -1 -1 -1\nv 1 -1 -1\nv -1 1 -1\nv 1 1 -1\nv -1 -1 1\nv 1 -1 1\nv -1 1 1\nv 1 1 1\n"
         "f 1 3 4 2\nf 5 6 8 7\nf 1 2 6 5\nf 3 7 8 4\nf 1 5 7 3\nf 2 4 8 6\n");
@@ -116,14 +108,14 @@ TEST_CASE("import_mesh triangulates polygons and welds corners", "[anim][mesh]")
   }
   SECTION("STL facets with their own corners") {
     const ovoid::anim::ImportedMesh m =
-        ovoid::anim::import_mesh(write_file("cube.stl", cube_stl()).string());
+        ovoid::anim::import_mesh(kTmp.write("cube.stl", cube_stl()).string());
     CHECK(m.vertices.size() == 8);
     CHECK(m.triangles.size() == 12);
     CHECK(m.corners_welded == 28);
   }
   SECTION("ASCII PLY") {
     const ovoid::anim::ImportedMesh m = ovoid::anim::import_mesh(
-        write_file("tetra.ply",
+        kTmp.write("tetra.ply",
                    "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float "
                    "y\nproperty float z\n"
                    "element face 4\nproperty list uchar int vertex_indices\nend_header\n"
@@ -136,7 +128,7 @@ TEST_CASE("import_mesh triangulates polygons and welds corners", "[anim][mesh]")
 
 TEST_CASE("import_mesh applies node transforms; import_mesh_parts keeps placements apart",
           "[anim][mesh]") {
-  const fs::path p = write_file("tetra.gltf", tetrahedron_gltf());
+  const fs::path p = kTmp.write("tetra.gltf", tetrahedron_gltf());
   const ovoid::anim::ImportedMesh merged = ovoid::anim::import_mesh(p.string());
   REQUIRE(merged.vertices.size() == 8);
   CHECK(merged.triangles.size() == 8);
@@ -190,7 +182,7 @@ TEST_CASE("import_mesh reads a Collada node's transform", "[anim][mesh]") {
 </COLLADA>
 )";
   const ovoid::anim::ImportedMesh m =
-      ovoid::anim::import_mesh(write_file("tetra.dae", dae).string());
+      ovoid::anim::import_mesh(kTmp.write("tetra.dae", dae).string());
   REQUIRE(m.vertices.size() == 4);
   CHECK(m.triangles.size() == 4);
   Eigen::Vector3d lo = m.vertices[0], hi = m.vertices[0];
@@ -208,26 +200,26 @@ TEST_CASE("import_mesh rejects bad files with a message naming the file", "[anim
     CHECK_THROWS_WITH(ovoid::anim::import_mesh(p.string()),
                       Catch::StartsWith(p.string() + ": ") && Catch::Contains(what));
   };
-  rejects(write_file("x", "").parent_path() / "missing.obj", "cannot open");
-  rejects(write_file("empty.obj", ""), "cannot read");
-  rejects(write_file("empty.ply", ""), "cannot read");
-  rejects(write_file("garbage.ply", "garbage, not a ply header\n"), "cannot read");
-  rejects(write_file("garbage.3ds", std::string(300, '\x7f')), "cannot read");
-  rejects(write_file("garbage.stl", "solid x\n facet normal\n vertex 1 2\n"), "cannot read");
-  rejects(write_file("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"), "no triangles");
-  rejects(write_file("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 nan\nf 1 2 3\nf 1 2 4\n"),
+  rejects(kTmp.write("x", "").parent_path() / "missing.obj", "cannot open");
+  rejects(kTmp.write("empty.obj", ""), "cannot read");
+  rejects(kTmp.write("empty.ply", ""), "cannot read");
+  rejects(kTmp.write("garbage.ply", "garbage, not a ply header\n"), "cannot read");
+  rejects(kTmp.write("garbage.3ds", std::string(300, '\x7f')), "cannot read");
+  rejects(kTmp.write("garbage.stl", "solid x\n facet normal\n vertex 1 2\n"), "cannot read");
+  rejects(kTmp.write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2\nl 2 3\n"), "no triangles");
+  rejects(kTmp.write("nan.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 nan\nf 1 2 3\nf 1 2 4\n"),
           "coordinate is not finite (got 0 0 nan)");
-  rejects(write_file("nan.ply",
+  rejects(kTmp.write("nan.ply",
                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
                      "y\nproperty float z\n"
                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 "
                      "0\nnan 0 0\n0 1 0\n3 0 1 2\n"),
           "coordinate is not finite (got nan 0 0)");
-  rejects(write_file("points.ply",
+  rejects(kTmp.write("points.ply",
                      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                      "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n"),
           "no triangles");
-  CHECK_THROWS_AS(ovoid::anim::import_mesh(write_file("empty.obj", "").string()),
+  CHECK_THROWS_AS(ovoid::anim::import_mesh(kTmp.write("empty.obj", "").string()),
                   ovoid::InputError);
 }
 

@@ -1,28 +1,17 @@
 // Scene files: every error names its key; a written rig loads back to the same ellipsoids.
-#include <unistd.h>
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
 #include "anim/scene.h"
 #include "core/error.h"
+#include "tests/support/temp_files.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path temp_dir() {
-  const fs::path dir = fs::path(OVOID_TEST_TMP) / ("scene-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return dir;
-}
-
-std::string write(const std::string& name, const std::string& text) {
-  const fs::path p = temp_dir() / name;
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
-}
+constexpr ovoid::test::TempDir kTmp{"scene"};
 
 /// A small BVH: Hips → Spine → Head, and two arms, in cm.
 const char* kClip =
@@ -39,13 +28,13 @@ const char* kClip =
     "0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n";
 
 std::string scene_with(const std::string& character_extra, const std::string& top_extra = "") {
-  write("small.bvh", kClip);
+  kTmp.write("small.bvh", kClip);
   return "{\"version\": 1, \"characters\": [{\"clip\": \"small.bvh\"" + character_extra + "}]" +
          top_extra + "}";
 }
 
 void require_error(const std::string& text, const std::string& fragment) {
-  const std::string path = write("bad.json", text);
+  const std::string path = kTmp.write("bad.json", text);
   CAPTURE(text);
   REQUIRE_THROWS_AS(ovoid::anim::load_scene(path), ovoid::InputError);
   REQUIRE_THROWS_WITH(ovoid::anim::load_scene(path),
@@ -78,8 +67,8 @@ TEST_CASE("scene file errors name the key", "[anim][scene]") {
 }
 
 TEST_CASE("overrides and extras change the generated rig as documented", "[anim][scene]") {
-  const ovoid::anim::Scene base = ovoid::anim::load_scene(write("base.json", scene_with("")));
-  const ovoid::anim::Scene edited = ovoid::anim::load_scene(write(
+  const ovoid::anim::Scene base = ovoid::anim::load_scene(kTmp.write("base.json", scene_with("")));
+  const ovoid::anim::Scene edited = ovoid::anim::load_scene(kTmp.write(
       "edited.json", scene_with(", \"ellipsoids\": {\"LeftArm\": {\"radii_scale\": [1, 2, 0.5]}, "
                                 "\"RightArm\": {\"enabled\": false}},"
                                 " \"extra_ellipsoids\": [{\"name\": \"Bag\", \"bone\": "
@@ -104,9 +93,9 @@ TEST_CASE("overrides and extras change the generated rig as documented", "[anim]
 }
 
 TEST_CASE("a rig written by scene_to_json loads back to the same ellipsoids", "[anim][scene]") {
-  const ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(write("small.bvh", kClip));
-  const std::string out = (temp_dir() / "sub" / "rig.json").string();
-  fs::create_directories(temp_dir() / "sub");
+  const ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(kTmp.write("small.bvh", kClip));
+  const std::string out = (kTmp.path() / "sub" / "rig.json").string();
+  fs::create_directories(kTmp.path() / "sub");
   std::ofstream(out) << ovoid::anim::scene_to_json(scene, out).dump(2);
   const ovoid::anim::Scene back = ovoid::anim::load_scene(out);
   REQUIRE(back.characters.size() == 1);
@@ -127,7 +116,7 @@ TEST_CASE("a rig written by scene_to_json loads back to the same ellipsoids", "[
 
 TEST_CASE("the segment rig follows the bone: centred on the segment, long axis along it",
           "[anim][rig]") {
-  const ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(write("small.bvh", kClip));
+  const ovoid::anim::Scene scene = ovoid::anim::scene_from_clip(kTmp.write("small.bvh", kClip));
   for (const ovoid::anim::RigEllipsoid& e : scene.characters[0].rig.ellipsoids) {
     if (e.name != "LeftArm") continue;
     CHECK((e.center - Eigen::Vector3d(15, 0, 0)).norm() < 1e-9);  // midpoint of the 30 cm segment
@@ -177,25 +166,25 @@ TEST_CASE("a camera is read when the scene is loaded and written back by scene_t
           "[anim][scene][camera]") {
   using ovoid::anim::CameraSpec;
   SECTION("none") {
-    CHECK(ovoid::anim::load_scene(write("c.json", scene_with(""))).camera.kind ==
+    CHECK(ovoid::anim::load_scene(kTmp.write("c.json", scene_with(""))).camera.kind ==
           CameraSpec::Kind::Default);
   }
   SECTION("a preset") {
     const ovoid::anim::Scene s = ovoid::anim::load_scene(
-        write("c.json", scene_with("", ", \"camera\": {\"preset\": \"top\"}")));
+        kTmp.write("c.json", scene_with("", ", \"camera\": {\"preset\": \"top\"}")));
     CHECK(s.camera.kind == CameraSpec::Kind::Preset);
     CHECK(s.camera.preset == "top");
   }
   SECTION("position and target, up and fov defaulted, and back") {
-    const ovoid::anim::Scene s = ovoid::anim::load_scene(
-        write("c.json",
-              scene_with("", ", \"camera\": {\"position\": [1, 2, 300], \"target\": [1, 2, 0]}")));
+    const ovoid::anim::Scene s = ovoid::anim::load_scene(kTmp.write(
+        "c.json",
+        scene_with("", ", \"camera\": {\"position\": [1, 2, 300], \"target\": [1, 2, 0]}")));
     REQUIRE(s.camera.kind == CameraSpec::Kind::LookAt);
     CHECK(s.camera.position == Eigen::Vector3d(1, 2, 300));
     CHECK(s.camera.target == Eigen::Vector3d(1, 2, 0));
     CHECK(s.camera.up == Eigen::Vector3d::UnitY());
     CHECK(s.camera.fov_degrees == 30.0);
-    const std::string out = (temp_dir() / "camera-rig.json").string();
+    const std::string out = (kTmp.path() / "camera-rig.json").string();
     std::ofstream(out) << ovoid::anim::scene_to_json(s, out).dump(2);
     const ovoid::anim::Scene back = ovoid::anim::load_scene(out);
     CHECK(back.camera.kind == CameraSpec::Kind::LookAt);
