@@ -32,9 +32,7 @@ const std::string kPairs = ovoid::cli::pairs_csv_header() +
                            "0,0,0,1,0,0,0,1,1,1, 1.5,0,0,0.3,0.4,0,0.1,1,0.5,0.5\n";
 
 fs::path write_pairs(const std::string& text) {
-  const fs::path p = kCli.path() / "pairs.csv";
-  std::ofstream(p, std::ios::binary) << text;
-  return p;
+  return kCli.write("pairs.csv", text);
 }
 
 std::vector<std::string> lines_of(const std::string& text) {

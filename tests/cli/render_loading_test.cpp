@@ -16,11 +16,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr ovoid::test::CliDir kCli{"render-loading"};
+/// The folder of the runs below, which watch the loader with their own command line.
+constexpr ovoid::test::TempDir kTmp{"render-loading"};
 
 // The libraries the loader reports for `ovoid arguments` (basenames, e.g. "libc.so.6").
 std::set<std::string> loaded_libraries(const std::string& arguments, int expected_exit) {
-  const fs::path dir = kCli.path();
+  const fs::path dir = kTmp.path();
   const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
   const std::string command = std::string("LD_DEBUG=files '") + OVOID_EXE + "' " + arguments +
                               " > '" + out.string() + "' 2> '" + err.string() + "'";
@@ -54,7 +55,7 @@ bool is_gl_library(const std::string& name) {
 
 TEST_CASE("commands that draw nothing load no GL library", "[cli][render]") {
   const fs::path pairs =
-      kCli.write("pairs.csv",
+      kTmp.write("pairs.csv",
                  "ax,ay,az,aqw,aqx,aqy,aqz,ara,arb,arc,bx,by,bz,bqw,bqx,bqy,bqz,bra,brb,brc\n"
                  "0,0,0,1,0,0,0,1,1,1,5,0,0,1,0,0,0,1,2,3\n");
   const std::string clip = std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_clap.json";
@@ -70,7 +71,7 @@ TEST_CASE("commands that draw nothing load no GL library", "[cli][render]") {
 }
 
 TEST_CASE("rendering loads the GL provider on demand", "[cli][render]") {
-  const fs::path out = kCli.fresh("frames");
+  const fs::path out = kTmp.fresh("frames");
   const std::string clip = std::string(OVOID_SOURCE_DIR) + "/assets/clips/demo_clap.json";
   const std::set<std::string> libraries =
       loaded_libraries("render '" + clip + "' --frame 0 --out '" + out.string() + "'", 0);
