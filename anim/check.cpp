@@ -153,6 +153,7 @@ struct FrameLoop {
     const int threads = pool->threads();
     std::vector<CheckStats> part_stats(threads);
     const size_t count = checked_pairs.size();
+    for (const CheckedPair& p : checked_pairs) narrow.prepare(p.slot);
     pool->run([&](int t) {
       const size_t begin = count * t / threads, end = count * (t + 1) / threads;
       for (size_t i = begin; i < end; ++i) {

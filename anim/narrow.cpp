@@ -7,13 +7,20 @@ Ellipsoid grown(const Ellipsoid& e, double delta) {
 }
 
 NarrowPhase::NarrowPhase(size_t pairs, double clearance)
-    : cache_(pairs), half_clearance_(0.5 * clearance) {}
+    : index_(pairs, -1), half_clearance_(0.5 * clearance) {}
+
+void NarrowPhase::prepare(size_t slot) {
+  if (index_[slot] >= 0) return;
+  index_[slot] = static_cast<int>(entries_.size());
+  entries_.emplace_back();
+}
 
 const PairAnswer& NarrowPhase::answer(size_t slot, int k, int a, int b,
                                       const std::vector<Ellipsoid>& world,
                                       const std::vector<char>& changed, CheckStats& stats,
                                       const Contact* known) {
-  PairAnswer& entry = cache_[slot];
+  prepare(slot);
+  PairAnswer& entry = entries_[index_[slot]];
   if (entry.frame == k - 1 && !changed[a] && !changed[b]) {
     ++stats.reused;
     entry.frame = k;

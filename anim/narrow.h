@@ -63,10 +63,18 @@ class NarrowPhase {
                            const std::vector<char>& changed, CheckStats& stats,
                            const Contact* known = nullptr);
   /// The answer last computed for `slot` (by answer()).
-  const PairAnswer& cached(size_t slot) const { return cache_[slot]; }
+  const PairAnswer& cached(size_t slot) const { return entries_[index_[slot]]; }
+  /// Makes the cache entry of `slot`: answer() makes it when missing, which must not happen in
+  /// two threads at once, so answering in parallel prepares every slot first. A returned answer
+  /// stays valid until the next answer() or prepare() that makes an entry.
+  void prepare(size_t slot);
 
  private:
-  std::vector<PairAnswer> cache_;
+  // Per slot an index into entries_ (-1: never a candidate), so that the pair index space costs
+  // 4 bytes a pair, not a PairAnswer: a scene's n ellipsoids have n² slots, its candidates far
+  // fewer.
+  std::vector<int> index_;
+  std::vector<PairAnswer> entries_;
   double half_clearance_ = 0.0;
 };
 

@@ -356,8 +356,7 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
   const size_t n = ellipsoids_.size();
   if (rank_.size() != n) rank_.clear();
   pair_index_.assign(n * n, -1);
-  end_evidence_.resize(n * n);
-  end_tau_.assign(n * n, std::numeric_limits<double>::quiet_NaN());
+  end_index_.assign(n * n, -1);
   const size_t characters = scene.characters.size();
   affine_.resize(characters);
   similar_.resize(characters);
@@ -560,8 +559,8 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     const bool keep = rank_.empty() || rank_[lo] < rank_[hi];
     const int i = keep ? lo : hi, j = keep ? hi : lo;
     ++stats_.pair_intervals;
-    SweepEvidence e0 =
-        end_tau_[slot] == tau0 ? end_evidence_[slot] : centre_line_evidence(w0[i], w0[j]);
+    const EndEvidence* before = end_at(slot, tau0);
+    SweepEvidence e0 = before ? before->evidence : centre_line_evidence(w0[i], w0[j]);
     SweepEvidence e1 = centre_line_evidence(w1[i], w1[j]);
     const std::pair<double, double> v = bound_.pair_speeds(i, j, speeds_);
     const double va = v.first, vb = v.second;
@@ -600,8 +599,13 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     stats_.evaluations += outcome.evaluations;
     if (!outcome.undecided.empty()) ++stats_.undecided;
     if (end_is_frame) {
-      end_evidence_[slot] = std::move(e1);
-      end_tau_[slot] = tau1;
+      int& at = end_index_[slot];
+      if (at < 0) {
+        at = static_cast<int>(ends_.size());
+        ends_.emplace_back();
+      }
+      ends_[at].evidence = std::move(e1);
+      ends_[at].tau = tau1;
     }
     if (!outcome.meeting.empty() || !outcome.undecided.empty()) record(i, j, outcome);
   }
@@ -744,9 +748,9 @@ const Contact* SweepStage::frame_contact(int k, int a, int b) const {
   const int lo = std::min(a, b), hi = std::max(a, b);
   const size_t slot = static_cast<size_t>(lo) * n + static_cast<size_t>(hi);
   const bool kept = rank_.empty() || rank_[lo] < rank_[hi];
-  if ((kept ? lo : hi) != a || !(end_tau_[slot] == k / fps_) || !end_evidence_[slot].solved)
-    return nullptr;
-  return &end_evidence_[slot].contact;
+  const EndEvidence* end = end_at(slot, k / fps_);
+  if ((kept ? lo : hi) != a || !end || !end->evidence.solved) return nullptr;
+  return &end->evidence.contact;
 }
 
 std::pair<double, Contact> SweepStage::deepest_in(int a, int b, double t0, double t1) {

@@ -262,8 +262,18 @@ class SweepStage {
   std::vector<SweptPair> pairs_;
   std::vector<int> pair_index_;  // per slot i * n + j (i < j): index into pairs_, or -1
   // Evidence at the last interval's end, per slot, valid when its tau matches.
-  std::vector<SweepEvidence> end_evidence_;
-  std::vector<double> end_tau_;
+  // Per slot an index into ends_ (-1: none yet): 4 bytes a slot, the evidence only for pairs
+  // that were swept at a frame.
+  struct EndEvidence {
+    double tau = std::numeric_limits<double>::quiet_NaN();
+    SweepEvidence evidence;
+  };
+  std::vector<int> end_index_;
+  std::vector<EndEvidence> ends_;
+  const EndEvidence* end_at(size_t slot, double tau) const {
+    const int at = end_index_[slot];
+    return at >= 0 && ends_[at].tau == tau ? &ends_[at] : nullptr;
+  }
   // Per character and joint: the world transform at offset joint_tau_ (posed on demand, chain by
   // chain, with the frames' composition: forward_kinematics[_similarity]).
   const Similarity& similar_world(int c, int j, double tau);

@@ -274,3 +274,40 @@ TEST_CASE("render draws pairs of any finite size", "[cli][hostile][render]") {
   CHECK(doc["images"][0]["scale"].get<double>() == Approx(1.5).epsilon(1e-9));
   for (int k = 1; k <= 3; ++k) CHECK(fs::exists(out + "/pair-00" + std::to_string(k) + ".png"));
 }
+
+TEST_CASE("a scene of 6000 ellipsoids is checked within the hostile cases' 4 GB",
+          "[cli][hostile][scene]") {
+  // Three characters at the per-character limit (2000 ellipsoids: a root and 1999 bones, far
+  // apart so that no pair meets): 18 million pairs of ellipsoids. The per-pair state is kept only
+  // for the pairs that are candidates somewhere; a few bytes per pair of the index space are all
+  // every pair costs (353 bytes a pair once: 12.7 GB here, std::bad_alloc under the 4 GB cap).
+  std::string bvh =
+      "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Zrotation Xrotation "
+      "Yrotation\n";
+  const int bones = 1999;
+  for (int i = 0; i < bones; ++i) {
+    bvh += "  JOINT J" + std::to_string(i) + "\n  {\n    OFFSET " + std::to_string(0.3 * i) +
+           " 1 0\n    CHANNELS 3 Zrotation Xrotation Yrotation\n    End Site\n    {\n"
+           "      OFFSET 0 5 0\n    }\n  }\n";
+  }
+  bvh += "}\nMOTION\nFrames: 2\nFrame Time: 0.033333\n";
+  for (int f = 0; f < 2; ++f) {
+    for (int v = 0; v < 3 * (bones + 1); ++v) bvh += v == 0 ? (f == 0 ? "0" : "5") : " 0";
+    bvh += "\n";
+  }
+  write_file("crowd.bvh", bvh);
+  std::string scene = R"({"version": 1, "characters": [)";
+  for (int c = 0; c < 3; ++c) {
+    scene += std::string(c ? ", " : "") + R"({"name": "c)" + std::to_string(c) +
+             R"(", "clip": "crowd.bvh", "placement": {"translation": [0, 0, )" +
+             std::to_string(1000 * c) + "]}}";
+  }
+  scene += "]}";
+  const std::string path = write_file("crowd.json", scene);
+  const Run run = kCli.run_capped("check " + path + " --json -", 120);
+  INFO(run.err);
+  REQUIRE(run.exit_code == 0);
+  const nlohmann::json report = nlohmann::json::parse(run.out);
+  CHECK(report["ellipsoids"] == 6000);
+  CHECK(report["collisions"].empty());
+}
