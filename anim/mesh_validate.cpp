@@ -1,7 +1,10 @@
 #include "anim/mesh_validate.h"
 
 #include <algorithm>
+#include <assimp/Importer.hpp>
+#include <cctype>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -330,19 +333,51 @@ void prevalidate_obj(const std::string& path, const std::string& text) {
   }
 }
 
+/// Whether assimp's OBJ detection could claim text under an unknown name: text in its first 200
+/// bytes (no NUL: binary formats have their own importers) with a line that begins, after blanks,
+/// with one of the keywords assimp's OBJ importer looks for.
+bool looks_like_obj(const std::string& text) {
+  const std::string head = text.substr(0, 200);
+  if (head.find('\0') != std::string::npos) return false;
+  std::istringstream lines(head);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const size_t first = line.find_first_not_of(" \t");
+    if (first == std::string::npos) continue;
+    for (const char* key : {"mtllib", "usemtl", "v ", "vt ", "vn ", "o ", "g ", "s ", "f "}) {
+      if (line.compare(first, std::strlen(key), key) == 0) return true;
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 void prevalidate_mesh_file(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext != ".ply" && ext != ".off" && ext != ".obj") return;
+  // assimp picks its importer by the extension when it knows it; under any other name (or none)
+  // it asks each importer in turn whether the content is its format, so the checks go by content
+  // there: PLY by its magic, OFF by "off" in its first three bytes (assimp's OFF test, any case),
+  // OBJ by its keyword lines (prevalidate_obj looks at those only). A crash found by fuzzing
+  // (fuzz_bvh_noext): an extensionless OFF file with a malformed face killed assimp's OFF reader.
+  const bool ours = ext == ".ply" || ext == ".off" || ext == ".obj";
+  const bool by_content = !ours && (ext.empty() || !Assimp::Importer().IsExtensionSupported(ext));
+  if (!ours && !by_content) return;
   std::ifstream in(path, std::ios::binary);
   if (!in) return;  // the reader reports it
   std::stringstream bytes;
   bytes << in.rdbuf();
   const std::string text = bytes.str();
-  if (ext == ".ply") prevalidate_ply(path, text);
-  if (ext == ".off") prevalidate_off(path, text);
-  if (ext == ".obj") prevalidate_obj(path, text);
+  auto begins_with = [&](const char* magic) {  // case-insensitive, as assimp's header search
+    for (size_t i = 0; magic[i]; ++i) {
+      if (i >= text.size() || std::tolower(static_cast<unsigned char>(text[i])) != magic[i])
+        return false;
+    }
+    return true;
+  };
+  if (ext == ".ply" || (by_content && begins_with("ply"))) prevalidate_ply(path, text);
+  if (ext == ".off" || (by_content && begins_with("off"))) prevalidate_off(path, text);
+  if (ext == ".obj" || (by_content && looks_like_obj(text))) prevalidate_obj(path, text);
 }
 
 }  // namespace ovoid::anim

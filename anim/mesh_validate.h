@@ -11,8 +11,10 @@
 
 namespace ovoid::anim {
 
-/// Checks the file at path when its extension is .ply, .off or .obj (other files: nothing). Throws
-/// InputError "FILE:LINE: field 'element vertex': ..." naming the line and field at fault.
+/// Checks the file at path when its extension is .ply, .off or .obj, or when assimp knows no
+/// importer for its extension (none, .txt) and the content is one of those formats, as assimp's
+/// detection by content would read it (other files: nothing). Throws InputError
+/// "FILE:LINE: field 'element vertex': ..." naming the line and field at fault.
 void prevalidate_mesh_file(const std::string& path);
 
 }  // namespace ovoid::anim

@@ -311,3 +311,21 @@ TEST_CASE("a scene of 6000 ellipsoids is checked within the hostile cases' 4 GB"
   CHECK(report["ellipsoids"] == 6000);
   CHECK(report["collisions"].empty());
 }
+
+TEST_CASE("a mesh format under a name assimp does not know is checked by its content first",
+          "[cli][hostile]") {
+  // assimp detects OFF, PLY and OBJ by content when it knows no importer for the extension; this
+  // OFF file (fuzz_bvh_noext's find: 3 of 4 vertex lines, then a face line running into binary
+  // bytes) crashed assimp's OFF reader without an extension (AddressSanitizer: SEGV). Named .off
+  // it was always refused; now under any name.
+  std::string off = "OFF\n4 4 6\n1000000000001 0 0\n1000000 1 0\n1000000 0 1\n3 0 2 1";
+  off += std::string(65, '\xff');
+  off +=
+      "Hips\n{\n OFFSET 0 90 Site\n  {\n   OFFSET 0 20 0\n  }\n }\n}\nMOTION\nFrames 2:\nF\n"
+      "3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  for (const char* name : {"bad_face", "bad_face.txt", "bad_face.off"}) {
+    CAPTURE(name);
+    fails(kCli, "check " + write_file(name, off),
+          {std::string(name) + ":7: field 'face 0'", "is not the number of indices"});
+  }
+}
