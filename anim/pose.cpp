@@ -99,7 +99,7 @@ ScenePoser::ScenePoser(const Scene& scene)
   for (size_t c = 0; c < characters; ++c) {
     const SceneCharacter& ch = scene.characters[c];
     similar_[c] = uniformly_scaled(ch);
-    roots_[c] = Similarity{ch.rotation.normalized(), ch.translation, ch.scale};
+    roots_[c] = ch.placement_similarity();
   }
   changed_.assign(ellipsoids_.size(), 1);
 }

@@ -55,6 +55,10 @@ struct SceneCharacter {
 
   /// The character's root transform: translation · rotation · scale.
   Eigen::Affine3d placement() const;
+  /// The same as a similarity (rotation normalised), the root of forward_kinematics_similarity.
+  Similarity placement_similarity() const {
+    return Similarity{rotation.normalized(), translation, scale};
+  }
 };
 
 /// The preset names a scene's "camera" may give, in render/camera.h's order (anim/ does not see

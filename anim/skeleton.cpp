@@ -87,12 +87,7 @@ void forward_kinematics_similarity(const Skeleton& skeleton, const Pose& pose,
   for (int i = 0; i < skeleton.size(); ++i) {
     const int parent = skeleton.joints[i].parent;
     assert(parent < i && "parents come first");
-    const Similarity& p = parent < 0 ? root : world[parent];
-    const LocalTransform& local = pose[i];
-    Similarity& w = world[i];
-    w.rotation = p.rotation * local.rotation;
-    w.translation = p.translation + p.scale * (p.rotation * local.translation);
-    w.scale = p.scale * local.scale.x();
+    world[i] = compose(parent < 0 ? root : world[parent], pose[i]);
   }
 }
 

@@ -92,4 +92,15 @@ bool has_uniform_scale(const LocalTransform& t);
 void forward_kinematics_similarity(const Skeleton& skeleton, const Pose& pose,
                                    const Similarity& root, std::vector<Similarity>& world);
 
+/// One step of forward_kinematics_similarity: the world similarity of a joint whose parent's is
+/// `parent` and whose local transform is `local` (uniform scale). Every chain-by-chain poser
+/// composes with it, so that its transforms are the whole pose's bit for bit.
+inline Similarity compose(const Similarity& parent, const LocalTransform& local) {
+  Similarity w;
+  w.rotation = parent.rotation * local.rotation;
+  w.translation = parent.translation + parent.scale * (parent.rotation * local.translation);
+  w.scale = parent.scale * local.scale.x();
+  return w;
+}
+
 }  // namespace ovoid::anim

@@ -84,8 +84,7 @@ struct SkinSweep::Impl {
     const SceneCharacter& ch = scene.characters[w.scene];
     sample_into(ch.character.skeleton, ch.clip_data, ch.clip_data.start + tau, w.pose);
     if (w.similar) {
-      forward_kinematics_similarity(ch.character.skeleton, w.pose,
-                                    Similarity{ch.rotation.normalized(), ch.translation, ch.scale},
+      forward_kinematics_similarity(ch.character.skeleton, w.pose, ch.placement_similarity(),
                                     w.similarities);
     } else {
       w.joints = forward_kinematics(ch.character.skeleton, w.pose, ch.placement());
@@ -114,16 +113,11 @@ struct SkinSweep::Impl {
     if (w.chain_tau[j] == tau) return w.chain_similar[j];
     const SceneCharacter& ch = scene.characters[w.scene];
     const int parent = ch.character.skeleton.joints[j].parent;
-    const Similarity root{ch.rotation.normalized(), ch.translation, ch.scale};
-    const Similarity p = parent < 0 ? root : similar_joint(w, parent, tau);
-    const LocalTransform local =
-        sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau);
-    Similarity& out = w.chain_similar[j];
-    out.rotation = p.rotation * local.rotation;
-    out.translation = p.translation + p.scale * (p.rotation * local.translation);
-    out.scale = p.scale * local.scale.x();
+    const Similarity p = parent < 0 ? ch.placement_similarity() : similar_joint(w, parent, tau);
+    w.chain_similar[j] =
+        compose(p, sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau));
     w.chain_tau[j] = tau;
-    return out;
+    return w.chain_similar[j];
   }
   const Eigen::Affine3d& affine_joint(Swept& w, int j, double tau) {
     if (w.pose_tau == tau && w.joints_tau == tau) return w.joints[j];

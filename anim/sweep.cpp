@@ -384,17 +384,12 @@ const Similarity& SweepStage::similar_world(int c, int j, double tau) {
   if (joint_tau_[c][j] == tau) return similar_[c][j];
   const SceneCharacter& ch = scene_.characters[c];
   const int parent = ch.character.skeleton.joints[j].parent;
-  const Similarity root{ch.rotation.normalized(), ch.translation, ch.scale};
-  const Similarity p = parent < 0 ? root : similar_world(c, parent, tau);
-  const LocalTransform local =
-      sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau);
-  // The composition of forward_kinematics_similarity (skeleton.cpp).
-  Similarity& w = similar_[c][j];
-  w.rotation = p.rotation * local.rotation;
-  w.translation = p.translation + p.scale * (p.rotation * local.translation);
-  w.scale = p.scale * local.scale.x();
+  const Similarity p = parent < 0 ? ch.placement_similarity() : similar_world(c, parent, tau);
+  // The composition of forward_kinematics_similarity (skeleton.h).
+  similar_[c][j] =
+      compose(p, sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau));
   joint_tau_[c][j] = tau;
-  return w;
+  return similar_[c][j];
 }
 
 const Eigen::Affine3d& SweepStage::affine_world(int c, int j, double tau) {
@@ -556,7 +551,7 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     if (!boxes_overlap(boxes_[lo], boxes_[hi])) continue;
     const size_t slot = static_cast<size_t>(lo) * n + static_cast<size_t>(hi);
     // The pair in the stage's order: its evidence, contacts and record are (i, j)'s.
-    const bool keep = rank_.empty() || rank_[lo] < rank_[hi];
+    const bool keep = in_order(lo, hi);
     const int i = keep ? lo : hi, j = keep ? hi : lo;
     ++stats_.pair_intervals;
     const EndEvidence* before = end_at(slot, tau0);
@@ -747,9 +742,8 @@ const Contact* SweepStage::frame_contact(int k, int a, int b) const {
   const size_t n = ellipsoids_.size();
   const int lo = std::min(a, b), hi = std::max(a, b);
   const size_t slot = static_cast<size_t>(lo) * n + static_cast<size_t>(hi);
-  const bool kept = rank_.empty() || rank_[lo] < rank_[hi];
   const EndEvidence* end = end_at(slot, k / fps_);
-  if ((kept ? lo : hi) != a || !end || !end->evidence.solved) return nullptr;
+  if ((in_order(lo, hi) ? lo : hi) != a || !end || !end->evidence.solved) return nullptr;
   return &end->evidence.contact;
 }
 

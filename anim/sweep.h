@@ -270,6 +270,8 @@ class SweepStage {
   };
   std::vector<int> end_index_;
   std::vector<EndEvidence> ends_;
+  /// Whether pair (lo, hi), lo < hi, is taken in that order (rank_), else as (hi, lo).
+  bool in_order(int lo, int hi) const { return rank_.empty() || rank_[lo] < rank_[hi]; }
   const EndEvidence* end_at(size_t slot, double tau) const {
     const int at = end_index_[slot];
     return at >= 0 && ends_[at].tau == tau ? &ends_[at] : nullptr;
