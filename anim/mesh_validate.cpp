@@ -351,6 +351,19 @@ bool looks_like_obj(const std::string& text) {
   return false;
 }
 
+/// Whether assimp has an importer for extension `ext` (".glb", lower case): its extension list
+/// ("*.3ds;*.obj;..."), read once — not an Importer (which registers every importer) per file.
+bool assimp_knows(const std::string& ext) {
+  static const std::string list = [] {
+    aiString names;
+    Assimp::Importer().GetExtensionList(names);
+    std::string out = names.C_Str();
+    for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return ";" + out + ";";
+  }();
+  return list.find(";*" + ext + ";") != std::string::npos;
+}
+
 }  // namespace
 
 void prevalidate_mesh_file(const std::string& path) {
@@ -361,7 +374,7 @@ void prevalidate_mesh_file(const std::string& path) {
   // OBJ by its keyword lines (prevalidate_obj looks at those only). A crash found by fuzzing
   // (fuzz_bvh_noext): an extensionless OFF file with a malformed face killed assimp's OFF reader.
   const bool ours = ext == ".ply" || ext == ".off" || ext == ".obj";
-  const bool by_content = !ours && (ext.empty() || !Assimp::Importer().IsExtensionSupported(ext));
+  const bool by_content = !ours && (ext.empty() || !assimp_knows(ext));
   if (!ours && !by_content) return;
   std::ifstream in(path, std::ios::binary);
   if (!in) return;  // the reader reports it
