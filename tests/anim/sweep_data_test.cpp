@@ -242,7 +242,8 @@ TEST_CASE("the continuous check's frames are the discrete check's: same candidat
   // The frames' contacts the sweep solved at the frame already are taken from it, not solved
   // again (the answers below are the same all the same).
   CHECK(d.stats.contacts_known == 0);
-  CHECK(c.stats.contacts_known > 0);
+  // (The sanitizer run's first 120 frames of cmu_131_02 have no contact at all.)
+  if (c.stats.contacts > 0) CHECK(c.stats.contacts_known > 0);
   CHECK(c.stats.contacts_known <= c.stats.contacts);
   CHECK(c.stats.decided_by == d.stats.decided_by);
   // Every pair's sampled frames, collision or contact, as the discrete check found them.
