@@ -292,8 +292,25 @@ void add_torso(const Character& character, const Layout& l, double h, Builder& b
   const double hips =
       0.5 * (position(l, *l.left.thigh) - position(l, *l.right.thigh)).dot(l.lateral) / h;
   auto within = [](double ansur, double frame) { return std::clamp(frame, 0.5 * ansur, ansur); };
-  b.add(chain[0], BodyPart::Pelvis, p, l.up, 0.21 * t,
-        within(0.099, std::min(hips + 0.049, s - 0.021)), 0.070, l.lateral);
+  // The pelvis in two pieces, front and back: the hip joints lie nearer the front of the body
+  // than its back. The front piece is centred on the hip joints (the trochanters, the hips' widest
+  // breadth, beside them) and ends at the front of the pelvis: the hip joint centre is 22 % of
+  // the distance D between the anterior superior iliac spines behind them and 14 % of D inside
+  // each (Bell, Brand & Pedersen 1989, Human Movement Science 8: 3–16), so with the hip joints
+  // 2 hips H apart, D = 2 hips H / 0.72 and the spines 0.22 D ahead of them, under 9.7 mm of
+  // skin (.0055 H; Mantovani, Ng & Lamontagne 2016, Gait & Posture 44: 48–54). The back piece,
+  // the buttocks, spans from the hip joints' depth to ANSUR II's buttock depth (.140 H front to
+  // back, BODY.md §2) behind that front, 0.7 of the hips' breadth (an estimate: the buttocks
+  // round off behind the trochanters; no source gives that breadth).
+  // Forward is left × up (a right-handed frame; the feet agree on every shared skeleton).
+  const Eigen::Vector3d forward = l.lateral.cross(l.up).normalized();
+  const double pelvis_wide = within(0.099, std::min(hips + 0.049, s - 0.021));
+  // (Hip joints 14–20 cm apart on adults give .030–.041 H; a skeleton outside that is clamped.)
+  const double front = std::clamp(2 * hips * 0.22 / (1 - 2 * 0.14) + 0.0055, 0.025, 0.045);
+  const double back = 0.140 - front, buttocks = 0.5 * back;
+  b.add(chain[0], BodyPart::Pelvis, p, l.up, 0.21 * t, pelvis_wide, front, l.lateral);
+  b.add(chain[0], BodyPart::Pelvis, p - buttocks * h * forward, l.up, 0.21 * t, 0.7 * pelvis_wide,
+        buttocks, l.lateral);
   const Eigen::Vector3d abdomen = p + 0.29 * t * l.up;
   b.add(carrier(abdomen), BodyPart::Spine, abdomen, l.up, 0.17 * t, within(0.093, s - 0.028), 0.068,
         l.lateral);

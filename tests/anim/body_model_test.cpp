@@ -120,6 +120,43 @@ TEST_CASE("the body model scales with the skeleton's units", "[anim][body]") {
   }
 }
 
+TEST_CASE(
+    "the pelvis's front lies at the hip joints' depth behind the iliac spines, its back at the "
+    "buttocks",
+    "[anim][body]") {
+  // Bell, Brand & Pedersen 1989: the hip joint centre 22 % of the inter-spine distance D behind
+  // the anterior superior iliac spines and 14 % of D inside each; 9.7 mm of skin over them
+  // (.0055 H). The synthetic skeleton's hip joints are 18 cm apart, so D = 25 cm and the front
+  // lies 0.22 D + .0055 H ahead of the hip joints; front to back, ANSUR II's buttock depth .140 H.
+  // Turned half a turn about the vertical, the skeleton faces the other way: so does its pelvis
+  // (forward is the skeleton's left × up, not an axis of the file).
+  for (const double turn : {0.0, M_PI}) {
+    CAPTURE(turn);
+    Character c = synthetic_human();
+    c.skeleton.joints[0].rest.rotation = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY());
+    const BodyModel model = build_body_model(c);
+    REQUIRE(model.rig.body_model);
+    const double h = model.height;
+    const Eigen::Vector3d forward(0, 0, 1);  // in the Hips frame: the toes' direction at rest
+    double front = -1e300, back = 1e300;
+    int pieces = 0;
+    for (const RigEllipsoid& e : model.rig.ellipsoids) {
+      if (e.part != BodyPart::Pelvis) continue;
+      CHECK(e.joint == 0);
+      // The extent of the ellipsoid along `forward`: centre ± |D Rᵀ forward|.
+      const Eigen::Vector3d local = e.rotation.conjugate() * forward;
+      const double reach = (e.radii.asDiagonal() * local).norm();
+      front = std::max(front, forward.dot(e.center) + reach);
+      back = std::min(back, forward.dot(e.center) - reach);
+      ++pieces;
+    }
+    CHECK(pieces == 2);
+    const double spines = 18.0 / 0.72;
+    CHECK_THAT(front, Catch::Matchers::WithinAbs(0.22 * spines + 0.0055 * h, 1e-9));
+    CHECK_THAT(front - back, Catch::Matchers::WithinAbs(0.140 * h, 1e-9));
+  }
+}
+
 TEST_CASE("the body model's girths lie in ANSUR II's 5th-95th percentile range",
           "[anim][body][data]") {
   // ANSUR II (Gordon 2014), men, p5-p95 of each girth or breadth divided by the men's mean
@@ -140,7 +177,8 @@ TEST_CASE("the body model's girths lie in ANSUR II's 5th-95th percentile range",
     CHECK(value >= p5 / stature);
     CHECK(value <= p95 / stature);
   };
-  int checked = 0;
+  int checked = 0, pelvis_pieces = 0;
+  double pelvis_front = -1e300, pelvis_back = 1e300;
   for (const RigEllipsoid& e : model.rig.ellipsoids) {
     const double wide = e.radii.y() / h, deep = e.radii.z() / h;  // the joints do not scale
     CAPTURE(e.name);
@@ -148,7 +186,14 @@ TEST_CASE("the body model's girths lie in ANSUR II's 5th-95th percentile range",
     if (e.part == BodyPart::Head) in_range("head length", 2 * deep, 18.8, 21.1);
     if (e.part == BodyPart::Chest) in_range("chest depth", 2 * deep, 21.1, 29.8), ++checked;
     if (e.part == BodyPart::Spine) in_range("waist depth", 2 * deep, 18.8, 30.0);
-    if (e.part == BodyPart::Pelvis) in_range("buttock depth", 2 * deep, 20.4, 29.1);
+    if (e.part == BodyPart::Pelvis) {
+      // The pelvis's pieces (front and buttocks) share their depth axis: the buttock depth is
+      // their union's extent along it.
+      const Eigen::Vector3d axis = e.rotation * Eigen::Vector3d::UnitZ();
+      pelvis_front = std::max(pelvis_front, (axis.dot(e.center) + e.radii.z()) / h);
+      pelvis_back = std::min(pelvis_back, (axis.dot(e.center) - e.radii.z()) / h);
+      ++pelvis_pieces;
+    }
     if (e.part == BodyPart::UpperArm)
       in_range("biceps circumference", perimeter(wide, deep), 30.3, 41.8), ++checked;
     if (e.part == BodyPart::Thigh && e.name.find('#') == std::string::npos)
@@ -158,6 +203,8 @@ TEST_CASE("the body model's girths lie in ANSUR II's 5th-95th percentile range",
     if (e.part == BodyPart::Neck) in_range("neck circumference", perimeter(wide, deep), 36.0, 44.3);
   }
   CHECK(checked >= 8);
+  CHECK(pelvis_pieces == 2);
+  in_range("buttock depth", pelvis_front - pelvis_back, 20.4, 29.1);
   // The stature itself: within ANSUR's p5 (women) to p95 (men) once converted to centimetres for
   // the clips whose units are known (boxing: centimetres; the salsa pair: metres).
   if (name == "boxing_toes.bvh") CHECK((h >= 152.5 && h <= 187.0));
