@@ -17,8 +17,9 @@
 //   prints one Markdown row per clip: clip, frames, stature (file units), frames with a collision
 //   before / after (and %); --pairs lists the colliding pairs after, with their frame counts.
 //   --geometry: instead, a body-model-free audit of the clip's own skeleton: per frame, how close
-//   either forearm's axis (elbow to wrist joint) comes to the trunk's axis (the hip joints'
-//   midpoint to the shoulder joints' midpoint, posed), in units of the stature H. No adult trunk
+//   either forearm's axis (elbow to wrist joint) comes to the trunk's axis (the polyline from the
+//   hip joints' midpoint up the spine joints to the shoulder joints' midpoint, posed), in units
+//   of the stature H. No adult trunk
 //   leaves a forearm axis room within its own half-depth plus the forearm's radius: ANSUR II's
 //   5th-percentile waist depth / 2 is .054 H (men, 18.8 of 175.6 cm; BODY.md §2), the wrist radius
 //   .015 H. Prints the shoulder joints' half-distance in the rest pose, the smallest approach, its
@@ -178,6 +179,20 @@ void print_geometry(const std::string& path, const Character& c, const Clip& cli
                 name.c_str());
     return;
   }
+  // The spine joints: the arms' lowest common joint and its ancestors, up from the root (which
+  // sits between the hips, as the hip joints' midpoint does), parents first.
+  std::vector<int> spine;
+  {
+    std::vector<int> up_left;
+    for (int j = s.joints[lu].parent; j >= 0; j = s.joints[j].parent) up_left.push_back(j);
+    int common = -1;
+    for (int j = s.joints[ru].parent; j >= 0 && common < 0; j = s.joints[j].parent) {
+      if (std::find(up_left.begin(), up_left.end(), j) != up_left.end()) common = j;
+    }
+    for (int j = common; j >= 0 && s.joints[j].parent >= 0; j = s.joints[j].parent)
+      spine.push_back(j);
+    std::reverse(spine.begin(), spine.end());
+  }
   const std::vector<Eigen::Affine3d> rest = forward_kinematics(s, rest_pose(s));
   const double shoulders = 0.5 * (rest[lu].translation() - rest[ru].translation()).norm() / h;
   const int frames = clip.frame_count();
@@ -186,15 +201,26 @@ void print_geometry(const std::string& path, const Character& c, const Clip& cli
   for (int k = 0; k < frames; ++k) {
     const std::vector<Eigen::Affine3d> w =
         forward_kinematics(s, sample(s, clip, clip.start + k / clip.fps));
-    const Eigen::Vector3d p = 0.5 * (w[lt].translation() + w[rt].translation());
-    const Eigen::Vector3d q = 0.5 * (w[lu].translation() + w[ru].translation());
+    // The trunk's axis: the hip joints' midpoint, the spine joints up to the arms' branching
+    // joint, the shoulder joints' midpoint (a polyline: a spine bent sideways or forwards takes
+    // the trunk with it). A forearm point counts where it lies beside the axis, not beyond its
+    // ends.
+    std::vector<Eigen::Vector3d> axis = {0.5 * (w[lt].translation() + w[rt].translation())};
+    for (const int j : spine) axis.push_back(w[j].translation());
+    axis.push_back(0.5 * (w[lu].translation() + w[ru].translation()));
     double d = INFINITY;
     for (const auto& [elbow, wrist] : {std::pair{lf, lh}, std::pair{rf, rh}}) {
       for (int i = 0; i <= 20; ++i) {  // the forearm axis, every 5 %
         const Eigen::Vector3d x =
             w[elbow].translation() + i / 20.0 * (w[wrist].translation() - w[elbow].translation());
-        const double t = (x - p).dot(q - p) / (q - p).squaredNorm();
-        if (t > 0.0 && t < 1.0) d = std::min(d, (x - (p + t * (q - p))).norm() / h);
+        for (size_t m = 0; m + 1 < axis.size(); ++m) {
+          const Eigen::Vector3d p = axis[m], q = axis[m + 1];
+          if (!((q - p).squaredNorm() > 0)) continue;
+          const double t = (x - p).dot(q - p) / (q - p).squaredNorm();
+          const bool first = m == 0, last = m + 2 == axis.size();
+          if ((first && t <= 0.0) || (last && t >= 1.0)) continue;
+          d = std::min(d, (x - (p + std::clamp(t, 0.0, 1.0) * (q - p))).norm() / h);
+        }
       }
     }
     if (d < nearest) nearest = d, at = k;
