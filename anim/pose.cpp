@@ -1,6 +1,7 @@
 #include "anim/pose.h"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
 
 #include "anim/limits.h"
@@ -41,6 +42,36 @@ bool uniformly_scaled(const SceneCharacter& ch) {
     }
   }
   return true;
+}
+
+ChainPoser::ChainPoser(const SceneCharacter& ch) : ch_(&ch), similar_(uniformly_scaled(ch)) {
+  const size_t joints = ch.character.skeleton.joints.size();
+  tau_.assign(joints, std::numeric_limits<double>::quiet_NaN());
+  if (similar_) {
+    similarities_.resize(joints);
+  } else {
+    affines_.resize(joints);
+  }
+}
+
+const Similarity& ChainPoser::similarity(int j, double tau) {
+  if (tau_[j] == tau) return similarities_[j];
+  const int parent = ch_->character.skeleton.joints[j].parent;
+  const Similarity p = parent < 0 ? ch_->placement_similarity() : similarity(parent, tau);
+  similarities_[j] = compose(
+      p, sample_joint(ch_->character.skeleton, ch_->clip_data, j, ch_->clip_data.start + tau));
+  tau_[j] = tau;
+  return similarities_[j];
+}
+
+const Eigen::Affine3d& ChainPoser::affine(int j, double tau) {
+  if (tau_[j] == tau) return affines_[j];
+  const int parent = ch_->character.skeleton.joints[j].parent;
+  const Eigen::Affine3d p = parent < 0 ? ch_->placement() : affine(parent, tau);
+  affines_[j] = p * to_affine(sample_joint(ch_->character.skeleton, ch_->clip_data, j,
+                                           ch_->clip_data.start + tau));
+  tau_[j] = tau;
+  return affines_[j];
 }
 
 std::vector<SceneEllipsoid> scene_ellipsoids(const Scene& scene) {

@@ -59,6 +59,31 @@ class NameOrder {
 /// ScenePoser then poses it with similarities, and the sweep's bounds use that.
 bool uniformly_scaled(const SceneCharacter& ch);
 
+/// One character's joints posed at instants between frames, each up its own chain only, cached
+/// per joint for the last instant it was asked at: a sweep places a few ellipsoids at each
+/// instant, not the whole skeleton. The composition is forward_kinematics_similarity's for a
+/// uniformly scaled character (uniformly_scaled) and forward_kinematics's otherwise, so each
+/// transform is the whole pose's bit for bit.
+class ChainPoser {
+ public:
+  ChainPoser() = default;
+  /// `ch` must outlive the poser.
+  explicit ChainPoser(const SceneCharacter& ch);
+  /// Posed with similarities (similarity()), else with affine matrices (affine()).
+  bool similar() const { return similar_; }
+  /// Joint j's world similarity at offset tau from the clip's start; requires similar().
+  const Similarity& similarity(int j, double tau);
+  /// Joint j's world transform at offset tau from the clip's start; requires !similar().
+  const Eigen::Affine3d& affine(int j, double tau);
+
+ private:
+  const SceneCharacter* ch_ = nullptr;
+  bool similar_ = false;
+  std::vector<double> tau_;  // per joint: the offset its transform is for
+  std::vector<Similarity> similarities_;
+  std::vector<Eigen::Affine3d> affines_;
+};
+
 class ScenePoser {
  public:
   /// Precondition: scene_ellipsoids(scene) succeeded. `scene` must outlive the poser.

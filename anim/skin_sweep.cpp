@@ -69,10 +69,8 @@ struct SkinSweep::Impl {
     std::vector<Similarity> similarities;  // at pose_tau, when similar
     double joints_tau = std::numeric_limits<double>::quiet_NaN();
     std::vector<Eigen::Affine3d> joints;  // at joints_tau
-    // Per joint: its world transform at chain_tau[j], posed up its chain only (placed_bound).
-    std::vector<double> chain_tau;
-    std::vector<Similarity> chain_similar;
-    std::vector<Eigen::Affine3d> chain_affine;
+    // Per joint: its world transform posed up its chain only (placed_bound).
+    ChainPoser chains;
   };
 
   Impl(const Scene& s, SkinStage& st, const NameOrder& o, double f, double start)
@@ -110,25 +108,11 @@ struct SkinSweep::Impl {
   /// sweep between frames places two regions at each instant: their chains, not every joint.
   const Similarity& similar_joint(Swept& w, int j, double tau) {
     if (w.pose_tau == tau) return w.similarities[j];
-    if (w.chain_tau[j] == tau) return w.chain_similar[j];
-    const SceneCharacter& ch = scene.characters[w.scene];
-    const int parent = ch.character.skeleton.joints[j].parent;
-    const Similarity p = parent < 0 ? ch.placement_similarity() : similar_joint(w, parent, tau);
-    w.chain_similar[j] =
-        compose(p, sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau));
-    w.chain_tau[j] = tau;
-    return w.chain_similar[j];
+    return w.chains.similarity(j, tau);
   }
   const Eigen::Affine3d& affine_joint(Swept& w, int j, double tau) {
     if (w.pose_tau == tau && w.joints_tau == tau) return w.joints[j];
-    if (w.chain_tau[j] == tau) return w.chain_affine[j];
-    const SceneCharacter& ch = scene.characters[w.scene];
-    const int parent = ch.character.skeleton.joints[j].parent;
-    const Eigen::Affine3d p = parent < 0 ? ch.placement() : affine_joint(w, parent, tau);
-    w.chain_affine[j] = p * to_affine(sample_joint(ch.character.skeleton, ch.clip_data, j,
-                                                   ch.clip_data.start + tau));
-    w.chain_tau[j] = tau;
-    return w.chain_affine[j];
+    return w.chains.affine(j, tau);
   }
 
   /// Region r's ellipsoid P_r placed at offset tau.
@@ -190,14 +174,8 @@ SkinSweep::SkinSweep(const Scene& scene, SkinStage& stage, const NameOrder& orde
     Impl::Swept w;
     w.stage = x;
     w.scene = c;
-    w.similar = uniformly_scaled(ch);
-    const size_t joint_count = ch.character.skeleton.joints.size();
-    w.chain_tau.assign(joint_count, std::numeric_limits<double>::quiet_NaN());
-    if (w.similar) {
-      w.chain_similar.resize(joint_count);
-    } else {
-      w.chain_affine.resize(joint_count);
-    }
+    w.chains = ChainPoser(ch);
+    w.similar = w.chains.similar();
     std::vector<RigEllipsoid>& rig = m.bound_scene->characters[c].rig.ellipsoids;
     rig.clear();
     const std::vector<double> least = least_scales(ch);

@@ -358,20 +358,12 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
   pair_index_.assign(n * n, -1);
   end_index_.assign(n * n, -1);
   const size_t characters = scene.characters.size();
-  affine_.resize(characters);
-  similar_.resize(characters);
-  joint_tau_.resize(characters);
   uniform_.resize(characters);
   frames_.resize(characters);
   for (size_t c = 0; c < characters; ++c) {
     const size_t joints = scene.characters[c].character.skeleton.joints.size();
-    uniform_[c] = uniformly_scaled(scene.characters[c]);
-    if (uniform_[c]) {
-      similar_[c].resize(joints);
-    } else {
-      affine_[c].resize(joints);
-    }
-    joint_tau_[c].assign(joints, std::numeric_limits<double>::quiet_NaN());
+    chains_.emplace_back(scene_.characters[c]);
+    uniform_[c] = chains_[c].similar();
     rates_.emplace_back(joints);
     frames_[c].tau[0] = frames_[c].tau[1] = std::numeric_limits<double>::quiet_NaN();
   }
@@ -381,26 +373,7 @@ const Similarity& SweepStage::similar_world(int c, int j, double tau) {
   const FramePoses& f = frames_[c];
   if (f.tau[1] == tau) return f.joints[1][j];
   if (f.tau[0] == tau) return f.joints[0][j];
-  if (joint_tau_[c][j] == tau) return similar_[c][j];
-  const SceneCharacter& ch = scene_.characters[c];
-  const int parent = ch.character.skeleton.joints[j].parent;
-  const Similarity p = parent < 0 ? ch.placement_similarity() : similar_world(c, parent, tau);
-  // The composition of forward_kinematics_similarity (skeleton.h).
-  similar_[c][j] =
-      compose(p, sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau));
-  joint_tau_[c][j] = tau;
-  return similar_[c][j];
-}
-
-const Eigen::Affine3d& SweepStage::affine_world(int c, int j, double tau) {
-  if (joint_tau_[c][j] == tau) return affine_[c][j];
-  const SceneCharacter& ch = scene_.characters[c];
-  const int parent = ch.character.skeleton.joints[j].parent;
-  const Eigen::Affine3d p = parent < 0 ? ch.placement() : affine_world(c, parent, tau);
-  affine_[c][j] =
-      p * to_affine(sample_joint(ch.character.skeleton, ch.clip_data, j, ch.clip_data.start + tau));
-  joint_tau_[c][j] = tau;
-  return affine_[c][j];
+  return chains_[c].similarity(j, tau);
 }
 
 Ellipsoid SweepStage::pose_one(int i, double tau) {
@@ -425,7 +398,9 @@ void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0, const std::ve
   const double tau0 = (k - 1) / fps_, tau1 = k / fps_;
   if (joints1) {
     for (size_t c = 0; c < uniform_.size() && c < joints1->size(); ++c) {
-      if (!uniform_[c] || (*joints1)[c].size() != similar_[c].size()) continue;
+      if (!uniform_[c] ||
+          (*joints1)[c].size() != scene_.characters[c].character.skeleton.joints.size())
+        continue;
       // The frame before stays posed for this interval's certificates at tau0.
       FramePoses& f = frames_[c];
       std::swap(f.joints[0], f.joints[1]);
@@ -456,7 +431,7 @@ void SweepStage::pivots_at(double tau, std::vector<std::vector<Eigen::Vector3d>>
   out.resize(uniform_.size());
   for (size_t c = 0; c < uniform_.size(); ++c) {
     if (!uniform_[c]) continue;
-    const size_t joints = similar_[c].size();
+    const size_t joints = scene_.characters[c].character.skeleton.joints.size();
     out[c].resize(joints);
     for (size_t j = 0; j < joints; ++j)
       out[c][j] = similar_world(static_cast<int>(c), static_cast<int>(j), tau).translation;

@@ -276,16 +276,16 @@ class SweepStage {
     const int at = end_index_[slot];
     return at >= 0 && ends_[at].tau == tau ? &ends_[at] : nullptr;
   }
-  // Per character and joint: the world transform at offset joint_tau_ (posed on demand, chain by
-  // chain, with the frames' composition: forward_kinematics[_similarity]).
+  // Per character and joint: the world transform at offset tau — the frames' (frames_) or posed
+  // chain by chain (ChainPoser, the frames' composition).
   const Similarity& similar_world(int c, int j, double tau);
-  const Eigen::Affine3d& affine_world(int c, int j, double tau);
-  std::vector<std::vector<Eigen::Affine3d>> affine_;
-  std::vector<std::vector<Similarity>> similar_;
-  std::vector<std::vector<double>> joint_tau_;
+  const Eigen::Affine3d& affine_world(int c, int j, double tau) {
+    return chains_[c].affine(j, tau);
+  }
+  std::vector<ChainPoser> chains_;
   // Per character posed with similarities: the joints at the last two frames (ScenePoser's, given
   // to interval()), index 1 the newer, so that an interval's certificates at either end pose
-  // nothing; similar_ holds the other offsets.
+  // nothing; chains_ poses the other offsets.
   struct FramePoses {
     std::vector<Similarity> joints[2];
     double tau[2];

@@ -105,3 +105,41 @@ TEST_CASE("a scene without ellipsoids is refused before anything is posed", "[an
   CHECK_THROWS_WITH(ScenePoser(ovoid::test::scene_of({b.build()})),
                     Catch::Matchers::Contains("no ellipsoids to check"));
 }
+
+TEST_CASE("a chain poser's joints are the whole pose's bit for bit, at any instant and order",
+          "[anim][pose]") {
+  // Between frames the sweeps pose only the chains they need (ChainPoser); their certificates at
+  // the frames assume the transforms the frame loop computed, so the two must agree exactly.
+  for (const double elbow_scale : {2.0, -1.0}) {  // -1: a non-uniform scale, the affine path
+    SceneCharacter c = arm(2.0);
+    if (elbow_scale < 0) c.character.skeleton.joints[1].rest.scale = {2.0, 1.5, 2.0};
+    c.translation = {10, 0, 0};
+    c.rotation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 1, 0).normalized()));
+    c.scale = 1.5;
+    const Scene scene = ovoid::test::scene_of({c});
+    const SceneCharacter& ch = scene.characters[0];
+    const Skeleton& skeleton = ch.character.skeleton;
+    ChainPoser chains(ch);
+    CHECK(chains.similar() == (elbow_scale > 0));
+    // Instants between keys, repeated and out of order (the cache is per joint, last instant).
+    for (const double tau : {0.037, 0.21, 0.037, 0.4999, 0.0, 0.21}) {
+      CAPTURE(elbow_scale, tau);
+      const Pose pose = sample(skeleton, ch.clip_data, ch.clip_data.start + tau);
+      // The elbow first (posing its parent on the way), then the shoulder, the elbow again.
+      for (const int j : {1, 0, 1}) {
+        if (chains.similar()) {
+          std::vector<Similarity> whole;
+          forward_kinematics_similarity(skeleton, pose, ch.placement_similarity(), whole);
+          const Similarity& s = chains.similarity(j, tau);
+          CHECK(s.translation == whole[j].translation);
+          CHECK(s.rotation.coeffs() == whole[j].rotation.coeffs());
+          CHECK(s.scale == whole[j].scale);
+        } else {
+          const std::vector<Eigen::Affine3d> whole =
+              forward_kinematics(skeleton, pose, ch.placement());
+          CHECK(chains.affine(j, tau).matrix() == whole[j].matrix());
+        }
+      }
+    }
+  }
+}
