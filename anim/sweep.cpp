@@ -681,14 +681,36 @@ void SweepStage::refine(int i, int j, const MotionBound::PairFrame& frame, doubl
     Eigen::Vector3d v_a, w_a, v_b, w_b;
     chain_rates(i, frame.joint, frame.links_a, tau, forward, a.center(), v_a, w_a, limit);
     chain_rates(j, frame.joint, frame.links_b, tau, forward, b.center(), v_b, w_b, limit);
-    // d/dt of max_A n·x is at most n·v_A(c_A) + |D_A R_Aᵀ (n × Ω_A)| (the ellipsoid's extent
-    // across n × Ω), of min_B n·y at least n·v_B(c_B) - |D_B R_Bᵀ (n × Ω_B)|.
+    // Each point x of an ellipsoid X = c + M·(unit ball) moves as x + Δ ẋ + (within M_acc Δ²/2)
+    // with ẋ = v + Ω × (x - c), Δ the time from tau (negative behind). The points x + Δ ẋ form
+    // the ellipsoid c + Δ v + (I + Δ [Ω]×) M·ball, whose support along n is n·(c + Δ v) +
+    // |p + Δ q|, p = Mᵀ n, q = Mᵀ (n × Ω); and |p + Δ q| <= |p| + Δ p·q / |p| + Δ² |q|² / (2 |p|)
+    // (the square of the right side exceeds |p + Δ q|² by (Δ p·q / |p| + Δ² |q|² / (2 |p|))²).
+    // So the slab's gap stays above g + Δ (n·(v_B - v_A) - p_A·q_A / |p_A| - p_B·q_B / |p_B|)
+    // - Δ² (M_acc + |q_A|² / |p_A| + |q_B|² / |p_B|) / 2: the exact rate of the gap at tau, not
+    // the largest normal speed of any point of the ellipsoids (|q|), with the spin's curvature
+    // in the second-order term.
     const Eigen::Vector3d& n = e.normal;
     const double along = n.dot(v_b - v_a);
-    const double spin = (a.scaled_axes().transpose() * n.cross(w_a)).norm() +
-                        (b.scaled_axes().transpose() * n.cross(w_b)).norm();
-    const double rate = (forward ? along : -along) - spin - slack;
-    const double r = std::max(0.0, std::min(limit, taylor_radius(gap, rate, frame.acceleration)));
+    double spin = 0.0, curvature = 0.0, spin_bound = 0.0;
+    for (const auto& [x, w] : {std::pair<const Ellipsoid*, const Eigen::Vector3d*>{&a, &w_a},
+                               std::pair<const Ellipsoid*, const Eigen::Vector3d*>{&b, &w_b}}) {
+      const Eigen::Vector3d p = x->scaled_axes().transpose() * n;
+      const Eigen::Vector3d q = x->scaled_axes().transpose() * n.cross(*w);
+      const double length = p.norm();
+      if (!(length > 0)) return;
+      spin += p.dot(q) / length;
+      curvature += q.squaredNorm() / length;
+      spin_bound += q.norm();
+    }
+    const double rate = (forward ? along - spin : spin - along) - slack;
+    // Also valid, and the better one far from tau: the largest normal speed of any point,
+    // |p + Δ q| - |p| <= |Δ| |q|, with no curvature term.
+    const double rate_bound = (forward ? along : -along) - spin_bound - slack;
+    const double r = std::max(
+        0.0, std::min(limit, std::max(taylor_radius(gap, rate,
+                                                    frame.acceleration + curvature * kMotionSafety),
+                                      taylor_radius(gap, rate_bound, frame.acceleration))));
     (forward ? e.ahead : e.behind) = r;
   }
 }

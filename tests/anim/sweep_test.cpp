@@ -332,3 +332,80 @@ TEST_CASE("the sweep takes each pair in the given order: its deepest contact is 
   CHECK(stage.frame_contact(1, p.b, p.a) == nullptr);
   CHECK(stage.frame_contact(2, p.a, p.b) == nullptr);
 }
+
+TEST_CASE("a long ellipsoid spinning into another is met where the exact test says",
+          "[anim][sweep]") {
+  // The second-order certificate with a spinning ellipsoid. A Block ellipsoid on the root, a
+  // Mount joint (a small ellipsoid of its own, so that the rod's nearest ellipsoid-carrying
+  // ancestor is not the block and the pair is checked) and below it a Rod joint turning about z
+  // from 0 to -0.6 rad in one second (one slerp interval), carrying a long thin ellipsoid.
+  // Apart at t = 0, overlapping at t = 1: the sweep advances from t = 0 with the rod's exact
+  // rates. (Neutral joint names: a torso and an arm by name would be a joint neighbourhood.)
+  // - "hanging": the rod hangs 2 below its joint at (4, 5, 0) and swings its tip into the side
+  //   of a torso-sized block (radii 3, 6, 2): centre velocity and spin together.
+  // - "spinning": the rod (2 long, 0.05 thick) turns about its own centre, its side 0.05 from a
+  //   sphere of radius 10: the gap's rate is 0 at t = 0 and it closes only through the spin's
+  //   curvature (|q|² / |p| = 28.8 against a point acceleration of about 1): without that term
+  //   the certificate at t = 0 would reach past the first contact (about 0.17 s).
+  // The oracle: classify (certified) bisected on the exact poses.
+  const bool spinning = GENERATE(false, true);
+  const double thick = spinning ? 0.05 : GENERATE(0.3, 0.05);
+  CAPTURE(spinning, thick);
+  const Eigen::Vector3d mount(4, spinning ? 3 : 5, 0), rod_centre(0, spinning ? 0 : -2, 0);
+  const Ellipsoid block =
+      spinning ? Ellipsoid({-6.1, 3, 0}, Eigen::Quaterniond::Identity(), {10, 10, 10})
+               : Ellipsoid({0, 0, 0}, Eigen::Quaterniond::Identity(), {3, 6, 2});
+  SceneCharacter c;
+  c.name = "spin";
+  Skeleton& s = c.character.skeleton;
+  auto add = [&](const std::string& name, int parent, const Eigen::Vector3d& offset) {
+    Joint j;
+    j.name = name;
+    j.parent = parent;
+    j.rest.translation = offset;
+    s.joints.push_back(j);
+  };
+  add("Base", -1, {0, 0, 0});
+  add("Mount", 0, mount);
+  add("Rod", 1, {0, 0, 0});
+  c.character.is_bone = {1, 1, 1};
+  c.character.is_end_site = {0, 0, 0};
+  const double swing = -0.6;
+  Clip& clip = c.clip_data;
+  clip.fps = 1.0;
+  clip.duration = 1.0;
+  clip.tracks.resize(3);
+  for (const double t : {0.0, 1.0}) {
+    clip.tracks[2].rotation.times.push_back(t);
+    clip.tracks[2].rotation.values.push_back(
+        Eigen::Quaterniond(Eigen::AngleAxisd(swing * t, Eigen::Vector3d::UnitZ())));
+  }
+  c.rig.ellipsoids = {{"Block", 0, block.center(), Eigen::Quaterniond::Identity(), block.radii()},
+                      {"Mount", 1, {0, 0, 1}, Eigen::Quaterniond::Identity(), {0.1, 0.1, 0.1}},
+                      {"Rod", 2, rod_centre, Eigen::Quaterniond::Identity(), {thick, 2, thick}}};
+  Scene scene;
+  scene.path = "spin";
+  scene.characters.push_back(c);
+  auto rod = [&](double t) {
+    const Eigen::Quaterniond r(Eigen::AngleAxisd(swing * t, Eigen::Vector3d::UnitZ()));
+    return Ellipsoid(mount + r * rod_centre, r, Eigen::Vector3d(thick, 2, thick));
+  };
+  REQUIRE(classify(rod(0), block).relation == Relation::Separated);
+  REQUIRE(classify(rod(1), block).relation == Relation::Overlapping);
+  const std::vector<double> cross =
+      crossings([&](double t) { return classify(rod(t), block).relation != Relation::Separated; },
+                0, 1, 1000);
+  REQUIRE(cross.size() == 1);
+  const CheckResult r = check_scene(scene, {});
+  REQUIRE(r.continuous);
+  // A collision or a contact, depending on the depth at t = 1 against the tolerance.
+  REQUIRE(r.collisions.size() + r.contacts.size() == 1);
+  const PairSummary& p = r.collisions.empty() ? r.contacts[0] : r.collisions[0];
+  CHECK(r.names[p.b] == "Rod");
+  REQUIRE(p.times.size() == 1);
+  CAPTURE(cross[0], p.times[0].first, r.sweep.evaluations);
+  CHECK(p.times[0].first <= cross[0] + 1e-9);
+  CHECK(p.times[0].first >= cross[0] - kSweepTimeTolerance - 1e-9);
+  CHECK(p.times[0].second == 1.0);
+  CHECK(r.undecided.empty());
+}
