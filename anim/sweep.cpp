@@ -197,28 +197,124 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
   // the separated end only: the first meeting instant found from there (to the tolerance) and
   // everything up to the overlapping end are counted as meeting — a brief separation inside the
   // contact is not resolved, as for an interval overlapping at both ends (the times stay a
-  // superset). `forward`: overlapping at t1 only, the nodes taken left to right; `backward`:
-  // overlapping at t0 only, right to left. The first node that meets ends the sweep.
+  // superset). `forward`: overlapping at t1 only, advancing from t0; `backward`: overlapping at
+  // t0 only, advancing from t1. Every other pair-interval is subdivided (the stack below).
   const bool over0 = e0.state == SweepState::Overlapping;
   const bool over1 = e1.state == SweepState::Overlapping;
   const bool forward = over1 && !over0, backward = over0 && !over1;
-  bool done = false;
   double reach = forward ? t1 : t0;  // forward: least meeting start; backward: greatest end
-  auto meet = [&](double x, double y) {
-    if (forward) {
-      reach = std::min(reach, x);
-      done = true;
-    } else if (backward) {
-      reach = std::max(reach, y);
-      done = true;
-    } else {
-      add_interval(out.meeting, x, y);
-    }
-  };
+  auto meet = [&](double x, double y) { add_interval(out.meeting, x, y); };
   std::vector<std::pair<double, double>> undecided;
+  if (forward || backward) {
+    // Conservative advancement from the apart end. Offsets u from that end (u = t - t0 forwards,
+    // t1 - t backwards): [0, front] is certified apart; `over` is the nearest pose not proved
+    // apart (the overlapping end first). Each pose is placed between the frontier and the meeting
+    // instant that regula falsi on the Perram–Wertheim scale predicts, where its certificate back
+    // towards the frontier (a share `reach_share` of its distance to the meeting, as the second
+    // order certificate gives near contact) should just reach the frontier; its certificate
+    // ahead then moves the frontier on. A pose whose certificate falls short is kept as a
+    // certified island beyond the frontier, and the next pose is taken at the frontier itself,
+    // which always moves it. Once over - front is within kSweepLeafFraction of the tolerance the
+    // first meeting instant lies in between: the meeting is counted from the frontier.
+    const SweepEvidence& start = forward ? e0 : e1;
+    const SweepEvidence& stop = forward ? e1 : e0;
+    auto toward = [&](const SweepEvidence& e) {
+      return forward ? e.radius_ahead(va, vb) : e.radius_behind(va, vb);
+    };
+    auto back = [&](const SweepEvidence& e) {
+      return forward ? e.radius_behind(va, vb) : e.radius_ahead(va, vb);
+    };
+    const double length = t1 - t0;
+    double over = length;
+    double front = start.state == SweepState::Separated ? std::min(length, toward(start)) : 0.0;
+    if (start.state != SweepState::Separated) over = 0.0;  // touching at the sampled end
+    double u_apart = 0.0, s_apart = start.solved ? start.contact.scale : 0.0;
+    double s_over = stop.solved ? stop.contact.scale : 0.0;
+    bool scale_apart = start.solved && s_apart > 1, scale_over = stop.solved && s_over < 1;
+    double u_prev = 0.0, s_prev = 0.0;  // the apart pose before u_apart
+    bool scale_prev = false;
+    double reach_share = 0.5, target_used = 0.0;
+    bool at_front = false, budget = false;
+    std::vector<std::pair<double, double>> islands;
+    while (over - front > kSweepLeafFraction * tolerance) {
+      if (out.evaluations >= max_evaluations) {
+        budget = true;
+        break;
+      }
+      double u = front;
+      if (!at_front) {
+        double target = 0.5 * (front + over);
+        if (scale_apart && scale_over) {
+          const double x = u_apart + (over - u_apart) * ((s_apart - 1) / (s_apart - s_over));
+          if (x > front && x < over) target = x;
+        }
+        if (scale_apart && scale_prev && s_prev > s_apart) {
+          // The secant through the last two apart poses, where it predicts the meeting sooner.
+          const double x = u_apart + (u_apart - u_prev) * ((s_apart - 1) / (s_prev - s_apart));
+          if (x > front && x < target) target = x;
+        }
+        u = (front + reach_share * target) / (1 + reach_share);
+        target_used = target;
+      }
+      const double t = forward ? t0 + u : t1 - u;
+      const std::pair<Ellipsoid, Ellipsoid> p = pose(t);
+      ++out.evaluations;
+      SweepEvidence em = contact_evidence(p.first, p.second);
+      if (refine) (*refine)(t, p.first, p.second, em);
+      note_deepest(t, em);
+      if (em.state != SweepState::Separated) {
+        over = u;
+        scale_over = em.solved && em.contact.scale < 1;
+        s_over = em.contact.scale;
+        at_front = false;
+        continue;
+      }
+      u_prev = u_apart;
+      s_prev = s_apart;
+      scale_prev = scale_apart;
+      u_apart = u;
+      s_apart = em.contact.scale;
+      scale_apart = em.solved && s_apart > 1;
+      const double lo = u - back(em), hi = std::min(over, u + toward(em));
+      if (!at_front && target_used > u) {
+        // The share the certificate actually reached back, towards the predicted meeting.
+        reach_share = std::clamp(back(em) / (target_used - u), 1.0 / 64, 0.95);
+      }
+      if (lo <= front) {
+        front = std::max(front, hi);
+        at_front = false;
+        if (toward(em) < 0.5 * kSweepLeafFraction * tolerance) {
+          // A graze: the pair is apart by less than V times half a leaf here (the first-order
+          // radius g / V is below the one taken), as close to touching as a leaf of the
+          // subdivision counts as meeting (below): the meeting is counted from here.
+          over = front;
+          break;
+        }
+      } else {
+        islands.push_back({lo, hi});
+        reach_share = std::max(1.0 / 64, 0.5 * reach_share);
+        at_front = true;
+      }
+      for (bool moved = true; moved;) {  // islands the frontier has reached
+        moved = false;
+        for (auto& island : islands) {
+          if (island.first <= front && island.second > front) {
+            front = island.second;
+            moved = true;
+          }
+        }
+      }
+    }
+    if (budget) {
+      undecided.push_back(forward ? std::make_pair(t0 + front, t0 + over)
+                                  : std::make_pair(t1 - over, t1 - front));
+      front = over;
+    }
+    reach = forward ? t0 + front : t1 - front;
+  }
   std::vector<Node> stack;
-  stack.push_back({t0, t1, e0, e1, false});
-  while (!stack.empty() && !done) {
+  if (!forward && !backward) stack.push_back({t0, t1, e0, e1, false});
+  while (!stack.empty()) {
     const Node node = stack.back();
     stack.pop_back();
     const double lo = node.a + node.ea.radius_ahead(va, vb);   // certain up to lo from a
@@ -276,17 +372,12 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
     // After a regula falsi split, the part that still has one end apart and one overlapping.
     const bool left_bisect = falsi && over_m != meet_a && m - lo > 0.5 * (hi - lo);
     const bool right_bisect = falsi && over_m != meet_b && hi - m > 0.5 * (hi - lo);
-    if (backward) {
-      stack.push_back({node.a, m, node.ea, em, left_bisect});
-      stack.push_back({m, node.b, std::move(em), node.eb, right_bisect});
-    } else {
-      stack.push_back({m, node.b, em, node.eb, right_bisect});
-      stack.push_back({node.a, m, node.ea, std::move(em), left_bisect});
-    }
+    stack.push_back({m, node.b, em, node.eb, right_bisect});
+    stack.push_back({node.a, m, node.ea, std::move(em), left_bisect});
   }
   if (forward || backward) {
-    // The meeting part runs from the first meeting found to the overlapping end (over1 or over0
-    // guarantees one is found: that end's node meets); undecided parts inside it are dropped.
+    // The meeting part runs from the first meeting found to the overlapping end (the advancement
+    // stops there at the latest); undecided parts inside it are dropped.
     const double from = forward ? reach : t0, to = forward ? t1 : reach;
     out.meeting.push_back({from, to});
     // The deepest instant of the part (not certified, as SweepStage::deepest_in): a

@@ -36,7 +36,12 @@
 // contact are found). Likewise a pair-interval overlapping at one end only is swept from its
 // other end alone: from the separated end to the first meeting instant found (to the tolerance),
 // and from there to the overlapping end counted as meeting — the contact's start (or end) is
-// found, a separation and re-contact inside the same interval is not resolved.
+// found, a separation and re-contact inside the same interval is not resolved. That sweep is a
+// conservative advancement: each pose is placed where its certificate back towards the
+// certified frontier should just reach it, short of the meeting instant the Perram–Wertheim scale
+// predicts (secant and regula falsi), and its certificate ahead moves the frontier; a pose apart
+// by less than V times half a leaf where it reaches the frontier is a graze, counted as meeting
+// as a leaf is.
 //
 // The exact static test (ovoid::classify) still decides the sampled instants: check.cpp adds
 // every sampled meeting frame to the times found here.
