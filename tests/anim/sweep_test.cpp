@@ -7,6 +7,7 @@
 #include "anim/sweep.h"
 #include "core/classify.h"
 #include "tests/support/moved_point.h"
+#include "tests/support/scene_builder.h"
 #include "tests/support/two_bone_arm.h"
 
 namespace {
@@ -355,37 +356,16 @@ TEST_CASE("a long ellipsoid spinning into another is met where the exact test sa
   const Ellipsoid block =
       spinning ? Ellipsoid({-6.1, 3, 0}, Eigen::Quaterniond::Identity(), {10, 10, 10})
                : Ellipsoid({0, 0, 0}, Eigen::Quaterniond::Identity(), {3, 6, 2});
-  SceneCharacter c;
-  c.name = "spin";
-  Skeleton& s = c.character.skeleton;
-  auto add = [&](const std::string& name, int parent, const Eigen::Vector3d& offset) {
-    Joint j;
-    j.name = name;
-    j.parent = parent;
-    j.rest.translation = offset;
-    s.joints.push_back(j);
-  };
-  add("Base", -1, {0, 0, 0});
-  add("Mount", 0, mount);
-  add("Rod", 1, {0, 0, 0});
-  c.character.is_bone = {1, 1, 1};
-  c.character.is_end_site = {0, 0, 0};
   const double swing = -0.6;
-  Clip& clip = c.clip_data;
-  clip.fps = 1.0;
-  clip.duration = 1.0;
-  clip.tracks.resize(3);
-  for (const double t : {0.0, 1.0}) {
-    clip.tracks[2].rotation.times.push_back(t);
-    clip.tracks[2].rotation.values.push_back(
-        Eigen::Quaterniond(Eigen::AngleAxisd(swing * t, Eigen::Vector3d::UnitZ())));
-  }
-  c.rig.ellipsoids = {{"Block", 0, block.center(), Eigen::Quaterniond::Identity(), block.radii()},
-                      {"Mount", 1, {0, 0, 1}, Eigen::Quaterniond::Identity(), {0.1, 0.1, 0.1}},
-                      {"Rod", 2, rod_centre, Eigen::Quaterniond::Identity(), {thick, 2, thick}}};
-  Scene scene;
-  scene.path = "spin";
-  scene.characters.push_back(c);
+  ovoid::test::CharacterBuilder builder("spin");
+  const int base = builder.joint("Base", -1, {0, 0, 0});
+  const int mount_joint = builder.joint("Mount", base, mount);
+  const int rod_joint = builder.joint("Rod", mount_joint, {0, 0, 0});
+  builder.ellipsoid("Block", base, block.center(), block.radii())
+      .ellipsoid("Mount", mount_joint, {0, 0, 1}, {0.1, 0.1, 0.1})
+      .ellipsoid("Rod", rod_joint, rod_centre, {thick, 2, thick})
+      .rotate_z(rod_joint, 2, 1.0, [&](int k) { return swing * k; });
+  const Scene scene = ovoid::test::scene_of({builder.build()});
   auto rod = [&](double t) {
     const Eigen::Quaterniond r(Eigen::AngleAxisd(swing * t, Eigen::Vector3d::UnitZ()));
     return Ellipsoid(mount + r * rod_centre, r, Eigen::Vector3d(thick, 2, thick));
