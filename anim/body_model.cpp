@@ -263,6 +263,30 @@ std::vector<int> spine_chain(const Character& character, const Layout& l) {
   return chain;
 }
 
+/// The body's forward direction in the rest pose: left × up (a right-handed frame), unless the
+/// feet point the other way (a skeleton whose "left" joints are on its right: mirrored data or
+/// a screen-left naming), when the feet decide. On every shared skeleton the two agree (cosine
+/// >= 0.995).
+Eigen::Vector3d body_forward(const Layout& l) {
+  Eigen::Vector3d forward = l.lateral.cross(l.up).normalized();
+  Eigen::Vector3d feet = Eigen::Vector3d::Zero();
+  for (const Side* side : {&l.left, &l.right}) {
+    if (!side->foot) continue;
+    std::optional<Eigen::Vector3d> ball;
+    if (side->toe) {
+      ball = position(l, *side->toe);
+    } else {
+      ball = farthest_descendant(l, *side->foot);
+    }
+    if (!ball) continue;
+    Eigen::Vector3d f = *ball - position(l, *side->foot);
+    f -= f.dot(l.up) * l.up;
+    if (f.norm() > kMinSegmentFraction * l.scale_hint) feet += f.normalized();
+  }
+  if (feet.dot(forward) < 0) forward = -forward;
+  return forward;
+}
+
 void add_torso(const Character& character, const Layout& l, double h, Builder& b) {
   const std::vector<int> chain = spine_chain(character, l);
   if (chain.empty() || !l.left.thigh || !l.right.thigh || !l.left.upper_arm || !l.right.upper_arm)
@@ -302,8 +326,7 @@ void add_torso(const Character& character, const Layout& l, double h, Builder& b
   // the buttocks, spans from the hip joints' depth to ANSUR II's buttock depth (.140 H front to
   // back, BODY.md §2) behind that front, 0.7 of the hips' breadth (an estimate: the buttocks
   // round off behind the trochanters; no source gives that breadth).
-  // Forward is left × up (a right-handed frame; the feet agree on every shared skeleton).
-  const Eigen::Vector3d forward = l.lateral.cross(l.up).normalized();
+  const Eigen::Vector3d forward = body_forward(l);
   const double pelvis_wide = within(0.099, std::min(hips + 0.049, s - 0.021));
   // (Hip joints 14–20 cm apart on adults give .030–.041 H; a skeleton outside that is clamped.)
   const double front = std::clamp(2 * hips * 0.22 / (1 - 2 * 0.14) + 0.0055, 0.025, 0.045);

@@ -129,11 +129,23 @@ TEST_CASE(
   // (.0055 H). The synthetic skeleton's hip joints are 18 cm apart, so D = 25 cm and the front
   // lies 0.22 D + .0055 H ahead of the hip joints; front to back, ANSUR II's buttock depth .140 H.
   // Turned half a turn about the vertical, the skeleton faces the other way: so does its pelvis
-  // (forward is the skeleton's left × up, not an axis of the file).
-  for (const double turn : {0.0, M_PI}) {
+  // (forward is the skeleton's own, not an axis of the file).
+  // Mirrored (every Left joint renamed Right and back, so that "left" is on the body's right),
+  // left × up points backwards: the toes still give forward.
+  for (const double turn : {0.0, M_PI, -1.0}) {
     CAPTURE(turn);
     Character c = synthetic_human();
-    c.skeleton.joints[0].rest.rotation = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY());
+    if (turn < 0) {
+      for (Joint& j : c.skeleton.joints) {
+        if (j.name.rfind("Left", 0) == 0) {
+          j.name = "Right" + j.name.substr(4);
+        } else if (j.name.rfind("Right", 0) == 0) {
+          j.name = "Left" + j.name.substr(5);
+        }
+      }
+    } else {
+      c.skeleton.joints[0].rest.rotation = Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY());
+    }
     const BodyModel model = build_body_model(c);
     REQUIRE(model.rig.body_model);
     const double h = model.height;
