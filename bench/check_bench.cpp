@@ -106,6 +106,7 @@ void BM_CheckClip(benchmark::State& state, const std::string& name) {
   run_check(state, *scene, {});
 }
 
+/// CMU 131_01 looped to 10,000 frames; state.range(0) = 1: --discrete (the sampled frames only).
 void BM_CheckLooped131(benchmark::State& state) {
   const Scene* base = clip_scene("cmu_131_01_mj_start_walk_stop.bvh");
   if (!base) {
@@ -116,6 +117,7 @@ void BM_CheckLooped131(benchmark::State& state) {
   scene.characters[0].clip_data = looped(base->characters[0].clip_data, 10000);
   CheckOptions options;
   options.last_frame = 9999;
+  options.discrete = state.range(0) == 1;
   run_check(state, scene, options);
 }
 
@@ -342,7 +344,7 @@ BENCHMARK_CAPTURE(BM_CheckClip, salsa_lead, std::string("cmu_60_10_salsa_lead_sc
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_CheckClip, bcn_epileptic, std::string("bcn_epileptic.x"))
     ->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CheckLooped131)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CheckLooped131)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckSalsaPair)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckFourCharacters)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckCrowd)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
