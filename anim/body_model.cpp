@@ -263,6 +263,13 @@ std::vector<int> spine_chain(const Character& character, const Layout& l) {
   return chain;
 }
 
+/// The ball of a side's foot (the toe joint, else the foot's farthest end); nullopt without a foot.
+std::optional<Eigen::Vector3d> foot_ball(const Layout& l, const Side& s) {
+  if (!s.foot) return std::nullopt;
+  if (s.toe) return position(l, *s.toe);
+  return farthest_descendant(l, *s.foot);
+}
+
 /// The body's forward direction in the rest pose: left × up (a right-handed frame), unless the
 /// feet point the other way (a skeleton whose "left" joints are on its right: mirrored data or
 /// a screen-left naming), when the feet decide. On every shared skeleton the two agree (cosine
@@ -271,13 +278,7 @@ Eigen::Vector3d body_forward(const Layout& l) {
   Eigen::Vector3d forward = l.lateral.cross(l.up).normalized();
   Eigen::Vector3d feet = Eigen::Vector3d::Zero();
   for (const Side* side : {&l.left, &l.right}) {
-    if (!side->foot) continue;
-    std::optional<Eigen::Vector3d> ball;
-    if (side->toe) {
-      ball = position(l, *side->toe);
-    } else {
-      ball = farthest_descendant(l, *side->foot);
-    }
+    const std::optional<Eigen::Vector3d> ball = foot_ball(l, *side);
     if (!ball) continue;
     Eigen::Vector3d f = *ball - position(l, *side->foot);
     f -= f.dot(l.up) * l.up;
@@ -431,13 +432,8 @@ void add_leg(const Layout& l, const Side& s, double h, Builder& b) {
   const Eigen::Vector3d ankle = position(l, *s.foot);
   b.limb(*s.shin, BodyPart::Shin, ankle, 0.0, 0.5, kHalfAxial, 0.036, 0.036);
   b.limb(*s.shin, BodyPart::Shin, ankle, 0.5, 1.0, kHalfAxial, 0.026, 0.026);
-  // The foot from the heel to the ball (the toe joint, else the foot's farthest end).
-  std::optional<Eigen::Vector3d> ball;
-  if (s.toe) {
-    ball = position(l, *s.toe);
-  } else {
-    ball = farthest_descendant(l, *s.foot);
-  }
+  // The foot from the heel to the ball.
+  const std::optional<Eigen::Vector3d> ball = foot_ball(l, s);
   if (!ball) return;
   Eigen::Vector3d forward = *ball - ankle;
   forward -= forward.dot(l.up) * l.up;

@@ -63,13 +63,13 @@ struct SkinSweep::Impl {
     std::vector<double> k0, k1;                   // per region at the last two frames
     std::vector<double> rho;  // per region: a lower bound of P_r's least semi-axis, any time
     std::vector<Eigen::Vector3d> scratch;  // the skin deformed at an instant
-    bool similar = false;  // posed with similarities (every scale uniform, as ScenePoser)
     Pose pose;
     double pose_tau = std::numeric_limits<double>::quiet_NaN();
     std::vector<Similarity> similarities;  // at pose_tau, when similar
     double joints_tau = std::numeric_limits<double>::quiet_NaN();
     std::vector<Eigen::Affine3d> joints;  // at joints_tau
-    // Per joint: its world transform posed up its chain only (placed_bound).
+    // Per joint: its world transform posed up its chain only (placed_bound); whether the
+    // character is posed with similarities (every scale uniform, as ScenePoser).
     ChainPoser chains;
   };
 
@@ -81,14 +81,14 @@ struct SkinSweep::Impl {
     if (w.pose_tau == tau) return;
     const SceneCharacter& ch = scene.characters[w.scene];
     sample_into(ch.character.skeleton, ch.clip_data, ch.clip_data.start + tau, w.pose);
-    if (w.similar) {
+    if (w.chains.similar()) {
       forward_kinematics_similarity(ch.character.skeleton, w.pose, ch.placement_similarity(),
                                     w.similarities);
     } else {
       w.joints = forward_kinematics(ch.character.skeleton, w.pose, ch.placement());
     }
     w.pose_tau = tau;
-    w.joints_tau = w.similar ? std::numeric_limits<double>::quiet_NaN() : tau;
+    w.joints_tau = w.chains.similar() ? std::numeric_limits<double>::quiet_NaN() : tau;
   }
 
   /// The joints' world transforms at offset tau (for deforming the skin).
@@ -118,8 +118,8 @@ struct SkinSweep::Impl {
   /// Region r's ellipsoid P_r placed at offset tau.
   Ellipsoid placed_bound(Swept& w, int r, double tau) {
     const int j = w.bounds[r].joint;
-    return w.similar ? world_ellipsoid(similar_joint(w, j, tau), w.bounds[r])
-                     : world_ellipsoid(affine_joint(w, j, tau), w.bounds[r]);
+    return w.chains.similar() ? world_ellipsoid(similar_joint(w, j, tau), w.bounds[r])
+                              : world_ellipsoid(affine_joint(w, j, tau), w.bounds[r]);
   }
 
   void record_frame(Swept& w, const std::vector<Eigen::Affine3d>& joints) {
@@ -175,7 +175,6 @@ SkinSweep::SkinSweep(const Scene& scene, SkinStage& stage, const NameOrder& orde
     w.stage = x;
     w.scene = c;
     w.chains = ChainPoser(ch);
-    w.similar = w.chains.similar();
     std::vector<RigEllipsoid>& rig = m.bound_scene->characters[c].rig.ellipsoids;
     rig.clear();
     const std::vector<double> least = least_scales(ch);

@@ -449,12 +449,10 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
   pair_index_.assign(n * n, -1);
   end_index_.assign(n * n, -1);
   const size_t characters = scene.characters.size();
-  uniform_.resize(characters);
   frames_.resize(characters);
   for (size_t c = 0; c < characters; ++c) {
     const size_t joints = scene.characters[c].character.skeleton.joints.size();
     chains_.emplace_back(scene_.characters[c]);
-    uniform_[c] = chains_[c].similar();
     rates_.emplace_back(joints);
     frames_[c].tau[0] = frames_[c].tau[1] = std::numeric_limits<double>::quiet_NaN();
   }
@@ -471,8 +469,8 @@ Ellipsoid SweepStage::pose_one(int i, double tau) {
   const SceneEllipsoid& se = ellipsoids_[i];
   const int c = se.character;
   const RigEllipsoid& local = scene_.characters[c].rig.ellipsoids[se.ellipsoid];
-  return uniform_[c] ? world_ellipsoid(similar_world(c, se.joint, tau), local)
-                     : world_ellipsoid(affine_world(c, se.joint, tau), local);
+  return chains_[c].similar() ? world_ellipsoid(similar_world(c, se.joint, tau), local)
+                              : world_ellipsoid(affine_world(c, se.joint, tau), local);
 }
 
 std::vector<Ellipsoid> SweepStage::pose_all(double tau) {
@@ -488,8 +486,8 @@ void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0, const std::ve
   if (boxes1 && boxes1->size() != w1.size()) boxes1 = nullptr;
   const double tau0 = (k - 1) / fps_, tau1 = k / fps_;
   if (joints1) {
-    for (size_t c = 0; c < uniform_.size() && c < joints1->size(); ++c) {
-      if (!uniform_[c] ||
+    for (size_t c = 0; c < chains_.size() && c < joints1->size(); ++c) {
+      if (!chains_[c].similar() ||
           (*joints1)[c].size() != scene_.characters[c].character.skeleton.joints.size())
         continue;
       // The frame before stays posed for this interval's certificates at tau0.
@@ -519,9 +517,9 @@ void SweepStage::interval(int k, const std::vector<Ellipsoid>& w0, const std::ve
 }
 
 void SweepStage::pivots_at(double tau, std::vector<std::vector<Eigen::Vector3d>>& out) {
-  out.resize(uniform_.size());
-  for (size_t c = 0; c < uniform_.size(); ++c) {
-    if (!uniform_[c]) continue;
+  out.resize(chains_.size());
+  for (size_t c = 0; c < chains_.size(); ++c) {
+    if (!chains_[c].similar()) continue;
     const size_t joints = scene_.characters[c].character.skeleton.joints.size();
     out[c].resize(joints);
     for (size_t j = 0; j < joints; ++j)

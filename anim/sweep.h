@@ -296,7 +296,6 @@ class SweepStage {
     double tau[2];
   };
   std::vector<FramePoses> frames_;
-  std::vector<char> uniform_;
   // The joints' world pivots (characters posed with similarities) at a piece's two ends, for the
   // motion bound's posed lever arms; pivots1_ is kept for the next piece when pivots_tau_ matches.
   void pivots_at(double tau, std::vector<std::vector<Eigen::Vector3d>>& out);
