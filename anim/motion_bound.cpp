@@ -272,7 +272,14 @@ double MotionBound::acceleration(int e, size_t links) const {
   const std::vector<double>& turn = link_rotation_[e];
   // Σ_j [W_j (|a_j| + 2 ω_j R_j) + ω_j V_{j..b}] (header comment), j over links 0..links-1 (bone
   // upwards), W_j the ω of the links above j, V_{j..b} the link terms from j down.
-  std::vector<double> below(links);
+  // The link terms' sums from each link down, on the stack for the usual chain lengths.
+  double on_stack[32];
+  std::vector<double> on_heap;
+  double* below = on_stack;
+  if (links > 32) {
+    on_heap.resize(links);
+    below = on_heap.data();
+  }
   double sum = 0.0;
   for (size_t m = 0; m < links; ++m) {
     sum += link[m];

@@ -79,9 +79,11 @@ double taylor_radius(double g, double s, double m) {
 
 /// The key segment of `track` in effect just after (ahead) or before clip time t: whether the
 /// channel moves there (i is then the segment); `limit` is lowered to the seconds from t to the
-/// segment's far key.
+/// segment's far key. `hint`: the segment found last for this track (tried, and the one after it,
+/// before a search; set to the one found).
 template <class Value>
-bool key_segment(const KeyTrack<Value>& track, double t, bool ahead, size_t& i, double& limit) {
+bool key_segment(const KeyTrack<Value>& track, double t, bool ahead, size_t& i, double& limit,
+                 size_t& hint) {
   const std::vector<double>& k = track.times;
   if (k.size() < 2) return false;
   const double x = ahead ? t + kRateSnap : t - kRateSnap;
@@ -93,7 +95,14 @@ bool key_segment(const KeyTrack<Value>& track, double t, bool ahead, size_t& i, 
     if (!ahead) limit = std::min(limit, t - k.back());
     return false;
   }
-  i = static_cast<size_t>(std::upper_bound(k.begin(), k.end(), x) - k.begin()) - 1;
+  // The segment [k_i, k_{i+1}) holding x (k_i <= x < k_{i+1}: one only).
+  auto holds = [&](size_t s) { return s + 1 < k.size() && k[s] <= x && x < k[s + 1]; };
+  if (!holds(hint)) {
+    hint = holds(hint + 1)
+               ? hint + 1
+               : static_cast<size_t>(std::upper_bound(k.begin(), k.end(), x) - k.begin()) - 1;
+  }
+  i = hint;
   limit = std::min(limit, ahead ? k[i + 1] - t : t - k[i]);
   return track.interpolation != Interpolation::Step;
 }
@@ -454,6 +463,7 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
     const size_t joints = scene.characters[c].character.skeleton.joints.size();
     chains_.emplace_back(scene_.characters[c]);
     rates_.emplace_back(joints);
+    segments_.emplace_back(joints);
     frames_[c].tau[0] = frames_[c].tau[1] = std::numeric_limits<double>::quiet_NaN();
   }
 }
@@ -635,7 +645,9 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
                tau0 + e0.radius_ahead(va, vb) >= tau1 - e1.radius_behind(va, vb);
       };
       refine(i, j, frame, va, vb, tau0, tau1, tau0, true, false, w0[i], w0[j], e0);
-      refine(i, j, frame, va, vb, tau0, tau1, tau1, false, true, w1[i], w1[j], e1);
+      // The end behind only where the one ahead does not cover the interval alone.
+      if (!ends_cover())
+        refine(i, j, frame, va, vb, tau0, tau1, tau1, false, true, w1[i], w1[j], e1);
       if (!ends_cover()) {
         if (!e0.solved) {
           e0 = contact_evidence(w0[i], w0[j]);
@@ -693,26 +705,40 @@ void SweepStage::joint_rates_uncached(int c, int j, double tau, bool ahead,
   const SceneCharacter& ch = scene_.characters[c];
   const JointTrack& track = ch.clip_data.tracks[j];
   const double t = ch.clip_data.start + tau;
-  velocity.setZero();
-  omega.setZero();
+  constexpr size_t kNone = std::numeric_limits<size_t>::max();
+  SegmentRates& s = segments_[c][j];
   size_t i = 0;
-  if (key_segment(track.translation, t, ahead, i, limit)) {
-    velocity = (track.translation.values[i + 1] - track.translation.values[i]) /
-               (track.translation.times[i + 1] - track.translation.times[i]);
-  }
-  if (key_segment(track.rotation, t, ahead, i, limit)) {
-    // The slerp q_i (q_i⁻¹ q_{i+1})^u of the shorter arc: constant body angular velocity
-    // axis · angle / Δt.
-    const Eigen::Quaterniond q0 = track.rotation.values[i].normalized();
-    Eigen::Quaterniond q1 = track.rotation.values[i + 1].normalized();
-    if (q0.coeffs().dot(q1.coeffs()) < 0) q1.coeffs() = -q1.coeffs();
-    const Eigen::Quaterniond d = q0.conjugate() * q1;
-    const double sine = d.vec().norm();
-    if (sine > 0) {
-      const double angle = 2 * std::atan2(sine, d.w());
-      omega = d.vec() * (angle / sine / (track.rotation.times[i + 1] - track.rotation.times[i]));
+  const size_t moving_t =
+      key_segment(track.translation, t, ahead, i, limit, s.hint_translation) ? i : kNone;
+  const size_t moving_r =
+      key_segment(track.rotation, t, ahead, i, limit, s.hint_rotation) ? i : kNone;
+  if (!s.valid || s.translation != moving_t || s.rotation != moving_r) {
+    s.valid = true;
+    s.translation = moving_t;
+    s.rotation = moving_r;
+    s.velocity.setZero();
+    s.omega.setZero();
+    if (moving_t != kNone) {
+      s.velocity = (track.translation.values[moving_t + 1] - track.translation.values[moving_t]) /
+                   (track.translation.times[moving_t + 1] - track.translation.times[moving_t]);
+    }
+    if (moving_r != kNone) {
+      // The slerp q_i (q_i⁻¹ q_{i+1})^u of the shorter arc: constant body angular velocity
+      // axis · angle / Δt.
+      const Eigen::Quaterniond q0 = track.rotation.values[moving_r].normalized();
+      Eigen::Quaterniond q1 = track.rotation.values[moving_r + 1].normalized();
+      if (q0.coeffs().dot(q1.coeffs()) < 0) q1.coeffs() = -q1.coeffs();
+      const Eigen::Quaterniond d = q0.conjugate() * q1;
+      const double sine = d.vec().norm();
+      if (sine > 0) {
+        const double angle = 2 * std::atan2(sine, d.w());
+        s.omega = d.vec() * (angle / sine /
+                             (track.rotation.times[moving_r + 1] - track.rotation.times[moving_r]));
+      }
     }
   }
+  velocity = s.velocity;
+  omega = s.omega;
 }
 
 void SweepStage::chain_rates(int e, int top, size_t links, double tau, bool ahead,
@@ -766,10 +792,19 @@ void SweepStage::refine(int i, int j, const MotionBound::PairFrame& frame, doubl
   for (int side = 0; side < 2; ++side) {
     const bool forward = side == 0;
     if (forward ? !ahead : !behind) continue;
-    double limit = forward ? tau1 - tau : tau - tau0;
-    Eigen::Vector3d v_a, w_a, v_b, w_b;
-    chain_rates(i, frame.joint, frame.links_a, tau, forward, a.center(), v_a, w_a, limit);
-    chain_rates(j, frame.joint, frame.links_b, tau, forward, b.center(), v_b, w_b, limit);
+    PairRates& rates = pair_rates_[forward ? 1 : 0];
+    if (rates.a != i || rates.b != j || rates.tau != tau) {
+      rates.a = i;
+      rates.b = j;
+      rates.tau = tau;
+      rates.limit = kInfinity;
+      chain_rates(i, frame.joint, frame.links_a, tau, forward, a.center(), rates.v_a, rates.w_a,
+                  rates.limit);
+      chain_rates(j, frame.joint, frame.links_b, tau, forward, b.center(), rates.v_b, rates.w_b,
+                  rates.limit);
+    }
+    const double limit = std::min(forward ? tau1 - tau : tau - tau0, rates.limit);
+    const Eigen::Vector3d &v_a = rates.v_a, &w_a = rates.w_a, &v_b = rates.v_b, &w_b = rates.w_b;
     // Each point x of an ellipsoid X = c + M·(unit ball) moves as x + Δ ẋ + (within M_acc Δ²/2)
     // with ẋ = v + Ω × (x - c), Δ the time from tau (negative behind). The points x + Δ ẋ form
     // the ellipsoid c + Δ v + (I + Δ [Ω]×) M·ball, whose support along n is n·(c + Δ v) +

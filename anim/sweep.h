@@ -246,6 +246,25 @@ class SweepStage {
     Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
   };
   std::vector<std::vector<std::array<JointRates, 2>>> rates_;  // [character][joint][ahead]
+  // Per character and joint: the rates of the key segments last asked for (an interval's
+  // certificates ahead of tau0, behind tau1 and at its poses between all ask for the same
+  // segments).
+  struct SegmentRates {
+    bool valid = false;
+    size_t translation = 0, rotation = 0;            // the moving segments, or SIZE_MAX where none
+    size_t hint_translation = 0, hint_rotation = 0;  // the segments found last (key_segment)
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+  };
+  std::vector<std::vector<SegmentRates>> segments_;  // [character][joint]
+  // The last chain rates of a pair at an instant, per side (index 1 ahead): an end's
+  // certificate is refined again after its contact solve, with the same rates.
+  struct PairRates {
+    int a = -1, b = -1;
+    double tau = std::numeric_limits<double>::quiet_NaN();
+    double limit = 0.0;  // seconds to the nearest key of the chains' links (from infinity)
+    Eigen::Vector3d v_a, w_a, v_b, w_b;
+  };
+  PairRates pair_rates_[2];
   void refine(int i, int j, const MotionBound::PairFrame& frame, double va, double vb, double tau0,
               double tau1, double tau, bool ahead, bool behind, const Ellipsoid& a,
               const Ellipsoid& b, SweepEvidence& e);
