@@ -197,6 +197,12 @@ SweepOutcome sweep_pair(const PairPose& pose, double t0, double t1, const SweepE
     if (e0.state != SweepState::Separated) out.meeting.push_back({t0, t1});
     return out;
   }
+  if (e0.state == SweepState::Overlapping && e1.state == SweepState::Overlapping) {
+    // Overlapping at both ends: counted as meeting throughout (as the subdivision below does; a
+    // brief separation inside a contact is not looked for).
+    out.meeting.push_back({t0, t1});
+    return out;
+  }
   struct Node {
     double a, b;
     SweepEvidence ea, eb;
@@ -638,29 +644,38 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     SweepOutcome outcome;
     if (!cheap) {
       // The second-order certificates of the two ends, then the contact solves and the sweep.
-      const MotionBound::PairFrame frame = bound_.pair_frame(i, j);
+      // The pair's frame only where an end or a pose between is apart (refine() certifies
+      // nothing else): not for a pair overlapping throughout.
+      MotionBound::PairFrame frame;
+      bool framed = false;
+      auto refine_at = [&](double tau, bool ahead, bool behind, const Ellipsoid& a,
+                           const Ellipsoid& b, SweepEvidence& e) {
+        if (e.state != SweepState::Separated) return;
+        if (!framed) {
+          frame = bound_.pair_frame(i, j);
+          framed = true;
+        }
+        refine(i, j, frame, va, vb, tau0, tau1, tau, ahead, behind, a, b, e);
+      };
       e0.ahead = e0.behind = e1.ahead = e1.behind = 0.0;
       auto ends_cover = [&] {
         return e0.state == SweepState::Separated && e1.state == SweepState::Separated &&
                tau0 + e0.radius_ahead(va, vb) >= tau1 - e1.radius_behind(va, vb);
       };
-      refine(i, j, frame, va, vb, tau0, tau1, tau0, true, false, w0[i], w0[j], e0);
+      refine_at(tau0, true, false, w0[i], w0[j], e0);
       // The end behind only where the one ahead does not cover the interval alone.
-      if (!ends_cover())
-        refine(i, j, frame, va, vb, tau0, tau1, tau1, false, true, w1[i], w1[j], e1);
+      if (!ends_cover()) refine_at(tau1, false, true, w1[i], w1[j], e1);
       if (!ends_cover()) {
         if (!e0.solved) {
           e0 = contact_evidence(w0[i], w0[j]);
-          refine(i, j, frame, va, vb, tau0, tau1, tau0, true, false, w0[i], w0[j], e0);
+          refine_at(tau0, true, false, w0[i], w0[j], e0);
         }
         if (!e1.solved) {
           e1 = contact_evidence(w1[i], w1[j]);
-          refine(i, j, frame, va, vb, tau0, tau1, tau1, false, true, w1[i], w1[j], e1);
+          refine_at(tau1, false, true, w1[i], w1[j], e1);
         }
         const PairRefine hook = [&](double t, const Ellipsoid& a, const Ellipsoid& b,
-                                    SweepEvidence& e) {
-          refine(i, j, frame, va, vb, tau0, tau1, t, true, true, a, b, e);
-        };
+                                    SweepEvidence& e) { refine_at(t, true, true, a, b, e); };
         outcome = sweep_pair(
             [this, i, j](double t) { return std::make_pair(pose_one(i, t), pose_one(j, t)); }, tau0,
             tau1, e0, e1, va, vb, kSweepTimeTolerance, kSweepMaxEvaluations, &hook);
