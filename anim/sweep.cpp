@@ -1,5 +1,6 @@
 #include "anim/sweep.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -139,10 +140,31 @@ SweepEvidence centre_line_evidence(const Ellipsoid& a, const Ellipsoid& b) {
   return e;
 }
 
+SweepEvidence warm_evidence(const Ellipsoid& a, const Ellipsoid& b, double lambda) {
+  SweepEvidence e;
+  if (!(lambda > 0 && lambda < 1)) return e;
+  const Eigen::Matrix3d& ma = a.scaled_axes();
+  const Eigen::Matrix3d& mb = b.scaled_axes();
+  const Eigen::Matrix3d k = (1 - lambda) * (ma * ma.transpose()) + lambda * (mb * mb.transpose());
+  const Eigen::Vector3d n = k.llt().solve(b.center() - a.center());
+  const double length = n.norm();
+  if (!(length > 0) || !std::isfinite(length)) return e;
+  const Eigen::Vector3d unit = n / length;
+  const double gap = slab_gap(a, b, unit);
+  if (gap > 0) {
+    e.state = SweepState::Separated;
+    e.gap = gap;
+    e.normal = unit;
+    e.lambda = lambda;
+  }
+  return e;
+}
+
 SweepEvidence contact_evidence(const Ellipsoid& a, const Ellipsoid& b) {
   SweepEvidence e;
   e.solved = true;
   e.contact = contact(a, b);
+  e.lambda = e.contact.lambda;
   const Contact& c = e.contact;
   if (c.scale > 1) {
     // Any unit direction gives a valid slab; the Perram–Wertheim normal is the best one near
@@ -665,6 +687,16 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
       refine_at(tau0, true, false, w0[i], w0[j], e0);
       // The end behind only where the one ahead does not cover the interval alone.
       if (!ends_cover()) refine_at(tau1, false, true, w1[i], w1[j], e1);
+      if (!ends_cover() && e0.state == SweepState::Separated &&
+          e1.state != SweepState::Overlapping && !e1.solved && e0.lambda > 0) {
+        // Apart at tau0: the slab across the Perram–Wertheim direction at tau1 from tau0's λ
+        // before a contact solve there (the pair moved little).
+        SweepEvidence warm = warm_evidence(w1[i], w1[j], e0.lambda);
+        if (warm.state == SweepState::Separated && !(warm.gap <= e1.gap)) {
+          e1 = std::move(warm);
+          refine_at(tau1, false, true, w1[i], w1[j], e1);
+        }
+      }
       if (!ends_cover()) {
         if (!e0.solved) {
           e0 = contact_evidence(w0[i], w0[j]);

@@ -97,7 +97,10 @@ struct SweepEvidence {
   /// centre), file units — it stays in both while the two move apart by less than this.
   double margin_carried = 0.0;
   bool solved = false;  ///< the Perram–Wertheim contact was computed (contact valid)
-  Contact contact{};    ///< when solved
+  /// The Perram–Wertheim λ of the slab's normal (the contact's, or a neighbouring pose's carried
+  /// by warm_evidence); < 0: none.
+  double lambda = -1.0;
+  Contact contact{};  ///< when solved
   /// Separated: the slab's unit normal (from a towards b) that gives `gap`.
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   /// Separated: seconds the separation is certain to last forwards / backwards by the
@@ -114,6 +117,12 @@ struct SweepEvidence {
 SweepEvidence centre_line_evidence(const Ellipsoid& a, const Ellipsoid& b);
 /// The full certificate from the Perram–Wertheim contact of a and b.
 SweepEvidence contact_evidence(const Ellipsoid& a, const Ellipsoid& b);
+/// The slab across the Perram–Wertheim direction at a given λ in (0, 1), without the solve:
+/// n ∝ ((1 - λ) Σ_A + λ Σ_B)⁻¹ (c_B - c_A), Σ = M Mᵀ the ellipsoids' shape matrices (Perram &
+/// Wertheim 1985, the contact function's normal; core/contact.cpp in A's frame) — the contact
+/// normal at the maximising λ, and close to it at a neighbouring pose's λ. Any unit direction
+/// gives a certified slab: Separated where its gap is positive, else Unknown (not solved).
+SweepEvidence warm_evidence(const Ellipsoid& a, const Ellipsoid& b, double lambda);
 
 /// One pair's outcome over one interval.
 struct SweepOutcome {

@@ -1,6 +1,7 @@
 // The sweep between frames (anim/sweep.h) against closed-form and independent answers.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "anim/check.h"
 #include "anim/motion_bound.h"
@@ -388,4 +389,54 @@ TEST_CASE("a long ellipsoid spinning into another is met where the exact test sa
   CHECK(p.times[0].first >= cross[0] - kSweepTimeTolerance - 1e-9);
   CHECK(p.times[0].second == 1.0);
   CHECK(r.undecided.empty());
+}
+
+/// The gap across the plane with unit normal n from a towards b (no rounding margin).
+double slab_gap_of(const Ellipsoid& a, const Ellipsoid& b, const Eigen::Vector3d& n) {
+  return -b.support(-n) - a.support(n);
+}
+
+TEST_CASE("the slab across the Perram-Wertheim direction at a given lambda", "[anim][sweep]") {
+  // Random separated and overlapping pairs of general ellipsoids: at the contact's own λ the
+  // warm slab is the contact's (its normal and gap), at any λ a positive gap is a true separation
+  // (the exact test), and an overlapping pair never gets one.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), radius(0.2, 1.5);
+  int separated = 0, overlapping = 0, slabs = 0;
+  for (int k = 0; k < 400; ++k) {
+    auto random_ellipsoid = [&](const Eigen::Vector3d& c) {
+      const Eigen::Quaterniond q =
+          Eigen::Quaterniond(unit(rng), unit(rng), unit(rng), unit(rng)).normalized();
+      return Ellipsoid(c, q, Eigen::Vector3d(radius(rng), radius(rng), radius(rng)));
+    };
+    const Ellipsoid a = random_ellipsoid(Eigen::Vector3d::Zero());
+    const double spread = k % 2 ? 1.2 : 4.0;  // half of them close
+    const Ellipsoid b = random_ellipsoid(spread * Eigen::Vector3d(unit(rng), unit(rng), unit(rng)));
+    const SweepEvidence solved = contact_evidence(a, b);
+    const Relation exact = classify(a, b).relation;
+    if (solved.contact.scale > 1.001) {
+      ++separated;
+      const SweepEvidence at = warm_evidence(a, b, solved.contact.lambda);
+      REQUIRE(at.state == SweepState::Separated);
+      CHECK(at.normal.dot(solved.contact.normal) > 1 - 1e-9);
+      CHECK(at.gap >= 0.999 * slab_gap_of(a, b, solved.contact.normal));
+      CHECK_FALSE(at.solved);
+      CHECK(at.lambda == solved.contact.lambda);
+    } else if (solved.contact.scale < 0.999) {
+      ++overlapping;
+    }
+    for (const double lambda : {0.05, 0.3, 0.5, 0.7, 0.95}) {
+      const SweepEvidence e = warm_evidence(a, b, lambda);
+      if (e.state == SweepState::Separated) {
+        ++slabs;
+        CHECK(exact == Relation::Separated);
+        CHECK(e.gap > 0);
+      }
+    }
+  }
+  CHECK(separated > 50);
+  CHECK(overlapping > 50);
+  CHECK(slabs > 5 * separated / 2);  // most λ give a slab for a separated pair
+  CHECK(warm_evidence(sphere({0, 0, 0}, 1), sphere({3, 0, 0}, 1), 0.0).state ==
+        SweepState::Unknown);  // λ outside (0, 1): no slab
 }
