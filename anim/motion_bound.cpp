@@ -6,13 +6,19 @@
 namespace ovoid::anim {
 namespace {
 
-/// The angle (radians) of the shortest-arc rotation from p to q (normalised; sign-insensitive):
+/// A bound (radians) of the angle of the shortest-arc rotation from p to q (normalised;
+/// sign-insensitive), within 0.5 % of it:
 /// 4 atan2(|p - q'|, |p + q'|), q' = ±q on p's side, accurate also for nearly equal keys (where
 /// 2 acos(p·q) loses half the digits).
 double arc_angle(const Eigen::Quaterniond& p, const Eigen::Quaterniond& q) {
   Eigen::Vector4d a = p.coeffs().normalized(), b = q.coeffs().normalized();
   if (a.dot(b) < 0) b = -b;
-  return 4.0 * std::atan2((a - b).norm(), (a + b).norm());
+  const double y = (a - b).norm(), x = (a + b).norm();
+  // atan z <= z: for z = y / x <= 1/8 (about 30 degrees a key) the angle is bounded by 4 z, which
+  // exceeds it by at most z² / 3 (0.5 %) of it, without the atan2 (the sweep's constructor takes
+  // it for every key of every channel).
+  if (y <= 0.125 * x) return 4.0 * (y / x);
+  return 4.0 * std::atan2(y, x);
 }
 
 template <class Value, class Rate>
