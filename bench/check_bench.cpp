@@ -3,6 +3,7 @@
 // The clips come from ../shared/data (OVOID_SHARED_DATA overrides); a missing clip skips its
 // benchmarks with a message.
 //   BM_CheckClip/<clip>        the whole clip, per frame (items = frames)
+//   BM_CheckMode/<clip>/M      issue 14: continuous (M = 0) against --discrete (M = 1)
 //   BM_CheckLooped131          CMU 131_01 looped to 10,000 frames, checked once per iteration
 //                              (the target: <= 0.1 s after loading)
 //   BM_CheckSalsaPair          the two salsa dancers in one scene (86 ellipsoids)
@@ -104,6 +105,22 @@ void BM_CheckClip(benchmark::State& state, const std::string& name) {
     return;
   }
   run_check(state, *scene, {});
+}
+
+/// Issue 14's target: the default (continuous) check against --discrete on one shared BVH clip,
+/// state.range(0) = 1 for --discrete; run both of a clip in the same process, e.g.
+/// --benchmark_filter=BM_CheckMode --benchmark_repetitions=9
+/// --benchmark_enable_random_interleaving=true (bench/continuous_wall.sh prints the medians'
+/// ratios).
+void BM_CheckMode(benchmark::State& state, const std::string& name) {
+  const Scene* scene = clip_scene(name);
+  if (!scene) {
+    state.SkipWithError(("shared data file " + name + " is absent").c_str());
+    return;
+  }
+  CheckOptions options;
+  options.discrete = state.range(0) == 1;
+  run_check(state, *scene, options);
 }
 
 /// CMU 131_01 looped to 10,000 frames; state.range(0) = 1: --discrete (the sampled frames only).
@@ -345,6 +362,30 @@ BENCHMARK_CAPTURE(BM_CheckClip, salsa_lead, std::string("cmu_60_10_salsa_lead_sc
 BENCHMARK_CAPTURE(BM_CheckClip, bcn_epileptic, std::string("bcn_epileptic.x"))
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckLooped131)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CheckMode, cmu_01_01, std::string("cmu_01_01_forward_jumps.bvh"))
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CheckMode, cmu_131_01, std::string("cmu_131_01_mj_start_walk_stop.bvh"))
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CheckMode, cmu_131_02, std::string("cmu_131_02_mj_start_walk_stop.bvh"))
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CheckMode, salsa_lead, std::string("cmu_60_10_salsa_lead_scaled.bvh"))
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CheckMode, salsa_follow, std::string("cmu_61_10_salsa_follow_scaled.bvh"))
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CheckMode, boxing, std::string("boxing_toes.bvh"))
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckSalsaPair)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckFourCharacters)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CheckCrowd)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
