@@ -644,25 +644,39 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
   for (const BoxPair& pair : swept) {
     const int lo = std::min(pair.a, pair.b), hi = std::max(pair.a, pair.b);
     if (!checked_(lo, hi)) continue;
-    for (const int e : {lo, hi}) {
-      if (tight_[e]) continue;
-      tight_[e] = 1;
-      bound_.tighten(e, tau1 - tau0, ends, speeds_);
-      swept_box(static_cast<size_t>(e));
-    }
-    if (!boxes_overlap(boxes_[lo], boxes_[hi])) continue;
     const size_t slot = static_cast<size_t>(lo) * n + static_cast<size_t>(hi);
     // The pair in the stage's order: its evidence, contacts and record are (i, j)'s.
     const bool keep = in_order(lo, hi);
     const int i = keep ? lo : hi, j = keep ? hi : lo;
-    ++stats_.pair_intervals;
     const EndEvidence* before = end_at(slot, tau0);
     SweepEvidence e0 = before ? before->evidence : centre_line_evidence(w0[i], w0[j]);
     SweepEvidence e1 = centre_line_evidence(w1[i], w1[j]);
-    const std::pair<double, double> v = bound_.pair_speeds(i, j, speeds_);
+    const bool apart = e0.state == SweepState::Separated && e1.state == SweepState::Separated;
+    auto covered = [&](const std::pair<double, double>& v) {
+      return apart && tau0 + e0.radius(v.first, v.second) >= tau1 - e1.radius(v.first, v.second);
+    };
+    // The cheap certificate first with the speeds as they stand (the loose bound, or the posed
+    // lever arms' where an earlier pair tightened them): a pair it proves apart needs no posed
+    // lever arms.
+    std::pair<double, double> v = bound_.pair_speeds(i, j, speeds_);
+    bool cheap = covered(v);
+    if (!cheap) {
+      bool tightened = false;
+      for (const int e : {lo, hi}) {
+        if (tight_[e]) continue;
+        tight_[e] = 1;
+        tightened = true;
+        bound_.tighten(e, tau1 - tau0, ends, speeds_);
+        swept_box(static_cast<size_t>(e));
+      }
+      if (!boxes_overlap(boxes_[lo], boxes_[hi])) continue;
+      if (tightened) {
+        v = bound_.pair_speeds(i, j, speeds_);
+        cheap = covered(v);
+      }
+    }
+    ++stats_.pair_intervals;
     const double va = v.first, vb = v.second;
-    const bool cheap = e0.state == SweepState::Separated && e1.state == SweepState::Separated &&
-                       tau0 + e0.radius(va, vb) >= tau1 - e1.radius(va, vb);
     SweepOutcome outcome;
     if (!cheap) {
       // The second-order certificates of the two ends, then the contact solves and the sweep.
