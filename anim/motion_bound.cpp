@@ -169,10 +169,11 @@ void MotionBound::loose_speeds(double tau0, double tau1, std::vector<double>& ou
     const size_t n = joints_[c].size();
     for (size_t j = 0; j < n; ++j) {
       const JointMotion& m = joints_[c][j];
-      const double w = channel_speed(m.rotation.times, m.rotation.speed, t0, t1, m.rotation.hint);
-      const double v =
-          channel_speed(m.translation.times, m.translation.speed, t0, t1, m.translation.hint);
-      const double s = channel_speed(m.scale.times, m.scale.speed, t0, t1, m.scale.hint);
+      // Most joints of a skeleton only turn: their other channels are static (no speeds).
+      auto speed = [&](const Channel& ch) {
+        return ch.speed.empty() ? 0.0 : channel_speed(ch.times, ch.speed, t0, t1, ch.hint);
+      };
+      const double w = speed(m.rotation), v = speed(m.translation), s = speed(m.scale);
       terms[4 * j] = v;
       terms[4 * j + 1] = w * m.max_scale + s;
       terms[4 * j + 2] = s;

@@ -492,6 +492,7 @@ SweepStage::SweepStage(const Scene& scene, const std::vector<SceneEllipsoid>& el
     chains_.emplace_back(scene_.characters[c]);
     rates_.emplace_back(joints);
     segments_.emplace_back(joints);
+    chain_states_.emplace_back(joints);
     frames_[c].tau[0] = frames_[c].tau[1] = std::numeric_limits<double>::quiet_NaN();
   }
 }
@@ -807,10 +808,35 @@ void SweepStage::chain_rates(int e, int top, size_t links, double tau, bool ahea
                              Eigen::Vector3d& omega, double& limit) {
   const int c = ellipsoids_[e].character;
   const SceneCharacter& ch = scene_.characters[c];
+  std::vector<std::array<ChainState, 2>>& states = chain_states_[c];
+  const int side = ahead ? 1 : 0;
+  // The lowest link whose state relative to `top` at tau an earlier chain left (links: none).
+  size_t start = links;
+  for (size_t m = 0; m < links; ++m) {
+    const ChainState& known = states[bound_.chain_joint(e, m)][side];
+    if (known.tau == tau && known.top == top) {
+      start = m;
+      break;
+    }
+  }
   Eigen::Quaterniond rotation;
   Eigen::Vector3d pivot;
   double scale;
-  if (top < 0) {
+  // Down the chain from the frame (at rest in it): v(o_j) = v(o_p) + Ω_p × (o_j - o_p) +
+  // σ_p Q_p ṫ_j, Ω_j = Ω_p + Q_j ω_j (motion_bound.h, second order).
+  Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
+  double keys = kInfinity;  // the nearest key of the links so far
+  if (start < links) {
+    const int j = bound_.chain_joint(e, start);
+    const ChainState& known = states[j][side];
+    v = known.velocity;
+    w = known.omega;
+    keys = known.limit;
+    const Similarity& world = similar_world(c, j, tau);
+    rotation = world.rotation;
+    pivot = world.translation;
+    scale = world.scale;
+  } else if (top < 0) {
     rotation = ch.rotation.normalized();
     pivot = ch.translation;
     scale = ch.scale;
@@ -820,20 +846,24 @@ void SweepStage::chain_rates(int e, int top, size_t links, double tau, bool ahea
     pivot = f.translation;
     scale = f.scale;
   }
-  // Down the chain from the frame (at rest in it): v(o_j) = v(o_p) + Ω_p × (o_j - o_p) +
-  // σ_p Q_p ṫ_j, Ω_j = Ω_p + Q_j ω_j (motion_bound.h, second order).
-  Eigen::Vector3d v = Eigen::Vector3d::Zero(), w = Eigen::Vector3d::Zero();
-  for (size_t m = links; m-- > 0;) {
+  for (size_t m = start; m-- > 0;) {
     const int j = bound_.chain_joint(e, m);
     const Similarity& world = similar_world(c, j, tau);
     Eigen::Vector3d tdot, wb;
-    joint_rates(c, j, tau, ahead, tdot, wb, limit);
+    joint_rates(c, j, tau, ahead, tdot, wb, keys);
     v += w.cross(world.translation - pivot) + scale * (rotation * tdot);
     w += world.rotation * wb;
     rotation = world.rotation;
     pivot = world.translation;
     scale = world.scale;
+    ChainState& state = states[j][side];
+    state.tau = tau;
+    state.top = top;
+    state.limit = keys;
+    state.velocity = v;
+    state.omega = w;
   }
+  limit = std::min(limit, keys);
   velocity = v + w.cross(centre - pivot);
   omega = w;
 }

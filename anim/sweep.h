@@ -274,6 +274,17 @@ class SweepStage {
     Eigen::Vector3d v_a, w_a, v_b, w_b;
   };
   PairRates pair_rates_[2];
+  // Per character and joint, per side (index 1 ahead): the chain recurrence's state after the
+  // joint's link (chain_rates), relative to the frame joint `top` at offset tau, and the nearest
+  // key of the links from top down to it; chains through one joint (a hand's fingers and thumb)
+  // share it.
+  struct ChainState {
+    double tau = std::numeric_limits<double>::quiet_NaN();
+    int top = -2;
+    double limit = 0.0;
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero(), omega = Eigen::Vector3d::Zero();
+  };
+  std::vector<std::vector<std::array<ChainState, 2>>> chain_states_;  // [character][joint][ahead]
   void refine(int i, int j, const MotionBound::PairFrame& frame, double va, double vb, double tau0,
               double tau1, double tau, bool ahead, bool behind, const Ellipsoid& a,
               const Ellipsoid& b, SweepEvidence& e);
