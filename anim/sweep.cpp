@@ -650,7 +650,28 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     const bool keep = in_order(lo, hi);
     const int i = keep ? lo : hi, j = keep ? hi : lo;
     const EndEvidence* before = end_at(slot, tau0);
-    SweepEvidence e0 = before ? before->evidence : centre_line_evidence(w0[i], w0[j]);
+    if (before && before->evidence.state == SweepState::Separated) {
+      // Apart at tau0 by more than the speeds (as they stand) can close over the interval: apart
+      // throughout, without looking at tau1, and the gap left is carried there (the slab moves
+      // with the pair's frame, in which the speeds are bounded).
+      const std::pair<double, double> v = bound_.pair_speeds(i, j, speeds_);
+      const double left = before->evidence.gap - (v.first + v.second) * (tau1 - tau0) * (1 + 1e-9);
+      if (left > 0) {
+        ++stats_.pair_intervals;
+        ++stats_.decided_at_ends;
+        if (end_is_frame) {
+          EndEvidence& end = ends_[end_index_[slot]];  // `before`'s slot
+          end.evidence.gap = left;
+          end.evidence.carried = true;
+          end.evidence.solved = false;  // its contact is not tau1's
+          end.evidence.lambda = -1.0;
+          end.tau = tau1;
+        }
+        continue;
+      }
+    }
+    SweepEvidence e0 =
+        before && !before->evidence.carried ? before->evidence : centre_line_evidence(w0[i], w0[j]);
     SweepEvidence e1 = centre_line_evidence(w1[i], w1[j]);
     const bool apart = e0.state == SweepState::Separated && e1.state == SweepState::Separated;
     auto covered = [&](const std::pair<double, double>& v) {

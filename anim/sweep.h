@@ -97,6 +97,9 @@ struct SweepEvidence {
   /// centre), file units — it stays in both while the two move apart by less than this.
   double margin_carried = 0.0;
   bool solved = false;  ///< the Perram–Wertheim contact was computed (contact valid)
+  /// Separated: `gap` is an earlier instant's, less the speed bound's motion since (the slab
+  /// moves with the pair's frame: `normal` is not this instant's, and nothing else is known).
+  bool carried = false;
   /// The Perram–Wertheim λ of the slab's normal (the contact's, or a neighbouring pose's carried
   /// by warm_evidence); < 0: none.
   double lambda = -1.0;

@@ -440,3 +440,38 @@ TEST_CASE("the slab across the Perram-Wertheim direction at a given lambda", "[a
   CHECK(warm_evidence(sphere({0, 0, 0}, 1), sphere({3, 0, 0}, 1), 0.0).state ==
         SweepState::Unknown);  // λ outside (0, 1): no slab
 }
+
+TEST_CASE("a long approach carried interval to interval meets at the closed-form instant",
+          "[anim][sweep]") {
+  // Two parallel rods (radii 10, 0.5, 0.5, turned 45 degrees about z, so that their boxes meet
+  // from the start) on two characters; B moves towards A across their long axes at 1 unit/s, its
+  // centre D(t) = 15.05 - t from A's: they touch at D = 1, t = 14.05 s, between the frames of
+  // 10 fps. Apart by up to 14 units over ~140 intervals, the sweep carries each gap less the speed
+  // bound's motion from interval to interval; carried without that motion it would miss the touch.
+  const int frames = 151;
+  const double fps = 10;
+  const double turn = M_PI / 4;
+  const Eigen::Vector3d across(std::cos(turn + M_PI / 2), std::sin(turn + M_PI / 2), 0);
+  ovoid::test::CharacterBuilder a("A"), b("B");
+  const int ja = a.joint("a", -1, Eigen::Vector3d::Zero());
+  a.ellipsoid("rodA", ja, Eigen::Vector3d::Zero(), {10, 0.5, 0.5});
+  a.rotate_z(ja, frames, fps, [&](int) { return turn; });
+  const int jb = b.joint("b", -1, Eigen::Vector3d::Zero());
+  b.ellipsoid("rodB", jb, Eigen::Vector3d::Zero(), {10, 0.5, 0.5});
+  b.rotate_z(jb, frames, fps, [&](int) { return turn; });
+  b.translate(jb, frames, fps, [&](int k) { return Eigen::Vector3d((15.05 - k / fps) * across); });
+  const Scene scene = ovoid::test::scene_of({a.build(), b.build()});
+  const CheckResult c = check_scene(scene, {});
+  REQUIRE(c.continuous);
+  std::vector<PairSummary> met = c.collisions;
+  met.insert(met.end(), c.contacts.begin(), c.contacts.end());
+  REQUIRE(met.size() == 1);
+  const PairSummary& p = met[0];
+  REQUIRE(p.times.size() == 1);
+  CHECK(p.times[0].first <= 14.05);
+  CHECK(p.times[0].first >= 14.05 - kSweepTimeTolerance);
+  CHECK(p.times[0].second == Approx((frames - 1) / fps));
+  REQUIRE_FALSE(p.intervals.empty());
+  CHECK(p.intervals[0].first == 141);  // the first sampled frame that meets (D = 0.95)
+  CHECK(c.undecided.empty());
+}
