@@ -650,11 +650,13 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     const bool keep = in_order(lo, hi);
     const int i = keep ? lo : hi, j = keep ? hi : lo;
     const EndEvidence* before = end_at(slot, tau0);
+    // The speeds as they stand: the loose bound, or the posed lever arms' where an earlier pair
+    // tightened them.
+    std::pair<double, double> v = bound_.pair_speeds(i, j, speeds_);
     if (before && before->evidence.state == SweepState::Separated) {
-      // Apart at tau0 by more than the speeds (as they stand) can close over the interval: apart
-      // throughout, without looking at tau1, and the gap left is carried there (the slab moves
-      // with the pair's frame, in which the speeds are bounded).
-      const std::pair<double, double> v = bound_.pair_speeds(i, j, speeds_);
+      // Apart at tau0 by more than those speeds can close over the interval: apart throughout,
+      // without looking at tau1, and the gap left is carried there (the slab moves with the
+      // pair's frame, in which the speeds are bounded).
       const double left = before->evidence.gap - (v.first + v.second) * (tau1 - tau0) * (1 + 1e-9);
       if (left > 0) {
         ++stats_.pair_intervals;
@@ -677,10 +679,8 @@ void SweepStage::piece(double tau0, double tau1, const std::vector<Ellipsoid>& w
     auto covered = [&](const std::pair<double, double>& v) {
       return apart && tau0 + e0.radius(v.first, v.second) >= tau1 - e1.radius(v.first, v.second);
     };
-    // The cheap certificate first with the speeds as they stand (the loose bound, or the posed
-    // lever arms' where an earlier pair tightened them): a pair it proves apart needs no posed
-    // lever arms.
-    std::pair<double, double> v = bound_.pair_speeds(i, j, speeds_);
+    // The cheap certificate first with the speeds as they stand: a pair it proves apart needs no
+    // posed lever arms.
     bool cheap = covered(v);
     if (!cheap) {
       bool tightened = false;
