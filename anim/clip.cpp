@@ -53,14 +53,41 @@ Eigen::Vector3d interpolate(const KeyTrack<Eigen::Vector3d>& track, double t) {
   return (1.0 - u) * track.values[i] + u * track.values[i + 1];
 }
 
-Eigen::Quaterniond interpolate(const KeyTrack<Eigen::Quaterniond>& track, double t) {
+Eigen::Quaterniond interpolate(const KeyTrack<Eigen::Quaterniond>& track, double t,
+                               SlerpCache* cache) {
   size_t i;
   double u;
   locate(track, t, i, u);
   if (u == 0.0 || track.interpolation == Interpolation::Step) return track.values[i];
   // Eigen's slerp takes the shorter arc (it flips the sign of the second quaternion when the dot
   // product is negative).
-  return track.values[i].slerp(u, track.values[i + 1]);
+  const Eigen::Quaterniond& q0 = track.values[i];
+  const Eigen::Quaterniond& q1 = track.values[i + 1];
+  if (!cache) return q0.slerp(u, q1);
+  // Eigen's QuaternionBase::slerp (Geometry/Quaternion.h) step for step, its angle and sine kept
+  // for the segment: the same bits.
+  if (cache->segment != i) {
+    const double one = 1.0 - Eigen::NumTraits<double>::epsilon();
+    const double d = q0.dot(q1);
+    const double abs_d = std::abs(d);
+    cache->segment = i;
+    cache->linear = abs_d >= one;
+    cache->negate = d < 0.0;
+    if (!cache->linear) {
+      cache->theta = std::acos(abs_d);
+      cache->sin_theta = std::sin(cache->theta);
+    }
+  }
+  double scale0, scale1;
+  if (cache->linear) {
+    scale0 = 1.0 - u;
+    scale1 = u;
+  } else {
+    scale0 = std::sin((1.0 - u) * cache->theta) / cache->sin_theta;
+    scale1 = std::sin(u * cache->theta) / cache->sin_theta;
+  }
+  if (cache->negate) scale1 = -scale1;
+  return Eigen::Quaterniond(scale0 * q0.coeffs() + scale1 * q1.coeffs());
 }
 
 }  // namespace
@@ -104,13 +131,18 @@ void detect_uniform_spacing(KeyTrack<Value>& track) {
 template void detect_uniform_spacing(KeyTrack<Eigen::Vector3d>&);
 template void detect_uniform_spacing(KeyTrack<Eigen::Quaterniond>&);
 
-LocalTransform sample_joint(const Skeleton& skeleton, const Clip& clip, int joint, double t) {
+LocalTransform sample_joint(const Skeleton& skeleton, const Clip& clip, int joint, double t,
+                            SlerpCache* cache) {
   LocalTransform local = skeleton.joints[joint].rest;
   const JointTrack& track = clip.tracks[joint];
   if (!track.translation.empty()) local.translation = interpolate(track.translation, t);
-  if (!track.rotation.empty()) local.rotation = interpolate(track.rotation, t).normalized();
+  if (!track.rotation.empty()) local.rotation = interpolate(track.rotation, t, cache).normalized();
   if (!track.scale.empty()) local.scale = interpolate(track.scale, t);
   return local;
+}
+
+LocalTransform sample_joint(const Skeleton& skeleton, const Clip& clip, int joint, double t) {
+  return sample_joint(skeleton, clip, joint, t, nullptr);
 }
 
 void sample_into(const Skeleton& skeleton, const Clip& clip, double t, Pose& pose) {

@@ -13,6 +13,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,18 @@ Pose sample(const Skeleton& skeleton, const Clip& clip, double t);
 
 /// Joint j's local transform at time t, as sample() gives it (for posing one chain only).
 LocalTransform sample_joint(const Skeleton& skeleton, const Clip& clip, int joint, double t);
+
+/// A rotation track's slerp constants of its last key segment (the angle between the keys and
+/// its sine), for sampling one joint at many instants of one segment (the sweep's poses between
+/// frames): sample_joint() with a cache gives the same bits as without.
+struct SlerpCache {
+  size_t segment = static_cast<size_t>(-1);
+  double theta = 0.0, sin_theta = 1.0;
+  bool linear = false;  // the keys within an ulp of each other: lerp (as Eigen's slerp)
+  bool negate = false;  // the keys on opposite hemispheres: the shorter arc
+};
+LocalTransform sample_joint(const Skeleton& skeleton, const Clip& clip, int joint, double t,
+                            SlerpCache* cache);
 
 /// As sample(), writing into `pose` (resized as needed) so that a frame loop allocates nothing.
 void sample_into(const Skeleton& skeleton, const Clip& clip, double t, Pose& pose);

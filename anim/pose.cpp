@@ -47,6 +47,7 @@ bool uniformly_scaled(const SceneCharacter& ch) {
 ChainPoser::ChainPoser(const SceneCharacter& ch) : ch_(&ch), similar_(uniformly_scaled(ch)) {
   const size_t joints = ch.character.skeleton.joints.size();
   tau_.assign(joints, std::numeric_limits<double>::quiet_NaN());
+  slerp_.resize(joints);
   if (similar_) {
     similarities_.resize(joints);
   } else {
@@ -58,8 +59,8 @@ const Similarity& ChainPoser::similarity(int j, double tau) {
   if (tau_[j] == tau) return similarities_[j];
   const int parent = ch_->character.skeleton.joints[j].parent;
   const Similarity p = parent < 0 ? ch_->placement_similarity() : similarity(parent, tau);
-  similarities_[j] = compose(
-      p, sample_joint(ch_->character.skeleton, ch_->clip_data, j, ch_->clip_data.start + tau));
+  similarities_[j] = compose(p, sample_joint(ch_->character.skeleton, ch_->clip_data, j,
+                                             ch_->clip_data.start + tau, &slerp_[j]));
   tau_[j] = tau;
   return similarities_[j];
 }
@@ -69,7 +70,7 @@ const Eigen::Affine3d& ChainPoser::affine(int j, double tau) {
   const int parent = ch_->character.skeleton.joints[j].parent;
   const Eigen::Affine3d p = parent < 0 ? ch_->placement() : affine(parent, tau);
   affines_[j] = p * to_affine(sample_joint(ch_->character.skeleton, ch_->clip_data, j,
-                                           ch_->clip_data.start + tau));
+                                           ch_->clip_data.start + tau, &slerp_[j]));
   tau_[j] = tau;
   return affines_[j];
 }

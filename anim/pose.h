@@ -79,7 +79,8 @@ class ChainPoser {
  private:
   const SceneCharacter* ch_ = nullptr;
   bool similar_ = false;
-  std::vector<double> tau_;  // per joint: the offset its transform is for
+  std::vector<double> tau_;        // per joint: the offset its transform is for
+  std::vector<SlerpCache> slerp_;  // per joint: its rotation's last key segment
   std::vector<Similarity> similarities_;
   std::vector<Eigen::Affine3d> affines_;
 };

@@ -143,3 +143,35 @@ TEST_CASE("a chain poser's joints are the whole pose's bit for bit, at any insta
     }
   }
 }
+
+TEST_CASE("a rotation sampled with a slerp cache is the uncached sample bit for bit",
+          "[anim][pose]") {
+  // Keys: a general turn, two equal keys (Eigen's lerp branch), a key on the opposite hemisphere
+  // of its neighbour (the shorter arc, negated), a half turn; sampled at instants in every
+  // segment, in an order that leaves and revisits segments, through one cache.
+  CharacterBuilder b("j");
+  const int joint = b.joint("J", -1, Eigen::Vector3d::Zero());
+  b.ellipsoid("E", joint, Eigen::Vector3d::Zero(), {1, 1, 1});
+  SceneCharacter c = b.build();
+  KeyTrack<Eigen::Quaterniond>& track = c.clip_data.tracks[joint].rotation;
+  const Eigen::Quaterniond q0(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 3).normalized()));
+  const Eigen::Quaterniond q1(Eigen::AngleAxisd(1.1, Eigen::Vector3d(-1, 0.5, 2).normalized()));
+  Eigen::Quaterniond q2 = q1;
+  q2.coeffs() = -q1.coeffs();  // the same rotation on the other hemisphere of q1... then q3 apart
+  const Eigen::Quaterniond q3(Eigen::AngleAxisd(2.0, Eigen::Vector3d(0, 1, 0)));
+  const Eigen::Quaterniond q4(Eigen::AngleAxisd(3.1, Eigen::Vector3d(1, 0, 0)));
+  track.times = {0.0, 1.0, 2.0, 3.0, 4.0, 5.0};
+  track.values = {q0, q1, q1, q2, q3, q4};
+  c.clip_data.duration = 5.0;
+  const Skeleton& skeleton = c.character.skeleton;
+  SlerpCache cache;
+  int compared = 0;
+  for (const double t : {0.25, 0.75, 1.5, 2.5, 0.5, 3.3, 3.9, 4.01, 4.99, 2.25, 0.1, 3.5}) {
+    CAPTURE(t);
+    const LocalTransform plain = sample_joint(skeleton, c.clip_data, joint, t);
+    const LocalTransform cached = sample_joint(skeleton, c.clip_data, joint, t, &cache);
+    CHECK(cached.rotation.coeffs() == plain.rotation.coeffs());
+    ++compared;
+  }
+  CHECK(compared == 12);
+}
