@@ -183,18 +183,16 @@ void MotionBound::loose_speeds(double tau0, double tau1, std::vector<double>& ou
   out.resize(chains_.size());
   link_terms_.resize(chains_.size());
   link_rotation_.resize(chains_.size());
+  tightened_.assign(chains_.size(), 0);  // the rotation parts: acceleration() takes them loose
   for (size_t e = 0; e < chains_.size(); ++e) {
     const EllipsoidChain& chain = chains_[e];
     const std::vector<double>& terms = joint_terms_[chain.character];
     std::vector<double>& link = link_terms_[e];
-    std::vector<double>& turn = link_rotation_[e];
     link.resize(chain.links.size());
-    turn.resize(chain.links.size());
     double v = 0.0;
     for (size_t m = 0; m < chain.links.size(); ++m) {
       const ChainLink& l = chain.links[m];
       link[m] = l.g * (terms[4 * l.joint] + terms[4 * l.joint + 1] * l.y);
-      turn[m] = l.g * terms[4 * l.joint + 1] * l.y;
       v += link[m];
     }
     out[e] = v * kMotionSafety;
@@ -209,6 +207,8 @@ void MotionBound::tighten(int e, double span, const PosedEnds& ends,
   const std::vector<double>& terms = joint_terms_[chain.character];
   std::vector<double>& link = link_terms_[e];
   std::vector<double>& turn = link_rotation_[e];
+  turn.resize(chain.links.size());
+  tightened_[e] = 1;
   const double v = out[e];
   const Ellipsoid& a = (*ends.world0)[e];
   const Ellipsoid& b = (*ends.world1)[e];
@@ -276,7 +276,13 @@ double MotionBound::acceleration(int e, size_t links) const {
   const EllipsoidChain& chain = chains_[e];
   const std::vector<double>& terms = joint_terms_[chain.character];
   const std::vector<double>& link = link_terms_[e];
-  const std::vector<double>& turn = link_rotation_[e];
+  const std::vector<double>& posed = link_rotation_[e];
+  const bool tight = e < static_cast<int>(tightened_.size()) && tightened_[e];
+  // ω_j R_j: the posed lever arms' (tighten()), else the loose bound's ω_j s_j Y_j G_j.
+  auto turn = [&](size_t m) {
+    const ChainLink& l = chain.links[m];
+    return tight ? posed[m] : l.g * terms[4 * l.joint + 1] * l.y;
+  };
   // Σ_j [W_j (|a_j| + 2 ω_j R_j) + ω_j V_{j..b}] (header comment), j over links 0..links-1 (bone
   // upwards), W_j the ω of the links above j, V_{j..b} the link terms from j down.
   // The link terms' sums from each link down, on the stack for the usual chain lengths.
@@ -296,7 +302,7 @@ double MotionBound::acceleration(int e, size_t links) const {
   for (size_t m = links; m-- > 0;) {
     const ChainLink& l = chain.links[m];
     const double omega = terms[4 * l.joint + 3];
-    a += above * (l.g * terms[4 * l.joint] + 2 * turn[m]) + omega * below[m];
+    a += above * (l.g * terms[4 * l.joint] + 2 * turn(m)) + omega * below[m];
     above += omega;
   }
   return kMotionSafety * a;

@@ -160,7 +160,8 @@ class MotionBound {
   double max_key_step_ = 0.0;
   mutable std::vector<std::vector<double>> link_terms_;     // scratch: per ellipsoid, per link
   mutable std::vector<std::vector<double>> link_rotation_;  // its rotation part, ω_j R_j
-  mutable std::vector<std::vector<double>> joint_terms_;    // scratch: per character, per joint
+  mutable std::vector<char> tightened_;  // per ellipsoid: link_rotation_ is this interval's
+  mutable std::vector<std::vector<double>> joint_terms_;  // scratch: per character, per joint
 };
 
 }  // namespace ovoid::anim
